@@ -1,0 +1,6 @@
+# The hapsim command-line tool: a thin layer over the libraries. Each command lives in its own file.
+add_executable(hapsim
+  hapsim/main.cpp
+)
+hapsim_target_defaults(hapsim)
+target_link_libraries(hapsim PRIVATE hapsim::engine hapsim::planner CLI11::CLI11 nlohmann_json::nlohmann_json)

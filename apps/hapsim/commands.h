@@ -1,0 +1,22 @@
+#pragma once
+// How a command file plugs into the hapsim CLI.
+//
+// Each command file defines one add*Command(parent, run) function. It declares its subcommand and
+// options on `parent`, and in the subcommand's CLI11 callback sets `run` to the work to do. main()
+// parses the command line, then calls `run` and turns its result and exceptions into exit codes
+// (DESIGN §5): 0 success, 1 a run ended in another outcome, 2 bad input or usage, 3 internal error.
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace hapsim::cli {
+
+/// The work of the parsed command; returns the exit code.
+using Runner = std::function<int()>;
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitOutcome = 1;
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitInternal = 3;
+
+}  // namespace hapsim::cli

@@ -1,0 +1,48 @@
+// hapsim: the command-line entry point. Parses, dispatches, maps errors to exit codes.
+
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include "apps/hapsim/commands.h"
+#include "engine/input_error.h"
+#include "engine/version.h"
+
+namespace hapsim::cli {
+
+// Command files (one add* per file; see commands.h).
+}  // namespace hapsim::cli
+
+int main(int argc, char** argv) {
+  using namespace hapsim::cli;
+  CLI::App app{"hapsim: History-Aware Planner simulator for mapless navigation on uneven terrain.\n"
+               "Exit codes: 0 success, 1 a run ended in another outcome, 2 bad input, "
+               "3 internal error."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", hapsim::versionString());
+
+  Runner run;
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "hapsim: " << e.what() << " (see hapsim --help)\n";
+    return kExitBadInput;
+  }
+  if (!run) return kExitOk;
+  try {
+    return run();
+  } catch (const hapsim::InputError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "hapsim: internal error: " << e.what() << "\n";
+    return kExitInternal;
+  }
+}

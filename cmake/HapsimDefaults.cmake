@@ -1,0 +1,19 @@
+# Compile settings shared by every hapsim target.
+#
+# Floating point is pinned for bit-identical runs across processes: no FMA contraction in our code
+# (Bullet's inline math compiles into it), no -ffast-math, no -march=native.
+
+function(hapsim_target_defaults target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+  if(HAPSIM_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
+endfunction()
+
+if(HAPSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# Applies to every translation unit, our own and the tests'.
+add_compile_options(-ffp-contract=off)

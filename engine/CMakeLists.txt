@@ -1,0 +1,8 @@
+# hapsim::engine — terrain import and generation, the Bullet world, the vehicle, sensing, rigs.
+# Depends on Bullet, assimp, Eigen and the planner's MapView interface; never on Lua or GL.
+add_library(hapsim_engine STATIC
+  version.cpp
+)
+add_library(hapsim::engine ALIAS hapsim_engine)
+hapsim_target_defaults(hapsim_engine)
+target_link_libraries(hapsim_engine PUBLIC hapsim::planner hapsim::bullet assimp::assimp Eigen3::Eigen)

@@ -1,0 +1,18 @@
+# Tests mirror the source folders. Every test links GTest::gtest_main and is discovered by ctest.
+
+function(hapsim_add_test name)
+  add_executable(${name} ${ARGN})
+  hapsim_target_defaults(${name})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${name} PRIVATE HAPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             HAPSIM_BINARY="$<TARGET_FILE:hapsim>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(planner)
+add_subdirectory(engine)
+add_subdirectory(apps)
+
+# Layering: planner/ sees Eigen only; engine/ never sees Lua or GL (DESIGN §2).
+add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)

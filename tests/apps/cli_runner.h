@@ -1,0 +1,20 @@
+#pragma once
+// Runs the hapsim binary (path compiled in as HAPSIM_BINARY) with arguments; captures exit code and output.
+
+#include <string>
+
+namespace hapsim::test {
+
+struct CliResult {
+  int exit_code = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+/// Runs `hapsim <args>` through /bin/sh; `args` is pasted verbatim (quote it yourself).
+CliResult runHapsim(const std::string& args);
+
+/// Path of the source tree (compiled in as HAPSIM_SOURCE_DIR).
+std::string sourceDir();
+
+}  // namespace hapsim::test

@@ -1,0 +1,12 @@
+# Fails if a module includes headers of a layer it must not see (DESIGN §2).
+function(check_forbidden dir regex what)
+  file(GLOB_RECURSE files ${SOURCE_DIR}/${dir}/*.h ${SOURCE_DIR}/${dir}/*.cpp)
+  foreach(f ${files})
+    file(STRINGS ${f} lines REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"](${regex})")
+    if(lines)
+      message(SEND_ERROR "${f}: ${dir}/ must not include ${what}: ${lines}")
+    endif()
+  endforeach()
+endfunction()
+check_forbidden(planner "btBullet|Bullet|LinearMath|BulletCollision|BulletDynamics|lua|lauxlib|EGL/|GL/|GLES|assimp/|engine/|render/|scenarios/" "Bullet, Lua, GL, assimp or other hapsim modules")
+check_forbidden(engine "lua|lauxlib|EGL/|GL/|GLES|render/|scenarios/" "Lua, GL, render or scenarios headers")

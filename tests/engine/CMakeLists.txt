@@ -1,0 +1,4 @@
+hapsim_add_test(engine_tests
+  hash_test.cpp
+)
+target_link_libraries(engine_tests PRIVATE hapsim::engine)
