@@ -1,7 +1,12 @@
 # hapsim::engine — terrain import and generation, the Bullet world, the vehicle, sensing, rigs.
 # Depends on Bullet, assimp, Eigen and the planner's MapView interface; never on Lua or GL.
 add_library(hapsim_engine STATIC
+  monitor.cpp
+  terrain_io.cpp
+  rigs.cpp
+  vehicle.cpp
   version.cpp
+  world.cpp
 )
 add_library(hapsim::engine ALIAS hapsim_engine)
 hapsim_target_defaults(hapsim_engine)
