@@ -28,6 +28,7 @@ find_package(assimp REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3.10 REQUIRED CONFIG)
 find_package(Threads REQUIRED)
+find_package(Lua 5.4 EXACT REQUIRED)
 
 add_library(hapsim_bullet INTERFACE)
 target_include_directories(hapsim_bullet SYSTEM INTERFACE ${BULLET_INCLUDE_DIRS})
@@ -36,6 +37,7 @@ add_library(hapsim::bullet ALIAS hapsim_bullet)
 
 add_subdirectory(planner)
 add_subdirectory(engine)
+add_subdirectory(scenarios)
 add_subdirectory(apps)
 
 if(HAPSIM_BUILD_TESTS)

@@ -1,6 +1,8 @@
 # The hapsim command-line tool: a thin layer over the libraries. Each command lives in its own file.
 add_executable(hapsim
+  hapsim/cmd_tilt.cpp
+  hapsim/json_io.cpp
   hapsim/main.cpp
 )
 hapsim_target_defaults(hapsim)
-target_link_libraries(hapsim PRIVATE hapsim::engine hapsim::planner CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(hapsim PRIVATE hapsim::scenarios hapsim::engine hapsim::planner CLI11::CLI11 nlohmann_json::nlohmann_json)

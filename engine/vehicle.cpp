@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "engine/input_error.h"
 
@@ -29,7 +30,9 @@ double approach(double current, double target, double max_delta) {
 
 void validate(const VehicleDef& d, const std::string& where) {
   auto fail = [&](const char* field, double value, const char* expected) {
-    throw InputError(where + "." + field + ": " + std::to_string(value) + " (expected " + expected + ")");
+    char num[32];
+    std::snprintf(num, sizeof num, "%g", value);
+    throw InputError(where + "." + field + " = " + num + ": expected " + expected);
   };
   auto positive = [&](const char* field, double v) {
     if (!(v > 0) || !std::isfinite(v)) fail(field, v, "a finite value > 0");

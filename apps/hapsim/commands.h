@@ -14,6 +14,9 @@ namespace hapsim::cli {
 /// The work of the parsed command; returns the exit code.
 using Runner = std::function<int()>;
 
+// Command registration, one per command file.
+void addTiltCommand(CLI::App& parent, Runner& run);
+
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitOutcome = 1;
 inline constexpr int kExitBadInput = 2;

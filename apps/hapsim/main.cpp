@@ -3,15 +3,11 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include "apps/hapsim/commands.h"
 #include "engine/input_error.h"
 #include "engine/version.h"
-
-namespace hapsim::cli {
-
-// Command files (one add* per file; see commands.h).
-}  // namespace hapsim::cli
 
 int main(int argc, char** argv) {
   using namespace hapsim::cli;
@@ -22,7 +18,21 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", hapsim::versionString());
 
   Runner run;
+  addTiltCommand(app, run);
 
+  // name an unknown command (CLI11 would only say "a subcommand is required")
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    std::string names;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      known = known || sub->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      std::cerr << "hapsim: unknown command '" << argv[1] << "' (expected one of: " << names << ")\n";
+      return kExitBadInput;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,6 +1,8 @@
 # CLI contract tests: run the real hapsim binary and check exit codes and output.
 hapsim_add_test(cli_tests
   cli_test.cpp
+  cli_tilt_test.cpp
   cli_runner.cpp
 )
 add_dependencies(cli_tests hapsim)
+target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)

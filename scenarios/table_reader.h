@@ -1,0 +1,67 @@
+#pragma once
+// TableReader: reads a Lua table against a schema.
+//
+// Each accessor consumes one key, checks its type and range, and on a bad value throws
+// InputError("file:line: path.key = value: expected ..."). finish() rejects every key that no
+// accessor asked for ("unknown key", with the accepted keys listed), so a typo never silently
+// falls back to a default. Lines are found by looking for `key =` in the script's text.
+
+#include <initializer_list>
+#include <set>
+#include <string>
+#include <vector>
+
+struct lua_State;
+
+namespace hapsim::scenarios {
+
+class LuaState;
+
+class TableReader {
+public:
+  /// Reads the table at stack index `index` of `lua`; `path` names it in errors ("vehicle").
+  TableReader(const LuaState& lua, int index, std::string path);
+
+  /// Optional number in [lo, hi]; returns true and sets `out` when present.
+  bool number(const char* key, double& out, double lo, double hi, const char* unit = "");
+  /// Optional integer in [lo, hi].
+  bool integer(const char* key, long long& out, long long lo, long long hi);
+  bool boolean(const char* key, bool& out);
+  bool string(const char* key, std::string& out);
+  /// Optional string that must be one of `choices`.
+  bool choice(const char* key, std::string& out, std::initializer_list<const char*> choices);
+  /// True if the key is present (any type) — consumes nothing.
+  bool has(const char* key) const;
+  /// Marks a key as read (for keys handled by hand with push()).
+  void accept(const char* key);
+  /// Pushes the value of `key` on the Lua stack (nil when absent) and marks it read.
+  void push(const char* key);
+  /// If `key` is present it must be a table: pushes it, marks the key read and returns true.
+  /// Read it with TableReader(lua(), -1, childPath(key)), then lua_pop it. False if absent.
+  bool pushTable(const char* key);
+  std::string childPath(const char* key) const { return path_ + "." + key; }
+  const LuaState& lua() const { return *lua_; }
+
+  /// Throws for the first key no accessor asked for.
+  void finish() const;
+
+  /// "file:line: " for a key (line 0 omitted when not found).
+  std::string where(const char* key) const;
+  /// Throws InputError("file:line: path.key = value: expected what").
+  [[noreturn]] void fail(const char* key, const std::string& expected) const;
+
+  const std::string& path() const { return path_; }
+  lua_State* L() const { return L_; }
+  int index() const { return index_; }
+
+private:
+  std::string valueText(const char* key) const;
+
+  const LuaState* lua_ = nullptr;
+  lua_State* L_ = nullptr;
+  int index_ = 0;
+  std::string path_;
+  std::vector<std::string> accepted_;
+};
+
+}  // namespace hapsim::scenarios
