@@ -1,5 +1,6 @@
 # The hapsim command-line tool: a thin layer over the libraries. Each command lives in its own file.
 add_executable(hapsim
+  hapsim/cmd_terrain.cpp
   hapsim/cmd_tilt.cpp
   hapsim/json_io.cpp
   hapsim/main.cpp

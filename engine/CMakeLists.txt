@@ -2,7 +2,10 @@
 # Depends on Bullet, assimp, Eigen and the planner's MapView interface; never on Lua or GL.
 add_library(hapsim_engine STATIC
   monitor.cpp
+  terrain_gen.cpp
   terrain_io.cpp
+  terrain_shape.cpp
+  terrain_stats.cpp
   rigs.cpp
   vehicle.cpp
   version.cpp

@@ -46,6 +46,8 @@ struct Terrain {
   std::optional<HeightGrid> grid;  // set when ground is a regular grid
   std::vector<Obstacle> obstacles;
   double friction = 1.0;         // ground μ (combined with the wheel's μ by product, as Bullet does)
+  int dropped_degenerate = 0;    // degenerate triangles the loader dropped (ground and obstacles)
+  std::vector<std::string> warnings;  // one line each: what the loader dropped, ignored or fixed
 };
 
 }  // namespace hapsim::engine

@@ -16,6 +16,7 @@ using Runner = std::function<int()>;
 
 // Command registration, one per command file.
 void addTiltCommand(CLI::App& parent, Runner& run);
+void addTerrainCommand(CLI::App& parent, Runner& run);
 
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitOutcome = 1;

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
 
   Runner run;
   addTiltCommand(app, run);
+  addTerrainCommand(app, run);
 
   // name an unknown command (CLI11 would only say "a subcommand is required")
   if (argc > 1 && argv[1][0] != '-') {

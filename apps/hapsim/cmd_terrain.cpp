@@ -1,0 +1,163 @@
+// hapsim terrain info|gen: inspect a terrain file; generate procedural terrains.
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "apps/hapsim/commands.h"
+#include "engine/input_error.h"
+#include "engine/terrain_gen.h"
+#include "engine/terrain_io.h"
+#include "engine/terrain_stats.h"
+
+namespace hapsim::cli {
+namespace {
+
+struct InfoOptions {
+  std::string file;
+  bool json = false;
+  double scale = 1.0;
+  std::string up_axis = "auto";
+  std::string offset;  // "x,y,z"
+};
+
+struct GenOptions {
+  engine::TerrainGenOptions gen;
+  double resolution = 0;  // (m), used when given
+  bool resolution_given = false;
+  std::string out;
+  bool json = false;
+};
+
+Eigen::Vector3d parseOffset(const std::string& s) {
+  Eigen::Vector3d v(0, 0, 0);
+  if (s.empty()) return v;
+  std::istringstream in(s);
+  char c1 = 0, c2 = 0;
+  if (!(in >> v.x() >> c1 >> v.y() >> c2 >> v.z()) || c1 != ',' || c2 != ',' || !in.eof() ||
+      !v.allFinite())
+    throw InputError("--offset '" + s + "'; expected x,y,z in metres, e.g. 0,0,-1.5");
+  return v;
+}
+
+engine::UpAxis parseUpAxis(const std::string& s) {
+  if (s == "auto") return engine::UpAxis::kAuto;
+  if (s == "y") return engine::UpAxis::kY;
+  if (s == "z") return engine::UpAxis::kZ;
+  throw InputError("--up-axis '" + s + "'; expected auto, y or z");
+}
+
+nlohmann::json statsJson(const engine::Terrain& t, const engine::TerrainStats& s) {
+  return {{"source", t.source},
+          {"min_xy", {s.min_xy.x(), s.min_xy.y()}},
+          {"max_xy", {s.max_xy.x(), s.max_xy.y()}},
+          {"size_xy", {s.size().x(), s.size().y()}},
+          {"z_min", s.z_min},
+          {"z_max", s.z_max},
+          {"vertices", s.vertices},
+          {"triangles", s.triangles},
+          {"area_m2", s.area_m2},
+          {"slope_mean_deg", s.slope_mean_deg},
+          {"slope_median_deg", s.slope_median_deg},
+          {"slope_p95_deg", s.slope_p95_deg},
+          {"slope_max_deg", s.slope_max_deg},
+          {"dropped_degenerate", s.dropped_degenerate},
+          {"obstacles", s.obstacles},
+          {"obstacle_triangles", s.obstacle_triangles},
+          {"grid", s.grid},
+          {"grid_nx", s.grid_nx},
+          {"grid_ny", s.grid_ny},
+          {"grid_dx", s.grid_dx},
+          {"grid_dy", s.grid_dy},
+          {"warnings", t.warnings}};
+}
+
+void printText(const engine::Terrain& t, const engine::TerrainStats& s) {
+  std::printf("source      %s\n", t.source.c_str());
+  std::printf("extent      %.3f x %.3f m  (x %.3f..%.3f, y %.3f..%.3f)\n", s.size().x(),
+              s.size().y(), s.min_xy.x(), s.max_xy.x(), s.min_xy.y(), s.max_xy.y());
+  std::printf("height      %.3f..%.3f m\n", s.z_min, s.z_max);
+  std::printf("ground      %ld vertices, %ld triangles, %.1f m^2\n", s.vertices, s.triangles,
+              s.area_m2);
+  std::printf("slope       mean %.1f, median %.1f, p95 %.1f, max %.1f deg (area-weighted)\n",
+              s.slope_mean_deg, s.slope_median_deg, s.slope_p95_deg, s.slope_max_deg);
+  if (s.grid)
+    std::printf("grid        %d x %d samples, %.5f x %.5f m (heightfield)\n", s.grid_nx, s.grid_ny,
+                s.grid_dx, s.grid_dy);
+  else
+    std::printf("grid        no (triangle mesh)\n");
+  std::printf("obstacles   %d (%ld triangles)\n", s.obstacles, s.obstacle_triangles);
+  std::printf("dropped     %d degenerate triangles\n", s.dropped_degenerate);
+  for (const auto& w : t.warnings) std::printf("warning     %s\n", w.c_str());
+}
+
+int runInfo(const InfoOptions& o) {
+  engine::TerrainLoadOptions lo;
+  lo.scale = o.scale;
+  lo.up_axis = parseUpAxis(o.up_axis);
+  lo.offset = parseOffset(o.offset);
+  const engine::Terrain t = engine::loadTerrain(o.file, lo);
+  const engine::TerrainStats s = engine::terrainStats(t);
+  if (o.json)
+    std::cout << statsJson(t, s).dump() << "\n";
+  else
+    printText(t, s);
+  return kExitOk;
+}
+
+int runGen(GenOptions o) {
+  if (o.resolution_given) o.gen.resolution = o.resolution;
+  const engine::Terrain t = engine::generateTerrain(o.gen);
+  engine::writeTerrain(t, o.out);
+  const engine::TerrainStats s = engine::terrainStats(t);
+  if (o.json) {
+    nlohmann::json j = statsJson(t, s);
+    j["out"] = o.out;
+    j["seed"] = o.gen.seed;
+    j["kind"] = o.gen.kind;
+    std::cout << j.dump() << "\n";
+  } else {
+    std::printf("wrote %s\n", o.out.c_str());
+    printText(t, s);
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void addTerrainCommand(CLI::App& parent, Runner& run) {
+  auto* terrain = parent.add_subcommand("terrain", "Inspect or generate terrains");
+  terrain->require_subcommand(1);
+
+  auto info = std::make_shared<InfoOptions>();
+  auto* ci = terrain->add_subcommand(
+      "info", "Extent, heights, triangles and slopes of a terrain file (OBJ, PLY, STL, DAE, glTF)");
+  ci->add_option("file", info->file, "terrain file")->required();
+  ci->add_flag("--json", info->json, "print one JSON object");
+  ci->add_option("--scale", info->scale, "multiply coordinates after the file's own unit");
+  ci->add_option("--up-axis", info->up_axis, "up axis of the file's coordinates: auto, y or z");
+  ci->add_option("--offset", info->offset, "x,y,z added last, in metres (Z up)");
+  ci->callback([&run, info] { run = [info] { return runInfo(*info); }; });
+
+  auto gen = std::make_shared<GenOptions>();
+  auto* cg = terrain->add_subcommand("gen", "Generate a seeded procedural terrain file");
+  cg->add_option("kind", gen->gen.kind, "hills, forest, ramp, tilt_table or flat")->required();
+  cg->add_option("--out", gen->out, "file to write (.ply for ground only, .glb with obstacles)")
+      ->required();
+  cg->add_option("--seed", gen->gen.seed, "random seed (default 1, as the committed assets)");
+  auto* res = cg->add_option("--resolution", gen->resolution,
+                             "grid spacing in m (default 0.1; forest 0.125)");
+  cg->add_option("--angle", gen->gen.angle_deg, "ramp incline / tilt_table tilt in deg (20)");
+  cg->add_option("--length", gen->gen.length, "ramp: horizontal length of the incline in m (10)");
+  cg->add_option("--width", gen->gen.width, "ramp: width in m (4)");
+  cg->add_option("--size", gen->gen.size, "flat, tilt_table: side of the square in m (10)");
+  cg->add_flag("--json", gen->json, "print one JSON object");
+  cg->callback([&run, gen, res] {
+    gen->resolution_given = res->count() > 0;
+    run = [gen] { return runGen(*gen); };
+  });
+}
+
+}  // namespace hapsim::cli

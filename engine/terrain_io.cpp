@@ -1,0 +1,530 @@
+#include "engine/terrain_io.h"
+
+#include <assimp/config.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <assimp/Exporter.hpp>
+#include <assimp/Importer.hpp>
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+
+#include "engine/input_error.h"
+
+namespace hapsim::engine {
+namespace {
+
+// prefixes (lowercase) of node or mesh names that make an obstacle
+constexpr const char* kObstaclePrefixes[] = {"tree", "rock", "obstacle"};
+// formats we read, by extension
+constexpr const char* kExtensions[] = {".obj", ".ply", ".stl", ".dae", ".gltf", ".glb"};
+// vertices on a grid may sit this far (relative to the coordinate magnitude) from the lattice;
+// float rounding of a written grid is ~6e-8 relative
+constexpr double kGridRelTolerance = 2e-6;
+
+using Mat4 = Eigen::Matrix4d;
+
+[[noreturn]] void fail(const std::string& path, const std::string& what) {
+  throw InputError(path + ": " + what);
+}
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// assimp's messages can span lines; ours must not
+std::string oneLine(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r' || c == '\t') c = ' ';
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
+std::string fmt(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+bool isObstacleName(const std::string& name) {
+  const std::string n = lower(name);
+  for (const char* p : kObstaclePrefixes)
+    if (n.rfind(p, 0) == 0) return true;
+  return false;
+}
+
+Mat4 toEigen(const aiMatrix4x4& m) {
+  Mat4 r;
+  r << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3,
+      m.d4;
+  return r;
+}
+
+// maps Y-up coordinates to Z-up: (x, y, z) -> (x, -z, y)
+Mat4 yUpToZUp() {
+  Mat4 m = Mat4::Identity();
+  m.block<3, 3>(0, 0) << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+  return m;
+}
+
+bool isDegenerate(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const double twice_area = (b - a).cross(c - a).norm();
+  const double longest2 =
+      std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+  return !(twice_area > kDegenerateRatio * longest2);
+}
+
+// walks the scene graph, splitting meshes into ground and obstacles in hapsim's frame
+class SceneCollector {
+ public:
+  SceneCollector(const aiScene& scene, const std::string& path) : scene_(scene), path_(path) {}
+
+  void walk(const aiNode& node, const Mat4& parent) {
+    const Mat4 world = parent * toEigen(node.mTransformation);
+    if (isObstacleName(node.mName.C_Str())) {
+      addObstacle(node.mName.C_Str(), node, world);
+      return;
+    }
+    for (unsigned i = 0; i < node.mNumMeshes; ++i) {
+      const aiMesh& mesh = *scene_.mMeshes[node.mMeshes[i]];
+      if (isObstacleName(mesh.mName.C_Str())) {
+        Obstacle ob = startObstacle(mesh.mName.C_Str(), world);
+        appendMesh(mesh, ob.pose.inverse().matrix() * world, ob.mesh);
+        finishObstacle(std::move(ob));
+      } else {
+        appendMesh(mesh, world, ground);
+      }
+    }
+    for (unsigned i = 0; i < node.mNumChildren; ++i) walk(*node.mChildren[i], world);
+  }
+
+  TriangleMesh ground;
+  std::vector<Obstacle> obstacles;
+  int dropped_degenerate = 0;
+  int ignored_primitives = 0;  // points and lines
+  long faces_seen = 0;
+
+ private:
+  // pose = the node frame without its scale (polar decomposition); the mesh keeps the scale
+  static Obstacle startObstacle(const std::string& name, const Mat4& world) {
+    Obstacle ob;
+    ob.name = name;
+    const Eigen::Matrix3d a = world.block<3, 3>(0, 0);
+    Eigen::JacobiSVD<Eigen::Matrix3d> svd(a, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Eigen::Matrix3d r = svd.matrixU() * svd.matrixV().transpose();
+    if (r.determinant() < 0) r = -r;  // a mirrored frame keeps a proper rotation
+    ob.pose.linear() = r;
+    ob.pose.translation() = world.block<3, 1>(0, 3);
+    return ob;
+  }
+
+  void finishObstacle(Obstacle ob) {
+    if (ob.mesh.triangles.empty()) return;  // counted as dropped or ignored already
+    obstacles.push_back(std::move(ob));
+  }
+
+  void addObstacle(const std::string& name, const aiNode& node, const Mat4& world) {
+    Obstacle ob = startObstacle(name, world);
+    appendSubtree(node, ob.pose.inverse().matrix() * world, ob.mesh);
+    finishObstacle(std::move(ob));
+  }
+
+  void appendSubtree(const aiNode& node, const Mat4& to_local, TriangleMesh& out) {
+    for (unsigned i = 0; i < node.mNumMeshes; ++i)
+      appendMesh(*scene_.mMeshes[node.mMeshes[i]], to_local, out);
+    for (unsigned i = 0; i < node.mNumChildren; ++i) {
+      const aiNode& child = *node.mChildren[i];
+      appendSubtree(child, to_local * toEigen(child.mTransformation), out);
+    }
+  }
+
+  void appendMesh(const aiMesh& mesh, const Mat4& xf, TriangleMesh& out) {
+    const auto base = static_cast<uint32_t>(out.vertices.size());
+    for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+      const aiVector3D& p = mesh.mVertices[v];
+      const Eigen::Vector4d q = xf * Eigen::Vector4d(p.x, p.y, p.z, 1.0);
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) ||
+          !q.head<3>().allFinite())
+        fail(path_, "mesh '" + std::string(mesh.mName.C_Str()) + "' vertex " + std::to_string(v) +
+                        " is (" + fmt(p.x) + ", " + fmt(p.y) + ", " + fmt(p.z) +
+                        "); expected finite coordinates");
+      out.vertices.push_back(q.head<3>().cast<float>());
+    }
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const aiFace& face = mesh.mFaces[f];
+      ++faces_seen;
+      if (face.mNumIndices != 3) {
+        ++ignored_primitives;
+        continue;
+      }
+      const std::array<uint32_t, 3> t{base + face.mIndices[0], base + face.mIndices[1],
+                                      base + face.mIndices[2]};
+      const auto& vs = out.vertices;
+      if (isDegenerate(vs[t[0]].cast<double>(), vs[t[1]].cast<double>(), vs[t[2]].cast<double>())) {
+        ++dropped_degenerate;
+        continue;
+      }
+      out.triangles.push_back(t);
+    }
+  }
+
+  const aiScene& scene_;
+  const std::string& path_;
+};
+
+// drops vertices no triangle uses, keeping the order of the rest
+void compact(TriangleMesh& m) {
+  std::vector<uint32_t> remap(m.vertices.size(), UINT32_MAX);
+  for (const auto& t : m.triangles)
+    for (uint32_t i : t) remap[i] = 0;
+  std::vector<Eigen::Vector3f> kept;
+  kept.reserve(m.vertices.size());
+  for (size_t i = 0; i < m.vertices.size(); ++i)
+    if (remap[i] == 0) {
+      remap[i] = static_cast<uint32_t>(kept.size());
+      kept.push_back(m.vertices[i]);
+    }
+  for (auto& t : m.triangles)
+    for (uint32_t& i : t) i = remap[i];
+  m.vertices = std::move(kept);
+}
+
+Eigen::Vector3d triNormal(const TriangleMesh& m, const std::array<uint32_t, 3>& t) {
+  const Eigen::Vector3d a = m.vertices[t[0]].cast<double>();
+  return (m.vertices[t[1]].cast<double>() - a).cross(m.vertices[t[2]].cast<double>() - a);
+}
+
+// ground faces up (counter-clockwise seen from +Z); returns how many triangles were turned
+int windUpward(TriangleMesh& m) {
+  int turned = 0;
+  for (auto& t : m.triangles)
+    if (triNormal(m, t).z() < 0) {
+      std::swap(t[1], t[2]);
+      ++turned;
+    }
+  return turned;
+}
+
+void checkTerrainLike(const Terrain& t, const std::string& path) {
+  Eigen::AlignedBox3f box;
+  for (const auto& v : t.ground.vertices) box.extend(v);
+  for (const auto& ob : t.obstacles)
+    for (const auto& v : ob.mesh.vertices) box.extend((ob.pose * v.cast<double>()).cast<float>());
+  const Eigen::Vector3f size = box.sizes();
+  if (size.maxCoeff() > kMaxTerrainExtentM)
+    fail(path, "extent " + fmt(size.x()) + " x " + fmt(size.y()) + " x " + fmt(size.z()) +
+                   " m; expected at most " + fmt(kMaxTerrainExtentM) +
+                   " m per axis (wrong units? try --scale)");
+  double total = 0, vertical = 0;
+  const double cos_vertical = std::cos(kVerticalSlopeDeg * M_PI / 180.0);
+  for (const auto& tri : t.ground.triangles) {
+    const Eigen::Vector3d n = triNormal(t.ground, tri);
+    const double area = 0.5 * n.norm();
+    total += area;
+    if (std::abs(n.z()) < cos_vertical * n.norm()) vertical += area;
+  }
+  if (vertical > kMaxVerticalAreaFraction * total)
+    fail(path, fmt(100.0 * vertical / total) + "% of the ground area is steeper than " +
+                   fmt(kVerticalSlopeDeg) + " deg; expected at most " +
+                   fmt(100.0 * kMaxVerticalAreaFraction) +
+                   "% (not terrain-like: wrong up axis? try --up-axis)");
+}
+
+// the format's own rule for the up axis of the coordinates assimp hands us
+bool formatIsYUp(const std::string& ext) {
+  return ext == ".dae" || ext == ".gltf" || ext == ".glb";
+}
+
+}  // namespace
+
+Terrain loadTerrain(const std::string& path, const TerrainLoadOptions& opt) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) fail(path, "no such file; expected a terrain mesh file");
+  if (!fs::is_regular_file(path, ec))
+    fail(path, "not a regular file; expected a terrain mesh file");
+  const std::string ext = lower(fs::path(path).extension().string());
+  if (std::find(std::begin(kExtensions), std::end(kExtensions), ext) == std::end(kExtensions))
+    fail(path,
+         "unsupported extension '" + ext + "'; expected one of .obj .ply .stl .dae .gltf .glb");
+  if (!(std::isfinite(opt.scale) && opt.scale > 0))
+    fail(path, "scale " + fmt(opt.scale) + "; expected a finite number > 0");
+  if (!opt.offset.allFinite()) fail(path, "offset is not finite; expected finite x, y, z (m)");
+
+  Assimp::Importer importer;
+  // drop what terrain does not need, so identical positions join across faces (STL normals)
+  importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
+                              aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
+                                  aiComponent_COLORS | aiComponent_TEXCOORDS |
+                                  aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
+                                  aiComponent_TEXTURES | aiComponent_LIGHTS | aiComponent_CAMERAS);
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_USE_COLLADA_NAMES, true);
+  if (opt.up_axis != UpAxis::kAuto)
+    importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
+  const aiScene* scene = importer.ReadFile(path, aiProcess_RemoveComponent | aiProcess_Triangulate |
+                                                     aiProcess_JoinIdenticalVertices |
+                                                     aiProcess_ValidateDataStructure);
+  if (!scene || !scene->mRootNode)
+    fail(path, "cannot read (" + oneLine(importer.GetErrorString()) + "); expected a valid " +
+                   ext.substr(1) + " file");
+
+  // file coordinates -> hapsim's frame: axis, then scale, then offset
+  const bool y_up = opt.up_axis == UpAxis::kAuto ? formatIsYUp(ext) : opt.up_axis == UpAxis::kY;
+  Mat4 base = Mat4::Identity();
+  if (y_up) base = yUpToZUp();
+  base.block<3, 3>(0, 0) *= opt.scale;
+  base.block<3, 1>(0, 3) = opt.offset;
+
+  SceneCollector collect(*scene, path);
+  collect.walk(*scene->mRootNode, base);
+
+  Terrain t;
+  t.source = path;
+  t.ground = std::move(collect.ground);
+  t.obstacles = std::move(collect.obstacles);
+  t.dropped_degenerate = collect.dropped_degenerate;
+  if (collect.faces_seen == 0) fail(path, "no triangles (empty mesh); expected a terrain surface");
+  const long triangles_left =
+      static_cast<long>(t.ground.triangles.size()) + static_cast<long>(t.obstacles.size());
+  if (triangles_left == 0 && collect.dropped_degenerate > 0)
+    fail(path, "all " + std::to_string(collect.dropped_degenerate) +
+                   " triangles are degenerate (zero area); expected a surface");
+  if (t.ground.triangles.empty())
+    fail(path, "no ground triangles (" + std::to_string(t.obstacles.size()) +
+                   " obstacle meshes named tree*/rock*/obstacle*, " +
+                   std::to_string(collect.ignored_primitives) +
+                   " points/lines); expected at least one other triangle mesh as ground");
+
+  compact(t.ground);
+  for (auto& ob : t.obstacles) compact(ob.mesh);
+  checkTerrainLike(t, path);
+
+  if (t.dropped_degenerate > 0)
+    t.warnings.push_back("dropped " + std::to_string(t.dropped_degenerate) +
+                         " degenerate triangles");
+  if (collect.ignored_primitives > 0)
+    t.warnings.push_back("ignored " + std::to_string(collect.ignored_primitives) +
+                         " point/line primitives");
+  if (const int turned = windUpward(t.ground); turned > 0)
+    t.warnings.push_back("turned " + std::to_string(turned) +
+                         " downward-facing ground triangles to face up");
+  t.grid = detectGrid(t.ground);
+  return t;
+}
+
+// ---------------------------------------------------------------------------------------------
+// grids
+
+namespace {
+
+// sorted values grouped into clusters no wider than tol; returns the cluster count
+int countClusters(std::vector<float> v, double tol) {
+  std::sort(v.begin(), v.end());
+  int n = 0;
+  double start = 0;
+  for (float x : v)
+    if (n == 0 || x - start > tol) {
+      ++n;
+      start = x;
+    }
+  return n;
+}
+
+}  // namespace
+
+std::optional<HeightGrid> detectGrid(const TriangleMesh& mesh) {
+  if (mesh.vertices.size() < 4 || mesh.triangles.size() < 2) return std::nullopt;
+  Eigen::AlignedBox3f box;
+  for (const auto& v : mesh.vertices) box.extend(v);
+  const double magnitude = std::max(
+      {1.0f, box.min().head<2>().cwiseAbs().maxCoeff(), box.max().head<2>().cwiseAbs().maxCoeff()});
+  const double tol = kGridRelTolerance * magnitude;
+
+  std::vector<float> xs, ys;
+  xs.reserve(mesh.vertices.size());
+  ys.reserve(mesh.vertices.size());
+  for (const auto& v : mesh.vertices) {
+    xs.push_back(v.x());
+    ys.push_back(v.y());
+  }
+  const int nx = countClusters(std::move(xs), tol);
+  const int ny = countClusters(std::move(ys), tol);
+  if (nx < 2 || ny < 2) return std::nullopt;
+  const size_t cells = static_cast<size_t>(nx) * ny;
+  if (cells > mesh.vertices.size() || mesh.triangles.size() != 2 * (cells - nx - ny + 1))
+    return std::nullopt;
+
+  HeightGrid g;
+  g.nx = nx;
+  g.ny = ny;
+  g.origin = box.min().head<2>().cast<double>();
+  g.dx = (static_cast<double>(box.max().x()) - box.min().x()) / (nx - 1);
+  g.dy = (static_cast<double>(box.max().y()) - box.min().y()) / (ny - 1);
+  if (g.dx < 100 * tol || g.dy < 100 * tol) return std::nullopt;
+
+  // each vertex on a lattice point; duplicates must agree in height
+  std::vector<uint32_t> cell_of(mesh.vertices.size());
+  g.z.assign(cells, std::numeric_limits<float>::quiet_NaN());
+  for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const auto& v = mesh.vertices[i];
+    const double fx = (v.x() - g.origin.x()) / g.dx, fy = (v.y() - g.origin.y()) / g.dy;
+    const long ix = std::lround(fx), iy = std::lround(fy);
+    if (std::abs(v.x() - (g.origin.x() + ix * g.dx)) > tol ||
+        std::abs(v.y() - (g.origin.y() + iy * g.dy)) > tol)
+      return std::nullopt;
+    const size_t c = static_cast<size_t>(iy) * nx + ix;
+    if (std::isnan(g.z[c]))
+      g.z[c] = v.z();
+    else if (std::abs(g.z[c] - v.z()) > tol)
+      return std::nullopt;
+    cell_of[i] = static_cast<uint32_t>(c);
+  }
+  for (float z : g.z)
+    if (std::isnan(z)) return std::nullopt;
+
+  // each quad split along (ix,iy)-(ix+1,iy+1), each half exactly once
+  std::vector<uint8_t> halves(static_cast<size_t>(nx - 1) * (ny - 1), 0);
+  for (const auto& t : mesh.triangles) {
+    int ix[3], iy[3];
+    for (int k = 0; k < 3; ++k) {
+      ix[k] = static_cast<int>(cell_of[t[k]] % nx);
+      iy[k] = static_cast<int>(cell_of[t[k]] / nx);
+    }
+    const int i0 = std::min({ix[0], ix[1], ix[2]}), j0 = std::min({iy[0], iy[1], iy[2]});
+    bool has00 = false, has11 = false, has10 = false, has01 = false;
+    for (int k = 0; k < 3; ++k) {
+      const int di = ix[k] - i0, dj = iy[k] - j0;
+      if (di > 1 || dj > 1) return std::nullopt;
+      has00 |= di == 0 && dj == 0;
+      has11 |= di == 1 && dj == 1;
+      has10 |= di == 1 && dj == 0;
+      has01 |= di == 0 && dj == 1;
+    }
+    if (!has00 || !has11 || has10 == has01) return std::nullopt;
+    const uint8_t bit = has10 ? 1 : 2;
+    uint8_t& h = halves[static_cast<size_t>(j0) * (nx - 1) + i0];
+    if (h & bit) return std::nullopt;
+    h |= bit;
+  }
+  return g;
+}
+
+TriangleMesh gridMesh(const HeightGrid& g) {
+  TriangleMesh m;
+  m.vertices.reserve(g.z.size());
+  for (int iy = 0; iy < g.ny; ++iy)
+    for (int ix = 0; ix < g.nx; ++ix)
+      m.vertices.emplace_back(static_cast<float>(g.origin.x() + ix * g.dx),
+                              static_cast<float>(g.origin.y() + iy * g.dy), g.at(ix, iy));
+  m.triangles.reserve(2 * static_cast<size_t>(g.nx - 1) * (g.ny - 1));
+  for (int iy = 0; iy + 1 < g.ny; ++iy)
+    for (int ix = 0; ix + 1 < g.nx; ++ix) {
+      const auto a = static_cast<uint32_t>(iy * g.nx + ix);
+      const uint32_t b = a + 1, c = a + 1 + g.nx, d = a + g.nx;
+      m.triangles.push_back({a, b, c});
+      m.triangles.push_back({a, c, d});
+    }
+  return m;
+}
+
+// ---------------------------------------------------------------------------------------------
+// writing
+
+namespace {
+
+// an aiMesh of `m`, with coordinates mapped by `axes` (hapsim -> file frame)
+aiMesh* toAiMesh(const TriangleMesh& m, const std::string& name, const Eigen::Matrix3d& axes) {
+  auto* out = new aiMesh();
+  out->mName = aiString(name);
+  out->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
+  out->mMaterialIndex = 0;
+  out->mNumVertices = static_cast<unsigned>(m.vertices.size());
+  out->mVertices = new aiVector3D[m.vertices.size()];
+  for (size_t i = 0; i < m.vertices.size(); ++i) {
+    const Eigen::Vector3f p = (axes * m.vertices[i].cast<double>()).cast<float>();
+    out->mVertices[i] = aiVector3D(p.x(), p.y(), p.z());
+  }
+  out->mNumFaces = static_cast<unsigned>(m.triangles.size());
+  out->mFaces = new aiFace[m.triangles.size()];
+  for (size_t f = 0; f < m.triangles.size(); ++f) {
+    aiFace& face = out->mFaces[f];
+    face.mNumIndices = 3;
+    face.mIndices = new unsigned[3]{m.triangles[f][0], m.triangles[f][1], m.triangles[f][2]};
+  }
+  return out;
+}
+
+aiMatrix4x4 toAi(const Mat4& m) {
+  return aiMatrix4x4(static_cast<float>(m(0, 0)), static_cast<float>(m(0, 1)),
+                     static_cast<float>(m(0, 2)), static_cast<float>(m(0, 3)),
+                     static_cast<float>(m(1, 0)), static_cast<float>(m(1, 1)),
+                     static_cast<float>(m(1, 2)), static_cast<float>(m(1, 3)),
+                     static_cast<float>(m(2, 0)), static_cast<float>(m(2, 1)),
+                     static_cast<float>(m(2, 2)), static_cast<float>(m(2, 3)), 0.f, 0.f, 0.f, 1.f);
+}
+
+}  // namespace
+
+void writeTerrain(const Terrain& terrain, const std::string& path) {
+  namespace fs = std::filesystem;
+  const std::string ext = lower(fs::path(path).extension().string());
+  struct Format {
+    const char* ext;
+    const char* id;
+    bool named;  // keeps node names (so obstacles survive)
+  };
+  static constexpr Format kFormats[] = {{".ply", "plyb", false},    {".stl", "stlb", false},
+                                        {".obj", "objnomtl", true}, {".dae", "collada", true},
+                                        {".glb", "glb2", true},     {".gltf", "gltf2", true}};
+  const Format* format = nullptr;
+  for (const auto& f : kFormats)
+    if (ext == f.ext) format = &f;
+  if (!format)
+    fail(path, "unsupported extension '" + ext +
+                   "' for writing; expected .ply .stl .obj .dae "
+                   ".glb .gltf");
+  if (!format->named && !terrain.obstacles.empty())
+    fail(path, std::to_string(terrain.obstacles.size()) + " obstacles do not fit a " +
+                   ext.substr(1) + " file (one unnamed mesh); expected .glb, .gltf, .obj or .dae");
+
+  // file frame: glTF and COLLADA (assimp writes Y_UP) are Y up, the rest Z up
+  const bool y_up = formatIsYUp(ext);
+  const Mat4 to_file = y_up ? Mat4(yUpToZUp().inverse()) : Mat4::Identity();
+  const Eigen::Matrix3d axes = to_file.block<3, 3>(0, 0);
+
+  aiScene scene;  // its destructor frees everything below
+  scene.mNumMaterials = 1;
+  scene.mMaterials = new aiMaterial* [1] { new aiMaterial() };
+  const size_t n = 1 + terrain.obstacles.size();
+  scene.mNumMeshes = static_cast<unsigned>(n);
+  scene.mMeshes = new aiMesh*[n];
+  scene.mRootNode = new aiNode("terrain");
+  scene.mRootNode->mNumChildren = static_cast<unsigned>(n);
+  scene.mRootNode->mChildren = new aiNode*[n];
+  for (size_t i = 0; i < n; ++i) {
+    const bool is_ground = i == 0;
+    const Obstacle* ob = is_ground ? nullptr : &terrain.obstacles[i - 1];
+    // obstacles must load back as obstacles: their names keep a recognised prefix
+    std::string name = is_ground ? "ground" : ob->name;
+    if (ob && !isObstacleName(name)) name = "obstacle_" + name;
+    // obstacles: the mesh keeps its local frame, the node carries the pose (in the file frame)
+    scene.mMeshes[i] = toAiMesh(is_ground ? terrain.ground : ob->mesh, name, axes);
+    auto* node = new aiNode(name);
+    node->mParent = scene.mRootNode;
+    node->mNumMeshes = 1;
+    node->mMeshes = new unsigned[1]{static_cast<unsigned>(i)};
+    if (ob) node->mTransformation = toAi(to_file * ob->pose.matrix() * to_file.inverse());
+    scene.mRootNode->mChildren[i] = node;
+  }
+
+  Assimp::Exporter exporter;
+  if (exporter.Export(&scene, format->id, path) != aiReturn_SUCCESS)
+    fail(path, "cannot write (" + oneLine(exporter.GetErrorString()) + ")");
+}
+
+}  // namespace hapsim::engine
