@@ -1,9 +1,14 @@
 # The hapsim command-line tool: a thin layer over the libraries. Each command lives in its own file.
 add_executable(hapsim
+  hapsim/assets.cpp
+  hapsim/atomic_file.cpp
+  hapsim/cmd_bench_physics.cpp
+  hapsim/cmd_demo.cpp
   hapsim/cmd_terrain.cpp
   hapsim/cmd_tilt.cpp
   hapsim/json_io.cpp
   hapsim/main.cpp
 )
 hapsim_target_defaults(hapsim)
+target_compile_definitions(hapsim PRIVATE HAPSIM_DEFAULT_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(hapsim PRIVATE hapsim::scenarios hapsim::engine hapsim::planner CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -13,6 +13,8 @@ constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr double kTouchDistance = 1e-3;
 // rule 3: a chassis contact normal within this angle of chassis up is a belly contact
 constexpr double kBellyConeDeg = 60;
+// rule 3: a contact supports the chassis when its normal is within 45 deg of world up
+constexpr double kSupportCos = 0.7071;
 
 std::string fmt(const char* what, double value_deg, double limit_deg, double hold_s) {
   std::ostringstream s;
@@ -80,7 +82,9 @@ const VehicleSample& Monitor::update(const World& world, const Vehicle& vehicle)
         // normal on B points from B to A; turn it into "pushing the chassis"
         Eigen::Vector3d n = toEigen(p.m_normalWorldOnB);
         if (!a_part) n = -n;
-        if (n.dot(chassis_up) < belly_cos) s.chassis_upset = true;
+        // supported (normal points up in the world) on a face that is not the belly: lying on
+        // its side or roof; a bumper against a wall (horizontal normal) is a collision, not a tip
+        if (n.z() > kSupportCos && n.dot(chassis_up) < belly_cos) s.chassis_upset = true;
       }
     }
   }

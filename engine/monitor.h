@@ -7,9 +7,9 @@
 //   2. wheel lift past a tip axis: both wheels of one side (or one end) carry no load while
 //      |roll| (or |pitch|) exceeds lift_min_tilt_deg — a rigid vehicle balanced on two wheels at
 //      that tilt is past its static tip angle or about to be, or
-//   3. the chassis touches the ground on a side or the roof (a contact whose normal, in chassis
-//      axes, points less than 60 degrees from the chassis up axis counts as a belly contact and is
-//      not a tip).
+//   3. the chassis rests on a side or the roof: a contact that supports it (normal within 45 deg of
+//      world up) on a face whose normal is more than 60 deg from the chassis up axis. Belly
+//      contacts (high-centred) and bumper hits against walls are not tips.
 // Stuck: over the last stuck_window_s the commanded speed averaged above stuck_min_command but the
 // vehicle moved less than stuck_distance_m. Fell off: the CoM left the terrain's xy bounds or fell
 // more than fall_margin_m below its lowest point. Physics error: NaN state or runaway velocity.

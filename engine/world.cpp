@@ -1,6 +1,7 @@
 #include "engine/world.h"
 
 #include "engine/terrain.h"
+#include "engine/terrain_shape.h"
 
 namespace hapsim::engine {
 
@@ -28,8 +29,13 @@ World::~World() {
   owned_.clear();
 }
 
-void World::setTerrain(const Terrain& terrain) {
+void World::setTerrain(const Terrain& terrain) { setTerrain(terrain, TerrainCollisionOptions{}); }
+
+void World::setTerrain(const Terrain& terrain, const TerrainCollisionOptions& options) {
+  if (terrain_collision_) terrain_collision_->removeFrom(*dynamics_);
   terrain_ = &terrain;
+  terrain_collision_ = std::make_unique<TerrainCollision>(terrain, options);
+  terrain_collision_->addTo(*dynamics_);
 }
 
 btRigidBody* World::addStaticBox(const Eigen::Vector3d& half_extents,

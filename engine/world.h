@@ -13,6 +13,8 @@
 namespace hapsim::engine {
 
 struct Terrain;
+struct TerrainCollisionOptions;
+class TerrainCollision;
 
 struct WorldDef {
   double dt = 1.0 / 240.0;                  // fixed physics step (s)
@@ -27,9 +29,12 @@ public:
   World(const World&) = delete;
   World& operator=(const World&) = delete;
 
-  /// Adds the terrain's ground and obstacles as static collision objects. The terrain must
-  /// outlive the world (its vertex arrays are shared with Bullet).
+  /// Adds the terrain's ground and obstacles as static collision objects (a heightfield when the
+  /// ground is a grid, unless the options force a mesh). The terrain must outlive the world.
   void setTerrain(const Terrain& terrain);
+  void setTerrain(const Terrain& terrain, const TerrainCollisionOptions& options);
+  /// The terrain's collision objects, or null before setTerrain().
+  const TerrainCollision* terrainCollision() const { return terrain_collision_.get(); }
   /// The terrain set with setTerrain(), or null.
   const Terrain* terrain() const { return terrain_; }
 
@@ -66,6 +71,7 @@ private:
   std::unique_ptr<btSequentialImpulseConstraintSolver> solver_;
   std::unique_ptr<btDiscreteDynamicsWorld> dynamics_;
   std::vector<std::shared_ptr<void>> owned_; // destroyed after the dynamics world
+  std::unique_ptr<TerrainCollision> terrain_collision_;
   const Terrain* terrain_ = nullptr;
 };
 

@@ -1,0 +1,128 @@
+// hapsim bench physics: Bullet steps per second and real-time factor of the vehicle on a terrain,
+// side by side: heightfield vs BVH mesh ground, and the vehicle variants.
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "apps/hapsim/assets.h"
+#include "apps/hapsim/commands.h"
+#include "engine/terrain_io.h"
+#include "engine/vehicle_sim.h"
+
+namespace hapsim::cli {
+
+namespace {
+
+struct BenchPhysicsOptions {
+  std::string terrain;    // default: the shipped hills asset
+  double sim_s = 20.0;    // simulated seconds per case
+  int repeats = 3;        // median of this many runs per case
+  bool json = false;
+};
+
+struct Case {
+  const char* name;
+  bool mesh;
+  engine::Axle axle;
+  engine::WheelShape wheels;
+};
+
+struct CaseResult {
+  long steps = 0;
+  double steps_per_s = 0;
+  std::string outcome;
+};
+
+// the drive: a slow weave from the terrain centre, the same in every case
+engine::DriveCommand weave(double t) { return {0.8, 0.4 * std::sin(0.3 * t)}; }
+
+CaseResult runCase(const engine::Terrain& terrain, const Case& c, double sim_s) {
+  engine::VehicleDef v = engine::defaultScout2();
+  v.axle = c.axle;
+  v.wheel_shape = c.wheels;
+  engine::TerrainCollisionOptions col;
+  col.force_mesh = c.mesh;
+  const auto& xy = terrain.ground.vertices;
+  Eigen::Vector2d lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
+  for (const auto& p : xy) lo = lo.cwiseMin(p.head<2>().cast<double>()), hi = hi.cwiseMax(p.head<2>().cast<double>());
+  const Eigen::Vector2d centre = 0.5 * (lo + hi);
+  engine::VehicleSim sim(terrain, v, {centre.x(), centre.y(), 0.0}, {}, col);
+  const long n = std::lround(sim_s / sim.world().dt());
+  const auto t0 = std::chrono::steady_clock::now();
+  long steps = 0;
+  for (; steps < n && sim.monitor().outcome() == engine::Outcome::kNone; ++steps) {
+    sim.vehicle().setCommand(weave(sim.time()));
+    sim.step();
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return {steps, steps / wall, engine::toString(sim.monitor().outcome())};
+}
+
+int runBenchPhysics(const BenchPhysicsOptions& o) {
+  const std::string path = o.terrain.empty() ? assetPath("terrain/hills.ply") : o.terrain;
+  const engine::Terrain terrain = engine::loadTerrain(path);
+  const Case cases[] = {
+      {"heightfield_rigid_cylinder", false, engine::Axle::kRigid, engine::WheelShape::kCylinder},
+      {"mesh_rigid_cylinder", true, engine::Axle::kRigid, engine::WheelShape::kCylinder},
+      {"heightfield_suspended_cylinder", false, engine::Axle::kSuspended, engine::WheelShape::kCylinder},
+      {"heightfield_rigid_sphere", false, engine::Axle::kRigid, engine::WheelShape::kSphere},
+  };
+  const double dt = engine::WorldDef{}.dt;
+  nlohmann::json results = nlohmann::json::array();
+  double default_sps = 0, mesh_sps = 0;
+  for (const Case& c : cases) {
+    std::vector<double> sps;
+    CaseResult r;
+    for (int i = 0; i < o.repeats; ++i) {
+      r = runCase(terrain, c, o.sim_s);
+      sps.push_back(r.steps_per_s);
+    }
+    std::sort(sps.begin(), sps.end());
+    const double median = sps[sps.size() / 2];
+    if (c.name == cases[0].name) default_sps = median;
+    if (c.mesh) mesh_sps = median;
+    results.push_back({{"name", c.name},
+                       {"ground", c.mesh ? "bvh_mesh" : "heightfield"},
+                       {"axle", c.axle == engine::Axle::kRigid ? "rigid" : "suspended"},
+                       {"wheels", c.wheels == engine::WheelShape::kCylinder ? "cylinder" : "sphere"},
+                       {"steps", r.steps},
+                       {"steps_per_s", median},
+                       {"rtf", median * dt},
+                       {"outcome", r.outcome}});
+    if (!o.json)
+      std::fprintf(stderr, "%-32s %9.0f steps/s  RTF %6.1f  (%ld steps, %s)\n", c.name, median,
+                   median * dt, r.steps, r.outcome.c_str());
+  }
+  const nlohmann::json j = {{"bench", "physics"},
+                            {"terrain", path},
+                            {"triangles", terrain.ground.triangles.size()},
+                            {"dt", dt},
+                            {"sim_s", o.sim_s},
+                            {"repeats", o.repeats},
+                            {"cases", results},
+                            {"rtf_default", default_sps * dt},
+                            {"heightfield_over_mesh", mesh_sps > 0 ? default_sps / mesh_sps : 0.0},
+                            {"target_rtf", 40.0}};
+  std::cout << j.dump(o.json ? 2 : -1) << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+void addBenchPhysicsCommand(CLI::App& bench, Runner& run) {
+  auto o = std::make_shared<BenchPhysicsOptions>();
+  auto* cmd = bench.add_subcommand(
+      "physics", "Steps/s and real-time factor at 240 Hz: heightfield vs mesh ground, vehicle variants");
+  cmd->add_option("--terrain", o->terrain, "Terrain file (default: the shipped hills asset)");
+  cmd->add_option("--sim-s", o->sim_s, "Simulated seconds per case")->check(CLI::Range(0.1, 3600.0));
+  cmd->add_option("--repeats", o->repeats, "Runs per case (median reported)")->check(CLI::Range(1, 100));
+  cmd->add_flag("--json", o->json, "Print one JSON object (pretty) and no progress lines");
+  cmd->callback([o, &run] { run = [o] { return runBenchPhysics(*o); }; });
+}
+
+}  // namespace hapsim::cli

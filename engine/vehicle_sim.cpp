@@ -1,0 +1,77 @@
+#include "engine/vehicle_sim.h"
+
+#include <cmath>
+#include <string>
+
+#include "engine/hash.h"
+#include "engine/input_error.h"
+#include "engine/terrain_stats.h"
+
+namespace hapsim::engine {
+
+namespace {
+
+// the vehicle starts this far above the highest ground point under its wheels (m)
+constexpr double kSpawnDrop = 0.02;
+
+void hashBody(Fnv1a& h, const btRigidBody& b) {
+  const btTransform& t = b.getWorldTransform();
+  const btVector3 p = t.getOrigin(), v = b.getLinearVelocity(), w = b.getAngularVelocity();
+  const btQuaternion q = t.getRotation();
+  const btScalar values[] = {p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w(),
+                             v.x(), v.y(), v.z(), w.x(), w.y(), w.z()};
+  h.bytes(values, sizeof values);
+}
+
+}  // namespace
+
+Eigen::Isometry3d placeOnGround(const Terrain& terrain, const VehicleDef& v, const StartPose& s) {
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.linear() = Eigen::AngleAxisd(s.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  base.translation() = Eigen::Vector3d(s.x, s.y, 0);
+  double z = -INFINITY;
+  // the wheel contact points and the centre
+  for (double fx : {-0.5, 0.0, 0.5})
+    for (double fy : {-0.5, 0.0, 0.5}) {
+      const Eigen::Vector3d p = base * Eigen::Vector3d(fx * v.wheelbase, fy * v.track, 0);
+      const double h = groundHeight(terrain, p.x(), p.y());
+      if (std::isnan(h)) {
+        throw InputError("start (" + std::to_string(s.x) + ", " + std::to_string(s.y) +
+                         "): the vehicle does not fit on the terrain there (expected a start inside the ground's extent)");
+      }
+      z = std::max(z, h);
+    }
+  base.translation().z() = z;
+  return base;
+}
+
+VehicleSim::VehicleSim(const Terrain& terrain, const VehicleDef& vehicle, const StartPose& start,
+                       const WorldDef& world, const TerrainCollisionOptions& collision,
+                       const MonitorDef& monitor)
+    : world_(world), monitor_(monitor) {
+  world_.setTerrain(terrain, collision);
+  const Eigen::Isometry3d base = placeOnGround(terrain, vehicle, start);
+  vehicle_ = std::make_unique<Vehicle>(world_, vehicle, base, kSpawnDrop);
+  const TerrainStats st = terrainStats(terrain);
+  monitor_.setBounds({st.min_xy.x(), st.min_xy.y(), st.z_min}, {st.max_xy.x(), st.max_xy.y(), st.z_max});
+}
+
+void VehicleSim::step() {
+  vehicle_->preStep(world_.dt());
+  world_.step();
+  monitor_.update(world_, *vehicle_);
+}
+
+void VehicleSim::run(double seconds) {
+  const long n = std::lround(seconds / world_.dt());
+  for (long i = 0; i < n && monitor_.outcome() == Outcome::kNone; ++i) step();
+}
+
+uint64_t VehicleSim::stateHash() const {
+  Fnv1a h;
+  hashBody(h, *vehicle_->chassis());
+  for (int i = 0; i < Vehicle::kWheels; ++i) hashBody(h, *vehicle_->wheel(i));
+  return h.digest();
+}
+
+}  // namespace hapsim::engine
