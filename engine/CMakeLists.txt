@@ -8,6 +8,7 @@ add_library(hapsim_engine STATIC
   terrain_stats.cpp
   rigs.cpp
   vehicle.cpp
+  vehicle_sim.cpp
   version.cpp
   world.cpp
 )
