@@ -79,10 +79,22 @@ bool isDegenerate(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eige
   return !(twice_area > kDegenerateRatio * longest2);
 }
 
+void checkFinite(const aiMesh& mesh, const std::string& path) {
+  for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+    const aiVector3D& p = mesh.mVertices[v];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      fail(path, "mesh '" + std::string(mesh.mName.C_Str()) + "' vertex " + std::to_string(v) +
+                     " is (" + fmt(p.x) + ", " + fmt(p.y) + ", " + fmt(p.z) +
+                     "); expected finite coordinates");
+  }
+}
+
 // walks the scene graph, splitting meshes into ground and obstacles in hapsim's frame
 class SceneCollector {
  public:
-  SceneCollector(const aiScene& scene, const std::string& path) : scene_(scene), path_(path) {}
+  // `axes`: the rotation from file axes to hapsim's (obstacle frames are re-expressed Z up)
+  SceneCollector(const aiScene& scene, const std::string& path, const Eigen::Matrix3d& axes)
+      : scene_(scene), path_(path), axes_(axes) {}
 
   void walk(const aiNode& node, const Mat4& parent) {
     const Mat4 world = parent * toEigen(node.mTransformation);
@@ -111,14 +123,14 @@ class SceneCollector {
 
  private:
   // pose = the node frame without its scale (polar decomposition); the mesh keeps the scale
-  static Obstacle startObstacle(const std::string& name, const Mat4& world) {
+  Obstacle startObstacle(const std::string& name, const Mat4& world) const {
     Obstacle ob;
     ob.name = name;
     const Eigen::Matrix3d a = world.block<3, 3>(0, 0);
     Eigen::JacobiSVD<Eigen::Matrix3d> svd(a, Eigen::ComputeFullU | Eigen::ComputeFullV);
     Eigen::Matrix3d r = svd.matrixU() * svd.matrixV().transpose();
-    if (r.determinant() < 0) r = -r;  // a mirrored frame keeps a proper rotation
-    ob.pose.linear() = r;
+    if (r.determinant() < 0) r = -r;           // a mirrored frame keeps a proper rotation
+    ob.pose.linear() = r * axes_.transpose();  // identity for a node without its own rotation
     ob.pose.translation() = world.block<3, 1>(0, 3);
     return ob;
   }
@@ -148,11 +160,10 @@ class SceneCollector {
     for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
       const aiVector3D& p = mesh.mVertices[v];
       const Eigen::Vector4d q = xf * Eigen::Vector4d(p.x, p.y, p.z, 1.0);
-      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) ||
-          !q.head<3>().allFinite())
+      if (!q.head<3>().allFinite())  // finite in the file, overflowed by the scale
         fail(path_, "mesh '" + std::string(mesh.mName.C_Str()) + "' vertex " + std::to_string(v) +
-                        " is (" + fmt(p.x) + ", " + fmt(p.y) + ", " + fmt(p.z) +
-                        "); expected finite coordinates");
+                        " is (" + fmt(q.x()) + ", " + fmt(q.y()) + ", " + fmt(q.z()) +
+                        ") after scaling; expected finite coordinates");
       out.vertices.push_back(q.head<3>().cast<float>());
     }
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
@@ -175,6 +186,7 @@ class SceneCollector {
 
   const aiScene& scene_;
   const std::string& path_;
+  Eigen::Matrix3d axes_;
 };
 
 // drops vertices no triangle uses, keeping the order of the rest
@@ -266,12 +278,15 @@ Terrain loadTerrain(const std::string& path, const TerrainLoadOptions& opt) {
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_USE_COLLADA_NAMES, true);
   if (opt.up_axis != UpAxis::kAuto)
     importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-  const aiScene* scene = importer.ReadFile(path, aiProcess_RemoveComponent | aiProcess_Triangulate |
-                                                     aiProcess_JoinIdenticalVertices |
-                                                     aiProcess_ValidateDataStructure);
+  // vertices are checked before they are joined: joining treats NaN as equal to anything
+  const aiScene* scene = importer.ReadFile(
+      path, aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_ValidateDataStructure);
   if (!scene || !scene->mRootNode)
     fail(path, "cannot read (" + oneLine(importer.GetErrorString()) + "); expected a valid " +
                    ext.substr(1) + " file");
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) checkFinite(*scene->mMeshes[m], path);
+  scene = importer.ApplyPostProcessing(aiProcess_JoinIdenticalVertices);
+  if (!scene) fail(path, "cannot read (" + oneLine(importer.GetErrorString()) + ")");
 
   // file coordinates -> hapsim's frame: axis, then scale, then offset
   const bool y_up = opt.up_axis == UpAxis::kAuto ? formatIsYUp(ext) : opt.up_axis == UpAxis::kY;
@@ -280,7 +295,9 @@ Terrain loadTerrain(const std::string& path, const TerrainLoadOptions& opt) {
   base.block<3, 3>(0, 0) *= opt.scale;
   base.block<3, 1>(0, 3) = opt.offset;
 
-  SceneCollector collect(*scene, path);
+  SceneCollector collect(
+      *scene, path,
+      y_up ? Eigen::Matrix3d(yUpToZUp().block<3, 3>(0, 0)) : Eigen::Matrix3d::Identity());
   collect.walk(*scene->mRootNode, base);
 
   Terrain t;

@@ -10,8 +10,6 @@
 namespace hapsim::engine {
 namespace {
 
-// a vertex may sit this far outside a face plane of a convex obstacle (m)
-constexpr double kConvexTolerance = 1e-5;
 // height data axis for btHeightfieldTerrainShape: z
 constexpr int kUpAxisZ = 2;
 
@@ -22,20 +20,6 @@ bool onContactAdded(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int
   if (w1->getCollisionShape()->getShapeType() == TRIANGLE_SHAPE_PROXYTYPE)
     btAdjustInternalEdgeContacts(cp, w1, w0, part1, index1);
   return false;  // the return value is ignored by Bullet
-}
-
-bool isConvex(const TriangleMesh& m) {
-  if (m.triangles.size() < 4) return false;
-  for (const auto& t : m.triangles) {
-    const Eigen::Vector3d a = m.vertices[t[0]].cast<double>();
-    Eigen::Vector3d n =
-        (m.vertices[t[1]].cast<double>() - a).cross(m.vertices[t[2]].cast<double>() - a);
-    if (n.norm() <= 0) return false;
-    n.normalize();
-    for (const auto& v : m.vertices)
-      if (n.dot(v.cast<double>() - a) > kConvexTolerance) return false;
-  }
-  return true;
 }
 
 btTransform toBt(const Eigen::Isometry3d& pose) {
@@ -80,21 +64,8 @@ TerrainCollision::TerrainCollision(const Terrain& terrain, const TerrainCollisio
     makeBody(addMeshPart(terrain.ground, opt.internal_edges), btTransform::getIdentity(),
              opt.internal_edges);
   }
-  for (const auto& ob : terrain.obstacles) {
-    if (isConvex(ob.mesh)) {
-      auto part = std::make_unique<Part>();
-      auto hull = std::make_unique<btConvexHullShape>();
-      for (const auto& v : ob.mesh.vertices) hull->addPoint(btVector3(v.x(), v.y(), v.z()), false);
-      hull->recalcLocalAabb();
-      hull->setMargin(0);
-      part->shape = std::move(hull);
-      parts_.push_back(std::move(part));
-      makeBody(*parts_.back(), toBt(ob.pose), false);
-      ++convex_obstacles_;
-    } else {
-      makeBody(addMeshPart(ob.mesh, opt.internal_edges), toBt(ob.pose), opt.internal_edges);
-    }
-  }
+  for (const auto& ob : terrain.obstacles)
+    makeBody(addMeshPart(ob.mesh, opt.internal_edges), toBt(ob.pose), opt.internal_edges);
 }
 
 TerrainCollision::~TerrainCollision() = default;

@@ -7,8 +7,10 @@
 // - Both get internal-edge info (btGenerateInternalEdgeInfo + CF_CUSTOM_MATERIAL_CALLBACK + the
 //   process-wide gContactAddedCallback calling btAdjustInternalEdgeContacts), so bodies sliding
 //   over shared triangle edges do not bump. Margins are 0; rolling friction 0.
-// - Each obstacle is a static body at its pose: a btConvexHullShape when its mesh is convex, else a
-//   btBvhTriangleMeshShape with internal-edge info.
+// - Each obstacle is a static btBvhTriangleMeshShape (with internal-edge info) at its pose. Not a
+//   convex hull even for convex meshes: Bullet's ray test on a hull is iterative and lands ~1 mm
+//   off (and misses outright with kF_UseGjkConvexCastRaytest at margin 0); on triangles it is
+//   exact.
 // TerrainCollision copies what it needs: the Terrain may be destroyed after construction.
 
 #include <btBulletDynamicsCommon.h>
@@ -48,8 +50,6 @@ class TerrainCollision {
   int obstacleCount() const { return static_cast<int>(parts_.size()) - 1; }
   /// Every body: ground first, then obstacles in Terrain order.
   std::vector<btRigidBody*> bodies() const;
-  /// How many obstacles became convex hulls (the rest are BVH meshes).
-  int convexObstacles() const { return convex_obstacles_; }
 
  private:
   struct Part;  // one body with its shape and the data the shape points into
@@ -60,7 +60,6 @@ class TerrainCollision {
   std::vector<std::unique_ptr<Part>> parts_;
   double friction_;
   bool heightfield_ = false;
-  int convex_obstacles_ = 0;
 };
 
 /// Installs the process-wide contact-added callback that applies internal-edge correction

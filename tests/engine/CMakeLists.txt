@@ -4,3 +4,11 @@ hapsim_add_test(engine_tests
   vehicle_test.cpp
 )
 target_link_libraries(engine_tests PRIVATE hapsim::engine)
+
+# Terrain: loaders, generator, Bullet shapes (own executable, so it builds apart from the vehicle's).
+hapsim_add_test(terrain_tests
+  terrain_gen_test.cpp
+  terrain_io_test.cpp
+  terrain_shape_test.cpp
+)
+target_link_libraries(terrain_tests PRIVATE hapsim::engine)

@@ -1,0 +1,414 @@
+// Terrain loading: every format, axes and units, overrides, grid detection, every bad input.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+
+#include "engine/input_error.h"
+#include "engine/terrain_gen.h"
+#include "engine/terrain_io.h"
+#include "engine/terrain_stats.h"
+#include "tests/engine/terrain_test_util.h"
+
+using namespace hapsim::engine;
+using hapsim::InputError;
+using hapsim::test::scratchDir;
+using hapsim::test::writeScratch;
+
+namespace {
+
+// a 3 x 3 sample grid (0.5 m spacing) as OBJ text, split along our diagonal, Z up
+std::string gridObj() {
+  std::string s = "# 3x3 grid\n";
+  for (int iy = 0; iy < 3; ++iy)
+    for (int ix = 0; ix < 3; ++ix)
+      s += "v " + std::to_string(0.5 * ix) + " " + std::to_string(0.5 * iy) + " " +
+           std::to_string(0.1 * (ix + iy)) + "\n";
+  for (int iy = 0; iy < 2; ++iy)
+    for (int ix = 0; ix < 2; ++ix) {
+      const int a = iy * 3 + ix + 1, b = a + 1, c = a + 4, d = a + 3;
+      s += "f " + std::to_string(a) + " " + std::to_string(b) + " " + std::to_string(c) + "\n";
+      s += "f " + std::to_string(a) + " " + std::to_string(c) + " " + std::to_string(d) + "\n";
+    }
+  return s;
+}
+
+// a 1 m square (two triangles) in the file's own axes, as COLLADA with the given asset header
+std::string squareDae(const std::string& asset, const std::string& positions) {
+  return R"(<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset>)" +
+         asset +
+         R"(</asset>
+  <library_geometries><geometry id="g" name="ground"><mesh>
+    <source id="p"><float_array id="pa" count="12">)" +
+         positions + R"(</float_array>
+      <technique_common><accessor source="#pa" count="4" stride="3"><param name="X" type="float"/>
+      <param name="Y" type="float"/><param name="Z" type="float"/></accessor></technique_common>
+    </source>
+    <vertices id="v"><input semantic="POSITION" source="#p"/></vertices>
+    <triangles count="2"><input semantic="VERTEX" source="#v" offset="0"/><p>0 1 2 0 2 3</p></triangles>
+  </mesh></geometry></library_geometries>
+  <library_visual_scenes><visual_scene id="s"><node id="n" name="ground">
+    <instance_geometry url="#g"/></node></visual_scene></library_visual_scenes>
+  <scene><instance_visual_scene url="#s"/></scene>
+</COLLADA>
+)";
+}
+
+Eigen::AlignedBox3f bounds(const TriangleMesh& m) {
+  Eigen::AlignedBox3f b;
+  for (const auto& v : m.vertices) b.extend(v);
+  return b;
+}
+
+void expectNear(const Eigen::Vector3f& a, const Eigen::Vector3f& b, double tol = 1e-5) {
+  EXPECT_LT((a - b).norm(), tol) << "got (" << a.transpose() << "), want (" << b.transpose() << ")";
+}
+
+// the load fails with one line that names the file and contains `phrase`
+void expectLoadError(const std::string& path, const std::string& phrase,
+                     const TerrainLoadOptions& opt = {}) {
+  try {
+    loadTerrain(path, opt);
+    ADD_FAILURE() << "no error for " << path;
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.rfind(path + ": ", 0), 0u) << msg;
+    EXPECT_NE(msg.find(phrase), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  }
+}
+
+}  // namespace
+
+TEST(TerrainLoad, ObjByHandIsZUpAndAGrid) {
+  const Terrain t = loadTerrain(writeScratch("grid.obj", gridObj()));
+  EXPECT_EQ(t.ground.vertices.size(), 9u);
+  EXPECT_EQ(t.ground.triangles.size(), 8u);
+  const auto b = bounds(t.ground);
+  expectNear(b.min(), {0, 0, 0});
+  expectNear(b.max(), {1, 1, 0.4f});
+  ASSERT_TRUE(t.grid.has_value());
+  EXPECT_EQ(t.grid->nx, 3);
+  EXPECT_EQ(t.grid->ny, 3);
+  EXPECT_NEAR(t.grid->dx, 0.5, 1e-6);
+  EXPECT_NEAR(t.grid->at(2, 1), 0.3, 1e-6);
+  EXPECT_TRUE(t.obstacles.empty());
+  EXPECT_EQ(t.dropped_degenerate, 0);
+}
+
+TEST(TerrainLoad, ObjQuadsAreTriangulated) {
+  const Terrain t =
+      loadTerrain(writeScratch("quad.obj", "v 0 0 0\nv 2 0 0\nv 2 3 0\nv 0 3 0\nf 1 2 3 4\n"));
+  EXPECT_EQ(t.ground.triangles.size(), 2u);
+  EXPECT_NEAR(terrainStats(t).area_m2, 6.0, 1e-6);
+}
+
+TEST(TerrainLoad, AsciiPlyByHand) {
+  const std::string ply =
+      "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 1\n1 0 1\n1 1 2\n0 1 2\n3 0 1 2\n3 0 2 3\n";
+  const Terrain t = loadTerrain(writeScratch("square.ply", ply));
+  EXPECT_EQ(t.ground.triangles.size(), 2u);
+  const auto b = bounds(t.ground);
+  expectNear(b.min(), {0, 0, 1});
+  expectNear(b.max(), {1, 1, 2});  // Z up: PLY's z is height
+  EXPECT_NEAR(terrainStats(t).slope_max_deg, 45.0, 1e-4);
+}
+
+TEST(TerrainLoad, AsciiStlByHandJoinsVertices) {
+  const std::string stl =
+      "solid s\n"
+      "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 1 1 0\nendloop\n"
+      "endfacet\n"
+      "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 1 0\nvertex 0 1 0\nendloop\n"
+      "endfacet\nendsolid s\n";
+  const Terrain t = loadTerrain(writeScratch("square.stl", stl));
+  EXPECT_EQ(t.ground.triangles.size(), 2u);
+  EXPECT_EQ(t.ground.vertices.size(), 4u);  // per-face normals dropped, positions joined
+  expectNear(bounds(t.ground).max(), {1, 1, 0});
+}
+
+TEST(TerrainLoad, ColladaHonoursUnitAndYUp) {
+  // centimetres, Y up: file (100, 50, -100) is 1 m along x, 0.5 m up, 1 m along -z = +y in ours
+  const std::string asset = R"(<unit name="centimeter" meter="0.01"/><up_axis>Y_UP</up_axis>)";
+  const Terrain t = loadTerrain(
+      writeScratch("cm_yup.dae", squareDae(asset, "0 0 0  100 0 0  100 50 -100  0 50 -100")));
+  ASSERT_EQ(t.ground.triangles.size(), 2u);
+  const auto b = bounds(t.ground);
+  expectNear(b.min(), {0, 0, 0});
+  expectNear(b.max(), {1, 1, 0.5f});
+}
+
+TEST(TerrainLoad, ColladaZUpAndUpAxisOverride) {
+  const std::string asset = R"(<unit name="meter" meter="1"/><up_axis>Z_UP</up_axis>)";
+  const std::string path =
+      writeScratch("zup.dae", squareDae(asset, "0 0 0  2 0 0  2 1 0.5  0 1 0.5"));
+  expectNear(bounds(loadTerrain(path).ground).max(), {2, 1, 0.5f});
+  // told the raw coordinates are Y up: file y (1) becomes height, file z (0.5) becomes -y
+  TerrainLoadOptions opt;
+  opt.up_axis = UpAxis::kY;
+  const auto b = bounds(loadTerrain(path, opt).ground);
+  expectNear(b.min(), {0, -0.5f, 0});
+  expectNear(b.max(), {2, 0, 1});
+}
+
+TEST(TerrainLoad, GltfByHandIsYUpWithNodeTransformsAndObstacles) {
+  // one square (Y up, at y = 0) used by the ground node and by a translated "Rock" node
+  const float pos[12] = {0, 0, 0, 1, 0, 0, 1, 0, -1, 0, 0, -1};
+  const uint16_t idx[6] = {0, 1, 2, 0, 2, 3};
+  {
+    std::ofstream bin(scratchDir() / "square.bin", std::ios::binary);
+    bin.write(reinterpret_cast<const char*>(pos), sizeof pos);
+    bin.write(reinterpret_cast<const char*>(idx), sizeof idx);
+  }
+  const std::string gltf = R"({
+  "asset": {"version": "2.0"},
+  "buffers": [{"uri": "square.bin", "byteLength": 60}],
+  "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48},
+                  {"buffer": 0, "byteOffset": 48, "byteLength": 12}],
+  "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
+                 "min": [0, 0, -1], "max": [1, 0, 0]},
+                {"bufferView": 1, "componentType": 5123, "count": 6, "type": "SCALAR"}],
+  "meshes": [{"name": "square", "primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
+  "nodes": [{"name": "ground", "mesh": 0, "translation": [0, 2, 0]},
+            {"name": "Rock_big", "mesh": 0, "translation": [5, 3, -6]}],
+  "scenes": [{"nodes": [0, 1]}], "scene": 0
+})";
+  const Terrain t = loadTerrain(writeScratch("scene.gltf", gltf));
+  // ground: Y-up height 2 becomes z = 2; file -z becomes +y
+  const auto b = bounds(t.ground);
+  expectNear(b.min(), {0, 0, 2});
+  expectNear(b.max(), {1, 1, 2});
+  ASSERT_EQ(t.obstacles.size(), 1u);
+  EXPECT_EQ(t.obstacles[0].name, "Rock_big");
+  // its pose carries the node translation (5, 3, -6) Y up = (5, 6, 3) Z up; the mesh stays local
+  EXPECT_LT((t.obstacles[0].pose.translation() - Eigen::Vector3d(5, 6, 3)).norm(), 1e-6);
+  expectNear(bounds(t.obstacles[0].mesh).max(), {1, 1, 0});
+}
+
+TEST(TerrainLoad, WrittenFilesLoadBackInEveryFormat) {
+  HeightGrid g;
+  g.nx = 5;
+  g.ny = 4;
+  g.dx = 0.25;
+  g.dy = 0.5;
+  g.origin = {-1, 2};
+  for (int i = 0; i < g.nx * g.ny; ++i) g.z.push_back(0.05f * static_cast<float>(i % 7));
+  Terrain ground_only;
+  ground_only.ground = gridMesh(g);
+  Terrain with_rock = ground_only;
+  Obstacle rock;
+  rock.name = "rock_0";
+  rock.mesh.vertices = {{0, 0, 0}, {0.4f, 0, 0}, {0, 0.4f, 0}, {0, 0, 0.3f}};
+  rock.mesh.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  rock.pose.translation() = Eigen::Vector3d(0.5, 3, 0.2);
+  rock.pose.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  with_rock.obstacles.push_back(rock);
+
+  for (const std::string ext : {".ply", ".stl", ".obj", ".dae", ".glb", ".gltf"}) {
+    SCOPED_TRACE(ext);
+    const bool named = ext != ".ply" && ext != ".stl";
+    const std::string path = (scratchDir() / ("written" + ext)).string();
+    writeTerrain(named ? with_rock : ground_only, path);
+    const Terrain t = loadTerrain(path);
+    ASSERT_TRUE(t.grid.has_value());
+    EXPECT_EQ(t.grid->nx, g.nx);
+    EXPECT_EQ(t.grid->ny, g.ny);
+    EXPECT_NEAR(t.grid->dx, g.dx, 1e-6);
+    EXPECT_NEAR(t.grid->dy, g.dy, 1e-6);
+    EXPECT_NEAR(t.grid->origin.x(), -1, 1e-6);
+    EXPECT_NEAR(t.grid->origin.y(), 2, 1e-6);
+    for (size_t i = 0; i < g.z.size(); ++i) EXPECT_NEAR(t.grid->z[i], g.z[i], 1e-6);
+    if (!named) continue;
+    ASSERT_EQ(t.obstacles.size(), 1u);
+    EXPECT_EQ(t.obstacles[0].name, "rock_0");
+    // the same world-space corners (OBJ bakes the pose into the vertices, the rest keep it)
+    Eigen::AlignedBox3d want, got;
+    for (const auto& v : rock.mesh.vertices) want.extend(rock.pose * v.cast<double>());
+    for (const auto& v : t.obstacles[0].mesh.vertices)
+      got.extend(t.obstacles[0].pose * v.cast<double>());
+    EXPECT_LT((want.min() - got.min()).norm(), 1e-5);
+    EXPECT_LT((want.max() - got.max()).norm(), 1e-5);
+  }
+}
+
+TEST(TerrainLoad, OverridesScaleUpAxisOffset) {
+  const std::string path = writeScratch("grid_o.obj", gridObj());
+  TerrainLoadOptions opt;
+  opt.scale = 2.0;
+  opt.offset = Eigen::Vector3d(10, -5, 1);
+  auto b = bounds(loadTerrain(path, opt).ground);
+  expectNear(b.min(), {10, -5, 1});
+  expectNear(b.max(), {12, -3, 1.8f});
+
+  opt = {};
+  opt.up_axis = UpAxis::kY;  // OBJ's y becomes height, its z becomes -y
+  b = bounds(loadTerrain(path, opt).ground);
+  expectNear(b.min(), {0, -0.4f, 0});
+  expectNear(b.max(), {1, 0, 1});
+}
+
+TEST(TerrainLoad, ObstacleNamingRule) {
+  const std::string obj =
+      "o ground\nv 0 0 0\nv 4 0 0\nv 4 4 0\nv 0 4 0\nf 1 2 3\nf 1 3 4\n"
+      "o tree_1\nv 1 1 0\nv 1.2 1 0\nv 1.1 1.2 0\nv 1.1 1.1 3\nf 5 7 6\nf 5 6 8\nf 6 7 8\nf 7 5 8\n"
+      "o OBSTACLE-box\nv 2 2 0\nv 2.2 2 0\nv 2.1 2.2 0\nv 2.1 2.1 1\nf 9 11 10\nf 9 10 12\n"
+      "o rocky_not_a_prefix_issue\nv 3 3 0\nv 3.2 3 0\nv 3.1 3.2 0\nv 3.1 3.1 0.5\nf 13 15 14\n"
+      "o street\nv 0 5 0\nv 4 5 0\nv 4 6 0\nf 17 18 19\n";
+  const Terrain t = loadTerrain(writeScratch("named.obj", obj));
+  ASSERT_EQ(t.obstacles.size(), 3u);         // tree_1, OBSTACLE-box, rocky… (prefix "rock")
+  EXPECT_EQ(t.ground.triangles.size(), 3u);  // ground + street
+}
+
+TEST(TerrainLoad, DegenerateTrianglesAreDroppedAndCounted) {
+  const std::string obj =
+      "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 2 0 0\nf 1 2 3\nf 1 2 4\nf 1 1 3\n";  // collinear, repeated
+  const Terrain t = loadTerrain(writeScratch("degenerate.obj", obj));
+  EXPECT_EQ(t.ground.triangles.size(), 1u);
+  EXPECT_EQ(t.dropped_degenerate, 2);
+  EXPECT_EQ(terrainStats(t).dropped_degenerate, 2);
+  EXPECT_EQ(t.ground.vertices.size(), 3u);  // the unused vertex is gone
+  ASSERT_FALSE(t.warnings.empty());
+  EXPECT_NE(t.warnings[0].find("dropped 2 degenerate"), std::string::npos);
+}
+
+TEST(TerrainLoad, DownwardFacingGroundIsTurnedUp) {
+  const Terrain t = loadTerrain(writeScratch("down.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 3 2\n"));
+  const auto& m = t.ground;
+  const Eigen::Vector3f n =
+      (m.vertices[m.triangles[0][1]] - m.vertices[m.triangles[0][0]])
+          .cross(m.vertices[m.triangles[0][2]] - m.vertices[m.triangles[0][0]]);
+  EXPECT_GT(n.z(), 0);
+  EXPECT_EQ(t.warnings.size(), 1u);
+}
+
+// ---- bad input: one line each, naming the file
+
+TEST(TerrainLoadErrors, MissingFile) {
+  expectLoadError((scratchDir() / "nope.obj").string(), "no such file");
+}
+
+TEST(TerrainLoadErrors, UnsupportedExtension) {
+  expectLoadError(writeScratch("terrain.xyz", "1 2 3\n"), "unsupported extension '.xyz'");
+}
+
+TEST(TerrainLoadErrors, CorruptFiles) {
+  expectLoadError(writeScratch("corrupt.glb", std::string("glTF\x02\0\0\0garbage", 15)),
+                  "cannot read");
+  expectLoadError(writeScratch("corrupt.ply",
+                               "ply\nformat binary_little_endian 1.0\n"
+                               "element vertex 1000\nproperty float x\nend_header\n"
+                               "\x01\x02"),
+                  "cannot read");
+  expectLoadError(writeScratch("corrupt.dae", "<COLLADA><unclosed"), "cannot read");
+}
+
+TEST(TerrainLoadErrors, EmptyMesh) {
+  expectLoadError(writeScratch("empty.obj", "# nothing\nv 0 0 0\nv 1 0 0\n"), "empty");
+  expectLoadError(writeScratch("blank.stl", "solid s\nendsolid s\n"), "");
+}
+
+TEST(TerrainLoadErrors, NonFiniteVertices) {
+  const std::string header =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  expectLoadError(writeScratch("nan.ply", header + "0 0 0\n1 0 nan\n0 1 0\n3 0 1 2\n"),
+                  "expected finite coordinates");
+  expectLoadError(writeScratch("inf.ply", header + "0 0 0\n1 0 0\n0 inf 0\n3 0 1 2\n"),
+                  "expected finite coordinates");
+}
+
+TEST(TerrainLoadErrors, OnlyDegenerateTriangles) {
+  expectLoadError(writeScratch("flat_line.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n"),
+                  "all 1 triangles are degenerate");
+}
+
+TEST(TerrainLoadErrors, NotTerrainLike) {
+  // 200 km wide: wrong units
+  expectLoadError(writeScratch("huge.obj", "v 0 0 0\nv 200000 0 0\nv 0 200000 0\nf 1 2 3\n"),
+                  "extent");
+  // a vertical wall
+  expectLoadError(
+      writeScratch("wall.obj", "v 0 0 0\nv 1 0 0\nv 1 0 1\nv 0 0 1\nf 1 2 3\nf 1 3 4\n"),
+      "steeper than 80");
+  // only obstacles
+  expectLoadError(writeScratch("trees_only.obj", "o tree\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"),
+                  "no ground triangles");
+}
+
+TEST(TerrainLoadErrors, BadOverrides) {
+  const std::string path = writeScratch("grid_bad.obj", gridObj());
+  TerrainLoadOptions opt;
+  opt.scale = -1;
+  expectLoadError(path, "scale -1", opt);
+  opt.scale = 1;
+  opt.offset.x() = std::nan("");
+  expectLoadError(path, "offset", opt);
+}
+
+TEST(TerrainWrite, RefusesObstaclesInSingleMeshFormats) {
+  TerrainGenOptions o;
+  o.kind = "forest";
+  const Terrain forest = generateTerrain(o);
+  const std::string path = (scratchDir() / "forest.ply").string();
+  EXPECT_THROW(writeTerrain(forest, path), InputError);
+  EXPECT_THROW(writeTerrain(forest, (scratchDir() / "forest.xyz").string()), InputError);
+}
+
+// ---- grid detection
+
+TEST(GridDetect, RoundTripsAndToleratesShuffling) {
+  HeightGrid g;
+  g.nx = 7;
+  g.ny = 5;
+  g.dx = 0.1;
+  g.dy = 0.2;
+  g.origin = {30.0, -12.5};
+  for (int i = 0; i < g.nx * g.ny; ++i) g.z.push_back(std::sin(0.3f * static_cast<float>(i)));
+  TriangleMesh m = gridMesh(g);
+  // reverse vertex order and triangle order, rotate each triangle's indices
+  const auto n = static_cast<uint32_t>(m.vertices.size());
+  std::reverse(m.vertices.begin(), m.vertices.end());
+  for (auto& t : m.triangles) t = {n - 1 - t[1], n - 1 - t[2], n - 1 - t[0]};
+  std::reverse(m.triangles.begin(), m.triangles.end());
+  const auto d = detectGrid(m);
+  ASSERT_TRUE(d.has_value());
+  EXPECT_EQ(d->nx, g.nx);
+  EXPECT_EQ(d->ny, g.ny);
+  EXPECT_NEAR(d->dx, g.dx, 1e-6);
+  EXPECT_NEAR(d->dy, g.dy, 1e-6);
+  for (size_t i = 0; i < g.z.size(); ++i) EXPECT_EQ(d->z[i], g.z[i]);
+}
+
+TEST(GridDetect, RejectsWhatIsNotOurGrid) {
+  HeightGrid g;
+  g.nx = 4;
+  g.ny = 4;
+  g.dx = g.dy = 1.0;
+  g.z.assign(16, 0.f);
+  const TriangleMesh base = gridMesh(g);
+  ASSERT_TRUE(detectGrid(base).has_value());
+
+  TriangleMesh other_diagonal = base;  // quad (0,0) split along (1,0)-(0,1)
+  other_diagonal.triangles[0] = {0, 1, 4};
+  other_diagonal.triangles[1] = {1, 5, 4};
+  EXPECT_FALSE(detectGrid(other_diagonal).has_value());
+
+  TriangleMesh hole = base;
+  hole.triangles.pop_back();
+  EXPECT_FALSE(detectGrid(hole).has_value());
+
+  TriangleMesh uneven = base;  // one column moved off the lattice
+  for (auto& v : uneven.vertices)
+    if (v.x() == 2.f) v.x() = 2.3f;
+  EXPECT_FALSE(detectGrid(uneven).has_value());
+
+  TriangleMesh jitter = base;  // float-size jitter is still a grid
+  jitter.vertices[5].x() += 1e-6f;
+  EXPECT_TRUE(detectGrid(jitter).has_value());
+}
