@@ -1,7 +1,25 @@
 # hapsim::planner — the History-Aware Planner. Depends on Eigen only (never Bullet, Lua, GL, engine).
 add_library(hapsim_planner STATIC
+  costs.cpp
+  draw_list.cpp
+  feasibility.cpp
+  follower.cpp
+  graph.cpp
   grid_map.cpp
+  hap.cpp
+  hazards.cpp
+  params.cpp
+  spatial_hash.cpp
+  tree.cpp
 )
 add_library(hapsim::planner ALIAS hapsim_planner)
 hapsim_target_defaults(hapsim_planner)
 target_link_libraries(hapsim_planner PUBLIC Eigen3::Eigen)
+
+# Hand-made worlds and a kinematic closed loop for the planner's scenario tests and benchmark.
+add_library(hapsim_planner_testing STATIC
+  testing/worlds.cpp
+)
+add_library(hapsim::planner_testing ALIAS hapsim_planner_testing)
+hapsim_target_defaults(hapsim_planner_testing)
+target_link_libraries(hapsim_planner_testing PUBLIC hapsim::planner)

@@ -9,7 +9,7 @@
 namespace hapsim::planner {
 
 class GridMap final : public MapView {
-public:
+ public:
   /// A cols x rows grid of `resolution` m cells with lower-left corner at `origin`, all unknown.
   GridMap(int cols, int rows, double resolution, const Eigen::Vector2d& origin);
 
@@ -27,14 +27,15 @@ public:
   /// Moves the window (cells keep their values; only the frame changes).
   void setOrigin(const Eigen::Vector2d& origin) { origin_ = origin; }
   /// Fills every cell with f(cell centre) (m).
-  template <class F> void fill(F&& f) {
+  template <class F>
+  void fill(F&& f) {
     for (int iy = 0; iy < rows_; ++iy)
       for (int ix = 0; ix < cols_; ++ix) set(ix, iy, static_cast<float>(f(cellCenter(ix, iy))));
   }
 
   static constexpr float kUnknown = std::numeric_limits<float>::quiet_NaN();
 
-private:
+ private:
   int cols_, rows_;
   double resolution_;
   Eigen::Vector2d origin_;

@@ -12,7 +12,7 @@
 namespace hapsim::planner {
 
 class MapView {
-public:
+ public:
   virtual ~MapView() = default;
 
   /// Cell edge length (m).

@@ -1,0 +1,119 @@
+#include "planner/feasibility.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hapsim::planner {
+namespace {
+// an edge this short has no slope to judge (m)
+constexpr double kMinEdgeLength = 1e-9;
+// stack buffer for heights; longer edges fall back to the heap
+constexpr int kStackSamples = 256;
+}  // namespace
+
+int metaSegmentsFor(double length, const HapParams& p) {
+  if (p.meta_segment_length > 0.0)
+    return std::max(1, static_cast<int>(std::ceil(length / p.meta_segment_length)));
+  return p.meta_segments;
+}
+
+namespace {
+EdgeCheck checkLine(const MapView& map, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                    const HapParams& p, int n_ref, int n) {
+  EdgeCheck out;
+  out.segments = n;
+  if (!map.contains(a) || !map.contains(b)) {
+    out.result = EdgeResult::outside;
+    return out;
+  }
+  const double length = (b - a).norm();
+
+  double stack_h[kStackSamples + 1];
+  std::vector<double> heap_h;
+  double* h = stack_h;
+  if (n > kStackSamples) {
+    heap_h.resize(static_cast<std::size_t>(n) + 1);
+    h = heap_h.data();
+  }
+  map.sampleSegment(a, b, n, h);
+
+  const double dl = length / n;
+  double sum = 0.0, climb = 0.0;
+  for (int i = 0; i < n; ++i) {
+    if (std::isnan(h[i]) || std::isnan(h[i + 1])) {
+      if (p.unknown_is_infeasible) {
+        out.result = EdgeResult::unknown;
+        return out;
+      }
+      continue;
+    }
+    const double dh = std::fabs(h[i + 1] - h[i]);
+    const double ell = dh / dl;
+    out.max_slope = std::max(out.max_slope, ell);
+    sum += ell;
+    climb += dh;
+  }
+  out.slope_sum = sum * static_cast<double>(n_ref) / n;
+  out.mean_slope = climb / length;
+  if (out.max_slope > p.slope_max)
+    out.result = EdgeResult::too_steep;
+  else if (out.slope_sum > p.slope_sum_max)
+    out.result = EdgeResult::too_bumpy;
+  return out;
+}
+}  // namespace
+
+EdgeCheck checkEdge(const MapView& map, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                    const HapParams& p, int min_segments) {
+  const double length = (b - a).norm();
+  const int n_ref = metaSegmentsFor(length, p);
+  const int n = std::max(n_ref, min_segments);
+  if (length < kMinEdgeLength) {
+    EdgeCheck out;
+    out.segments = n;
+    if (!map.contains(a)) out.result = EdgeResult::outside;
+    return out;
+  }
+  EdgeCheck centre = checkLine(map, a, b, p, n_ref, n);
+  if (!centre.ok() || p.footprint_half_width <= 0.0) return centre;
+  const Eigen::Vector2d d = (b - a) / length;
+  const Eigen::Vector2d off = p.footprint_half_width * Eigen::Vector2d(-d.y(), d.x());
+  for (const double side : {1.0, -1.0}) {
+    const EdgeCheck edge = checkLine(map, a + side * off, b + side * off, p, n_ref, n);
+    if (!edge.ok()) {
+      EdgeCheck out = edge;
+      out.mean_slope = centre.mean_slope;
+      return out;
+    }
+    centre.max_slope = std::max(centre.max_slope, edge.max_slope);
+    centre.slope_sum = std::max(centre.slope_sum, edge.slope_sum);
+  }
+  return centre;
+}
+
+double knownFraction(const MapView& map, const Eigen::Vector2d& c, double r) {
+  const double res = map.resolution();
+  const Eigen::Vector2d o = map.origin();
+  const int x0 = static_cast<int>(std::floor((c.x() - r - o.x()) / res));
+  const int x1 = static_cast<int>(std::floor((c.x() + r - o.x()) / res));
+  const int y0 = static_cast<int>(std::floor((c.y() - r - o.y()) / res));
+  const int y1 = static_cast<int>(std::floor((c.y() + r - o.y()) / res));
+  const double r2 = r * r;
+  int total = 0, known = 0;
+  for (int iy = y0; iy <= y1; ++iy) {
+    const double dy = o.y() + (iy + 0.5) * res - c.y();
+    for (int ix = x0; ix <= x1; ++ix) {
+      const double dx = o.x() + (ix + 0.5) * res - c.x();
+      if (dx * dx + dy * dy > r2) continue;
+      ++total;
+      known += map.known(ix, iy) ? 1 : 0;
+    }
+  }
+  if (total == 0) {  // a circle smaller than a cell: judge by the cell under c
+    const Eigen::Vector2i cell = map.cellOf(c);
+    return map.known(cell.x(), cell.y()) ? 1.0 : 0.0;
+  }
+  return static_cast<double>(known) / total;
+}
+
+}  // namespace hapsim::planner

@@ -1,0 +1,48 @@
+#pragma once
+// Edge feasibility (Eq. 3-4) and the known-area fraction ∇ (Eq. 6), read from a MapView.
+
+#include <Eigen/Core>
+#include <cstdint>
+
+#include "planner/map_view.h"
+#include "planner/params.h"
+
+namespace hapsim::planner {
+
+/// Outcome of an edge check. Only too_steep and too_bumpy count as a failed connection for the
+/// saturated vector: unknown or outside cells say nothing about the terrain.
+enum class EdgeResult : std::uint8_t { ok, too_steep, too_bumpy, unknown, outside };
+
+/// Result of checkEdge.
+struct EdgeCheck {
+  EdgeResult result = EdgeResult::ok;
+  double max_slope = 0.0;   ///< largest ℓ_i seen (ratio)
+  double slope_sum = 0.0;   ///< Σℓ_i, rescaled to the reference segment count (see checkEdge)
+  double mean_slope = 0.0;  ///< Σ|Δh_i| / L: the edge's mean gradability (ratio), Γ's term
+  int segments = 0;         ///< n used
+  bool ok() const { return result == EdgeResult::ok; }
+  /// True for the terrain failures that set a sector bit.
+  bool terrainFailure() const {
+    return result == EdgeResult::too_steep || result == EdgeResult::too_bumpy;
+  }
+};
+
+/// Meta-segment count for an edge of planar length L (m): ceil(L / meta_segment_length) when that
+/// is set, else meta_segments.
+int metaSegmentsFor(double length, const HapParams& p);
+
+/// Splits a→b into n = max(metaSegmentsFor(L), min_segments) meta-segments, ℓ_i = |Δh_i| / Δl_i
+/// from map heights (bilinear). Infeasible if any ℓ_i > slope_max or Σℓ_i > slope_sum_max, where
+/// Σℓ is rescaled by metaSegmentsFor(L) / n so β keeps its meaning when more samples are taken
+/// (graph edges pass min_segments = one per cell). Unknown samples fail when
+/// unknown_is_infeasible; with it off they are skipped (the segment is not judged). With
+/// footprint_half_width > 0 the two parallel lines at ±half width must pass too; the first
+/// failing line decides the result, mean_slope comes from the centre line.
+EdgeCheck checkEdge(const MapView& map, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                    const HapParams& p, int min_segments = 0);
+
+/// ∇ = S_o / S_a: known cells among the map-aligned cells whose centres lie within r (m) of c,
+/// cells outside the window counting as unknown. 0 = nothing known, 1 = all known.
+double knownFraction(const MapView& map, const Eigen::Vector2d& c, double r);
+
+}  // namespace hapsim::planner

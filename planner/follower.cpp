@@ -1,0 +1,103 @@
+#include "planner/follower.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace hapsim::planner {
+namespace {
+// the slope is probed this far ahead of the robot (m): about one robot length
+constexpr double kSlopeProbe = 0.8;
+// below this curvature (1/m) the curvature limits do not apply
+constexpr double kStraight = 1e-6;
+
+FollowerParams validated(const FollowerParams& p) {
+  p.validate();
+  return p;
+}
+
+// point at arc length s along the polyline (clamped to its ends)
+Eigen::Vector2d pointAt(const std::vector<Eigen::Vector3d>& path, double s) {
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const Eigen::Vector2d a = path[i].head<2>(), b = path[i + 1].head<2>();
+    const double len = (b - a).norm();
+    if (s <= len) return len > 0.0 ? Eigen::Vector2d(a + (b - a) * (s / len)) : a;
+    s -= len;
+  }
+  return path.back().head<2>();
+}
+}  // namespace
+
+Follower::Follower(const FollowerParams& params) : p_(validated(params)) {}
+
+double Follower::slopeAhead(const MapView& map, const Eigen::Vector2d& from,
+                            const Eigen::Vector2d& to, double probe) {
+  const Eigen::Vector2d d = to - from;
+  const double n = d.norm();
+  if (n < 1e-9) return 0.0;
+  const double h0 = map.heightAt(from);
+  const double h1 = map.heightAt(from + d * (probe / n));
+  if (std::isnan(h0) || std::isnan(h1)) return 0.0;
+  return std::fabs(h1 - h0) / probe;
+}
+
+Command Follower::limit(double v_target, double kappa_or_omega, double speed_now, double dt,
+                        bool is_curvature) {
+  Command c;
+  c.v = std::clamp(v_target, speed_now - p_.max_decel * dt, speed_now + p_.max_accel * dt);
+  c.v = std::clamp(c.v, 0.0, p_.max_speed);  // forward only
+  // on an arc the turn rate follows the speed actually commanded
+  const double omega_target = is_curvature ? c.v * kappa_or_omega : kappa_or_omega;
+  c.omega = std::clamp(omega_target, last_omega_ - p_.max_yaw_accel * dt,
+                       last_omega_ + p_.max_yaw_accel * dt);
+  c.omega = std::clamp(c.omega, -p_.max_yaw_rate, p_.max_yaw_rate);
+  last_omega_ = c.omega;
+  return c;
+}
+
+Command Follower::command(const std::vector<Eigen::Vector3d>& path, const Pose2& pose,
+                          double speed_now, double dt, const MapView* map) {
+  if (path.size() < 2) return limit(0.0, 0.0, speed_now, dt);
+
+  // project the robot on the path: arc length of the closest point
+  double s_proj = 0.0, best = std::numeric_limits<double>::infinity(), s_acc = 0.0, total = 0.0;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const Eigen::Vector2d a = path[i].head<2>(), b = path[i + 1].head<2>();
+    const Eigen::Vector2d ab = b - a;
+    const double len = ab.norm();
+    const double t = len > 0.0 ? std::clamp((pose.xy - a).dot(ab) / (len * len), 0.0, 1.0) : 0.0;
+    const double d = (a + t * ab - pose.xy).norm();
+    if (d < best) best = d, s_proj = s_acc + t * len;
+    s_acc += len;
+  }
+  total = s_acc;
+  const double remaining = std::max(0.0, total - s_proj);
+  const Eigen::Vector2d end = path.back().head<2>();
+  if (remaining <= p_.stop_distance && (end - pose.xy).norm() <= p_.stop_distance)
+    return limit(0.0, 0.0, speed_now, dt);
+
+  const double look = p_.lookahead_min + p_.lookahead_gain * std::fabs(speed_now);
+  const Eigen::Vector2d target = pointAt(path, s_proj + look);
+  const Eigen::Vector2d to = target - pose.xy;
+  const double ld = std::max(to.norm(), 1e-6);
+  const double alpha = wrapAngle(std::atan2(to.y(), to.x()) - pose.yaw);
+
+  if (std::fabs(alpha) > p_.rotate_in_place_angle)  // skid steer: turn on the spot
+    return limit(0.0, alpha > 0 ? p_.max_yaw_rate : -p_.max_yaw_rate, speed_now, dt);
+
+  const double kappa = 2.0 * std::sin(alpha) / ld;  // pure-pursuit arc through the target
+  double v = p_.max_speed;
+  if (std::fabs(kappa) > kStraight) {
+    v = std::min(v, std::sqrt(p_.max_lat_accel / std::fabs(kappa)));
+    v = std::min(v, p_.max_yaw_rate / std::fabs(kappa));
+  }
+  if (map) {
+    const double slope = slopeAhead(*map, pose.xy, target, kSlopeProbe);
+    const double f = std::min(1.0, slope / p_.slope_full_slow);
+    v *= 1.0 - (1.0 - p_.slope_speed_min_ratio) * f;
+  }
+  v = std::min(v, std::sqrt(2.0 * p_.max_decel * remaining));  // stop at the end
+  return limit(v, kappa, speed_now, dt, true);
+}
+
+}  // namespace hapsim::planner

@@ -1,0 +1,47 @@
+#pragma once
+// planner::Follower: pure pursuit for a skid-steer robot, with speed, acceleration and turn-rate
+// limits, slowing down for curvature, slope (read from the map) and the end of the path.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "planner/geometry.h"
+#include "planner/map_view.h"
+#include "planner/params.h"
+
+namespace hapsim::planner {
+
+/// Body-frame command: forward speed (m/s) and yaw rate (rad/s, counter-clockwise).
+struct Command {
+  double v = 0.0;
+  double omega = 0.0;
+};
+
+class Follower {
+ public:
+  /// Validates `params` (throws std::invalid_argument).
+  explicit Follower(const FollowerParams& params);
+
+  /// Command for this control step. `path`: waypoints from the planner (xy used, z ignored);
+  /// `speed_now`: measured forward speed (m/s); `dt`: control period (s); `map`: when given, the
+  /// slope ahead slows the robot. An empty or one-point path brings the robot to a stop.
+  Command command(const std::vector<Eigen::Vector3d>& path, const Pose2& pose, double speed_now,
+                  double dt, const MapView* map = nullptr);
+
+  /// Forgets the last command (turn-rate limiting starts from 0).
+  void reset() { last_omega_ = 0.0; }
+  const FollowerParams& params() const { return p_; }
+
+  /// Slope ratio |Δh|/Δl ahead of `from` toward `to` over `probe` m, 0 if unknown.
+  static double slopeAhead(const MapView& map, const Eigen::Vector2d& from,
+                           const Eigen::Vector2d& to, double probe);
+
+ private:
+  Command limit(double v_target, double kappa_or_omega, double speed_now, double dt,
+                bool is_curvature = false);
+
+  FollowerParams p_;
+  double last_omega_ = 0.0;
+};
+
+}  // namespace hapsim::planner

@@ -1,0 +1,852 @@
+#include "planner/hap.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+
+namespace hapsim::planner {
+namespace {
+
+// a rewire must shorten the branch by more than this (m), so float noise cannot flip parents
+constexpr float kCostEpsilon = 1e-4f;
+// samples closer than this to their nearest node cannot be steered (m)
+constexpr double kMinSteer = 1e-6;
+// the shortcut looks at most this many waypoints ahead (keeps it O(n) per tick)
+constexpr std::size_t kMaxShortcutSpan = 16;
+// corner cutting moves a corner at most this far along each adjacent segment (m)
+constexpr double kCornerCut = 0.25;
+// the rewire-from-random backlog is capped at this multiple of the tree size
+constexpr std::size_t kMaxRandomBacklogFactor = 2;
+
+HapParams validated(const HapParams& p) {
+  p.validate();
+  return p;
+}
+
+bool isHard(const HapParams& p) { return p.hazard_mode == HazardMode::hard; }
+
+// one sample per map cell for long edges (graph edges, shortcuts)
+int cellSegments(const MapView& map, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return static_cast<int>(std::ceil((b - a).norm() / map.resolution()));
+}
+
+}  // namespace
+
+Hap::Hap(const HapParams& params)
+    : params_(validated(params)),
+      cost_(makeCostModel(params_)),
+      tree_(params_.neighbor_radius),
+      hazards_(std::max(params_.hazard_radius, params_.soft_hazard_radius)),
+      graph_(params_.graph_edge_radius) {}
+
+void Hap::reset() {
+  tree_.clear();
+  hazards_.clear();
+  graph_.clear();
+  candidates_.clear();
+  visited_.clear();
+  q_rand_.clear();
+  q_root_.clear();
+  q_rand_head_ = q_root_head_ = 0;
+  subgoal_ = {};
+  subgoal_node_ = {};
+  global_path_.clear();
+  goal_ = Eigen::Vector2d::Constant(std::nan(""));
+  root_vertex_ = kNoVertex;
+  no_frontier_ticks_ = 0;
+  stats_ = {};
+}
+
+// ---------------------------------------------------------------------------------------------
+// tick
+
+Plan Hap::tick(const MapView& map, const Pose2& pose, const Eigen::Vector2d& goal,
+               const Budget& budget, Rng& rng) {
+  Plan plan;
+  ++stats_.tick;
+  stats_.iterations = stats_.nodes_added = stats_.rewires = stats_.edge_checks = 0;
+
+  if (!(goal == goal_)) {  // a new goal: keep tree, graph and hazards, forget the decisions
+    goal_ = goal;
+    subgoal_ = {};
+    subgoal_node_ = {};
+    global_path_.clear();
+    visited_.clear();
+    no_frontier_ticks_ = 0;
+  }
+  window_ = windowAround(pose.xy, params_.window_size);
+  pruned_this_tick_ = false;
+
+  const bool root_changed = followRobot(map, pose, plan);
+
+  if ((pose.xy - goal).norm() <= params_.goal_tolerance) {
+    plan.status = PlanStatus::reached;
+    subgoal_ = {};
+    fillStats(plan);
+    return plan;
+  }
+
+  grow(map, goal, budget, rng, plan);
+  rewireRandom(map, budget.rewire_random);
+  rewireRoot(map, budget.rewire_root);
+  updateCandidates(map);
+  updateGlobalFrontiers(map);
+  decide(map, pose, goal, root_changed, plan);
+  buildPath(map, pose, plan);
+  fillStats(plan);
+#ifndef NDEBUG
+  const std::string broken = checkInvariants();
+  assert(broken.empty() && "planner invariant broken; see checkInvariants()");
+#endif
+  return plan;
+}
+
+// ---------------------------------------------------------------------------------------------
+// root and window (Alg. 1 lines 8-10)
+
+bool Hap::followRobot(const MapView& map, const Pose2& pose, Plan& plan) {
+  const Eigen::Vector2d r = pose.xy;
+  auto newRoot = [&] {
+    const NodeId root = tree_.addRoot(r.cast<float>(), static_cast<float>(map.heightAt(r)));
+    root_vertex_ = addGraphVertex(map, root, VertexKind::root);
+  };
+  if (tree_.empty()) {
+    newRoot();
+    return false;
+  }
+  const NodeId root = tree_.root();
+  const double d_root = (r - tree_.pos(root)).norm();
+  if (d_root <= params_.root_change_distance) return false;
+
+  // the nearest node the robot can reach in a straight feasible line becomes the root
+  near_.clear();
+  tree_.index().forEachWithin(r, params_.neighbor_radius, [&](std::uint32_t id, double d2) {
+    near_.push_back({static_cast<float>(d2), id});
+  });
+  std::sort(near_.begin(), near_.end());
+  NodeId next = kNoNode;
+  for (const auto& [d2, id] : near_) {
+    if (id == root) break;  // the root itself is still the closest reachable node
+    if (edgeOk(map, r, tree_.pos(id), true)) {
+      next = id;
+      break;
+    }
+  }
+  if (next == kNoNode) {
+    if (d_root <= 2.0 * params_.neighbor_radius) return false;
+    // the robot left the tree (e.g. drove a graph path): start a new tree at the robot
+    tree_.clear();
+    q_rand_.clear();
+    q_root_.clear();
+    q_rand_head_ = q_root_head_ = 0;
+    ++stats_.tree_resets;
+    plan.events.push_back({PlanEventType::tree_reset, SubgoalKind::none, r, 0.0});
+    newRoot();
+    return true;
+  }
+  tree_.reroot(next);
+  if (!(tree_.node(next).flags & Tree::kDisqualified)) disqualify(next);  // the robot is there
+  // V_R: every root joins the graph, linked to the previous root the robot came from
+  const VertexId old_root_vertex = root_vertex_;
+  root_vertex_ = addGraphVertex(map, next, VertexKind::root);
+  if (old_root_vertex != kNoVertex) linkVertices(map, old_root_vertex, root_vertex_, false);
+  plan.events.push_back({PlanEventType::root_changed, SubgoalKind::none, tree_.pos(next), 0.0});
+  if (params_.mode == Mode::hap) pruneOutsideWindow();
+  compactCandidates();
+  return true;
+}
+
+void Hap::pruneOutsideWindow() {
+  const std::size_t before = tree_.size();
+  const NodeId root = tree_.root();
+  for (NodeId v = 0; v < tree_.idBound(); ++v) {
+    if (!tree_.alive(v) || v == root) continue;
+    if (!window_.contains(tree_.pos(v))) tree_.removeSubtree(v);  // subtree goes too (doc)
+  }
+  stats_.tree_nodes_pruned += before - tree_.size();
+  pruned_this_tick_ = true;
+}
+
+// ---------------------------------------------------------------------------------------------
+// growth (Alg. 1 lines 3-7)
+
+bool Hap::edgeOk(const MapView& map, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                 bool from_root, EdgeCheck* out, int min_segments) {
+  ++stats_.edge_checks;
+  const EdgeCheck ec = checkEdge(map, a, b, params_, min_segments);
+  if (out) *out = ec;
+  if (!ec.ok()) return false;
+  if (isHard(params_) && hazards_.blocksSegment(a, b, from_root)) return false;
+  return true;
+}
+
+float Hap::penaltyAt(const Eigen::Vector2d& p) const {
+  if (isHard(params_)) return 1.0f;
+  const double d = hazards_.nearestCentre(p, params_.soft_hazard_radius);
+  if (!std::isfinite(d)) return 1.0f;
+  return static_cast<float>(
+      (params_.soft_max_penalty - 1.0) / (1.0 + params_.soft_regression * std::exp(d)) + 1.0);
+}
+
+void Hap::grow(const MapView& map, const Eigen::Vector2d& goal, const Budget& budget, Rng& rng,
+               Plan& plan) {
+  const Box2 area = intersect(window_, Box2{map.minCorner(), map.maxCorner()});
+  if (area.empty()) return;
+  const bool goal_in = area.contains(goal);
+  for (int it = 0; it < budget.iterations; ++it) {
+    ++stats_.iterations;
+    Eigen::Vector2d s;
+    bool have = false;
+    for (int r = 0; r <= params_.sample_retries && !have; ++r) {
+      if (goal_in && rng.uniform() < params_.goal_bias)
+        s = goal;
+      else
+        s = {rng.uniform(area.lo.x(), area.hi.x()), rng.uniform(area.lo.y(), area.hi.y())};
+      have = !(isHard(params_) && hazards_.inside(s)) &&
+             !tree_.index().anyWithin(s, params_.min_node_distance);
+    }
+    if (have) tryExtend(map, s, plan);
+  }
+}
+
+bool Hap::tryExtend(const MapView& map, const Eigen::Vector2d& s, Plan& plan) {
+  const NodeId n = tree_.index().nearest(s);
+  const Eigen::Vector2d pn = tree_.pos(n);
+  const double d = (s - pn).norm();
+  if (d < kMinSteer) return false;
+  const Eigen::Vector2d q =
+      d > params_.step ? Eigen::Vector2d(pn + (s - pn) * (params_.step / d)) : s;
+
+  // the new node itself: known ground, outside bubbles, not crowding another node
+  const Eigen::Vector2i cell = map.cellOf(q);
+  if (!map.known(cell.x(), cell.y())) return false;
+  if (isHard(params_) && hazards_.inside(q)) return false;
+  if (tree_.index().anyWithin(q, params_.min_node_distance)) return false;
+
+  EdgeCheck ec;
+  if (!edgeOk(map, pn, q, n == tree_.root(), &ec)) {
+    if (ec.terrainFailure()) markFailure(n, q, plan);
+    return false;
+  }
+
+  // RRT* choose-parent: cheapest feasible neighbour, checked in cost order
+  const float pen = penaltyAt(q);
+  const Eigen::Vector2f qf = q.cast<float>();
+  near_.clear();
+  tree_.index().forEachWithin(q, params_.neighbor_radius, [&](std::uint32_t id, double) {
+    if (id != n) near_.push_back({tree_.costVia(id, qf, pen), id});
+  });
+  std::sort(near_.begin(), near_.end());
+  NodeId parent = n;
+  float best = tree_.costVia(n, qf, pen);
+  float edge_grad = static_cast<float>(ec.mean_slope);
+  for (const auto& [c, id] : near_) {
+    if (c + kCostEpsilon >= best) break;
+    EdgeCheck e2;
+    if (edgeOk(map, tree_.pos(id), q, id == tree_.root(), &e2)) {
+      parent = id;
+      edge_grad = static_cast<float>(e2.mean_slope);
+      ++stats_.rewires;
+      break;
+    }
+  }
+  const NodeId v = tree_.addChild(parent, qf, static_cast<float>(map.heightAt(q)), edge_grad, pen);
+  q_rand_.push_back(tree_.ref(v));
+  ++stats_.nodes_added;
+  return true;
+}
+
+// ---------------------------------------------------------------------------------------------
+// saturated nodes and hazards (Eq. 5, §IV-A)
+
+void Hap::markFailure(NodeId n, const Eigen::Vector2d& toward, Plan& plan) {
+  const Eigen::Vector2d dir = toward - tree_.pos(n);
+  const int k = sectorIndex(std::atan2(dir.y(), dir.x()), params_.sector_rule);
+  if (k < 0) return;
+  TreeNode& node = tree_.mutableNode(n);
+  node.sectors = static_cast<std::uint8_t>(node.sectors | (1u << k));
+  if (sectorCount(node.sectors) < params_.saturation_sectors) return;
+  const NodeId root = tree_.root();
+  if (n == root) return;  // the robot's own node never becomes a hazard
+  if (params_.saturate_leaves_only && !tree_.isLeaf(n)) return;
+  // a hard bubble over the robot would cut every edge out of the root: wait until it moved on
+  if (isHard(params_) && (tree_.pos(n) - tree_.pos(root)).norm() < params_.hazard_radius) return;
+  saturate(n, plan);
+}
+
+void Hap::saturate(NodeId n, Plan& plan) {
+  const Eigen::Vector2d p = tree_.pos(n);
+  const NodeId root = tree_.root();
+  if (isHard(params_)) {
+    const double r = params_.hazard_radius;
+    hazards_.add(p, r);
+    plan.events.push_back({PlanEventType::hazard_marked, SubgoalKind::none, p, r});
+    // no node and no edge inside the bubble: remove them with their subtrees
+    ids_.clear();
+    tree_.index().forEachWithin(p, r + params_.neighbor_radius,
+                                [&](std::uint32_t id, double) { ids_.push_back(id); });
+    std::sort(ids_.begin(), ids_.end());
+    for (NodeId v : ids_) {
+      if (!tree_.alive(v) || v == root) continue;
+      const Eigen::Vector2d pv = tree_.pos(v);
+      bool cut = (pv - p).norm() < r;
+      const NodeId par = tree_.node(v).parent;
+      if (!cut && par != kNoNode) {
+        const bool exempt = par == root && (tree_.pos(root) - p).norm() < r;
+        cut = !exempt && pointSegmentDistance(p, pv, tree_.pos(par)) < r;
+      }
+      if (cut) tree_.removeSubtree(v);
+    }
+  } else {
+    // the code's soft hazard: drop the node, raise the penalty of nodes around it
+    const double r = params_.soft_hazard_radius;
+    hazards_.add(p, r);
+    plan.events.push_back({PlanEventType::hazard_marked, SubgoalKind::none, p, r});
+    tree_.removeSubtree(n);
+    ids_.clear();
+    tree_.index().forEachWithin(p, r, [&](std::uint32_t id, double) { ids_.push_back(id); });
+    for (NodeId v : ids_) {
+      if (v == root) continue;
+      const float pen = penaltyAt(tree_.pos(v));
+      if (pen > tree_.node(v).penalty) tree_.setPenalty(v, pen);
+    }
+    tree_.recomputeCosts();
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// RT-RRT* rewiring
+
+bool Hap::tryRewire(const MapView& map, NodeId x, NodeId v) {
+  const NodeId root = tree_.root();
+  if (v == x || v == root || !tree_.alive(v)) return false;
+  const TreeNode& nv = tree_.node(v);
+  if (nv.parent == x || tree_.node(x).parent == v) return false;
+  const float c = tree_.costVia(x, nv.p, nv.penalty);
+  if (c + kCostEpsilon >= nv.cost) return false;
+  EdgeCheck ec;
+  if (!edgeOk(map, tree_.pos(x), tree_.pos(v), x == root, &ec)) return false;
+#ifndef NDEBUG
+  // consistent costs already rule out x below v; make sure
+  for (NodeId u = x; u != kNoNode; u = tree_.node(u).parent) assert(u != v);
+#endif
+  tree_.setParent(v, x, static_cast<float>(ec.mean_slope));
+  ++stats_.rewires;
+  return true;
+}
+
+void Hap::rewireRandom(const MapView& map, int budget) {
+  for (int pops = 0; pops < budget && q_rand_head_ < q_rand_.size(); ++pops) {
+    const NodeRef x = q_rand_[q_rand_head_++];
+    if (!tree_.alive(x)) continue;
+    ids_.clear();
+    tree_.index().forEachWithin(tree_.pos(x.id), params_.neighbor_radius,
+                                [&](std::uint32_t id, double) { ids_.push_back(id); });
+    for (NodeId v : ids_)
+      if (tryRewire(map, x.id, v)) q_rand_.push_back(tree_.ref(v));  // cascade, as RT-RRT*
+  }
+  // drop the consumed front; cap the backlog so a busy tree cannot grow the queue forever
+  if (q_rand_head_ > 0 && 2 * q_rand_head_ >= q_rand_.size()) {
+    q_rand_.erase(q_rand_.begin(), q_rand_.begin() + static_cast<std::ptrdiff_t>(q_rand_head_));
+    q_rand_head_ = 0;
+  }
+  const std::size_t cap = kMaxRandomBacklogFactor * std::max<std::size_t>(tree_.size(), 64);
+  if (q_rand_.size() - q_rand_head_ > cap) {
+    q_rand_.erase(q_rand_.begin(),
+                  q_rand_.end() - static_cast<std::ptrdiff_t>(cap));  // keep the newest
+    q_rand_head_ = 0;
+  }
+}
+
+void Hap::rewireRoot(const MapView& map, int budget) {
+  if (tree_.empty()) return;
+  bool restarted = false;
+  for (int pops = 0; pops < budget; ++pops) {
+    if (q_root_head_ >= q_root_.size()) {
+      if (restarted) break;  // one full sweep per tick at most
+      q_root_.clear();
+      q_root_head_ = 0;
+      ++sweep_;
+      tree_.mutableNode(tree_.root()).stamp = sweep_;
+      q_root_.push_back(tree_.ref(tree_.root()));
+      restarted = true;
+    }
+    const NodeRef x = q_root_[q_root_head_++];
+    if (!tree_.alive(x)) continue;
+    ids_.clear();
+    tree_.index().forEachWithin(tree_.pos(x.id), params_.neighbor_radius,
+                                [&](std::uint32_t id, double) { ids_.push_back(id); });
+    for (NodeId v : ids_) {
+      if (!tree_.alive(v)) continue;
+      tryRewire(map, x.id, v);
+      if (tree_.node(v).stamp != sweep_) {
+        tree_.mutableNode(v).stamp = sweep_;
+        q_root_.push_back(tree_.ref(v));
+      }
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// candidate target nodes (Eq. 6-7) and the history graph (§IV-B)
+
+void Hap::disqualify(NodeId v) {
+  TreeNode& n = tree_.mutableNode(v);
+  if (n.flags & Tree::kCandidate) {
+    for (Candidate& c : candidates_) {
+      if (c.node.id != v || c.node.gen != n.gen) continue;
+      if (c.vertex != kNoVertex) {
+        GraphVertex& gv = graph_.mutableVertex(c.vertex);
+        gv.flags = static_cast<std::uint8_t>(gv.flags & ~HistoryGraph::kFrontier);
+      }
+      c.node = {};  // compacted below
+    }
+  }
+  n.flags = static_cast<std::uint8_t>((n.flags & ~Tree::kCandidate) | Tree::kDisqualified);
+}
+
+void Hap::updateCandidates(const MapView& map) {
+  const NodeId root = tree_.root();
+  for (NodeId v = 0; v < tree_.idBound(); ++v) {
+    if (!tree_.alive(v) || v == root) continue;
+    const TreeNode& n = tree_.node(v);
+    if (n.flags & Tree::kDisqualified) continue;
+    if (!tree_.isLeaf(v)) {  // "always a leaf": a child ends candidacy for good
+      disqualify(v);
+      continue;
+    }
+    const Eigen::Vector2d p = tree_.pos(v);
+    if (!window_.contains(p)) continue;  // ∇ is only evaluated inside the window
+    const double nabla = knownFraction(map, p, params_.frontier_radius);
+    if (nabla > params_.frontier_known_max) {
+      disqualify(v);
+      continue;
+    }
+    if (n.flags & Tree::kCandidate) {
+      for (Candidate& c : candidates_) {
+        if (c.node.id != v || c.node.gen != n.gen) continue;
+        c.nabla_max = std::max(c.nabla_max, static_cast<float>(nabla));
+        if (c.vertex != kNoVertex)
+          graph_.mutableVertex(c.vertex).nabla_max =
+              std::max(graph_.vertex(c.vertex).nabla_max, c.nabla_max);
+      }
+      continue;
+    }
+    tree_.mutableNode(v).flags |= Tree::kCandidate;
+    Candidate c{tree_.ref(v), kNoVertex, static_cast<float>(nabla)};
+    addBranchToGraph(map, v, c);
+    candidates_.push_back(c);
+  }
+  compactCandidates();
+}
+
+void Hap::compactCandidates() {
+  // forget entries whose node is gone or no longer a candidate; their vertices stay (S_G)
+  candidates_.erase(std::remove_if(candidates_.begin(), candidates_.end(),
+                                   [&](const Candidate& c) {
+                                     return !tree_.alive(c.node) ||
+                                            !(tree_.node(c.node.id).flags & Tree::kCandidate);
+                                   }),
+                    candidates_.end());
+}
+
+void Hap::updateGlobalFrontiers(const MapView& map) {
+  for (VertexId v = 0; v < graph_.vertexCount(); ++v) {
+    GraphVertex& gv = graph_.mutableVertex(v);
+    if (!(gv.flags & HistoryGraph::kFrontier)) continue;
+    const Eigen::Vector2d p = gv.p.cast<double>();
+    if (!window_.contains(p)) continue;
+    if (tree_.alive(gv.tree) && (tree_.node(gv.tree.id).flags & Tree::kCandidate)) continue;
+    // back in the window without its tree node: keep it only while it still borders the unknown
+    const double nabla = knownFraction(map, p, params_.frontier_radius);
+    if (nabla > params_.frontier_known_max || (isHard(params_) && hazards_.inside(p)))
+      gv.flags = static_cast<std::uint8_t>(gv.flags & ~HistoryGraph::kFrontier);
+    else
+      gv.nabla_max = std::max(gv.nabla_max, static_cast<float>(nabla));
+  }
+}
+
+VertexId Hap::addGraphVertex(const MapView& map, NodeId n, VertexKind kind) {
+  const Eigen::Vector2d p = tree_.pos(n);
+  const VertexId near = graph_.nearestWithin(p, params_.graph_vertex_spacing);
+  if (near != kNoVertex) return near;  // merged: the graph stays sparse
+  const VertexId v = graph_.addVertex(p, tree_.node(n).z, kind, tree_.ref(n));
+  connectVertex(map, v);
+  return v;
+}
+
+void Hap::connectVertex(const MapView& map, VertexId v) {
+  const Eigen::Vector2d pv = graph_.pos(v);
+  prev_.clear();
+  graph_.forEachWithin(pv, params_.graph_edge_radius, [&](std::uint32_t u, double) {
+    if (u != v) prev_.push_back(u);
+  });
+  std::sort(prev_.begin(), prev_.end());
+  for (VertexId u : prev_) {
+    const Eigen::Vector2d pu = graph_.pos(u);
+    // only while the map covers both ends can the edge be checked
+    if (edgeOk(map, pu, pv, false, nullptr, cellSegments(map, pu, pv))) graph_.addEdge(u, v);
+  }
+}
+
+void Hap::addBranchToGraph(const MapView& map, NodeId leaf, Candidate& cand) {
+  // V_F (the candidate) and V_W (its branch back to the root, which is in V_R), linked in order
+  tree_.branch(leaf, branch_);
+  const NodeId root = tree_.root();
+  VertexId prev = kNoVertex;
+  bool prev_exact = false;
+  for (std::size_t i = branch_.size(); i-- > 0;) {
+    const NodeId u = branch_[i];
+    const bool is_leaf = i + 1 == branch_.size();
+    const std::size_t before = graph_.vertexCount();
+    const VertexKind kind =
+        is_leaf ? VertexKind::frontier : (u == root ? VertexKind::root : VertexKind::waypoint);
+    const VertexId vtx = addGraphVertex(map, u, kind);
+    const bool exact = graph_.vertexCount() != before;  // a new vertex sits on the node
+    if (is_leaf) {
+      cand.vertex = vtx;
+      GraphVertex& gv = graph_.mutableVertex(vtx);
+      gv.flags =
+          static_cast<std::uint8_t>((gv.flags | HistoryGraph::kFrontier) & ~HistoryGraph::kVisited);
+      gv.nabla_max = std::max(gv.nabla_max, cand.nabla_max);
+      gv.tree = tree_.ref(leaf);
+    }
+    if (vtx == prev) {  // merged into the vertex just made: the next link is not a tree edge
+      prev_exact = false;
+      continue;
+    }
+    if (prev != kNoVertex) linkVertices(map, prev, vtx, prev_exact && exact);
+    prev = vtx;
+    prev_exact = exact;
+    if (!exact && !is_leaf) break;  // the rest of the branch joined the graph earlier
+  }
+}
+
+void Hap::linkVertices(const MapView& map, VertexId a, VertexId b, bool tree_edge) {
+  if (a == b || graph_.hasEdge(a, b)) return;
+  // both ends on consecutive tree nodes: the tree edge was checked when it was made
+  const Eigen::Vector2d pa = graph_.pos(a), pb = graph_.pos(b);
+  if (tree_edge || edgeOk(map, pa, pb, false, nullptr, cellSegments(map, pa, pb)))
+    graph_.addEdge(a, b);
+}
+
+VertexId Hap::startVertex(const MapView& map, const Eigen::Vector2d& from) {
+  near_.clear();
+  graph_.forEachWithin(from, params_.graph_edge_radius, [&](std::uint32_t v, double d2) {
+    near_.push_back({static_cast<float>(d2), v});
+  });
+  std::sort(near_.begin(), near_.end());
+  for (const auto& [d2, v] : near_) {
+    const Eigen::Vector2d pv = graph_.pos(v);
+    if (d2 == 0.0f || edgeOk(map, from, pv, true, nullptr, cellSegments(map, from, pv))) return v;
+  }
+  return kNoVertex;
+}
+
+// ---------------------------------------------------------------------------------------------
+// decision making (Alg. 2, Eq. 8-9)
+
+bool Hap::nearVisited(const Eigen::Vector2d& p) const {
+  const double r2 = params_.visited_radius * params_.visited_radius;
+  for (const Eigen::Vector2f& v : visited_)
+    if ((v.cast<double>() - p).squaredNorm() <= r2) return true;
+  return false;
+}
+
+NodeId Hap::goalNode(const MapView&, const Eigen::Vector2d& goal) const {
+  if (!window_.contains(goal) || tree_.empty()) return kNoNode;
+  const NodeId n = tree_.index().nearest(goal);
+  if (n == SpatialHash::kNone) return kNoNode;
+  return (tree_.pos(n) - goal).norm() <= params_.goal_tolerance ? n : kNoNode;
+}
+
+LocalTerms Hap::localTerms(NodeId n, const Eigen::Vector2d& goal) {
+  LocalTerms t;
+  const TreeNode& node = tree_.node(n);
+  t.length = node.cost;
+  t.gradient = node.grad;
+  t.dist_to_goal = (tree_.pos(n) - goal).norm();
+  tree_.branch(n, branch_);
+  for (std::size_t i = 1; i + 1 < branch_.size(); ++i) {  // Υ: turning between edges
+    const Eigen::Vector2d a = tree_.pos(branch_[i]) - tree_.pos(branch_[i - 1]);
+    const Eigen::Vector2d b = tree_.pos(branch_[i + 1]) - tree_.pos(branch_[i]);
+    t.turning += std::fabs(wrapAngle(std::atan2(b.y(), b.x()) - std::atan2(a.y(), a.x())));
+  }
+  return t;
+}
+
+bool Hap::subgoalValid(const MapView& map) {
+  switch (subgoal_.kind) {
+    case SubgoalKind::none:
+      return false;
+    case SubgoalKind::goal:
+    case SubgoalKind::local:
+      return tree_.alive(subgoal_node_) &&
+             (params_.mode == Mode::full_tree || window_.contains(tree_.pos(subgoal_node_.id)));
+    case SubgoalKind::global: {
+      if (subgoal_.id >= graph_.vertexCount()) return false;
+      const GraphVertex& gv = graph_.vertex(subgoal_.id);
+      if (!(gv.flags & HistoryGraph::kFrontier)) return false;
+      const VertexId s = startVertex(map, tree_.pos(tree_.root()));
+      if (s == kNoVertex) return false;
+      global_path_ = graph_.shortestPath(s, subgoal_.id);
+      return !global_path_.empty();
+    }
+  }
+  return false;
+}
+
+void Hap::chooseSubgoal(const MapView& map, const Pose2& pose, const Eigen::Vector2d& goal,
+                        Plan& plan) {
+  (void)pose;
+  const SubgoalKind old_kind = subgoal_.kind;
+  subgoal_ = {};
+  subgoal_node_ = {};
+  global_path_.clear();
+
+  // S_T: live candidates inside the window
+  ids_.clear();
+  terms_.clear();
+  std::size_t local_all = 0;
+  for (const Candidate& c : candidates_) {
+    if (!tree_.alive(c.node) || !window_.contains(tree_.pos(c.node.id))) continue;
+    ++local_all;
+    if (nearVisited(tree_.pos(c.node.id))) continue;
+    ids_.push_back(c.node.id);
+    terms_.push_back(localTerms(c.node.id, goal));
+  }
+  stats_.local_candidates = local_all;
+
+  auto pickLocal = [&] {
+    cost_->local(terms_, costs_);
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < costs_.size(); ++i)
+      if (costs_[i] < costs_[best]) best = i;  // ties: the older candidate
+    subgoal_ = {SubgoalKind::local, tree_.pos(ids_[best]), costs_[best], ids_[best]};
+    subgoal_node_ = tree_.ref(ids_[best]);
+  };
+
+  // S_G: frontier vertices outside the window, reachable on the graph
+  std::size_t global_all = 0;
+  if (ids_.size() < static_cast<std::size_t>(params_.min_local_candidates)) {
+    const VertexId s = startVertex(map, tree_.pos(tree_.root()));
+    if (s != kNoVertex) graph_.shortestFrom(s, dist_, prev_);
+    VertexId best = kNoVertex;
+    double best_cost = std::numeric_limits<double>::infinity();
+    for (VertexId v = 0; v < graph_.vertexCount(); ++v) {
+      const GraphVertex& gv = graph_.vertex(v);
+      if (!(gv.flags & HistoryGraph::kFrontier) || (gv.flags & HistoryGraph::kVisited)) continue;
+      const Eigen::Vector2d p = gv.p.cast<double>();
+      if (window_.contains(p)) continue;
+      ++global_all;
+      if (s == kNoVertex || !std::isfinite(dist_[v]) || nearVisited(p)) continue;
+      const double c = cost_->global({(p - goal).norm(), gv.nabla_max, dist_[v]});
+      if (c < best_cost) best_cost = c, best = v;  // ties: the lower id
+    }
+    if (best != kNoVertex) {
+      subgoal_ = {SubgoalKind::global, graph_.pos(best), best_cost, best};
+      for (VertexId v = best; v != kNoVertex; v = prev_[v]) global_path_.push_back(v);
+      std::reverse(global_path_.begin(), global_path_.end());
+    } else if (!ids_.empty()) {
+      pickLocal();  // fewer than n_δ local candidates but nothing global: use them
+    }
+  } else {
+    pickLocal();
+  }
+  stats_.global_candidates = global_all;
+
+  if (subgoal_.kind != SubgoalKind::none) {
+    plan.events.push_back(
+        {PlanEventType::subgoal_chosen, subgoal_.kind, subgoal_.xy, subgoal_.cost});
+    if (subgoal_.kind != old_kind)
+      plan.events.push_back({PlanEventType::mode_switch, subgoal_.kind, subgoal_.xy, 0.0});
+  }
+}
+
+void Hap::decide(const MapView& map, const Pose2& pose, const Eigen::Vector2d& goal,
+                 bool root_changed, Plan& plan) {
+  if (isHard(params_) && hazards_.inside(goal)) {
+    if (plan.status != PlanStatus::unreachable && subgoal_.kind != SubgoalKind::none)
+      plan.events.push_back({PlanEventType::unreachable, SubgoalKind::none, goal, 0.0});
+    subgoal_ = {};
+    plan.status = PlanStatus::unreachable;
+    return;
+  }
+  // "S+ found": head straight for the goal once the tree reaches it
+  const NodeId gnode = goalNode(map, goal);
+  if (gnode != kNoNode) {
+    if (subgoal_.kind != SubgoalKind::goal) {
+      plan.events.push_back({PlanEventType::subgoal_chosen, SubgoalKind::goal, goal, 0.0});
+      plan.events.push_back({PlanEventType::mode_switch, SubgoalKind::goal, goal, 0.0});
+    }
+    subgoal_ = {SubgoalKind::goal, goal, 0.0, gnode};
+    subgoal_node_ = tree_.ref(gnode);
+    plan.status = PlanStatus::navigating;
+    no_frontier_ticks_ = 0;
+    return;
+  }
+  if (subgoal_.kind == SubgoalKind::goal) subgoal_ = {};  // the goal node went away
+
+  const bool arrived = subgoal_.kind != SubgoalKind::none &&
+                       (pose.xy - subgoal_.xy).norm() <= params_.subgoal_tolerance;
+  if (arrived) {
+    visited_.push_back(subgoal_.xy.cast<float>());
+    plan.events.push_back({PlanEventType::subgoal_reached, subgoal_.kind, subgoal_.xy, 0.0});
+    if (subgoal_.kind == SubgoalKind::global) {
+      GraphVertex& gv = graph_.mutableVertex(subgoal_.id);
+      gv.flags =
+          static_cast<std::uint8_t>((gv.flags | HistoryGraph::kVisited) & ~HistoryGraph::kFrontier);
+    }
+  }
+  const bool valid = !arrived && subgoalValid(map);
+  const bool redecide = !valid || (params_.decide_on == DecideOn::root_change && root_changed &&
+                                   subgoal_.kind == SubgoalKind::local);
+  if (redecide) chooseSubgoal(map, pose, goal, plan);
+
+  if (subgoal_.kind == SubgoalKind::none) {
+    ++no_frontier_ticks_;
+    if (no_frontier_ticks_ >= params_.no_frontier_patience) {
+      if (no_frontier_ticks_ == params_.no_frontier_patience)
+        plan.events.push_back({PlanEventType::unreachable, SubgoalKind::none, goal, 0.0});
+      plan.status = PlanStatus::unreachable;
+    } else {
+      plan.status = PlanStatus::no_frontier;
+    }
+  } else {
+    no_frontier_ticks_ = 0;
+    plan.status = PlanStatus::navigating;
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// path (tree branch or graph + branch), shortcut and smoothing
+
+void Hap::buildPath(const MapView& map, const Pose2& pose, Plan& plan) {
+  plan.subgoal = subgoal_;
+  plan.global = subgoal_.kind == SubgoalKind::global;
+  pts_.clear();
+  pts_z_.clear();
+  if (subgoal_.kind == SubgoalKind::none || plan.status != PlanStatus::navigating) return;
+  pts_.push_back(pose.xy);
+  pts_z_.push_back(map.heightAt(pose.xy));
+  if (subgoal_.kind == SubgoalKind::global) {
+    const NodeId root = tree_.root();
+    pts_.push_back(tree_.pos(root));
+    pts_z_.push_back(tree_.node(root).z);
+    for (VertexId v : global_path_) {
+      pts_.push_back(graph_.pos(v));
+      pts_z_.push_back(graph_.vertex(v).z);
+    }
+  } else {
+    tree_.branch(subgoal_node_.id, branch_);
+    for (std::size_t i = branch_.size() > 1 ? 1 : 0; i < branch_.size(); ++i) {
+      pts_.push_back(tree_.pos(branch_[i]));
+      pts_z_.push_back(tree_.node(branch_[i]).z);
+    }
+    if (subgoal_.kind == SubgoalKind::goal && edgeOk(map, pts_.back(), subgoal_.xy, false)) {
+      pts_.push_back(subgoal_.xy);
+      pts_z_.push_back(map.heightAt(subgoal_.xy));
+    }
+  }
+  shortcutAndSmooth(map);
+  plan.path.resize(pts_.size());
+  for (std::size_t i = 0; i < pts_.size(); ++i)
+    plan.path[i] = Eigen::Vector3d(pts_[i].x(), pts_[i].y(), pts_z_[i]);
+}
+
+void Hap::shortcutAndSmooth(const MapView& map) {
+  auto straightOk = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b, bool from_robot) {
+    return edgeOk(map, a, b, from_robot, nullptr, cellSegments(map, a, b));
+  };
+  if (params_.shortcut_path && pts_.size() > 2) {
+    std::vector<Eigen::Vector2d> out{pts_.front()};
+    std::vector<double> out_z{pts_z_.front()};
+    std::size_t i = 0;
+    while (i + 1 < pts_.size()) {
+      std::size_t j = std::min(pts_.size() - 1, i + kMaxShortcutSpan);
+      while (j > i + 1 && !straightOk(pts_[i], pts_[j], i == 0)) --j;
+      out.push_back(pts_[j]);
+      out_z.push_back(pts_z_[j]);
+      i = j;
+    }
+    pts_.swap(out);
+    pts_z_.swap(out_z);
+  }
+  for (int pass = 0; pass < params_.smooth_passes && pts_.size() > 2; ++pass) {
+    std::vector<Eigen::Vector2d> out{pts_.front()};
+    std::vector<double> out_z{pts_z_.front()};
+    for (std::size_t k = 1; k + 1 < pts_.size(); ++k) {
+      const Eigen::Vector2d a = out.back(), b = pts_[k], c = pts_[k + 1];
+      const double lab = (a - b).norm(), lcb = (c - b).norm();
+      const Eigen::Vector2d q1 = b + (a - b) * std::min(0.25, kCornerCut / std::max(lab, 1e-9));
+      const Eigen::Vector2d q2 = b + (c - b) * std::min(0.25, kCornerCut / std::max(lcb, 1e-9));
+      if (straightOk(a, q1, out.size() == 1) && straightOk(q1, q2, false) &&
+          straightOk(q2, c, false)) {
+        out.push_back(q1);
+        out_z.push_back(map.heightAt(q1));
+        out.push_back(q2);
+        out_z.push_back(map.heightAt(q2));
+      } else {
+        out.push_back(b);
+        out_z.push_back(pts_z_[k]);
+      }
+    }
+    out.push_back(pts_.back());
+    out_z.push_back(pts_z_.back());
+    pts_.swap(out);
+    pts_z_.swap(out_z);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// stats, memory, invariants
+
+std::size_t Hap::bytes() const {
+  return tree_.bytes() + graph_.bytes() + hazards_.bytes() + stats_.other_bytes;
+}
+
+void Hap::fillStats(Plan& plan) {
+  stats_.tree_nodes = tree_.size();
+  stats_.tree_nodes_created = tree_.created();
+  stats_.graph_vertices = graph_.vertexCount();
+  stats_.graph_edges = graph_.edgeCount();
+  stats_.hazards = hazards_.size();
+  stats_.tree_bytes = tree_.bytes();
+  stats_.graph_bytes = graph_.bytes();
+  stats_.hazard_bytes = hazards_.bytes();
+  stats_.other_bytes =
+      candidates_.capacity() * sizeof(Candidate) + visited_.capacity() * sizeof(Eigen::Vector2f) +
+      (q_rand_.capacity() + q_root_.capacity()) * sizeof(NodeRef) +
+      (ids_.capacity() + branch_.capacity()) * sizeof(NodeId) +
+      near_.capacity() * sizeof(std::pair<float, NodeId>) + terms_.capacity() * sizeof(LocalTerms) +
+      costs_.capacity() * sizeof(double) + dist_.capacity() * sizeof(float) +
+      (prev_.capacity() + global_path_.capacity()) * sizeof(VertexId) +
+      pts_.capacity() * sizeof(Eigen::Vector2d) + pts_z_.capacity() * sizeof(double);
+  stats_.bytes = stats_.tree_bytes + stats_.graph_bytes + stats_.hazard_bytes + stats_.other_bytes;
+  plan.stats = stats_;
+}
+
+std::string Hap::checkInvariants() const {
+  std::string err = tree_.checkInvariants();
+  if (!err.empty()) return "tree: " + err;
+  const NodeId root = tree_.root();
+  for (NodeId v = 0; v < tree_.idBound(); ++v) {
+    if (!tree_.alive(v)) continue;
+    const Eigen::Vector2d p = tree_.pos(v);
+    if (isHard(params_) && v != root && hazards_.inside(p))
+      return "node " + std::to_string(v) + " inside a hazard bubble";
+    if (pruned_this_tick_ && params_.mode == Mode::hap && !window_.contains(p))
+      return "node " + std::to_string(v) + " outside the window after a prune";
+    const TreeNode& n = tree_.node(v);
+    if ((n.flags & Tree::kCandidate) && !tree_.isLeaf(v))
+      return "candidate " + std::to_string(v) + " is not a leaf";
+    if ((n.flags & Tree::kCandidate) && (n.flags & Tree::kDisqualified))
+      return "candidate " + std::to_string(v) + " is also disqualified";
+  }
+  for (const Candidate& c : candidates_)
+    if (!tree_.alive(c.node)) return "stale candidate entry";
+  return "";
+}
+
+}  // namespace hapsim::planner

@@ -1,0 +1,175 @@
+#pragma once
+// planner::HapParams: every parameter of the History-Aware Planner in one place.
+//
+// Each field: unit, default, valid range and a one-line reason. Names follow DESIGN §4 (ours, not
+// the authors' yaml: their alpha/beta/Gamma are sampling thresholds, not the paper's α/β).
+// validate() throws std::invalid_argument with one line naming the field, the value and the range.
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+
+#include "planner/geometry.h"
+
+namespace hapsim::planner {
+
+/// HAP (sliding-window tree + history graph) or the paper's Full Tree baseline (no window prune).
+enum class Mode : std::uint8_t { hap, full_tree };
+/// Hazard bubbles as hard constraints (paper) or as a soft cost penalty (authors' code).
+enum class HazardMode : std::uint8_t { hard, soft };
+/// When subgoals are re-decided: at every root change (paper Alg. 2) or only on arrival (code).
+enum class DecideOn : std::uint8_t { root_change, arrival };
+/// Subgoal cost functions: the paper's Eq. 8-9 or the authors' code formulas (§4.4-4.5).
+enum class CostModelKind : std::uint8_t { paper, code };
+
+/// Iteration budgets for one tick (counts, never seconds: the core has no clock).
+struct Budget {
+  int iterations = 100;     ///< sampling iterations (accepted or not), [0, 1e6]
+  int rewire_random = 100;  ///< pops of the rewire-from-random queue, [0, 1e6]
+  int rewire_root = 100;    ///< pops of the rewire-from-root sweep queue, [0, 1e6]
+};
+
+/// All HAP parameters. Defaults are the ones used by the scenarios unless a scenario overrides.
+struct HapParams {
+  // --- mode and window ---
+  /// hap or full_tree. Full Tree: the same planner with the window prune switched off.
+  Mode mode = Mode::hap;
+  /// W = H of the sliding window around the robot (m), [1, 500]. Matches the 12 m elevation map;
+  /// sampling uses the window clipped to the map, pruning uses the window alone.
+  double window_size = 12.0;
+
+  // --- HD-RRT growth (Alg. 1) ---
+  /// Steer step ε (m), (0, 10]. Authors' `epsilon`; about half the robot length.
+  double step = 0.5;
+  /// RRT* choose-parent and rewire radius (m), [step, 20]. A little over 2 steps.
+  double neighbor_radius = 1.0;
+  /// No two tree nodes closer than this (m), (0, step]. Bounds the density: ~600 nodes per window.
+  double min_node_distance = 0.4;
+  /// Probability of sampling the goal when it lies in the sampling area, [0, 1).
+  double goal_bias = 0.05;
+  /// Redraws of a sample that lands too close to a node or in a bubble, [0, 1000].
+  int sample_retries = 4;
+
+  // --- feasibility (Eq. 3-4) ---
+  /// α: max gradability ℓ = |Δh|/Δl of any meta-segment (ratio), (0, 100]. tan 20° = 0.364: the
+  /// authors' launch value, below the robot's 30° climbing limit.
+  double slope_max = 0.36397023426620234;
+  /// β: max Σℓ over the meta-segments of one edge, (0, inf]; inf turns it off. 2.4 with 8
+  /// segments = a mean |ℓ| of 0.3 (~17°): rejects edges that are bumpy or steep on average.
+  double slope_sum_max = 2.4;
+  /// n: meta-segments per tree edge, [1, 1024]. 8 over a 0.5 m step samples every ~6 cm, finer
+  /// than the 0.1 m map, so a one-cell wall cannot slip between samples.
+  int meta_segments = 8;
+  /// If > 0, meta-segment length (m) instead of a fixed count: n = ceil(L / length), [0, 10].
+  double meta_segment_length = 0.0;
+  /// Half width (m) of the strip an edge is checked on, [0, 5]: the centre line and two parallel
+  /// lines this far to each side. The paper checks a line (a mass point); the 0.7 m wide robot
+  /// is not one, and a line check lets paths graze wall corners. 0 = the paper's line.
+  double footprint_half_width = 0.3;
+  /// Edges that touch an unknown (NaN) cell are infeasible. The paper is silent; off = the code.
+  bool unknown_is_infeasible = true;
+
+  // --- saturated nodes and hazards (Eq. 5) ---
+  /// N_s: failed sectors (of 8) that saturate a node, [1, 8]. The code's default yaml gives 3.
+  int saturation_sectors = 3;
+  /// Sector index rule: the paper's rounding or the code's half-open intervals.
+  SectorRule sector_rule = SectorRule::paper_round;
+  /// Only leaves may saturate (authors' code, §10 L5). The paper has no such restriction.
+  bool saturate_leaves_only = false;
+  /// Hard bubbles (paper) or the code's soft penalty.
+  HazardMode hazard_mode = HazardMode::hard;
+  /// Bubble radius around a saturated node (m), (0, 10]: the paper's "extension radius" = step.
+  double hazard_radius = 0.5;
+  /// Soft mode: penalty radius (m), (0, 10]. The code's compile-time 0.8 m.
+  double soft_hazard_radius = 0.8;
+  /// Soft mode: penalty curve (max_penalty - 1) / (1 + regression * e^d) + 1, the code's 10 and 5.
+  double soft_max_penalty = 10.0;
+  double soft_regression = 5.0;
+
+  // --- candidate target nodes (Eq. 6-7) ---
+  /// Circle radius for ∇ = known area / circle area (m), (0, 10]. The code's 1.0 m.
+  double frontier_radius = 1.0;
+  /// δ: a leaf is a candidate while ∇ ≤ δ, [0, 1]. The code's 1 - informationThre = 0.7.
+  double frontier_known_max = 0.7;
+  /// n_δ: use local subgoals only if there are at least this many, [1, 100000].
+  int min_local_candidates = 2;
+  /// Candidates within this distance (m) of a reached subgoal are skipped, [0, 100] (the code's
+  /// closeList, with its bug fixed: excluded from the argmin too). Stops revisiting hole borders.
+  double visited_radius = 1.0;
+
+  // --- subgoal costs (Eq. 8-9) ---
+  CostModelKind cost_model = CostModelKind::paper;
+  /// α in Cost^T: weight of the normalised branch length, [0, 1e6].
+  double cost_w_length = 1.0;
+  /// β in Cost^T: weight of the normalised branch gradient, [0, 1e6].
+  double cost_w_gradient = 1.0;
+  /// λ in Cost^T's e^(-λΥ), [0, 100]. Literal sign (it favours turning branches), so default 0.
+  double cost_lambda = 0.0;
+
+  // --- decision making (Alg. 2) ---
+  DecideOn decide_on = DecideOn::root_change;
+  /// Robot distance from the root (m) that triggers a root change ("IsRobotMove"), (0, 10].
+  double root_change_distance = 0.5;
+  /// Arrival radius for a subgoal (m), (0, 10].
+  double subgoal_tolerance = 0.5;
+  /// Arrival radius for the final goal (m), (0, 10].
+  double goal_tolerance = 0.5;
+  /// Consecutive no_frontier ticks before the planner reports unreachable, [1, 1e9].
+  int no_frontier_patience = 100;
+
+  // --- history graph (§IV-B) ---
+  /// A new vertex closer than this to an existing one is merged into it (m), (0, 10].
+  double graph_vertex_spacing = 0.8;
+  /// Vertices closer than this try an edge (m), [graph_vertex_spacing, 20].
+  double graph_edge_radius = 2.0;
+
+  // --- path post-processing ---
+  /// Shortcut the waypoint path where a straight edge stays feasible.
+  bool shortcut_path = true;
+  /// Corner-cutting passes after the shortcut, each kept only where feasible, [0, 8].
+  int smooth_passes = 2;
+
+  /// Throws std::invalid_argument("<field> = <value>: expected <range>") on the first bad field.
+  void validate() const;
+};
+
+/// tan(deg): a slope ratio from an angle in degrees.
+inline double slopeFromDeg(double deg) { return std::tan(deg * kPi / 180.0); }
+
+/// Parameters of the path follower (pure pursuit for skid steer).
+struct FollowerParams {
+  /// Cruise speed (m/s), (0, 10].
+  double max_speed = 1.0;
+  /// Speed-up limit (m/s²), (0, 20]. A speed step flips the vehicle (physics notes): ramp it.
+  double max_accel = 0.5;
+  /// Slow-down limit (m/s²), (0, 20].
+  double max_decel = 1.0;
+  /// Turn-rate limit (rad/s), (0, 10].
+  double max_yaw_rate = 1.0;
+  /// Turn-rate change limit (rad/s²), (0, 100].
+  double max_yaw_accel = 3.0;
+  /// Look-ahead distance = lookahead_min + lookahead_gain * v (m, s), (0, 10] and [0, 10].
+  double lookahead_min = 0.6;
+  double lookahead_gain = 0.5;
+  /// Lateral acceleration limit for the curvature slow-down (m/s²), (0, 20].
+  double max_lat_accel = 0.6;
+  /// Slope (ratio) at which speed falls to slope_speed_min_ratio of max_speed, (0, 100].
+  double slope_full_slow = 0.36397023426620234;
+  /// Lowest speed fraction on the steepest slope, (0, 1].
+  double slope_speed_min_ratio = 0.4;
+  /// Heading error (rad) above which the robot turns in place, (0, pi].
+  double rotate_in_place_angle = 1.0;
+  /// Distance to the path end (m) counted as arrived: stop, (0, 10].
+  double stop_distance = 0.1;
+
+  void validate() const;
+};
+
+/// Text name of an enum value, for logs and JSON.
+const char* toString(Mode m);
+const char* toString(HazardMode m);
+const char* toString(DecideOn m);
+const char* toString(CostModelKind m);
+const char* toString(SectorRule m);
+
+}  // namespace hapsim::planner
