@@ -1,6 +1,7 @@
 # CLI contract tests: run the real hapsim binary and check exit codes and output.
 hapsim_add_test(cli_tests
   cli_demo_test.cpp
+  cli_terrain_test.cpp
   cli_test.cpp
   cli_tilt_test.cpp
   cli_runner.cpp

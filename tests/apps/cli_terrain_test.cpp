@@ -1,0 +1,105 @@
+// `hapsim terrain info|gen`: the real binary, its exit codes, its one-line errors, its JSON.
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <unistd.h>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "tests/apps/cli_runner.h"
+
+using hapsim::test::runHapsim;
+using hapsim::test::sourceDir;
+
+namespace {
+
+std::string scratch(const std::string& name) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("hapsim_cli_terrain_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+std::string bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+}  // namespace
+
+TEST(CliTerrain, InfoJsonOnTheHillsAsset) {
+  const auto r = runHapsim("terrain info '" + sourceDir() + "/assets/terrain/hills.ply' --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["size_xy"][0].get<double>(), 32.32, 1e-4);
+  EXPECT_NEAR(j["size_xy"][1].get<double>(), 32.47, 1e-4);
+  EXPECT_NEAR(j["z_min"].get<double>(), 0.549, 1e-6);
+  EXPECT_NEAR(j["z_max"].get<double>(), 2.973, 1e-6);
+  EXPECT_TRUE(j["grid"].get<bool>());
+  EXPECT_GT(j["slope_p95_deg"].get<double>(), j["slope_median_deg"].get<double>());
+}
+
+TEST(CliTerrain, InfoOverridesApply) {
+  const std::string obj = scratch("tri.obj");
+  std::ofstream(obj) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  const auto r = runHapsim("terrain info '" + obj + "' --json --scale 3 --offset 1,2,5");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["max_xy"][0].get<double>(), 4.0, 1e-6);
+  EXPECT_NEAR(j["z_min"].get<double>(), 5.0, 1e-6);
+}
+
+TEST(CliTerrain, BadFilesExitTwoWithOneLine) {
+  const std::string garbage = scratch("garbage.glb");
+  std::ofstream(garbage) << "definitely not a glb";
+  const std::string wall = scratch("wall.obj");
+  std::ofstream(wall) << "v 0 0 0\nv 1 0 0\nv 1 0 1\nf 1 2 3\n";
+  for (const std::string& file : {scratch("missing.ply"), scratch("terrain.txt"), garbage, wall}) {
+    SCOPED_TRACE(file);
+    if (file.ends_with(".txt")) std::ofstream(file) << "1 2 3\n";
+    const auto r = runHapsim("terrain info '" + file + "'");
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(file), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty());
+  }
+  const auto bad_axis = runHapsim("terrain info '" + wall + "' --up-axis x");
+  EXPECT_EQ(bad_axis.exit_code, 2);
+  EXPECT_NE(bad_axis.err.find("--up-axis 'x'"), std::string::npos) << bad_axis.err;
+  const auto bad_offset = runHapsim("terrain info '" + wall + "' --offset 1,2");
+  EXPECT_EQ(bad_offset.exit_code, 2);
+  EXPECT_EQ(lines(bad_offset.err), 1) << bad_offset.err;
+}
+
+TEST(CliTerrain, GenReproducesTheCommittedAssets) {
+  for (const std::string name : {"hills.ply", "forest.glb"}) {
+    SCOPED_TRACE(name);
+    const std::string kind = name.substr(0, name.find('.'));
+    const std::string out = scratch(name);
+    const auto r = runHapsim("terrain gen " + kind + " --out '" + out + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(bytes(out), bytes(sourceDir() + "/assets/terrain/" + name));
+  }
+}
+
+TEST(CliTerrain, GenKindsAndBadOptions) {
+  const auto ramp = runHapsim("terrain gen ramp --angle 15 --length 4 --width 2 --json --out '" +
+                              scratch("ramp.ply") + "'");
+  ASSERT_EQ(ramp.exit_code, 0) << ramp.err;
+  EXPECT_NEAR(nlohmann::json::parse(ramp.out)["slope_max_deg"].get<double>(), 15.0, 1e-3);
+  const auto kind = runHapsim("terrain gen volcano --out '" + scratch("v.ply") + "'");
+  EXPECT_EQ(kind.exit_code, 2);
+  EXPECT_EQ(lines(kind.err), 1) << kind.err;
+  const auto angle =
+      runHapsim("terrain gen tilt_table --angle 90 --out '" + scratch("t.ply") + "'");
+  EXPECT_EQ(angle.exit_code, 2);
+  EXPECT_NE(angle.err.find("angle_deg = 90"), std::string::npos) << angle.err;
+  // obstacles do not fit a PLY
+  const auto ply = runHapsim("terrain gen forest --out '" + scratch("forest.ply") + "'");
+  EXPECT_EQ(ply.exit_code, 2);
+  EXPECT_NE(ply.err.find("obstacles"), std::string::npos) << ply.err;
+}
