@@ -59,14 +59,22 @@ VertexId HistoryGraph::nearestWithin(const Eigen::Vector2d& p, double r) const {
 
 void HistoryGraph::shortestFrom(VertexId s, std::vector<float>& dist,
                                 std::vector<VertexId>& prev) const {
+  shortestFromMany({{0.0f, s}}, dist, prev);
+}
+
+void HistoryGraph::shortestFromMany(const std::vector<std::pair<float, VertexId>>& sources,
+                                    std::vector<float>& dist, std::vector<VertexId>& prev) const {
   const std::size_t n = vertices_.size();
   dist.assign(n, std::numeric_limits<float>::infinity());
   prev.assign(n, kNoVertex);
-  if (s >= n) return;
   heap_.clear();
-  dist[s] = 0.0f;
-  heap_.push_back({0.0f, s});
   const auto cmp = std::greater<std::pair<float, VertexId>>();  // min-heap, ties by id
+  for (const auto& [d0, s] : sources) {
+    if (s >= n || d0 >= dist[s]) continue;
+    dist[s] = d0;
+    heap_.push_back({d0, s});
+    std::push_heap(heap_.begin(), heap_.end(), cmp);
+  }
   while (!heap_.empty()) {
     std::pop_heap(heap_.begin(), heap_.end(), cmp);
     const auto [d, v] = heap_.back();

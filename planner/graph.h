@@ -70,6 +70,10 @@ class HistoryGraph {
   /// Dijkstra from s: dist[v] (m, +inf if unreachable) and prev[v] (kNoVertex at s / unreached).
   /// Ties are broken by vertex id, so the result is deterministic.
   void shortestFrom(VertexId s, std::vector<float>& dist, std::vector<VertexId>& prev) const;
+  /// Dijkstra from several sources at once, each with a starting cost (m): the robot may join the
+  /// graph at any of its nearby vertices. prev[v] is kNoVertex at the sources.
+  void shortestFromMany(const std::vector<std::pair<float, VertexId>>& sources,
+                        std::vector<float>& dist, std::vector<VertexId>& prev) const;
   /// A* with the planar distance heuristic: vertices s..t, empty if t is unreachable.
   std::vector<VertexId> shortestPath(VertexId s, VertexId t) const;
 

@@ -16,6 +16,8 @@ constexpr double kMinSteer = 1e-6;
 constexpr std::size_t kMaxShortcutSpan = 16;
 // corner cutting moves a corner at most this far along each adjacent segment (m)
 constexpr double kCornerCut = 0.25;
+// the robot may join the graph at up to this many nearby vertices
+constexpr std::size_t kMaxEntryVertices = 8;
 // the rewire-from-random backlog is capped at this multiple of the tree size
 constexpr std::size_t kMaxRandomBacklogFactor = 2;
 
@@ -478,12 +480,12 @@ VertexId Hap::addGraphVertex(const MapView& map, NodeId n, VertexKind kind) {
 
 void Hap::connectVertex(const MapView& map, VertexId v) {
   const Eigen::Vector2d pv = graph_.pos(v);
-  prev_.clear();
+  verts_.clear();
   graph_.forEachWithin(pv, params_.graph_edge_radius, [&](std::uint32_t u, double) {
-    if (u != v) prev_.push_back(u);
+    if (u != v) verts_.push_back(u);
   });
-  std::sort(prev_.begin(), prev_.end());
-  for (VertexId u : prev_) {
+  std::sort(verts_.begin(), verts_.end());
+  for (VertexId u : verts_) {
     const Eigen::Vector2d pu = graph_.pos(u);
     // only while the map covers both ends can the edge be checked
     if (edgeOk(map, pu, pv, false, nullptr, cellSegments(map, pu, pv))) graph_.addEdge(u, v);
@@ -531,17 +533,32 @@ void Hap::linkVertices(const MapView& map, VertexId a, VertexId b, bool tree_edg
     graph_.addEdge(a, b);
 }
 
-VertexId Hap::startVertex(const MapView& map, const Eigen::Vector2d& from) {
+void Hap::entryVertices(const MapView& map, const Eigen::Vector2d& from) {
+  // vertices the robot can drive to in a straight feasible line, with that distance as the
+  // starting cost: an isolated one nearby must not hide the connected graph behind it
   near_.clear();
+  entries_.clear();
   graph_.forEachWithin(from, params_.graph_edge_radius, [&](std::uint32_t v, double d2) {
     near_.push_back({static_cast<float>(d2), v});
   });
   std::sort(near_.begin(), near_.end());
   for (const auto& [d2, v] : near_) {
+    if (entries_.size() >= kMaxEntryVertices) break;
     const Eigen::Vector2d pv = graph_.pos(v);
-    if (d2 == 0.0f || edgeOk(map, from, pv, true, nullptr, cellSegments(map, from, pv))) return v;
+    if (d2 == 0.0f || edgeOk(map, from, pv, true, nullptr, cellSegments(map, from, pv)))
+      entries_.push_back({std::sqrt(d2), v});
   }
-  return kNoVertex;
+}
+
+bool Hap::globalPathTo(const MapView& map, VertexId target) {
+  global_path_.clear();
+  entryVertices(map, tree_.pos(tree_.root()));
+  if (entries_.empty()) return false;
+  graph_.shortestFromMany(entries_, dist_, prev_);
+  if (!std::isfinite(dist_[target])) return false;
+  for (VertexId v = target; v != kNoVertex; v = prev_[v]) global_path_.push_back(v);
+  std::reverse(global_path_.begin(), global_path_.end());
+  return true;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -588,10 +605,7 @@ bool Hap::subgoalValid(const MapView& map) {
       if (subgoal_.id >= graph_.vertexCount()) return false;
       const GraphVertex& gv = graph_.vertex(subgoal_.id);
       if (!(gv.flags & HistoryGraph::kFrontier)) return false;
-      const VertexId s = startVertex(map, tree_.pos(tree_.root()));
-      if (s == kNoVertex) return false;
-      global_path_ = graph_.shortestPath(s, subgoal_.id);
-      return !global_path_.empty();
+      return globalPathTo(map, subgoal_.id);
     }
   }
   return false;
@@ -601,6 +615,7 @@ void Hap::chooseSubgoal(const MapView& map, const Pose2& pose, const Eigen::Vect
                         Plan& plan) {
   (void)pose;
   const SubgoalKind old_kind = subgoal_.kind;
+  const NodeRef old_node = subgoal_node_;
   subgoal_ = {};
   subgoal_node_ = {};
   global_path_.clear();
@@ -623,6 +638,12 @@ void Hap::chooseSubgoal(const MapView& map, const Pose2& pose, const Eigen::Vect
     std::size_t best = 0;
     for (std::size_t i = 1; i < costs_.size(); ++i)
       if (costs_[i] < costs_[best]) best = i;  // ties: the older candidate
+    // hysteresis: keep the previous local subgoal unless the best beats it by the margin
+    if (old_kind == SubgoalKind::local && tree_.alive(old_node)) {
+      for (std::size_t i = 0; i < ids_.size(); ++i)
+        if (ids_[i] == old_node.id && costs_[i] <= costs_[best] + params_.subgoal_switch_margin)
+          best = i;
+    }
     subgoal_ = {SubgoalKind::local, tree_.pos(ids_[best]), costs_[best], ids_[best]};
     subgoal_node_ = tree_.ref(ids_[best]);
   };
@@ -630,8 +651,9 @@ void Hap::chooseSubgoal(const MapView& map, const Pose2& pose, const Eigen::Vect
   // S_G: frontier vertices outside the window, reachable on the graph
   std::size_t global_all = 0;
   if (ids_.size() < static_cast<std::size_t>(params_.min_local_candidates)) {
-    const VertexId s = startVertex(map, tree_.pos(tree_.root()));
-    if (s != kNoVertex) graph_.shortestFrom(s, dist_, prev_);
+    entryVertices(map, tree_.pos(tree_.root()));
+    const bool joined = !entries_.empty();
+    if (joined) graph_.shortestFromMany(entries_, dist_, prev_);
     VertexId best = kNoVertex;
     double best_cost = std::numeric_limits<double>::infinity();
     for (VertexId v = 0; v < graph_.vertexCount(); ++v) {
@@ -640,7 +662,7 @@ void Hap::chooseSubgoal(const MapView& map, const Pose2& pose, const Eigen::Vect
       const Eigen::Vector2d p = gv.p.cast<double>();
       if (window_.contains(p)) continue;
       ++global_all;
-      if (s == kNoVertex || !std::isfinite(dist_[v]) || nearVisited(p)) continue;
+      if (!joined || !std::isfinite(dist_[v]) || nearVisited(p)) continue;
       const double c = cost_->global({(p - goal).norm(), gv.nabla_max, dist_[v]});
       if (c < best_cost) best_cost = c, best = v;  // ties: the lower id
     }
@@ -656,7 +678,9 @@ void Hap::chooseSubgoal(const MapView& map, const Pose2& pose, const Eigen::Vect
   }
   stats_.global_candidates = global_all;
 
-  if (subgoal_.kind != SubgoalKind::none) {
+  const bool same = subgoal_.kind == old_kind && subgoal_.kind == SubgoalKind::local &&
+                    subgoal_node_.id == old_node.id && subgoal_node_.gen == old_node.gen;
+  if (subgoal_.kind != SubgoalKind::none && !same) {
     plan.events.push_back(
         {PlanEventType::subgoal_chosen, subgoal_.kind, subgoal_.xy, subgoal_.cost});
     if (subgoal_.kind != old_kind)
@@ -739,8 +763,10 @@ void Hap::buildPath(const MapView& map, const Pose2& pose, Plan& plan) {
       pts_z_.push_back(graph_.vertex(v).z);
     }
   } else {
+    // the branch from the root: the robot-root leg is kept unless the shortcut proves the robot
+    // can skip it, so the unchecked first leg never grazes what the tree edges avoid
     tree_.branch(subgoal_node_.id, branch_);
-    for (std::size_t i = branch_.size() > 1 ? 1 : 0; i < branch_.size(); ++i) {
+    for (std::size_t i = 0; i < branch_.size(); ++i) {
       pts_.push_back(tree_.pos(branch_[i]));
       pts_z_.push_back(tree_.node(branch_[i]).z);
     }
@@ -821,7 +847,8 @@ void Hap::fillStats(Plan& plan) {
       (ids_.capacity() + branch_.capacity()) * sizeof(NodeId) +
       near_.capacity() * sizeof(std::pair<float, NodeId>) + terms_.capacity() * sizeof(LocalTerms) +
       costs_.capacity() * sizeof(double) + dist_.capacity() * sizeof(float) +
-      (prev_.capacity() + global_path_.capacity()) * sizeof(VertexId) +
+      (prev_.capacity() + global_path_.capacity() + verts_.capacity()) * sizeof(VertexId) +
+      entries_.capacity() * sizeof(std::pair<float, VertexId>) +
       pts_.capacity() * sizeof(Eigen::Vector2d) + pts_z_.capacity() * sizeof(double);
   stats_.bytes = stats_.tree_bytes + stats_.graph_bytes + stats_.hazard_bytes + stats_.other_bytes;
   plan.stats = stats_;

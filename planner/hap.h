@@ -160,7 +160,8 @@ class Hap {
   void addBranchToGraph(const MapView& map, NodeId leaf, Candidate& cand);
   void connectVertex(const MapView& map, VertexId v);
   void linkVertices(const MapView& map, VertexId a, VertexId b, bool tree_edge);
-  VertexId startVertex(const MapView& map, const Eigen::Vector2d& from);
+  void entryVertices(const MapView& map, const Eigen::Vector2d& from);
+  bool globalPathTo(const MapView& map, VertexId target);
   // decisions and paths
   bool nearVisited(const Eigen::Vector2d& p) const;
   void decide(const MapView& map, const Pose2& pose, const Eigen::Vector2d& goal, bool root_changed,
@@ -205,6 +206,8 @@ class Hap {
   std::vector<float> dist_;
   std::vector<VertexId> prev_;
   std::vector<VertexId> global_path_;
+  std::vector<std::pair<float, VertexId>> entries_;
+  std::vector<VertexId> verts_;
   std::vector<Eigen::Vector2d> pts_;
   std::vector<double> pts_z_;
 };

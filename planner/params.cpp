@@ -53,6 +53,7 @@ void HapParams::validate() const {
   closed("cost_w_length", cost_w_length, 0.0, 1e6);
   closed("cost_w_gradient", cost_w_gradient, 0.0, 1e6);
   closed("cost_lambda", cost_lambda, 0.0, 100.0);
+  closed("subgoal_switch_margin", subgoal_switch_margin, 0.0, 1e6);
   openLo("root_change_distance", root_change_distance, 0.0, 10.0);
   openLo("subgoal_tolerance", subgoal_tolerance, 0.0, 10.0);
   openLo("goal_tolerance", goal_tolerance, 0.0, 10.0);

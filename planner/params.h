@@ -108,6 +108,10 @@ struct HapParams {
 
   // --- decision making (Alg. 2) ---
   DecideOn decide_on = DecideOn::root_change;
+  /// Hysteresis (cost units, m for Cost^T) for a re-decision at a root change: the current local
+  /// subgoal is kept while it is still a candidate and costs at most this much more than the
+  /// best, [0, 1e6]. 0 = the paper's plain argmin (it can flip between near-equal candidates).
+  double subgoal_switch_margin = 1.0;
   /// Robot distance from the root (m) that triggers a root change ("IsRobotMove"), (0, 10].
   double root_change_distance = 0.5;
   /// Arrival radius for a subgoal (m), (0, 10].

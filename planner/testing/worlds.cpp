@@ -7,6 +7,22 @@ namespace hapsim::planner::testing {
 namespace {
 constexpr double kRes = 0.1;         // world cell size (m)
 constexpr float kWallHeight = 1.0f;  // m
+// every world is fenced by a wall this thick (m), wider than the ∇ circle, so the world's edge is
+// a known obstacle rather than an endless frontier
+constexpr double kBorder = 1.0;
+
+void fence(World& w) {
+  const int border = static_cast<int>(std::lround(kBorder / w.truth.resolution()));
+  for (int iy = 0; iy < w.truth.rows(); ++iy)
+    for (int ix = 0; ix < w.truth.cols(); ++ix) {
+      const bool edge = ix < border || iy < border || ix >= w.truth.cols() - border ||
+                        iy >= w.truth.rows() - border;
+      if (!edge) continue;
+      const float h = w.truth.height(ix, iy);
+      w.truth.set(ix, iy, (std::isnan(h) ? 0.0f : h) + kWallHeight);
+      w.blocked[static_cast<std::size_t>(iy) * w.truth.cols() + ix] = 1;
+    }
+}
 }  // namespace
 
 World::World(std::string n, int cols, int rows, double res)
@@ -36,6 +52,7 @@ World flatWorld() {
   World w("flat", 240, 120, kRes);
   w.start = {3.0, 6.0};
   w.goal = {21.0, 6.0};
+  fence(w);
   return w;
 }
 
@@ -47,6 +64,7 @@ World rampWorld() {
   });
   w.start = {3.0, 6.0};
   w.goal = {21.0, 6.0};
+  fence(w);
   return w;
 }
 
@@ -55,6 +73,7 @@ World wallWorld() {
   w.block({12.0, -1.0}, {12.3, 11.0}, kWallHeight);  // gap for y > 11 m
   w.start = {4.0, 5.0};
   w.goal = {20.0, 5.0};
+  fence(w);
   return w;
 }
 
@@ -63,6 +82,7 @@ World holeWorld() {
   w.block({9.0, 4.0}, {15.0, 10.0}, GridMap::kUnknown);
   w.start = {3.0, 7.0};
   w.goal = {21.0, 7.0};
+  fence(w);
   return w;
 }
 
@@ -72,8 +92,9 @@ World deadEndWorld() {
   w.block({6.0, 12.0}, {20.3, 12.3}, kWallHeight);
   w.block({6.0, 7.7}, {20.3, 8.0}, kWallHeight);
   w.block({20.0, 7.7}, {20.3, 12.3}, kWallHeight);
-  w.start = {8.0, 10.0};
+  w.start = {8.5, 10.0};
   w.goal = {26.0, 10.0};
+  fence(w);
   return w;
 }
 
@@ -93,6 +114,7 @@ World hillsWorld(double length) {
   }
   w.start = {6.0, 8.0};
   w.goal = {6.0 + length, 8.0};
+  fence(w);
   return w;
 }
 
