@@ -118,15 +118,19 @@ HeightGrid noiseGrid(double width, double length, double res, const Octave (&oct
   std::vector<ValueNoise> layers;
   SplitMix seeds{seed};
   for (size_t k = 0; k < N; ++k) layers.emplace_back(seeds.next());
-  std::vector<double> raw;
   const Axis ax = axis(width, res), ay = axis(length, res);
-  HeightGrid g = sampleGrid(ax, ay, [&](double x, double y) {
+  auto raw_height = [&](double x, double y) {
     double h = 0;
     for (size_t k = 0; k < N; ++k)
       h += octaves[k].amplitude * layers[k](x / octaves[k].wavelength, y / octaves[k].wavelength);
-    raw.push_back(h);
-    return 0.0;
-  });
+    return h;
+  };
+  std::vector<double> raw;
+  raw.reserve(static_cast<size_t>(ax.samples) * ay.samples);
+  for (int iy = 0; iy < ay.samples; ++iy)
+    for (int ix = 0; ix < ax.samples; ++ix)
+      raw.push_back(raw_height(ax.start + ix * ax.spacing, ay.start + iy * ay.spacing));
+  HeightGrid g = sampleGrid(ax, ay, [](double, double) { return 0.0; });
   const auto [lo, hi] = std::minmax_element(raw.begin(), raw.end());
   const double scale = (zmax - zmin) / (*hi - *lo);
   for (size_t i = 0; i < raw.size(); ++i)

@@ -66,9 +66,9 @@ Mat4 toEigen(const aiMatrix4x4& m) {
 }
 
 // maps Y-up coordinates to Z-up: (x, y, z) -> (x, -z, y)
-Mat4 yUpToZUp() {
-  Mat4 m = Mat4::Identity();
-  m.block<3, 3>(0, 0) << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+Eigen::Matrix3d yUpToZUp() {
+  Eigen::Matrix3d m;
+  m << 1, 0, 0, 0, 0, -1, 0, 1, 0;
   return m;
 }
 
@@ -290,14 +290,12 @@ Terrain loadTerrain(const std::string& path, const TerrainLoadOptions& opt) {
 
   // file coordinates -> hapsim's frame: axis, then scale, then offset
   const bool y_up = opt.up_axis == UpAxis::kAuto ? formatIsYUp(ext) : opt.up_axis == UpAxis::kY;
+  const Eigen::Matrix3d axes = y_up ? yUpToZUp() : Eigen::Matrix3d::Identity();
   Mat4 base = Mat4::Identity();
-  if (y_up) base = yUpToZUp();
-  base.block<3, 3>(0, 0) *= opt.scale;
+  base.block<3, 3>(0, 0) = opt.scale * axes;
   base.block<3, 1>(0, 3) = opt.offset;
 
-  SceneCollector collect(
-      *scene, path,
-      y_up ? Eigen::Matrix3d(yUpToZUp().block<3, 3>(0, 0)) : Eigen::Matrix3d::Identity());
+  SceneCollector collect(*scene, path, axes);
   collect.walk(*scene->mRootNode, base);
 
   Terrain t;
@@ -306,9 +304,7 @@ Terrain loadTerrain(const std::string& path, const TerrainLoadOptions& opt) {
   t.obstacles = std::move(collect.obstacles);
   t.dropped_degenerate = collect.dropped_degenerate;
   if (collect.faces_seen == 0) fail(path, "no triangles (empty mesh); expected a terrain surface");
-  const long triangles_left =
-      static_cast<long>(t.ground.triangles.size()) + static_cast<long>(t.obstacles.size());
-  if (triangles_left == 0 && collect.dropped_degenerate > 0)
+  if (t.ground.triangles.empty() && t.obstacles.empty() && collect.dropped_degenerate > 0)
     fail(path, "all " + std::to_string(collect.dropped_degenerate) +
                    " triangles are degenerate (zero area); expected a surface");
   if (t.ground.triangles.empty())
@@ -511,8 +507,10 @@ void writeTerrain(const Terrain& terrain, const std::string& path) {
 
   // file frame: glTF and COLLADA (assimp writes Y_UP) are Y up, the rest Z up
   const bool y_up = formatIsYUp(ext);
-  const Mat4 to_file = y_up ? Mat4(yUpToZUp().inverse()) : Mat4::Identity();
-  const Eigen::Matrix3d axes = to_file.block<3, 3>(0, 0);
+  const Eigen::Matrix3d axes =
+      y_up ? Eigen::Matrix3d(yUpToZUp().transpose()) : Eigen::Matrix3d::Identity();
+  Mat4 to_file = Mat4::Identity();
+  to_file.block<3, 3>(0, 0) = axes;
 
   aiScene scene;  // its destructor frees everything below
   scene.mNumMaterials = 1;
