@@ -112,6 +112,44 @@ TEST(TerrainShape, HeightfieldAgreesWithMeshOnVerticalRays) {
   mesh.removeFrom(b.world);
 }
 
+TEST(TerrainShape, HeightfieldAgreesWithMeshOnObliqueRays) {
+  // LiDAR-like rays: 0.5 m above the ground, 1–30 deg down, 30 m long, any heading
+  const Terrain t = gen("hills");
+  TerrainCollision hf(t);
+  TerrainCollisionOptions mesh_opt;
+  mesh_opt.force_mesh = true;
+  TerrainCollision mesh(t, mesh_opt);
+  BulletWorld a, b;
+  hf.addTo(a.world);
+  mesh.addTo(b.world);
+  Points p;
+  int hits = 0, disagree = 0;
+  double worst = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const double x = -14 + 28 * p.next(), y = -14 + 28 * p.next();
+    const double yaw = 2 * M_PI * p.next(), down = 0.02 + 0.5 * p.next(), len = 30;
+    const btVector3 from(x, y, groundHeight(t, x, y) + 0.5);
+    const btVector3 to = from + len * btVector3(std::cos(down) * std::cos(yaw),
+                                                std::cos(down) * std::sin(yaw), -std::sin(down));
+    btCollisionWorld::ClosestRayResultCallback ra(from, to), rb(from, to);
+    a.world.rayTest(from, to, ra);
+    b.world.rayTest(from, to, rb);
+    if (ra.hasHit() != rb.hasHit()) {
+      ++disagree;
+      continue;
+    }
+    if (!ra.hasHit()) continue;
+    ++hits;
+    worst =
+        std::max(worst, static_cast<double>((ra.m_hitPointWorld - rb.m_hitPointWorld).length()));
+  }
+  EXPECT_EQ(disagree, 0);
+  EXPECT_GT(hits, 1500);
+  EXPECT_LT(worst, 1e-3);
+  hf.removeFrom(a.world);
+  mesh.removeFrom(b.world);
+}
+
 TEST(TerrainShape, GroundHeightOnAMeshMatchesRays) {
   Terrain t = gen("hills", 0.5);
   t.grid.reset();  // take the triangle path
