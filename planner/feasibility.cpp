@@ -18,25 +18,11 @@ int metaSegmentsFor(double length, const HapParams& p) {
 }
 
 namespace {
-EdgeCheck checkLine(const MapView& map, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                    const HapParams& p, int n_ref, int n) {
+
+// judges one sampled line: ℓ_i per meta-segment, Σℓ rescaled to the reference count n_ref
+EdgeCheck judgeLine(const double* h, int n, int n_ref, double length, const HapParams& p) {
   EdgeCheck out;
   out.segments = n;
-  if (!map.contains(a) || !map.contains(b)) {
-    out.result = EdgeResult::outside;
-    return out;
-  }
-  const double length = (b - a).norm();
-
-  double stack_h[kStackSamples + 1];
-  std::vector<double> heap_h;
-  double* h = stack_h;
-  if (n > kStackSamples) {
-    heap_h.resize(static_cast<std::size_t>(n) + 1);
-    h = heap_h.data();
-  }
-  map.sampleSegment(a, b, n, h);
-
   const double dl = length / n;
   double sum = 0.0, climb = 0.0;
   for (int i = 0; i < n; ++i) {
@@ -61,6 +47,7 @@ EdgeCheck checkLine(const MapView& map, const Eigen::Vector2d& a, const Eigen::V
     out.result = EdgeResult::too_bumpy;
   return out;
 }
+
 }  // namespace
 
 EdgeCheck checkEdge(const MapView& map, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
@@ -68,27 +55,58 @@ EdgeCheck checkEdge(const MapView& map, const Eigen::Vector2d& a, const Eigen::V
   const double length = (b - a).norm();
   const int n_ref = metaSegmentsFor(length, p);
   const int n = std::max(n_ref, min_segments);
-  if (length < kMinEdgeLength) {
-    EdgeCheck out;
-    out.segments = n;
-    if (!map.contains(a)) out.result = EdgeResult::outside;
+  EdgeCheck out;
+  out.segments = n;
+  if (!map.contains(a) || !map.contains(b)) {
+    out.result = EdgeResult::outside;
     return out;
   }
-  EdgeCheck centre = checkLine(map, a, b, p, n_ref, n);
-  if (!centre.ok() || p.footprint_half_width <= 0.0) return centre;
+  if (length < kMinEdgeLength) return out;
+
+  // heights of the centre line, then (with a footprint) the left and right lines
+  const bool strip = p.footprint_half_width > 0.0;
+  const std::size_t stride = static_cast<std::size_t>(n) + 1;
+  double stack_h[3 * (kStackSamples + 1)];
+  std::vector<double> heap_h;
+  double* h = stack_h;
+  if (n > kStackSamples) {
+    heap_h.resize(3 * stride);
+    h = heap_h.data();
+  }
+  map.sampleSegment(a, b, n, h);
+  out = judgeLine(h, n, n_ref, length, p);
+  if (!out.ok() || !strip) return out;
+
   const Eigen::Vector2d d = (b - a) / length;
   const Eigen::Vector2d off = p.footprint_half_width * Eigen::Vector2d(-d.y(), d.x());
-  for (const double side : {1.0, -1.0}) {
-    const EdgeCheck edge = checkLine(map, a + side * off, b + side * off, p, n_ref, n);
-    if (!edge.ok()) {
-      EdgeCheck out = edge;
-      out.mean_slope = centre.mean_slope;
+  const double w = p.footprint_half_width;
+  for (int side = 0; side < 2; ++side) {
+    const Eigen::Vector2d o = side == 0 ? off : Eigen::Vector2d(-off);
+    if (!map.contains(a + o) || !map.contains(b + o)) {
+      out.result = EdgeResult::outside;
       return out;
     }
-    centre.max_slope = std::max(centre.max_slope, edge.max_slope);
-    centre.slope_sum = std::max(centre.slope_sum, edge.slope_sum);
+    double* hs = h + (side + 1) * stride;
+    map.sampleSegment(a + o, b + o, n, hs);
+    const EdgeCheck line = judgeLine(hs, n, n_ref, length, p);
+    if (!line.ok()) {
+      EdgeCheck fail = line;
+      fail.mean_slope = out.mean_slope;
+      return fail;
+    }
+    out.max_slope = std::max(out.max_slope, line.max_slope);
+    out.slope_sum = std::max(out.slope_sum, line.slope_sum);
+    // across the strip: a wall parallel to the edge shows up only here
+    for (int i = 0; i <= n; ++i) {
+      const double cross = std::fabs(hs[i] - h[i]) / w;
+      out.max_slope = std::max(out.max_slope, cross);
+      if (cross > p.slope_max) {
+        out.result = EdgeResult::too_steep;
+        return out;
+      }
+    }
   }
-  return centre;
+  return out;
 }
 
 double knownFraction(const MapView& map, const Eigen::Vector2d& c, double r) {

@@ -36,8 +36,9 @@ int metaSegmentsFor(double length, const HapParams& p);
 /// Σℓ is rescaled by metaSegmentsFor(L) / n so β keeps its meaning when more samples are taken
 /// (graph edges pass min_segments = one per cell). Unknown samples fail when
 /// unknown_is_infeasible; with it off they are skipped (the segment is not judged). With
-/// footprint_half_width > 0 the two parallel lines at ±half width must pass too; the first
-/// failing line decides the result, mean_slope comes from the centre line.
+/// footprint_half_width > 0 the two parallel lines at ±half width must pass too, and so must
+/// the cross slope |h_side - h_centre| / half width at every station (a wall parallel to the
+/// edge only shows across); the first failure decides, mean_slope is the centre line's.
 EdgeCheck checkEdge(const MapView& map, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                     const HapParams& p, int min_segments = 0);
 

@@ -53,6 +53,13 @@ inline int sectorCount(std::uint8_t mask) {
   return n;
 }
 
+/// Records a failed connection in `sector` (0..7, negative = none) of the saturated vector and
+/// returns true when at least `saturation_sectors` distinct sectors are set (Eq. 5).
+inline bool recordFailure(std::uint8_t& mask, int sector, int saturation_sectors) {
+  if (sector >= 0 && sector < 8) mask = static_cast<std::uint8_t>(mask | (1u << sector));
+  return sectorCount(mask) >= saturation_sectors;
+}
+
 /// Shortest distance (m) from point p to segment ab.
 inline double pointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
                                    const Eigen::Vector2d& b) {

@@ -267,8 +267,7 @@ void Hap::markFailure(NodeId n, const Eigen::Vector2d& toward, Plan& plan) {
   const int k = sectorIndex(std::atan2(dir.y(), dir.x()), params_.sector_rule);
   if (k < 0) return;
   TreeNode& node = tree_.mutableNode(n);
-  node.sectors = static_cast<std::uint8_t>(node.sectors | (1u << k));
-  if (sectorCount(node.sectors) < params_.saturation_sectors) return;
+  if (!recordFailure(node.sectors, k, params_.saturation_sectors)) return;
   const NodeId root = tree_.root();
   if (n == root) return;  // the robot's own node never becomes a hazard
   if (params_.saturate_leaves_only && !tree_.isLeaf(n)) return;

@@ -1,0 +1,86 @@
+// Pure pursuit follower: limits, slowing for slope, curvature and the path end, turning in place.
+#include "planner/follower.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tests/planner/test_maps.h"
+
+namespace hapsim::planner {
+namespace {
+
+std::vector<Eigen::Vector3d> straight(double length) {
+  return {{0.0, 0.0, 0.0}, {length, 0.0, 0.0}};
+}
+
+// drives a unicycle along `path` for `seconds`, returns the speeds seen
+std::vector<double> drive(Follower& f, const std::vector<Eigen::Vector3d>& path, Pose2& pose,
+                          double seconds, const MapView* map = nullptr, double dt = 0.02) {
+  std::vector<double> speeds;
+  double v = 0.0;
+  for (int i = 0; i < static_cast<int>(seconds / dt); ++i) {
+    const Command c = f.command(path, pose, v, dt, map);
+    EXPECT_LE(c.v - v, f.params().max_accel * dt + 1e-9);
+    EXPECT_LE(v - c.v, f.params().max_decel * dt + 1e-9);
+    EXPECT_LE(std::fabs(c.omega), f.params().max_yaw_rate + 1e-12);
+    v = c.v;
+    pose.yaw += c.omega * dt;
+    pose.xy += v * dt * Eigen::Vector2d(std::cos(pose.yaw), std::sin(pose.yaw));
+    speeds.push_back(v);
+  }
+  return speeds;
+}
+
+TEST(Follower, AcceleratesWithinLimitsAndStopsAtTheEnd) {
+  Follower f(FollowerParams{});
+  Pose2 pose;
+  const std::vector<double> v = drive(f, straight(10.0), pose, 20.0);
+  double vmax = 0.0;
+  for (double s : v) vmax = std::max(vmax, s);
+  EXPECT_NEAR(vmax, f.params().max_speed, 1e-9);
+  EXPECT_NEAR(pose.xy.x(), 10.0, 0.15);
+  EXPECT_NEAR(pose.xy.y(), 0.0, 1e-6);
+  EXPECT_EQ(v.back(), 0.0);
+}
+
+TEST(Follower, SlowsOnASlope) {
+  const double s = std::tan(15.0 * kPi / 180.0);
+  test::FunctionMap ramp(200, 100, 0.1, {-1.0, -5.0},
+                         [s](const Eigen::Vector2d& p) { return s * p.x(); });
+  const GridMap flat = test::flatGrid(200, 100, 0.1, {-1.0, -5.0});
+  Follower a(FollowerParams{}), b(FollowerParams{});
+  Pose2 pa, pb;
+  const std::vector<double> on_ramp = drive(a, straight(15.0), pa, 6.0, &ramp);
+  const std::vector<double> on_flat = drive(b, straight(15.0), pb, 6.0, &flat);
+  EXPECT_NEAR(on_flat.back(), 1.0, 1e-9);
+  // 15° of a 20° full-slow slope: 1 - 0.6 * 0.736 = 0.56 of cruise
+  EXPECT_LT(on_ramp.back(), 0.7);
+  EXPECT_GT(on_ramp.back(), 0.4);
+}
+
+TEST(Follower, SlowsInCurvesAndTurnsInPlaceForAPathBehind) {
+  Follower f(FollowerParams{});
+  // a circle of radius 1 m: v <= sqrt(a_lat r) = 0.77 (and <= yaw_rate r = 1)
+  std::vector<Eigen::Vector3d> circle;
+  for (int i = 0; i <= 80; ++i) {
+    const double t = i * 2.0 * kPi / 80.0;
+    circle.push_back({std::sin(t), 1.0 - std::cos(t), 0.0});
+  }
+  Pose2 pose;
+  const std::vector<double> v = drive(f, circle, pose, 5.0);
+  double vmax = 0.0;
+  for (double s : v) vmax = std::max(vmax, s);
+  EXPECT_LT(vmax, 0.85);
+  EXPECT_GT(vmax, 0.5);
+  Follower g(FollowerParams{});
+  Pose2 facing_away{{0.0, 0.0}, kPi};
+  const Command c = g.command(straight(5.0), facing_away, 0.0, 0.02);
+  EXPECT_EQ(c.v, 0.0);
+  EXPECT_GT(std::fabs(c.omega), 0.0);
+  Follower h(FollowerParams{});
+  EXPECT_EQ(h.command({}, pose, 0.5, 0.1).v, 0.4);  // empty path: brake at max_decel
+}
+
+}  // namespace
+}  // namespace hapsim::planner

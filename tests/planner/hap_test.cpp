@@ -1,0 +1,330 @@
+// The planner on hand-made GridMaps: parameters, window prune vs Full Tree, re-rooting,
+// saturation and hazards, candidates, goal handling, determinism, memory accounting, DrawList.
+#include "planner/hap.h"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "planner/draw_list.h"
+#include "tests/planner/test_maps.h"
+
+namespace hapsim::planner {
+namespace {
+
+HapParams smallWindow(Mode mode = Mode::hap) {
+  HapParams p;
+  p.mode = mode;
+  p.window_size = 8.0;
+  return p;
+}
+
+// a known flat 40 x 20 m map at 0.1 m, lower-left at the origin
+GridMap flat() { return test::flatGrid(400, 200, 0.1, {0.0, 0.0}); }
+
+Plan tickN(Hap& hap, const MapView& map, const Pose2& pose, const Eigen::Vector2d& goal, int n,
+           Rng& rng) {
+  Plan plan;
+  for (int i = 0; i < n; ++i) plan = hap.tick(map, pose, goal, Budget{}, rng);
+  return plan;
+}
+
+TEST(HapParams, ValidateNamesFieldValueAndRange) {
+  HapParams p;
+  EXPECT_NO_THROW(p.validate());
+  p.step = -1.0;
+  try {
+    p.validate();
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "step = -1: expected a value in (0, 10]");
+  }
+  HapParams q;
+  q.saturation_sectors = 9;
+  EXPECT_THROW(q.validate(), std::invalid_argument);
+  HapParams r;
+  r.min_node_distance = r.step * 2.0;
+  EXPECT_THROW(Hap{r}, std::invalid_argument);
+  HapParams nan;
+  nan.frontier_known_max = std::nan("");
+  EXPECT_THROW(nan.validate(), std::invalid_argument);
+  HapParams inf_beta;
+  inf_beta.slope_sum_max = std::numeric_limits<double>::infinity();  // β off is allowed
+  EXPECT_NO_THROW(inf_beta.validate());
+  FollowerParams f;
+  f.max_accel = 0.0;
+  EXPECT_THROW(f.validate(), std::invalid_argument);
+}
+
+TEST(Hap, PruneKeepsEverythingInsideTheWindow) {
+  const GridMap map = flat();
+  Hap hap(smallWindow());
+  Rng rng(1);
+  const Eigen::Vector2d goal(38.0, 10.0);
+  tickN(hap, map, {{10.0, 10.0}, 0.0}, goal, 30, rng);
+  const std::size_t before = hap.tree().size();
+  EXPECT_GT(before, 200u);
+  // drive 5 m east in 0.25 m steps; after each tick every node lies in the window
+  // drive 5 m east in 0.25 m steps. A root change prunes: then every node lies in the window;
+  // between root changes the window may run up to root_change_distance ahead of the last prune
+  int prunes = 0;
+  for (int i = 1; i <= 20; ++i) {
+    const Pose2 pose{{10.0 + 0.25 * i, 10.0}, 0.0};
+    const Plan plan = hap.tick(map, pose, goal, Budget{}, rng);
+    bool rerooted = false;
+    for (const PlanEvent& e : plan.events)
+      rerooted = rerooted || e.type == PlanEventType::root_changed;
+    prunes += rerooted;
+    const double slack = rerooted ? 0.0 : 2.0 * hap.params().root_change_distance;
+    const Box2 w = windowAround(pose.xy, 8.0 + slack);
+    for (NodeId v = 0; v < hap.tree().idBound(); ++v)
+      if (hap.tree().alive(v)) {
+        ASSERT_TRUE(w.contains(hap.tree().pos(v))) << "tick " << i;
+      }
+    ASSERT_EQ(hap.checkInvariants(), "") << "tick " << i;
+    EXPECT_EQ(plan.stats.tree_nodes, hap.tree().size());
+  }
+  EXPECT_GT(hap.stats().tree_nodes_pruned, 100u);
+  EXPECT_GE(prunes, 6);
+  // the root follows the robot
+  EXPECT_LT((hap.tree().pos(hap.tree().root()) - Eigen::Vector2d(15.0, 10.0)).norm(), 0.6);
+}
+
+TEST(Hap, FullTreeKeepsNodesOutsideTheWindow) {
+  const GridMap map = flat();
+  Hap hap(smallWindow(Mode::full_tree));
+  Rng rng(1);
+  const Eigen::Vector2d goal(38.0, 10.0);
+  tickN(hap, map, {{10.0, 10.0}, 0.0}, goal, 30, rng);
+  for (int i = 1; i <= 20; ++i) hap.tick(map, {{10.0 + 0.25 * i, 10.0}, 0.0}, goal, Budget{}, rng);
+  std::size_t outside = 0;
+  const Box2 w = windowAround({15.0, 10.0}, 8.0);
+  for (NodeId v = 0; v < hap.tree().idBound(); ++v)
+    if (hap.tree().alive(v) && !w.contains(hap.tree().pos(v))) ++outside;
+  EXPECT_GT(outside, 100u);
+  EXPECT_EQ(hap.stats().tree_nodes_pruned, 0u);
+  EXPECT_EQ(hap.checkInvariants(), "");
+}
+
+TEST(Hap, RerootingKeepsCostsConsistent) {
+  const GridMap map = flat();
+  Hap hap(smallWindow());
+  Rng rng(5);
+  const Eigen::Vector2d goal(30.0, 10.0);
+  tickN(hap, map, {{10.0, 10.0}, 0.0}, goal, 20, rng);
+  int root_changes = 0;
+  for (int i = 1; i <= 30; ++i) {
+    const Plan plan = hap.tick(map, {{10.0 + 0.2 * i, 10.0 + 0.1 * i}, 0.3}, goal, Budget{}, rng);
+    for (const PlanEvent& e : plan.events) root_changes += e.type == PlanEventType::root_changed;
+    ASSERT_EQ(hap.checkInvariants(), "");  // includes cost = parent cost + edge, acyclic
+    const TreeNode& r = hap.tree().node(hap.tree().root());
+    ASSERT_EQ(r.cost, 0.0f);
+  }
+  EXPECT_GE(root_changes, 8);
+}
+
+// a 1 m wall at x in [12, 12.3) across the whole map, robot just west of it
+GridMap wallMap() {
+  GridMap map = flat();
+  for (int iy = 0; iy < map.rows(); ++iy)
+    for (int ix = 120; ix < 123; ++ix) map.set(ix, iy, 1.0f);
+  return map;
+}
+
+TEST(Hap, NodesNextToAWallSaturateIntoPersistentBubbles) {
+  const GridMap map = wallMap();
+  Hap hap(smallWindow());
+  Rng rng(2);
+  const Eigen::Vector2d goal(20.0, 10.0);
+  int marked = 0;
+  for (int i = 0; i < 60; ++i) {
+    const Plan plan = hap.tick(map, {{10.0, 10.0}, 0.0}, goal, Budget{}, rng);
+    for (const PlanEvent& e : plan.events) marked += e.type == PlanEventType::hazard_marked;
+  }
+  ASSERT_GT(hap.hazards().size(), 3u);
+  EXPECT_EQ(static_cast<std::size_t>(marked), hap.hazards().size());
+  for (const Hazard& h : hap.hazards().all()) {
+    EXPECT_GT(h.p.x(), 10.5f);  // on the wall side of the robot
+    EXPECT_LT(h.p.x(), 12.05f);
+    EXPECT_FLOAT_EQ(h.radius, 0.5f);
+  }
+  EXPECT_EQ(hap.checkInvariants(), "");  // no node inside a bubble, no edge through one
+  for (NodeId v = 0; v < hap.tree().idBound(); ++v)
+    if (hap.tree().alive(v)) {
+      EXPECT_LT(hap.tree().pos(v).x(), 12.0);  // nothing crossed it
+    }
+  // bubbles outlive the window: drive away west and they are still there
+  const std::size_t n = hap.hazards().size();
+  for (int i = 1; i <= 40; ++i) hap.tick(map, {{10.0 - 0.25 * i, 10.0}, kPi}, goal, Budget{}, rng);
+  EXPECT_GE(hap.hazards().size(), n);
+}
+
+TEST(Hap, SoftHazardsPenaliseInsteadOfForbidding) {
+  const GridMap map = wallMap();
+  HapParams p = smallWindow();
+  p.hazard_mode = HazardMode::soft;
+  p.saturate_leaves_only = true;
+  Hap hap(p);
+  Rng rng(2);
+  for (int i = 0; i < 60; ++i) hap.tick(map, {{10.0, 10.0}, 0.0}, {20.0, 10.0}, Budget{}, rng);
+  ASSERT_GT(hap.hazards().size(), 0u);
+  int penalised = 0;
+  for (NodeId v = 0; v < hap.tree().idBound(); ++v)
+    if (hap.tree().alive(v) && hap.tree().node(v).penalty > 1.0f) ++penalised;
+  EXPECT_GT(penalised, 0);
+  EXPECT_EQ(hap.checkInvariants(), "");
+}
+
+TEST(Hap, CandidatesAreLeavesAtTheKnownBoundary) {
+  // known only within 3 m of (10, 10)
+  GridMap map(400, 200, 0.1, {0.0, 0.0});
+  map.fill([](const Eigen::Vector2d& c) {
+    return (c - Eigen::Vector2d(10.0, 10.0)).norm() < 3.0 ? 0.0 : GridMap::kUnknown;
+  });
+  const HapParams p = smallWindow();
+  Hap hap(p);
+  Rng rng(4);
+  tickN(hap, map, {{10.0, 10.0}, 0.0}, {30.0, 10.0}, 20, rng);
+  // decisions are taken at root changes (Alg. 2): move 0.6 m so the grown tree is judged
+  const Plan plan = hap.tick(map, {{10.6, 10.0}, 0.0}, {30.0, 10.0}, Budget{}, rng);
+  ASSERT_GT(hap.candidates().size(), 5u);
+  for (const Candidate& c : hap.candidates()) {
+    ASSERT_TRUE(hap.tree().alive(c.node));
+    EXPECT_TRUE(hap.tree().isLeaf(c.node.id));
+    const Eigen::Vector2d q = hap.tree().pos(c.node.id);
+    EXPECT_LE(knownFraction(map, q, p.frontier_radius), p.frontier_known_max);
+    EXPECT_GT((q - Eigen::Vector2d(10.0, 10.0)).norm(), 1.5);  // near the boundary
+    EXPECT_LE(c.nabla_max, p.frontier_known_max);
+    ASSERT_NE(c.vertex, kNoVertex);  // V_F joined the graph with its branch
+    EXPECT_TRUE(hap.graph().vertex(c.vertex).flags & HistoryGraph::kFrontier);
+  }
+  EXPECT_EQ(plan.status, PlanStatus::navigating);
+  EXPECT_EQ(plan.subgoal.kind, SubgoalKind::local);
+  EXPECT_FALSE(plan.global);
+  // the local subgoal is the argmin of Cost^T: Dist dominates, so it is on the goal side
+  EXPECT_GT(plan.subgoal.xy.x(), 11.5);
+  ASSERT_GE(plan.path.size(), 2u);
+  EXPECT_NEAR(plan.path.front().x(), 10.6, 1e-9);
+  EXPECT_NEAR((plan.path.back().head<2>() - plan.subgoal.xy).norm(), 0.0, 1e-6);
+  EXPECT_GT(hap.graph().vertexCount(), 2u);
+}
+
+TEST(Hap, HeadsForTheGoalWhenTheTreeReachesIt) {
+  const GridMap map = flat();
+  Hap hap(smallWindow());
+  Rng rng(9);
+  const Eigen::Vector2d goal(12.0, 11.0);  // inside the window
+  const Plan plan = tickN(hap, map, {{10.0, 10.0}, 0.0}, goal, 15, rng);
+  EXPECT_EQ(plan.status, PlanStatus::navigating);
+  EXPECT_EQ(plan.subgoal.kind, SubgoalKind::goal);
+  ASSERT_GE(plan.path.size(), 2u);
+  EXPECT_NEAR((plan.path.back().head<2>() - goal).norm(), 0.0, 1e-9);
+  // on a flat open map the shortcut makes it one straight leg
+  EXPECT_EQ(plan.path.size(), 2u);
+  const Plan at_goal = hap.tick(map, {goal, 0.0}, goal, Budget{}, rng);
+  EXPECT_EQ(at_goal.status, PlanStatus::reached);
+  EXPECT_TRUE(at_goal.path.empty());
+}
+
+TEST(Hap, GoalInsideABubbleIsUnreachable) {
+  const GridMap map = wallMap();
+  Hap hap(smallWindow());
+  Rng rng(2);
+  for (int i = 0; i < 60; ++i) hap.tick(map, {{10.0, 10.0}, 0.0}, {20.0, 10.0}, Budget{}, rng);
+  ASSERT_GT(hap.hazards().size(), 0u);
+  const Eigen::Vector2d in_bubble = hap.hazards().all().front().p.cast<double>();
+  const Plan plan = hap.tick(map, {{10.0, 10.0}, 0.0}, in_bubble, Budget{}, rng);
+  EXPECT_EQ(plan.status, PlanStatus::unreachable);
+}
+
+TEST(Hap, NothingToExploreEndsUnreachable) {
+  // a fully known 6 x 6 m pen (walls all round), goal outside it
+  GridMap map = test::flatGrid(200, 200, 0.1, {0.0, 0.0}, 1.0f);
+  for (int iy = 70; iy < 130; ++iy)
+    for (int ix = 70; ix < 130; ++ix) map.set(ix, iy, 0.0f);
+  HapParams p = smallWindow();
+  p.no_frontier_patience = 20;
+  Hap hap(p);
+  Rng rng(3);
+  PlanStatus last = PlanStatus::navigating;
+  for (int i = 0; i < 80 && last != PlanStatus::unreachable; ++i)
+    last = hap.tick(map, {{10.0, 10.0}, 0.0}, {18.0, 18.0}, Budget{}, rng).status;
+  EXPECT_EQ(last, PlanStatus::unreachable);
+}
+
+TEST(Hap, DeterministicForASeed) {
+  GridMap map(400, 200, 0.1, {0.0, 0.0});
+  map.fill([](const Eigen::Vector2d& c) {
+    return (c - Eigen::Vector2d(10.0, 10.0)).norm() < 4.0 ? 0.05 * std::sin(c.x() * 2.0)
+                                                          : GridMap::kUnknown;
+  });
+  auto run = [&](std::uint64_t seed) {
+    Hap hap(smallWindow());
+    Rng rng(seed);
+    Plan plan;
+    for (int i = 0; i < 25; ++i)
+      plan = hap.tick(map, {{10.0 + 0.05 * i, 10.0}, 0.0}, {30.0, 12.0}, Budget{}, rng);
+    return plan;
+  };
+  const Plan a = run(11), b = run(11), c = run(12);
+  EXPECT_EQ(a.stats.tree_nodes_created, b.stats.tree_nodes_created);
+  EXPECT_EQ(a.stats.bytes, b.stats.bytes);
+  ASSERT_EQ(a.path.size(), b.path.size());
+  for (std::size_t i = 0; i < a.path.size(); ++i) EXPECT_EQ(a.path[i], b.path[i]);
+  EXPECT_TRUE(a.stats.tree_nodes_created != c.stats.tree_nodes_created || a.path != c.path);
+}
+
+TEST(Hap, MemoryAccountingAddsUp) {
+  const GridMap map = flat();
+  Hap hap(smallWindow());
+  Rng rng(1);
+  const Plan plan = tickN(hap, map, {{10.0, 10.0}, 0.0}, {30.0, 10.0}, 30, rng);
+  const PlanStats& s = plan.stats;
+  EXPECT_EQ(s.bytes, s.tree_bytes + s.graph_bytes + s.hazard_bytes + s.other_bytes);
+  EXPECT_EQ(hap.bytes(), s.bytes);
+  EXPECT_GE(s.tree_bytes, s.tree_nodes * sizeof(TreeNode));
+  EXPECT_GE(s.graph_bytes,
+            s.graph_vertices * sizeof(GraphVertex) + s.graph_edges * sizeof(GraphEdge));
+  EXPECT_EQ(s.tree_nodes_created, hap.tree().created());
+  EXPECT_GT(s.iterations, 0);
+}
+
+TEST(DrawList, BuildersCoverEveryLayer) {
+  const GridMap map = wallMap();
+  Hap hap(smallWindow());
+  Rng rng(2);
+  Plan plan;
+  for (int i = 0; i < 40; ++i)
+    plan = hap.tick(map, {{10.0, 10.0}, 0.0}, {10.5, 12.5}, Budget{}, rng);
+  DrawList dl;
+  drawPlanner(hap, plan, dl);
+  auto has = [&](const std::string& layer) {
+    for (const auto& l : dl.lines)
+      if (l.layer == layer && !l.points.empty()) return true;
+    for (const auto& l : dl.polylines)
+      if (l.layer == layer && !l.points.empty()) return true;
+    for (const auto& l : dl.points)
+      if (l.layer == layer && !l.points.empty()) return true;
+    for (const auto& d : dl.discs)
+      if (d.layer == layer) return true;
+    return false;
+  };
+  EXPECT_TRUE(has("tree"));
+  EXPECT_TRUE(has("graph"));
+  EXPECT_TRUE(has("hazards"));
+  EXPECT_TRUE(has("window"));
+  EXPECT_TRUE(has("subgoal"));
+  EXPECT_TRUE(has("path"));
+  std::size_t tree_segments = 0;
+  for (const auto& l : dl.lines)
+    if (l.layer == "tree") tree_segments += l.points.size() / 2;
+  EXPECT_EQ(tree_segments, hap.tree().size() - 1);
+  DrawList copy;
+  copy.append(dl);
+  EXPECT_EQ(copy.discs.size(), dl.discs.size());
+  copy.clear();
+  EXPECT_TRUE(copy.empty());
+}
+
+}  // namespace
+}  // namespace hapsim::planner

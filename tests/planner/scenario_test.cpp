@@ -1,0 +1,127 @@
+// Closed-loop scenarios on hand-made worlds (no engine): a kinematic robot follows the plans and
+// the map reveals cells within the sensor radius. Each scenario must succeed for 20 fixed seeds.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "planner/testing/worlds.h"
+
+namespace hapsim::planner {
+namespace {
+
+using testing::LoopConfig;
+using testing::LoopResult;
+using testing::World;
+
+constexpr int kSeeds = 20;
+
+LoopConfig config() {
+  LoopConfig c;
+  c.invariant_every = 5;
+  return c;
+}
+
+struct Summary {
+  int reached = 0, blocked = 0, broken = 0, with_global = 0, with_graph_path = 0;
+  double distance = 0.0;
+};
+
+Summary runSeeds(const World& w, const HapParams& p, int seeds = kSeeds) {
+  Summary s;
+  for (int seed = 0; seed < seeds; ++seed) {
+    const LoopResult r = testing::runClosedLoop(w, p, FollowerParams{}, 1000 + seed, config());
+    s.reached += r.reached;
+    s.blocked += r.entered_blocked;
+    s.broken += !r.invariant_error.empty();
+    s.with_global += r.global_subgoals > 0;
+    s.with_graph_path += r.global_ticks > 0;
+    s.distance += r.distance;
+    EXPECT_TRUE(r.reached) << w.name << " seed " << seed << " status "
+                           << static_cast<int>(r.status);
+    EXPECT_FALSE(r.entered_blocked) << w.name << " seed " << seed;
+    EXPECT_EQ(r.invariant_error, "") << w.name << " seed " << seed;
+  }
+  return s;
+}
+
+double straightLine(const World& w) { return (w.goal - w.start).norm(); }
+
+TEST(Scenario, Flat) {
+  const World w = testing::flatWorld();
+  const Summary s = runSeeds(w, HapParams{});
+  EXPECT_EQ(s.reached, kSeeds);
+  EXPECT_LT(s.distance / kSeeds, 1.15 * straightLine(w));  // nearly straight on open ground
+}
+
+TEST(Scenario, Ramp) {
+  const World w = testing::rampWorld();
+  const Summary s = runSeeds(w, HapParams{});
+  EXPECT_EQ(s.reached, kSeeds);
+}
+
+TEST(Scenario, RampTooSteepForTheSlopeLimitIsNotClimbed) {
+  // α = 8°: the 12° ramp is too steep straight up, and diagonally too (along-track and cross
+  // slope are both 12° x 0.707 = 8.5° at best): the plateau goal is never reached
+  World w = testing::rampWorld();
+  HapParams p;
+  p.slope_max = slopeFromDeg(8.0);
+  p.no_frontier_patience = 30;
+  for (int seed = 0; seed < 3; ++seed) {
+    LoopConfig c = config();
+    c.max_ticks = 1500;
+    const LoopResult r = testing::runClosedLoop(w, p, FollowerParams{}, 1000 + seed, c);
+    EXPECT_FALSE(r.reached);
+    for (const Eigen::Vector2d& q : r.trajectory) ASSERT_LT(q.x(), 8.5) << "climbed the ramp";
+  }
+}
+
+TEST(Scenario, Wall) {
+  const World w = testing::wallWorld();
+  const Summary s = runSeeds(w, HapParams{});
+  EXPECT_EQ(s.reached, kSeeds);
+  EXPECT_EQ(s.blocked, 0);
+}
+
+TEST(Scenario, UnknownHole) {
+  const World w = testing::holeWorld();
+  const Summary s = runSeeds(w, HapParams{});
+  EXPECT_EQ(s.reached, kSeeds);
+  EXPECT_EQ(s.blocked, 0);  // never drove into the never-seen region
+}
+
+TEST(Scenario, DeadEndCorridorNeedsAGlobalSubgoalAndAGraphPath) {
+  const World w = testing::deadEndWorld();
+  const Summary s = runSeeds(w, HapParams{});
+  EXPECT_EQ(s.reached, kSeeds);
+  EXPECT_EQ(s.with_global, kSeeds);
+  EXPECT_EQ(s.with_graph_path, kSeeds);
+}
+
+TEST(Scenario, FullTreeBaselineAlsoGetsThere) {
+  HapParams p;
+  p.mode = Mode::full_tree;
+  const Summary flat = runSeeds(testing::flatWorld(), p, 5);
+  EXPECT_EQ(flat.reached, 5);
+  const Summary wall = runSeeds(testing::wallWorld(), p, 5);
+  EXPECT_EQ(wall.reached, 5);
+}
+
+TEST(Scenario, AuthorsCodeSwitchesStillDriveOnOpenGround) {
+  // endpoint-only check, β off, soft hazards on leaves only, decide on arrival, n_δ = 1, code
+  // costs and sector rule, no footprint: the reference-code ablation
+  HapParams p;
+  p.meta_segments = 1;
+  p.slope_sum_max = std::numeric_limits<double>::infinity();
+  p.footprint_half_width = 0.0;
+  p.hazard_mode = HazardMode::soft;
+  p.saturate_leaves_only = true;
+  p.decide_on = DecideOn::arrival;
+  p.min_local_candidates = 1;
+  p.cost_model = CostModelKind::code;
+  p.sector_rule = SectorRule::code_ceil;
+  const Summary s = runSeeds(testing::flatWorld(), p, 5);
+  EXPECT_EQ(s.reached, 5);
+}
+
+}  // namespace
+}  // namespace hapsim::planner
