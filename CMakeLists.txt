@@ -38,6 +38,7 @@ add_library(hapsim::bullet ALIAS hapsim_bullet)
 add_subdirectory(planner)
 add_subdirectory(engine)
 add_subdirectory(scenarios)
+add_subdirectory(render)
 add_subdirectory(apps)
 
 if(HAPSIM_BUILD_TESTS)

@@ -11,6 +11,7 @@ endfunction()
 
 add_subdirectory(planner)
 add_subdirectory(engine)
+add_subdirectory(render)
 add_subdirectory(apps)
 
 # Layering: planner/ sees Eigen only; engine/ never sees Lua or GL (DESIGN §2).

@@ -16,6 +16,7 @@
 #include "apps/hapsim/atomic_file.h"
 #include "apps/hapsim/commands.h"
 #include "apps/hapsim/json_io.h"
+#include "apps/hapsim/render_run.h"
 #include "engine/hash.h"
 #include "engine/input_error.h"
 #include "engine/terrain_io.h"
@@ -34,6 +35,7 @@ struct DemoOptions {
   double time_limit = 120;     // sim seconds
   bool json = false;
   bool quiet = false;
+  RenderRunOptions render;  // final.png, frames, video and report.html (render_run.h)
 };
 
 constexpr double kRadToDeg = 180.0 / M_PI;
@@ -117,6 +119,8 @@ int runDemo(const DemoOptions& o) {
   std::filesystem::create_directories(o.out);
   writeFileAtomic(o.out + "/trajectory.csv", csv.str());
   writeFileAtomic(o.out + "/result.json", result.dump(2) + "\n");
+  if (const int rc = renderRunFolder(o.out, {&terrain, &vehicle, {o.start_x, o.start_y}, goal}, o.render, o.quiet || o.json))
+    return rc;
   if (o.json) std::cout << result.dump(2) << "\n";
   else if (!o.quiet)
     std::printf("%s after %.1f s sim (%.2f s wall, %.0fx real time), %.1f m driven, max roll %.1f deg, "
@@ -138,6 +142,7 @@ void addDemoCommand(CLI::App& parent, Runner& run) {
   cmd->add_option("--time-limit", o->time_limit, "Sim seconds before 'timeout'")->check(CLI::Range(0.1, 36000.0));
   cmd->add_flag("--json", o->json, "Print result.json to stdout");
   cmd->add_flag("--quiet", o->quiet, "Print nothing on success");
+  addRenderOptions(*cmd, o->render);
   cmd->callback([o, &run] { run = [o] { return runDemo(*o); }; });
 }
 

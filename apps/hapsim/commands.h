@@ -17,8 +17,10 @@ using Runner = std::function<int()>;
 // Command registration, one per command file.
 void addTiltCommand(CLI::App& parent, Runner& run);
 void addDemoCommand(CLI::App& parent, Runner& run);
+void addReportCommand(CLI::App& parent, Runner& run);
 // `hapsim bench <what>`: each adds itself under the bench command.
 void addBenchPhysicsCommand(CLI::App& bench, Runner& run);
+void addBenchRenderCommand(CLI::App& bench, Runner& run);
 void addTerrainCommand(CLI::App& parent, Runner& run);
 
 inline constexpr int kExitOk = 0;

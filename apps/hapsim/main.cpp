@@ -19,11 +19,13 @@ int main(int argc, char** argv) {
 
   Runner run;
   addDemoCommand(app, run);
+  addReportCommand(app, run);
   addTiltCommand(app, run);
   addTerrainCommand(app, run);
   auto* bench = app.add_subcommand("bench", "Side-by-side benchmarks that print JSON with ratios");
   bench->require_subcommand(1);
   addBenchPhysicsCommand(*bench, run);
+  addBenchRenderCommand(*bench, run);
 
   // name an unknown command (CLI11 would only say "a subcommand is required")
   if (argc > 1 && argv[1][0] != '-') {

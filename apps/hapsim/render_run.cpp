@@ -1,0 +1,251 @@
+#include "apps/hapsim/render_run.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+
+#include "apps/hapsim/commands.h"
+#include "engine/input_error.h"
+#include "engine/monitor.h"
+#include "render/egl_context.h"
+#include "render/output.h"
+#include "render/renderer.h"
+#include "render/report.h"
+#include "render/run_folder.h"
+
+namespace hapsim::cli {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kDegToRad = M_PI / 180.0;
+constexpr double kDefaultVideoFrameEvery =
+    1.0;  // s of sim time between frames when only --video is asked
+
+// barycentric sampling of one triangle onto the raster (highest surface wins)
+void rasterizeTriangle(render::HeightRaster& r, const Eigen::Vector3f& a, const Eigen::Vector3f& b,
+                       const Eigen::Vector3f& c) {
+  const double minx = std::min({a.x(), b.x(), c.x()}), maxx = std::max({a.x(), b.x(), c.x()});
+  const double miny = std::min({a.y(), b.y(), c.y()}), maxy = std::max({a.y(), b.y(), c.y()});
+  const int ix0 = std::max(0, static_cast<int>(std::ceil((minx - r.origin.x()) / r.dx)));
+  const int ix1 = std::min(r.nx - 1, static_cast<int>(std::floor((maxx - r.origin.x()) / r.dx)));
+  const int iy0 = std::max(0, static_cast<int>(std::ceil((miny - r.origin.y()) / r.dy)));
+  const int iy1 = std::min(r.ny - 1, static_cast<int>(std::floor((maxy - r.origin.y()) / r.dy)));
+  const double det = (b.y() - c.y()) * (a.x() - c.x()) + (c.x() - b.x()) * (a.y() - c.y());
+  if (std::abs(det) < 1e-12) return;
+  for (int iy = iy0; iy <= iy1; ++iy)
+    for (int ix = ix0; ix <= ix1; ++ix) {
+      const double x = r.origin.x() + ix * r.dx, y = r.origin.y() + iy * r.dy;
+      const double l0 = ((b.y() - c.y()) * (x - c.x()) + (c.x() - b.x()) * (y - c.y())) / det;
+      const double l1 = ((c.y() - a.y()) * (x - c.x()) + (a.x() - c.x()) * (y - c.y())) / det;
+      const double l2 = 1 - l0 - l1;
+      constexpr double kEdge = -1e-9;  // samples on shared edges belong to both triangles
+      if (l0 < kEdge || l1 < kEdge || l2 < kEdge) continue;
+      const float z = static_cast<float>(l0 * a.z() + l1 * b.z() + l2 * c.z());
+      float& cell = r.z[static_cast<size_t>(iy) * r.nx + ix];
+      if (!(cell >= z)) cell = z;  // NaN or lower
+    }
+}
+
+// The scene of the run up to row `last` of the trajectory (inclusive).
+void setTrajectory(render::Scene& s, const render::Table& traj, size_t last,
+                   const RunPicture& pic) {
+  const int ct = traj.find("t"), cx = traj.find("x"), cy = traj.find("y"), cz = traj.find("z"),
+            cyaw = traj.find("yaw");
+  s.trajectory.clear();
+  for (size_t i = 0; i <= last && i < traj.rows.size(); ++i) {
+    const auto& r = traj.rows[i];
+    s.trajectory.push_back({r[ct], {r[cx], r[cy], r[cz]}});
+  }
+  if (last < traj.rows.size()) {
+    const auto& r = traj.rows[last];
+    const engine::VehicleDef def = pic.vehicle ? *pic.vehicle : engine::defaultScout2();
+    s.vehicle = render::Footprint{{r[cx], r[cy]}, r[cyaw] * kDegToRad, def.length, def.width};
+    s.header.time_s = r[ct];
+  }
+}
+
+}  // namespace
+
+render::ReportLimits reportLimits(const engine::VehicleDef& vehicle) {
+  const engine::MonitorDef monitor;
+  const engine::VehicleStatics st = engine::computeStatics(vehicle);
+  render::ReportLimits l;
+  l.roll_limit_deg = monitor.roll_limit_deg;
+  l.pitch_limit_deg = monitor.pitch_limit_deg;
+  l.static_tip_deg = st.tip_deg;
+  l.pitch_over_deg = st.pitch_over_deg;
+  return l;
+}
+
+render::ReportLimits reportLimits(const nlohmann::json& result) {
+  engine::VehicleDef def = engine::defaultScout2();
+  const nlohmann::json* v = nullptr;
+  if (result.contains("params") && result["params"].is_object() &&
+      result["params"].contains("vehicle"))
+    v = &result["params"]["vehicle"];
+  if (v && v->is_object()) {
+    // the fields the statics use
+    const std::pair<const char*, double engine::VehicleDef::*> fields[] = {
+        {"length", &engine::VehicleDef::length},
+        {"width", &engine::VehicleDef::width},
+        {"com_height", &engine::VehicleDef::com_height},
+        {"com_x", &engine::VehicleDef::com_x},
+        {"wheelbase", &engine::VehicleDef::wheelbase},
+        {"track", &engine::VehicleDef::track},
+        {"wheel_radius", &engine::VehicleDef::wheel_radius},
+        {"wheel_width", &engine::VehicleDef::wheel_width},
+        {"mass", &engine::VehicleDef::mass},
+        {"motor_torque_max", &engine::VehicleDef::motor_torque_max}};
+    for (const auto& [key, member] : fields)
+      if (v->contains(key) && (*v)[key].is_number()) def.*member = (*v)[key].get<double>();
+    if (v->contains("wheel_shape") && (*v)["wheel_shape"].is_string())
+      def.wheel_shape = (*v)["wheel_shape"] == "sphere" ? engine::WheelShape::kSphere
+                                                        : engine::WheelShape::kCylinder;
+  }
+  return reportLimits(def);
+}
+
+void addRenderOptions(CLI::App& cmd, RenderRunOptions& o) {
+  cmd.add_flag("--no-render", o.no_render,
+               "Skip all pictures (no EGL needed); report.html is still written");
+  cmd.add_option("--layers", o.layers,
+                 "Picture layers: all, or a comma list; -name removes one (e.g. all,-header)")
+      ->capture_default_str();
+  cmd.add_option("--image-size", o.size, "final.png and frames are SIZE x SIZE px")
+      ->check(CLI::Range(64, 8192))
+      ->capture_default_str();
+  cmd.add_option("--frames-every", o.frames_every,
+                 "Write frames/NNNNNN.png every S sim seconds (0: none)")
+      ->check(CLI::Range(0.0, 3600.0));
+  cmd.add_flag("--video", o.video,
+               "Encode the frames into video.mp4 with ffmpeg (frames every 1 s unless set)");
+  cmd.add_option("--video-fps", o.video_fps, "Frames per second of video.mp4")
+      ->check(CLI::Range(1.0, 120.0))
+      ->capture_default_str();
+}
+
+render::HeightRaster terrainRaster(const engine::Terrain& t) {
+  render::HeightRaster r;
+  if (t.grid) {
+    const engine::HeightGrid& g = *t.grid;
+    const int stride = std::max(1, (std::max(g.nx, g.ny) + kMaxRasterSide - 1) / kMaxRasterSide);
+    r.nx = (g.nx - 1) / stride + 1;
+    r.ny = (g.ny - 1) / stride + 1;
+    r.dx = g.dx * stride;
+    r.dy = g.dy * stride;
+    r.origin = g.origin;
+    r.z.resize(static_cast<size_t>(r.nx) * r.ny);
+    for (int iy = 0; iy < r.ny; ++iy)
+      for (int ix = 0; ix < r.nx; ++ix)
+        r.z[static_cast<size_t>(iy) * r.nx + ix] = g.at(ix * stride, iy * stride);
+    return r;
+  }
+  if (t.ground.vertices.empty()) return r;
+  Eigen::Vector2f lo = t.ground.vertices[0].head<2>(), hi = lo;
+  for (const auto& v : t.ground.vertices)
+    lo = lo.cwiseMin(v.head<2>()), hi = hi.cwiseMax(v.head<2>());
+  const double side = std::max(hi.x() - lo.x(), hi.y() - lo.y());
+  if (!(side > 0)) return r;
+  const double step = side / (kMeshRasterSide - 1);
+  r.dx = r.dy = step;
+  r.origin = lo.cast<double>();
+  r.nx = static_cast<int>(std::floor((hi.x() - lo.x()) / step)) + 1;
+  r.ny = static_cast<int>(std::floor((hi.y() - lo.y()) / step)) + 1;
+  r.z.assign(static_cast<size_t>(r.nx) * r.ny, std::numeric_limits<float>::quiet_NaN());
+  for (const auto& tri : t.ground.triangles)
+    rasterizeTriangle(r, t.ground.vertices[tri[0]], t.ground.vertices[tri[1]],
+                      t.ground.vertices[tri[2]]);
+  return r;
+}
+
+std::vector<render::ObstacleMark> obstacleMarks(const engine::Terrain& t) {
+  std::vector<render::ObstacleMark> out;
+  for (const engine::Obstacle& o : t.obstacles) {
+    if (o.mesh.vertices.empty()) continue;
+    Eigen::Vector2d lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
+    std::vector<Eigen::Vector2d> xy;
+    for (const auto& v : o.mesh.vertices) {
+      const Eigen::Vector3d w = o.pose * v.cast<double>();
+      xy.push_back(w.head<2>());
+      lo = lo.cwiseMin(w.head<2>());
+      hi = hi.cwiseMax(w.head<2>());
+    }
+    const Eigen::Vector2d c = 0.5 * (lo + hi);
+    double r = 0;
+    for (const auto& p : xy) r = std::max(r, (p - c).norm());
+    out.push_back({c, r});
+  }
+  return out;
+}
+
+int renderRunFolder(const std::string& dir, const RunPicture& pic, const RenderRunOptions& o,
+                    bool quiet) {
+  render::LayerSet layers;
+  try {
+    layers = render::LayerSet::parse(o.layers);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("--") + e.what());
+  }
+  const render::RunFolder run = render::loadRunFolder(dir);
+  const render::ReportLimits limits =
+      pic.vehicle ? reportLimits(*pic.vehicle) : render::ReportLimits{};
+  if (o.no_render) {
+    // an old picture would no longer match this run
+    fs::remove(dir + "/final.png");
+    render::writeRunReport(dir, limits, "No picture: the run was made with --no-render.");
+    return kExitOk;
+  }
+  render::Scene scene;
+  if (pic.terrain) {
+    scene.terrain = terrainRaster(*pic.terrain);
+    scene.obstacles = obstacleMarks(*pic.terrain);
+  }
+  scene.start = Eigen::Vector3d(pic.start.x(), pic.start.y(), 0);
+  scene.goal = Eigen::Vector3d(pic.goal.x(), pic.goal.y(), 0);
+  scene.header.scenario = run.scenario();
+  render::RenderOptions ro;
+  ro.width = ro.height = o.size;
+  ro.layers = layers;
+  int exit_code = kExitOk;
+  std::string note;
+  try {
+    render::Renderer renderer;
+    const render::Table empty;
+    const render::Table& traj = run.trajectory ? *run.trajectory : empty;
+    const double every =
+        o.frames_every > 0 ? o.frames_every : (o.video ? kDefaultVideoFrameEvery : 0);
+    if (every > 0 && !traj.rows.empty()) {
+      render::FrameWriter frames(dir + "/frames", every);
+      const int ct = traj.find("t");
+      for (size_t i = 0; i < traj.rows.size(); ++i) {
+        if (!frames.due(traj.rows[i][ct])) continue;
+        setTrajectory(scene, traj, i, pic);
+        frames.add(traj.rows[i][ct], renderer.render(scene, ro));
+      }
+      frames.finish();
+      if (!quiet) std::printf("render: %d frames in %s/frames\n", frames.count(), dir.c_str());
+      if (o.video) {
+        const render::VideoResult v =
+            render::encodeVideo(dir + "/frames", dir + "/video.mp4", o.video_fps);
+        if (!quiet || !v.ok) std::fprintf(v.ok ? stdout : stderr, "%s\n", v.message.c_str());
+      }
+    }
+    // the final picture: the whole trajectory, the outcome
+    if (!traj.rows.empty()) setTrajectory(scene, traj, traj.rows.size() - 1, pic);
+    scene.header.outcome = run.outcome();
+    scene.header.time_s = run.number("sim_time_s", scene.header.time_s);
+    render::writePng(dir + "/final.png", renderer.render(scene, ro));
+  } catch (const render::RenderError& e) {
+    std::cerr << e.what() << "\n";
+    note = std::string("No picture: ") + e.what();
+    fs::remove(dir + "/final.png");
+    exit_code = kExitInternal;
+  }
+  render::writeRunReport(dir, limits, note);
+  return exit_code;
+}
+
+}  // namespace hapsim::cli

@@ -1,0 +1,64 @@
+#pragma once
+// The bridge between a run and its pictures: converts engine types to render's plain scene
+// input (render/ never sees engine/), adds the render flags to a command, and writes a run
+// folder's final.png, frames/, video.mp4 and report.html.
+
+#include <CLI/CLI.hpp>
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/terrain.h"
+#include "engine/vehicle_def.h"
+#include "render/report.h"
+#include "render/scene.h"
+
+namespace hapsim::cli {
+
+/// The render flags of a command that writes a run folder.
+struct RenderRunOptions {
+  bool no_render = false;      ///< skip all EGL work (the report is still written)
+  std::string layers = "all";  ///< comma list, see render::allLayers(); "-name" removes one
+  int size = 1024;             ///< final.png and frames are size x size px
+  double frames_every = 0;     ///< sim seconds between frames/NNNNNN.png; 0 = no frames
+  bool video = false;          ///< encode frames into video.mp4 (frames every 1 s if none asked)
+  double video_fps = 10;       ///< frames per second of video.mp4
+};
+
+/// Adds --no-render, --layers, --image-size, --frames-every, --video, --video-fps to `cmd`.
+void addRenderOptions(CLI::App& cmd, RenderRunOptions& o);
+
+/// The terrain's ground as a height raster: its grid when it has one (strided down to at most
+/// kMaxRasterSide samples a side), else the mesh sampled on a regular grid (highest surface wins).
+render::HeightRaster terrainRaster(const engine::Terrain& terrain);
+/// Each obstacle's footprint as a bounding circle in xy.
+std::vector<render::ObstacleMark> obstacleMarks(const engine::Terrain& terrain);
+
+/// Largest raster side handed to the renderer (samples).
+inline constexpr int kMaxRasterSide = 2048;
+/// Samples along the longer side when a non-grid mesh is rasterized.
+inline constexpr int kMeshRasterSide = 512;
+
+/// What a picture of a run shows besides the run folder's own files.
+struct RunPicture {
+  const engine::Terrain* terrain = nullptr;
+  const engine::VehicleDef* vehicle =
+      nullptr;  ///< footprint and tip limits; null: the default vehicle
+  Eigen::Vector2d start{0, 0}, goal{0, 0};
+};
+
+/// Tip limits for a run's report: the monitor's rule-1 limits and the statics of `vehicle`.
+render::ReportLimits reportLimits(const engine::VehicleDef& vehicle);
+/// The same for a run folder's result.json: its params.vehicle fields over the default vehicle.
+render::ReportLimits reportLimits(const nlohmann::json& result);
+
+/// Writes `dir`/final.png (terrain, trajectory coloured by elevation, vehicle footprint, goal
+/// star, header), frames/ and video.mp4 when asked, then `dir`/report.html. Reads result.json and
+/// trajectory.csv from `dir` (write them first). Returns an exit code: 0, or kExitInternal when
+/// EGL is unavailable (one line on stderr; the report is still written and says why).
+int renderRunFolder(const std::string& dir, const RunPicture& picture, const RenderRunOptions& o,
+                    bool quiet);
+
+}  // namespace hapsim::cli

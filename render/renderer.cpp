@@ -1,0 +1,811 @@
+#include "render/renderer.h"
+
+#include <EGL/egl.h>
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/glcorearb.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <stdexcept>
+
+#include "render/colormap.h"
+#include "render/egl_context.h"
+#include "render/font.h"
+
+namespace hapsim::render {
+namespace {
+
+using Vec2 = Eigen::Vector2d;
+
+// --- layout (px of a 1024-high picture unless said otherwise) ---
+constexpr double kReferenceHeight = 1024;
+constexpr double kUnitPerHeight = 1.0 / 64;  // base size = height / 64
+constexpr double kHeaderUnits = 2.0;         // header band height
+constexpr double kLegendUnits = 6.0;         // legend panel width
+constexpr double kAutoViewPadding = 0.05;    // fraction added around content when no terrain
+constexpr int kMinFontPx = 8;
+
+// --- hillshade: light from the north-west, 45 degrees up ---
+constexpr double kLightAzimuthDeg = 315, kLightAltitudeDeg = 45;
+constexpr double kShadeZFactor = 1.5;   // exaggerates relief so gentle hills read
+constexpr double kShadeAmbient = 0.45;  // flat ground keeps its colour; slopes go 0.45..1.15
+constexpr double kShadeMax = 1.15;
+
+// --- colours ---
+constexpr Color kBackground{0.93f, 0.93f, 0.92f, 1.0f};
+constexpr Color kHeaderBand{0.14f, 0.16f, 0.19f, 1.0f};
+constexpr Color kHeaderText{1.0f, 1.0f, 1.0f, 1.0f};
+constexpr Color kHeaderDim{0.75f, 0.78f, 0.82f, 1.0f};
+constexpr Color kOutcomeGood{0.45f, 0.90f, 0.45f, 1.0f};
+constexpr Color kOutcomeBad{1.0f, 0.45f, 0.40f, 1.0f};
+constexpr Color kInk{0.08f, 0.08f, 0.08f, 1.0f};
+constexpr Color kShadow{0.0f, 0.0f, 0.0f, 0.7f};
+constexpr Color kWhite{1.0f, 1.0f, 1.0f, 1.0f};
+constexpr Color kUnknown{0.0f, 0.0f, 0.0f, 0.5f};
+constexpr Color kObstacleFill{0.10f, 0.28f, 0.12f, 0.9f};
+constexpr Color kObstacleEdge{0.02f, 0.10f, 0.03f, 1.0f};
+constexpr Color kSaturatedNode{0.55f, 0.0f, 0.0f, 1.0f};
+constexpr Color kTrajectoryUnder{0.0f, 0.0f, 0.0f, 0.55f};
+constexpr Color kVehicleFill{1.0f, 1.0f, 1.0f, 0.85f};
+constexpr Color kGoalFill{1.0f, 0.84f, 0.0f, 1.0f};
+constexpr Color kScaleBox{1.0f, 1.0f, 1.0f, 0.75f};
+
+// --- marker sizes (px at 1024) ---
+constexpr double kTrajectoryWidth = 3.5, kOutlineWidth = 1.5, kRingWidth = 2.0;
+constexpr double kGoalRadius = 13, kGoalInner = 0.42, kStartRadius = 6;
+constexpr double kSaturatedNodePx = 5;
+constexpr double kMinDotRadius = 1.5;  // px: smaller dots can fall between pixel centres
+constexpr double kTextOffset = 5;
+constexpr double kRoundJoinMinPx = 2.5;  // thinner lines need no round joins
+
+Color withAlpha(Color c, float a) {
+  c.a = a;
+  return c;
+}
+
+// 1, 2, 2.5 or 5 times a power of ten, near range / count
+double niceStep(double range, int count) {
+  const double raw = range / std::max(count, 1);
+  const double p = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
+    if (raw <= m * p) return m * p;
+  return 10 * p;
+}
+
+std::string formatNumber(double v, double step) {
+  char b[32];
+  const int decimals =
+      step >= 1 ? 0 : std::min(3, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
+  std::snprintf(b, sizeof b, "%.*f", decimals, std::abs(v) < 1e-9 ? 0.0 : v);
+  return b;
+}
+
+// --- geometry batches in picture pixels ---
+
+struct Vertex {
+  float x, y;
+  float r, g, b, a;
+  float u, v;
+};
+
+enum class Mode : GLint { kColor = 0, kTextureRgba = 1, kTextureAlpha = 2 };
+
+struct Command {
+  Mode mode;
+  GLuint texture;
+  size_t first, count;
+};
+
+class Batch {
+ public:
+  void use(Mode mode, GLuint texture) {
+    if (cmds_.empty() || cmds_.back().mode != mode || cmds_.back().texture != texture)
+      cmds_.push_back({mode, texture, verts_.size(), 0});
+  }
+  void vertex(const Vec2& p, const Color& c, float u = 0, float v = 0) {
+    verts_.push_back(
+        {static_cast<float>(p.x()), static_cast<float>(p.y()), c.r, c.g, c.b, c.a, u, v});
+    cmds_.back().count++;
+  }
+  void triangle(const Vec2& a, const Vec2& b, const Vec2& c, const Color& ca, const Color& cb,
+                const Color& cc) {
+    use(Mode::kColor, 0);
+    vertex(a, ca);
+    vertex(b, cb);
+    vertex(c, cc);
+  }
+  void triangle(const Vec2& a, const Vec2& b, const Vec2& c, const Color& col) {
+    triangle(a, b, c, col, col, col);
+  }
+
+  /// A segment as a quad `width` px wide, colour blending from ca to cb.
+  void segment(const Vec2& a, const Vec2& b, double width, const Color& ca, const Color& cb) {
+    const Vec2 d = b - a;
+    const double len = d.norm();
+    if (len < 1e-9) return;
+    const Vec2 n = Vec2(-d.y(), d.x()) / len * (0.5 * width);
+    triangle(a + n, a - n, b - n, ca, ca, cb);
+    triangle(a + n, b - n, b + n, ca, cb, cb);
+  }
+  void segment(const Vec2& a, const Vec2& b, double width, const Color& c) {
+    segment(a, b, width, c, c);
+  }
+
+  void disc(const Vec2& c, double r, const Color& col) {
+    const int n = segmentsFor(r);
+    for (int i = 0; i < n; ++i) triangle(c, around(c, r, i, n), around(c, r, i + 1, n), col);
+  }
+  void ring(const Vec2& c, double r, double width, const Color& col) {
+    const int n = segmentsFor(r);
+    const double ro = r + 0.5 * width, ri = std::max(0.0, r - 0.5 * width);
+    for (int i = 0; i < n; ++i) {
+      const Vec2 a = around(c, ri, i, n), b = around(c, ro, i, n);
+      const Vec2 e = around(c, ri, i + 1, n), f = around(c, ro, i + 1, n);
+      triangle(a, b, f, col);
+      triangle(a, f, e, col);
+    }
+  }
+  /// Polyline with per-point colours; round joins for thick lines.
+  void polyline(const std::vector<Vec2>& p, const std::vector<Color>& colors, double width,
+                bool closed) {
+    const size_t n = p.size();
+    if (n < 2) return;
+    const size_t segs = closed ? n : n - 1;
+    for (size_t i = 0; i < segs; ++i)
+      segment(p[i], p[(i + 1) % n], width, colors[i], colors[(i + 1) % n]);
+    if (width >= kRoundJoinMinPx)
+      for (size_t i = closed ? 0 : 1; i < (closed ? n : n - 1); ++i)
+        disc(p[i], 0.5 * width, colors[i]);
+  }
+  void rect(const Vec2& lo, const Vec2& hi, const Color& c) {
+    triangle(lo, {hi.x(), lo.y()}, hi, c);
+    triangle(lo, hi, {lo.x(), hi.y()}, c);
+  }
+  /// A textured axis-aligned quad: picture corners lo/hi with texture coordinates uv_lo/uv_hi.
+  void texturedRect(Mode mode, GLuint tex, const Vec2& lo, const Vec2& hi, const Vec2& uv_lo,
+                    const Vec2& uv_hi, const Color& c) {
+    use(mode, tex);
+    const float u0 = static_cast<float>(uv_lo.x()), v0 = static_cast<float>(uv_lo.y());
+    const float u1 = static_cast<float>(uv_hi.x()), v1 = static_cast<float>(uv_hi.y());
+    vertex(lo, c, u0, v0);
+    vertex({hi.x(), lo.y()}, c, u1, v0);
+    vertex(hi, c, u1, v1);
+    vertex(lo, c, u0, v0);
+    vertex(hi, c, u1, v1);
+    vertex({lo.x(), hi.y()}, c, u0, v1);
+  }
+
+  const std::vector<Vertex>& vertices() const { return verts_; }
+  const std::vector<Command>& commands() const { return cmds_; }
+  void clear() {
+    verts_.clear();
+    cmds_.clear();
+  }
+
+ private:
+  static int segmentsFor(double r) { return std::clamp(static_cast<int>(r * 1.5), 12, 96); }
+  static Vec2 around(const Vec2& c, double r, int i, int n) {
+    const double a = 2 * M_PI * i / n;
+    return c + r * Vec2(std::cos(a), std::sin(a));
+  }
+  std::vector<Vertex> verts_;
+  std::vector<Command> cmds_;
+};
+
+// --- GL helpers ---
+
+constexpr const char* kVertexShader = R"(#version 330 core
+layout(location = 0) in vec2 a_pos;
+layout(location = 1) in vec4 a_color;
+layout(location = 2) in vec2 a_uv;
+uniform vec2 u_size;
+out vec4 v_color;
+out vec2 v_uv;
+void main() {
+  // picture pixels (y down) to clip space (y up)
+  gl_Position = vec4(a_pos.x / u_size.x * 2.0 - 1.0, 1.0 - a_pos.y / u_size.y * 2.0, 0.0, 1.0);
+  v_color = a_color;
+  v_uv = a_uv;
+}
+)";
+
+constexpr const char* kFragmentShader = R"(#version 330 core
+in vec4 v_color;
+in vec2 v_uv;
+uniform int u_mode;
+uniform sampler2D u_tex;
+out vec4 o_color;
+void main() {
+  if (u_mode == 0) o_color = v_color;
+  else if (u_mode == 1) o_color = texture(u_tex, v_uv) * v_color;
+  else o_color = vec4(v_color.rgb, v_color.a * texture(u_tex, v_uv).r);
+}
+)";
+
+GLuint compile(GLenum kind, const char* src) {
+  GLuint s = glCreateShader(kind);
+  glShaderSource(s, 1, &src, nullptr);
+  glCompileShader(s);
+  GLint ok = 0;
+  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[1024] = {};
+    glGetShaderInfoLog(s, sizeof log, nullptr, log);
+    throw RenderError(std::string("render: shader compile failed: ") + log);
+  }
+  return s;
+}
+
+GLuint makeTexture(int w, int h, GLenum internal, GLenum format, const void* data, GLint filter) {
+  GLuint t = 0;
+  glGenTextures(1, &t);
+  glBindTexture(GL_TEXTURE_2D, t);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(internal), w, h, 0, format, GL_UNSIGNED_BYTE,
+               data);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  return t;
+}
+
+uint8_t toByte(double v) {
+  return static_cast<uint8_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255));
+}
+
+// FNV-1a over raw bytes: tells whether a cached texture still matches its raster
+uint64_t hashBytes(const void* data, size_t n, uint64_t h = 1469598103934665603ull) {
+  const auto* p = static_cast<const uint8_t*>(data);
+  for (size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
+  return h;
+}
+
+// Hillshaded, elevation-coloured RGBA texels, one per raster sample (alpha 0 where z is NaN).
+std::vector<uint8_t> terrainTexels(const HeightRaster& r, const Vec2& z_range) {
+  std::vector<uint8_t> out(4u * static_cast<size_t>(r.nx) * r.ny, 0);
+  const double az = kLightAzimuthDeg * M_PI / 180, alt = kLightAltitudeDeg * M_PI / 180;
+  // azimuth is clockwise from north (+y)
+  const Eigen::Vector3d light(std::sin(az) * std::cos(alt), std::cos(az) * std::cos(alt),
+                              std::sin(alt));
+  const double span = std::max(z_range.y() - z_range.x(), 1e-9);
+  auto z = [&](int ix, int iy) {
+    ix = std::clamp(ix, 0, r.nx - 1);
+    iy = std::clamp(iy, 0, r.ny - 1);
+    return static_cast<double>(r.at(ix, iy));
+  };
+  for (int iy = 0; iy < r.ny; ++iy)
+    for (int ix = 0; ix < r.nx; ++ix) {
+      const double h = z(ix, iy);
+      if (!std::isfinite(h)) continue;
+      auto finiteOr = [h](double v) { return std::isfinite(v) ? v : h; };
+      const double gx = (finiteOr(z(ix + 1, iy)) - finiteOr(z(ix - 1, iy))) / (2 * r.dx);
+      const double gy = (finiteOr(z(ix, iy + 1)) - finiteOr(z(ix, iy - 1))) / (2 * r.dy);
+      const Eigen::Vector3d n =
+          Eigen::Vector3d(-kShadeZFactor * gx, -kShadeZFactor * gy, 1).normalized();
+      const double lit = std::max(0.0, n.dot(light)) / light.z();
+      const double f = std::clamp(kShadeAmbient + (1 - kShadeAmbient) * lit, 0.0, kShadeMax);
+      const Color c = terrainColor((h - z_range.x()) / span);
+      uint8_t* px = &out[4 * (static_cast<size_t>(iy) * r.nx + ix)];
+      px[0] = toByte(c.r * f);
+      px[1] = toByte(c.g * f);
+      px[2] = toByte(c.b * f);
+      px[3] = 255;
+    }
+  return out;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+
+Vec2 Layout::toPixel(double x, double y) const {
+  return {map_px[0] + (x - view[0]) * px_per_m, map_px[3] - (y - view[1]) * px_per_m};
+}
+
+Layout Layout::compute(const Scene& s, int width, int height) {
+  Layout L;
+  L.width = width;
+  L.height = height;
+  L.unit = height * kUnitPerHeight;
+  L.px_scale = height / kReferenceHeight;
+  L.header_h = std::round(kHeaderUnits * L.unit);
+  L.legend_w = std::round(kLegendUnits * L.unit);
+
+  // elevation range: given, else the terrain's, else the trajectory's
+  double zlo = INFINITY, zhi = -INFINITY;
+  for (float z : s.terrain.z)
+    if (std::isfinite(z)) zlo = std::min(zlo, double(z)), zhi = std::max(zhi, double(z));
+  if (!(zlo <= zhi))
+    for (const auto& p : s.trajectory) zlo = std::min(zlo, p.p.z()), zhi = std::max(zhi, p.p.z());
+  if (!(zlo <= zhi)) zlo = 0, zhi = 1;
+  if (zhi - zlo < 1e-6) zlo -= 0.5, zhi += 0.5;
+  L.z_range = s.z_range ? *s.z_range : Vec2(zlo, zhi);
+
+  // world rectangle: given, else the terrain extent, else everything drawn plus padding
+  Eigen::Vector4d v;
+  if (s.view) {
+    v = *s.view;
+  } else if (!s.terrain.empty()) {
+    v = {s.terrain.origin.x(), s.terrain.origin.y(),
+         s.terrain.origin.x() + (s.terrain.nx - 1) * s.terrain.dx,
+         s.terrain.origin.y() + (s.terrain.ny - 1) * s.terrain.dy};
+  } else {
+    v = {INFINITY, INFINITY, -INFINITY, -INFINITY};
+    auto grow = [&v](double x, double y) {
+      v[0] = std::min(v[0], x), v[1] = std::min(v[1], y), v[2] = std::max(v[2], x),
+      v[3] = std::max(v[3], y);
+    };
+    for (const auto& p : s.trajectory) grow(p.p.x(), p.p.y());
+    if (s.goal) grow(s.goal->x(), s.goal->y());
+    if (s.start) grow(s.start->x(), s.start->y());
+    if (!s.explored.empty()) {
+      grow(s.explored.origin.x(), s.explored.origin.y());
+      grow(s.explored.origin.x() + s.explored.nx * s.explored.dx,
+           s.explored.origin.y() + s.explored.ny * s.explored.dy);
+    }
+    for (const auto& l : s.overlays.lines)
+      for (const auto& p : l.points) grow(p.x(), p.y());
+    for (const auto& l : s.overlays.polylines)
+      for (const auto& p : l.points) grow(p.x(), p.y());
+    for (const auto& l : s.overlays.points)
+      for (const auto& p : l.points) grow(p.x(), p.y());
+    for (const auto& d : s.overlays.discs) {
+      grow(d.center.x() - d.radius, d.center.y() - d.radius);
+      grow(d.center.x() + d.radius, d.center.y() + d.radius);
+    }
+    if (!(v[0] <= v[2])) v = {-1, -1, 1, 1};
+    const double pad = kAutoViewPadding * std::max({v[2] - v[0], v[3] - v[1], 1.0});
+    v += Eigen::Vector4d(-pad, -pad, pad, pad);
+  }
+  if (v[2] - v[0] < 1e-9) v[0] -= 0.5, v[2] += 0.5;
+  if (v[3] - v[1] < 1e-9) v[1] -= 0.5, v[3] += 0.5;
+
+  // fit with equal scale, centred in the map area
+  const double aw = width - L.legend_w, ah = height - L.header_h;
+  L.px_per_m = std::min(aw / (v[2] - v[0]), ah / (v[3] - v[1]));
+  const double mw = (v[2] - v[0]) * L.px_per_m, mh = (v[3] - v[1]) * L.px_per_m;
+  const double x0 = 0.5 * (aw - mw), y0 = L.header_h + 0.5 * (ah - mh);
+  L.map_px = {x0, y0, x0 + mw, y0 + mh};
+  L.view = v;
+  return L;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+struct Renderer::Impl {
+  EglContext ctx;
+  GLuint program = 0, vao = 0, vbo = 0;
+  GLint u_size = -1, u_mode = -1, u_tex = -1;
+  // framebuffers: multisampled draw target resolved into a plain one for readback
+  GLuint fbo_ms = 0, rb_ms = 0, fbo = 0, rb = 0;
+  int fb_w = 0, fb_h = 0, fb_samples = -1;
+  // cached textures
+  GLuint terrain_tex = 0;
+  uint64_t terrain_key = 0;
+  GLuint explored_tex = 0;
+  uint64_t explored_key = 0;
+  std::unique_ptr<Font> font;
+  std::map<int, GLuint> atlas_tex;
+  Batch batch;
+  std::vector<uint8_t> readback;
+
+  explicit Impl(const std::string& cache_dir) : ctx(cache_dir) {
+    GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader),
+           fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
+    program = glCreateProgram();
+    glAttachShader(program, vs);
+    glAttachShader(program, fs);
+    glLinkProgram(program);
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    GLint ok = 0;
+    glGetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) throw RenderError("render: shader link failed");
+    u_size = glGetUniformLocation(program, "u_size");
+    u_mode = glGetUniformLocation(program, "u_mode");
+    u_tex = glGetUniformLocation(program, "u_tex");
+    glGenVertexArrays(1, &vao);
+    glGenBuffers(1, &vbo);
+    glBindVertexArray(vao);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                          reinterpret_cast<void*>(offsetof(Vertex, x)));
+    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                          reinterpret_cast<void*>(offsetof(Vertex, r)));
+    glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                          reinterpret_cast<void*>(offsetof(Vertex, u)));
+    for (GLuint i = 0; i < 3; ++i) glEnableVertexAttribArray(i);
+    const std::string font_path = Font::findDefault();
+    if (!font_path.empty())
+      font = std::make_unique<Font>(font_path);
+    else
+      std::cerr << "render: no font found (install fonts-dejavu-core or set HAPSIM_FONT); pictures "
+                   "have no text\n";
+  }
+
+  ~Impl() {
+    for (auto& [size, t] : atlas_tex) glDeleteTextures(1, &t);
+    if (terrain_tex) glDeleteTextures(1, &terrain_tex);
+    if (explored_tex) glDeleteTextures(1, &explored_tex);
+    deleteFramebuffers();
+    glDeleteBuffers(1, &vbo);
+    glDeleteVertexArrays(1, &vao);
+    glDeleteProgram(program);
+  }
+
+  void deleteFramebuffers() {
+    if (fbo_ms) glDeleteFramebuffers(1, &fbo_ms), glDeleteRenderbuffers(1, &rb_ms);
+    if (fbo) glDeleteFramebuffers(1, &fbo), glDeleteRenderbuffers(1, &rb);
+    fbo_ms = rb_ms = fbo = rb = 0;
+  }
+
+  void ensureFramebuffer(int w, int h, int samples) {
+    GLint max_samples = 0;
+    glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+    samples = std::clamp(samples, 0, static_cast<int>(max_samples));
+    if (w == fb_w && h == fb_h && samples == fb_samples) return;
+    deleteFramebuffers();
+    auto make = [&](GLuint& f, GLuint& r, int s) {
+      glGenFramebuffers(1, &f);
+      glGenRenderbuffers(1, &r);
+      glBindRenderbuffer(GL_RENDERBUFFER, r);
+      if (s > 0)
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, s, GL_RGBA8, w, h);
+      else
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+      glBindFramebuffer(GL_FRAMEBUFFER, f);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, r);
+      if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        throw RenderError("render: framebuffer " + std::to_string(w) + "x" + std::to_string(h) +
+                          " incomplete");
+    };
+    make(fbo, rb, 0);
+    if (samples > 0) make(fbo_ms, rb_ms, samples);
+    fb_w = w, fb_h = h, fb_samples = samples;
+  }
+
+  GLuint terrainTexture(const HeightRaster& r, const Vec2& z_range) {
+    uint64_t key = hashBytes(r.z.data(), r.z.size() * sizeof(float));
+    const double meta[] = {double(r.nx), double(r.ny), r.dx, r.dy, z_range.x(), z_range.y()};
+    key = hashBytes(meta, sizeof meta, key);
+    if (terrain_tex && key == terrain_key) return terrain_tex;
+    if (terrain_tex) glDeleteTextures(1, &terrain_tex);
+    const std::vector<uint8_t> texels = terrainTexels(r, z_range);
+    terrain_tex = makeTexture(r.nx, r.ny, GL_RGBA8, GL_RGBA, texels.data(), GL_LINEAR);
+    terrain_key = key;
+    return terrain_tex;
+  }
+
+  GLuint exploredTexture(const MaskRaster& m) {
+    const uint64_t key =
+        hashBytes(m.value.data(), m.value.size(), hashBytes(&m.nx, sizeof m.nx) ^ uint64_t(m.ny));
+    if (explored_tex && key == explored_key) return explored_tex;
+    std::vector<uint8_t> texels(4u * m.value.size());
+    for (size_t i = 0; i < m.value.size(); ++i) {
+      const bool unknown = m.value[i] == 0;
+      texels[4 * i + 0] = toByte(kUnknown.r);
+      texels[4 * i + 1] = toByte(kUnknown.g);
+      texels[4 * i + 2] = toByte(kUnknown.b);
+      texels[4 * i + 3] = unknown ? toByte(kUnknown.a) : 0;
+    }
+    if (explored_tex) glDeleteTextures(1, &explored_tex);
+    explored_tex = makeTexture(m.nx, m.ny, GL_RGBA8, GL_RGBA, texels.data(), GL_NEAREST);
+    explored_key = key;
+    return explored_tex;
+  }
+
+  const GlyphAtlas* atlas(double size_px, GLuint& tex) {
+    if (!font) return nullptr;
+    const int px = std::max(kMinFontPx, static_cast<int>(std::lround(size_px)));
+    const GlyphAtlas& a = font->atlas(px);
+    auto it = atlas_tex.find(px);
+    if (it == atlas_tex.end())
+      it =
+          atlas_tex
+              .emplace(px, makeTexture(a.width, a.height, GL_R8, GL_RED, a.alpha.data(), GL_LINEAR))
+              .first;
+    tex = it->second;
+    return &a;
+  }
+
+  /// Text with its baseline starting at `pen` (px); returns its width.
+  double text(const std::string& s, Vec2 pen, double size_px, const Color& c, bool shadow = false) {
+    GLuint tex = 0;
+    const GlyphAtlas* a = atlas(size_px, tex);
+    if (!a) return 0;
+    if (shadow) text(s, pen + Vec2(1, 1), size_px, kShadow);
+    pen = Vec2(std::round(pen.x()), std::round(pen.y()));
+    const double x0 = pen.x();
+    for (char ch : s) {
+      const Glyph& g = a->glyph(ch);
+      if (g.w > 0 && g.h > 0) {
+        const Vec2 lo(pen.x() + g.left, pen.y() - g.top);
+        const Vec2 hi = lo + Vec2(g.w, g.h);
+        batch.texturedRect(Mode::kTextureAlpha, tex, lo, hi,
+                           Vec2(double(g.x) / a->width, double(g.y) / a->height),
+                           Vec2(double(g.x + g.w) / a->width, double(g.y + g.h) / a->height), c);
+      }
+      pen.x() += g.advance;
+    }
+    return pen.x() - x0;
+  }
+  double textWidth(const std::string& s, double size_px) {
+    GLuint tex = 0;
+    const GlyphAtlas* a = atlas(size_px, tex);
+    return a ? a->textWidth(s) : 0;
+  }
+
+  void draw(int w, int h) {
+    const auto& verts = batch.vertices();
+    glBindBuffer(GL_ARRAY_BUFFER, vbo);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(verts.size() * sizeof(Vertex)),
+                 verts.data(), GL_STREAM_DRAW);
+    glUseProgram(program);
+    glUniform2f(u_size, static_cast<float>(w), static_cast<float>(h));
+    glUniform1i(u_tex, 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindVertexArray(vao);
+    for (const Command& c : batch.commands()) {
+      if (c.count == 0) continue;
+      glUniform1i(u_mode, static_cast<GLint>(c.mode));
+      glBindTexture(GL_TEXTURE_2D, c.texture);
+      glDrawArrays(GL_TRIANGLES, static_cast<GLint>(c.first), static_cast<GLsizei>(c.count));
+    }
+  }
+
+  void build(const Scene& s, const Layout& L, const LayerSet& layers);
+};
+
+// Fills the batch with everything the scene shows, in layer order.
+void Renderer::Impl::build(const Scene& s, const Layout& L, const LayerSet& layers) {
+  Batch& b = batch;
+  b.clear();
+  const double k = L.px_scale;
+  auto px = [&](double x) { return std::max(1.0, x * k); };  // a size in px at 1024, scaled
+  auto P = [&](const Eigen::Vector3d& p) { return L.toPixel(p.x(), p.y()); };
+  auto zColor = [&](double z) {
+    return trajectoryColor((z - L.z_range.x()) / (L.z_range.y() - L.z_range.x()));
+  };
+
+  // map area clip: drawn with scissor below; here only layer content
+  if (layers.has("terrain") && !s.terrain.empty()) {
+    const HeightRaster& r = s.terrain;
+    const GLuint tex = terrainTexture(r, L.z_range);
+    // texel centres sit on the samples
+    const Vec2 lo = L.toPixel(r.origin.x() - 0.5 * r.dx, r.origin.y() - 0.5 * r.dy);
+    const Vec2 hi =
+        L.toPixel(r.origin.x() + (r.nx - 0.5) * r.dx, r.origin.y() + (r.ny - 0.5) * r.dy);
+    b.texturedRect(Mode::kTextureRgba, tex, lo, hi, {0, 0}, {1, 1}, kWhite);
+  }
+  if (layers.has("obstacles"))
+    for (const ObstacleMark& o : s.obstacles) {
+      const Vec2 c = L.toPixel(o.xy.x(), o.xy.y());
+      const double r = std::max(1.5, o.radius * L.px_per_m);
+      b.disc(c, r, kObstacleFill);
+      b.ring(c, r, px(1.0), kObstacleEdge);
+    }
+  if (layers.has("explored") && !s.explored.empty()) {
+    const MaskRaster& m = s.explored;
+    const Vec2 lo = L.toPixel(m.origin.x(), m.origin.y());
+    const Vec2 hi = L.toPixel(m.origin.x() + m.nx * m.dx, m.origin.y() + m.ny * m.dy);
+    b.texturedRect(Mode::kTextureRgba, exploredTexture(m), lo, hi, {0, 0}, {1, 1}, kWhite);
+  }
+
+  // planner overlays: known layers in order, then any others the set names
+  std::vector<std::string> order;
+  for (const char* n : {"window", "hazards", "graph", "tree", "candidates", "path", "subgoal"})
+    order.push_back(n);
+  auto collect = [&](const std::string& name) {
+    if (std::find(order.begin(), order.end(), name) == order.end()) order.push_back(name);
+  };
+  for (const auto& i : s.overlays.discs) collect(i.layer);
+  for (const auto& i : s.overlays.lines) collect(i.layer);
+  for (const auto& i : s.overlays.polylines) collect(i.layer);
+  for (const auto& i : s.overlays.points) collect(i.layer);
+  for (const auto& i : s.overlays.texts) collect(i.layer);
+  for (const std::string& layer : order) {
+    if (!layers.has(layer)) continue;
+    for (const auto& d : s.overlays.discs) {
+      if (d.layer != layer) continue;
+      const Vec2 c = P(d.center);
+      const double r = d.radius * L.px_per_m;
+      if (d.filled) {
+        b.disc(c, r, d.color);
+        b.ring(c, r, px(1.0), withAlpha(d.color, std::max(d.color.a, 0.9f)));
+      } else {
+        b.ring(c, r, px(kRingWidth), d.color);
+      }
+      // a hazard bubble's centre is its saturated node
+      if (layer == "hazards")
+        b.disc(c, std::max(kMinDotRadius, 0.5 * px(kSaturatedNodePx)), kSaturatedNode);
+    }
+    for (const auto& l : s.overlays.lines) {
+      if (l.layer != layer) continue;
+      for (size_t i = 0; i + 1 < l.points.size(); i += 2)
+        b.segment(P(l.points[i]), P(l.points[i + 1]), px(l.width_px), l.color);
+    }
+    for (const auto& l : s.overlays.polylines) {
+      if (l.layer != layer) continue;
+      std::vector<Vec2> pts;
+      for (const auto& p : l.points) pts.push_back(P(p));
+      b.polyline(pts, std::vector<Color>(pts.size(), l.color), px(l.width_px), l.closed);
+    }
+    for (const auto& ps : s.overlays.points) {
+      if (ps.layer != layer) continue;
+      for (const auto& p : ps.points)
+        b.disc(P(p), std::max(kMinDotRadius, 0.5 * px(ps.size_px)), ps.color);
+    }
+    for (const auto& t : s.overlays.texts) {
+      if (t.layer != layer) continue;
+      text(t.text, P(t.pos) + Vec2(px(kTextOffset), -px(kTextOffset)), t.size_px * k * 1.2, t.color,
+           true);
+    }
+  }
+
+  if (layers.has("trajectory") && s.trajectory.size() >= 2) {
+    std::vector<Vec2> pts;
+    std::vector<Color> cols;
+    for (const auto& t : s.trajectory) {
+      pts.push_back(P(t.p));
+      cols.push_back(zColor(t.p.z()));
+    }
+    b.polyline(pts, std::vector<Color>(pts.size(), kTrajectoryUnder),
+               px(kTrajectoryWidth) + 2 * px(1.0), false);
+    b.polyline(pts, cols, px(kTrajectoryWidth), false);
+  }
+  if (layers.has("vehicle") && s.vehicle) {
+    const Footprint& f = *s.vehicle;
+    const Vec2 ax(std::cos(f.yaw), std::sin(f.yaw)), ay(-ax.y(), ax.x());
+    auto corner = [&](double u, double v) {
+      const Vec2 w = f.xy + u * 0.5 * f.length * ax + v * 0.5 * f.width * ay;
+      return L.toPixel(w.x(), w.y());
+    };
+    const std::vector<Vec2> box = {corner(1, 1), corner(-1, 1), corner(-1, -1), corner(1, -1)};
+    b.triangle(box[0], box[1], box[2], kVehicleFill);
+    b.triangle(box[0], box[2], box[3], kVehicleFill);
+    b.polyline(box, std::vector<Color>(4, kInk), px(kOutlineWidth), true);
+    // heading: a wedge in the front half
+    b.triangle(corner(0.9, 0), corner(0.1, 0.6), corner(0.1, -0.6), kInk);
+  }
+  if (layers.has("start") && s.start) {
+    const Vec2 c = P(*s.start);
+    b.disc(c, px(kStartRadius), kWhite);
+    b.ring(c, px(kStartRadius), px(kOutlineWidth), kInk);
+  }
+  if (layers.has("goal") && s.goal) {
+    const Vec2 c = P(*s.goal);
+    const double ro = px(kGoalRadius), ri = ro * kGoalInner;
+    std::vector<Vec2> star;
+    for (int i = 0; i < 10; ++i) {
+      const double a = M_PI / 2 + i * M_PI / 5;  // first tip points up
+      const double r = i % 2 == 0 ? ro : ri;
+      star.push_back(c + r * Vec2(std::cos(a), -std::sin(a)));
+    }
+    for (int i = 0; i < 10; ++i) b.triangle(c, star[i], star[(i + 1) % 10], kGoalFill);
+    b.polyline(star, std::vector<Color>(10, kInk), px(kOutlineWidth), true);
+  }
+
+  // legend panel: two colour bars side by side (ground, path) with shared ticks; a scale bar
+  const double u = L.unit, small = std::max(double(kMinFontPx), 0.8 * u);
+  if (layers.has("legend")) {
+    const double x0 = L.width - L.legend_w + 0.6 * u, top = L.header_h + 2.2 * u;
+    const double bar_w = 0.8 * u, bar_h = std::max(4 * u, 0.4 * (L.height - L.header_h));
+    text("z (m)", {x0, top - 0.8 * u}, small, kInk);
+    const int kSteps = 64;
+    for (int i = 0; i < kSteps; ++i) {
+      const double t0 = double(i) / kSteps, t1 = double(i + 1) / kSteps;
+      // top of the bar is the highest elevation
+      const double y0 = top + (1 - t1) * bar_h, y1 = top + (1 - t0) * bar_h;
+      const double tm = 0.5 * (t0 + t1);
+      b.rect({x0, y0}, {x0 + bar_w, y1}, terrainColor(tm));
+      b.rect({x0 + bar_w, y0}, {x0 + 2 * bar_w, y1}, trajectoryColor(tm));
+    }
+    b.polyline({{x0, top}, {x0 + 2 * bar_w, top}, {x0 + 2 * bar_w, top + bar_h}, {x0, top + bar_h}},
+               std::vector<Color>(4, kInk), 1.0, true);
+    const double span = L.z_range.y() - L.z_range.x();
+    const double step = niceStep(span, 5);
+    for (double z = std::ceil(L.z_range.x() / step) * step; z <= L.z_range.y() + 1e-9; z += step) {
+      const double y = top + (1 - (z - L.z_range.x()) / span) * bar_h;
+      b.segment({x0 + 2 * bar_w, y}, {x0 + 2 * bar_w + 0.3 * u, y}, 1.0, kInk);
+      text(formatNumber(z, step), {x0 + 2 * bar_w + 0.45 * u, y + 0.3 * small}, small, kInk);
+    }
+    text("ground", {x0, top + bar_h + 1.2 * u}, small * 0.85, kInk);
+    text("path", {x0, top + bar_h + 2.2 * u}, small * 0.85, kInk);
+
+    // scale bar: a nice length near a fifth of the map width, bottom-left of the map
+    const double map_w_m = (L.map_px[2] - L.map_px[0]) / L.px_per_m;
+    const double len_m = niceStep(map_w_m / 5, 1);
+    const double len_px = len_m * L.px_per_m;
+    const Vec2 o(L.map_px[0] + u, L.map_px[3] - u);
+    const std::string label = formatNumber(len_m, len_m) + " m";
+    const double box_w = std::max(len_px, textWidth(label, small)) + u;
+    b.rect(o + Vec2(-0.5 * u, -1.9 * u), o + Vec2(box_w - 0.5 * u, 0.5 * u), kScaleBox);
+    b.rect(o + Vec2(0, -0.35 * u), o + Vec2(0.5 * len_px, 0), kInk);
+    b.rect(o + Vec2(0.5 * len_px, -0.35 * u), o + Vec2(len_px, 0), kWhite);
+    b.polyline({o + Vec2(0, -0.35 * u), o + Vec2(len_px, -0.35 * u), o + Vec2(len_px, 0), o},
+               std::vector<Color>(4, kInk), 1.0, true);
+    text(label, o + Vec2(0, -0.6 * u), small, kInk);
+  }
+
+  if (layers.has("header")) {
+    b.rect({0, 0}, {double(L.width), L.header_h}, kHeaderBand);
+    const double big = std::max(double(kMinFontPx), 1.05 * u);
+    Vec2 pen(0.6 * u, 0.5 * L.header_h + 0.35 * big);
+    const Header& h = s.header;
+    auto part = [&](const std::string& str, const Color& c) {
+      if (str.empty()) return;
+      pen.x() += text(str, pen, big, c) + 1.2 * u;
+    };
+    part(h.scenario, kHeaderText);
+    if (h.time_s >= 0) {
+      char t[48];
+      std::snprintf(t, sizeof t, "t = %.1f s", h.time_s);
+      part(t, kHeaderDim);
+    }
+    part(h.outcome, h.outcome == "reached" ? kOutcomeGood : kOutcomeBad);
+    part(h.extra, kHeaderDim);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+
+Renderer::Renderer(const std::string& cache_dir) : impl_(std::make_unique<Impl>(cache_dir)) {}
+Renderer::~Renderer() = default;
+const std::string& Renderer::description() const { return impl_->ctx.description(); }
+bool Renderer::hasFont() const { return impl_->font != nullptr; }
+
+Image Renderer::render(const Scene& scene, const RenderOptions& o) {
+  constexpr int kMaxSide = 8192;
+  if (o.width < 16 || o.height < 16 || o.width > kMaxSide || o.height > kMaxSide)
+    throw std::invalid_argument("render: picture size " + std::to_string(o.width) + "x" +
+                                std::to_string(o.height) +
+                                " out of range (expected 16..8192 per side)");
+  Impl& m = *impl_;
+  m.ctx.makeCurrent();
+  m.ensureFramebuffer(o.width, o.height, o.msaa_samples);
+  const Layout L = Layout::compute(scene, o.width, o.height);
+  m.build(scene, L, o.layers);
+
+  glBindFramebuffer(GL_FRAMEBUFFER, m.fbo_ms ? m.fbo_ms : m.fbo);
+  glViewport(0, 0, o.width, o.height);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glEnable(GL_BLEND);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  glClearColor(kBackground.r, kBackground.g, kBackground.b, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  m.draw(o.width, o.height);
+  if (m.fbo_ms) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, m.fbo_ms);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m.fbo);
+    glBlitFramebuffer(0, 0, o.width, o.height, 0, 0, o.width, o.height, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+  }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, m.fbo);
+  m.readback.resize(4u * static_cast<size_t>(o.width) * o.height);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, o.width, o.height, GL_RGBA, GL_UNSIGNED_BYTE, m.readback.data());
+  if (const GLenum err = glGetError(); err != GL_NO_ERROR) {
+    char b[64];
+    std::snprintf(b, sizeof b, "render: OpenGL error 0x%x", err);
+    throw RenderError(b);
+  }
+  // GL rows start at the bottom; images at the top
+  Image img;
+  img.width = o.width;
+  img.height = o.height;
+  img.rgb.resize(3u * static_cast<size_t>(o.width) * o.height);
+  for (int y = 0; y < o.height; ++y) {
+    const uint8_t* src = m.readback.data() + 4u * static_cast<size_t>(o.height - 1 - y) * o.width;
+    uint8_t* dst = img.rgb.data() + 3u * static_cast<size_t>(y) * o.width;
+    for (int x = 0; x < o.width; ++x)
+      dst[3 * x] = src[4 * x], dst[3 * x + 1] = src[4 * x + 1], dst[3 * x + 2] = src[4 * x + 2];
+  }
+  return img;
+}
+
+}  // namespace hapsim::render

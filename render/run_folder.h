@@ -1,0 +1,65 @@
+#pragma once
+// Reading a run folder (DESIGN §6): result.json, trajectory.csv, planner.csv, events.jsonl.
+// Only result.json is required; the other files are optional (a physics-only demo has no planner).
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace hapsim::render {
+
+/// Bad or missing run-folder content; the message is one line naming file[:line], the value and
+/// what was expected. The CLI maps it to exit code 2.
+class RunFolderError : public std::runtime_error {
+ public:
+  explicit RunFolderError(const std::string& message) : std::runtime_error(message) {}
+};
+
+/// A numeric CSV table with a header line.
+struct Table {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+  /// Index of column `name`, or -1.
+  int find(const std::string& name) const;
+  /// The values of column `name`; throws RunFolderError naming `source` when it is missing.
+  std::vector<double> column(const std::string& name) const;
+  std::string source;  ///< file it came from
+};
+
+/// Reads a CSV of numbers with a header line. Throws RunFolderError naming path:line on a row
+/// with the wrong field count or a field that is not a number.
+Table readCsv(const std::string& path);
+
+/// The trajectory.csv columns (DESIGN §6); roll, pitch, yaw are in degrees.
+inline const std::vector<std::string> kTrajectoryColumns = {"t",     "x",   "y", "z",     "roll",
+                                                            "pitch", "yaw", "v", "omega", "ltr"};
+/// The planner.csv columns (DESIGN §6).
+inline const std::vector<std::string> kPlannerColumns = {
+    "t",           "tree_nodes", "tree_nodes_created", "graph_vertices",
+    "graph_edges", "hazards",    "planner_bytes",      "tick_ms"};
+
+/// What a run folder holds.
+struct RunFolder {
+  std::string dir;
+  nlohmann::json result;               ///< result.json
+  std::optional<Table> trajectory;     ///< trajectory.csv, when present
+  std::optional<Table> planner;        ///< planner.csv, when present
+  std::vector<nlohmann::json> events;  ///< events.jsonl lines, when present
+  bool has_final_png = false;
+
+  std::string scenario() const;  ///< result.scenario or the folder name
+  std::string outcome() const;   ///< result.outcome or "unknown"
+  /// The planner mode ("hap", "full_tree", …): result.params.mode, result.params.planner.mode,
+  /// result.mode, else "".
+  std::string mode() const;
+  double number(const std::string& key,
+                double fallback = NAN) const;  ///< a top-level number of result.json
+};
+
+/// Loads `dir`; throws RunFolderError when result.json is missing or malformed, or a present CSV
+/// lacks a required column.
+RunFolder loadRunFolder(const std::string& dir);
+
+}  // namespace hapsim::render

@@ -1,0 +1,206 @@
+// Renders known scenes headless (Mesa llvmpipe, no DISPLAY) and checks pixels at known places.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+
+#include "render/colormap.h"
+#include "render/image.h"
+#include "render/layers.h"
+#include "render/output.h"
+#include "render/renderer.h"
+
+namespace hapsim::render {
+namespace {
+
+namespace fs = std::filesystem;
+using planner::Color;
+
+constexpr int kSize = 256;
+
+// one context for the whole test program (as a run uses one)
+Renderer& renderer() {
+  static std::unique_ptr<Renderer> r =
+      std::make_unique<Renderer>(::testing::TempDir() + "/mesa-cache");
+  return *r;
+}
+
+std::array<uint8_t, 3> rgb(const Color& c) {
+  auto b = [](float v) { return static_cast<uint8_t>(std::lround(v * 255)); };
+  return {b(c.r), b(c.g), b(c.b)};
+}
+
+::testing::AssertionResult near(std::array<uint8_t, 3> got, std::array<uint8_t, 3> want,
+                                int tol = 3) {
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(int(got[i]) - int(want[i])) > tol)
+      return ::testing::AssertionFailure()
+             << "pixel (" << int(got[0]) << "," << int(got[1]) << "," << int(got[2]) << ") != ("
+             << int(want[0]) << "," << int(want[1]) << "," << int(want[2]) << ")";
+  return ::testing::AssertionSuccess();
+}
+
+std::array<uint8_t, 3> at(const Image& img, const Layout& L, double x, double y) {
+  const Eigen::Vector2d p = L.toPixel(x, y);
+  return img.pixel(static_cast<int>(std::floor(p.x())), static_cast<int>(std::floor(p.y())));
+}
+
+constexpr Color kRed{1, 0, 0, 1}, kGreen{0, 0.8f, 0, 1}, kBlue{0, 0, 1, 1};
+const std::array<uint8_t, 3> kBackgroundRgb = {237, 237, 235};  // the renderer's background
+
+Scene knownScene() {
+  Scene s;
+  s.view = Eigen::Vector4d(-10, -10, 10, 10);
+  s.overlays.discs.push_back({{5, 5, 0}, 1.5, kRed, true, "hazards"});
+  s.overlays.polylines.push_back({{{-8, -5, 0}, {8, -5, 0}}, kGreen, 24.0f, false, "path"});
+  s.overlays.points.push_back({{{-5, 5, 0}}, kBlue, 40.0f, "candidates"});
+  return s;
+}
+
+RenderOptions options(const std::string& layers = "all") {
+  RenderOptions o;
+  o.width = o.height = kSize;
+  o.msaa_samples = 0;
+  o.layers = LayerSet::parse(layers);
+  return o;
+}
+
+TEST(Layers, ParseAddsRemovesAndRejectsUnknownNames) {
+  const LayerSet all = LayerSet::parse("all");
+  EXPECT_EQ(all.names().size(), allLayers().size());
+  const LayerSet some = LayerSet::parse("all,-tree,-graph");
+  EXPECT_FALSE(some.has("tree"));
+  EXPECT_FALSE(some.has("graph"));
+  EXPECT_TRUE(some.has("terrain"));
+  EXPECT_TRUE(LayerSet::parse("terrain,goal").has("goal"));
+  EXPECT_FALSE(LayerSet::parse("terrain,goal").has("header"));
+  EXPECT_THROW(LayerSet::parse("terrain,trees"), std::invalid_argument);
+}
+
+TEST(Layout, FitsTheViewWithEqualScaleBesideHeaderAndLegend) {
+  const Layout L = Layout::compute(knownScene(), 1024, 1024);
+  EXPECT_DOUBLE_EQ(L.header_h, 32);
+  EXPECT_DOUBLE_EQ(L.legend_w, 96);
+  // 20 m into min(928, 992) px
+  EXPECT_NEAR(L.px_per_m, 928.0 / 20, 1e-9);
+  const Eigen::Vector2d lo = L.toPixel(-10, -10), hi = L.toPixel(10, 10);
+  EXPECT_NEAR(lo.x(), 0, 1e-9);
+  EXPECT_NEAR(hi.x(), 928, 1e-9);
+  EXPECT_GT(lo.y(), hi.y());  // +y is up on the picture
+  EXPECT_NEAR(hi.y(), 32 + 0.5 * (992 - 928), 1e-9);
+}
+
+TEST(Renderer, DrawsAKnownDrawListWhereItBelongs) {
+  const Scene s = knownScene();
+  const Image img = renderer().render(s, options());
+  ASSERT_EQ(img.width, kSize);
+  ASSERT_EQ(img.height, kSize);
+  const Layout L = Layout::compute(s, kSize, kSize);
+  // inside the disc but off its centre (the centre carries the saturated-node dot)
+  EXPECT_TRUE(near(at(img, L, 5.9, 5.0), rgb(kRed)));
+  EXPECT_TRUE(near(at(img, L, 0.0, -5.0), rgb(kGreen)));
+  EXPECT_TRUE(near(at(img, L, -5.0, 5.0), rgb(kBlue)));
+  EXPECT_TRUE(near(at(img, L, 0.0, 3.0), kBackgroundRgb));
+  // the saturated node: a dark dot at the hazard centre
+  const Eigen::Vector2d c = L.toPixel(5.0, 5.0);
+  int dark = 0;
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      const auto p = img.pixel(static_cast<int>(c.x()) + dx, static_cast<int>(c.y()) + dy);
+      dark += p[0] < 200 && p[1] == 0 && p[2] == 0;
+    }
+  EXPECT_GT(dark, 0) << "no saturated-node dot at the hazard centre";
+}
+
+TEST(Renderer, SwitchedOffLayersAreNotDrawn) {
+  const Scene s = knownScene();
+  const Image img = renderer().render(s, options("all,-path,-hazards"));
+  const Layout L = Layout::compute(s, kSize, kSize);
+  EXPECT_TRUE(near(at(img, L, 0.0, -5.0), kBackgroundRgb));
+  EXPECT_TRUE(near(at(img, L, 5.9, 5.0), kBackgroundRgb));
+  EXPECT_TRUE(near(at(img, L, -5.0, 5.0), rgb(kBlue)));
+}
+
+TEST(Renderer, TerrainIsColouredByElevationAndTrajectoryByItsHeight) {
+  Scene s;
+  // a flat 20 x 20 m raster, low on the left half, high on the right half
+  s.terrain.nx = s.terrain.ny = 21;
+  s.terrain.origin = {-10, -10};
+  for (int iy = 0; iy < 21; ++iy)
+    for (int ix = 0; ix < 21; ++ix) s.terrain.z.push_back(ix < 10 ? 0.0f : 4.0f);
+  s.trajectory = {{0, {-8, 8, 0}}, {1, {-2, 8, 0}}};
+  const Image img = renderer().render(s, options("terrain,trajectory"));
+  const Layout L = Layout::compute(s, kSize, kSize);
+  EXPECT_DOUBLE_EQ(L.z_range.x(), 0);
+  EXPECT_DOUBLE_EQ(L.z_range.y(), 4);
+  // flat ground keeps the colour map's colour (hillshade factor 1 on flat ground)
+  EXPECT_TRUE(near(at(img, L, -6, -6), rgb(terrainColor(0.0))));
+  EXPECT_TRUE(near(at(img, L, 6, -6), rgb(terrainColor(1.0))));
+  EXPECT_TRUE(near(at(img, L, -5, 8), rgb(trajectoryColor(0.0)), 6));
+}
+
+TEST(Renderer, HeaderBandCarriesText) {
+  Scene s = knownScene();
+  s.header.scenario = "test scene";
+  s.header.time_s = 12.5;
+  s.header.outcome = "reached";
+  const Image img = renderer().render(s, options("header"));
+  const Layout L = Layout::compute(s, kSize, kSize);
+  int band = 0, other = 0;
+  for (int y = 0; y < static_cast<int>(L.header_h); ++y)
+    for (int x = 0; x < kSize; ++x) (img.pixel(x, y) == img.pixel(kSize - 1, 0) ? band : other)++;
+  EXPECT_GT(band, 0);
+  if (renderer().hasFont()) {
+    EXPECT_GT(other, 20) << "no text pixels in the header";
+  }
+}
+
+TEST(Png, WritesAndDecodesAtTheAskedSize) {
+  const std::string path = ::testing::TempDir() + "/render_png_test.png";
+  RenderOptions o = options();
+  o.width = 200;
+  o.height = 120;
+  const Image img = renderer().render(knownScene(), o);
+  writePng(path, img);
+  const Image back = readPng(path);
+  EXPECT_EQ(back.width, 200);
+  EXPECT_EQ(back.height, 120);
+  EXPECT_EQ(back.rgb, img.rgb);
+  EXPECT_FALSE(fs::exists(path + ".tmp"));
+  EXPECT_THROW(readPng(::testing::TempDir() + "/no_such.png"), std::runtime_error);
+}
+
+TEST(Output, FramesEveryPeriodAndAVideoFromThem) {
+  const std::string dir = ::testing::TempDir() + "/render_frames_test";
+  fs::remove_all(dir);
+  Scene s = knownScene();
+  RenderOptions o = options();
+  o.width = o.height = 64;
+  {
+    FrameWriter frames(dir + "/frames", 0.5);
+    for (int step = 0; step <= 20; ++step) {
+      const double t = step * 0.1;
+      if (frames.due(t)) frames.add(t, renderer().render(s, o));
+    }
+    frames.finish();
+    EXPECT_EQ(frames.count(), 5);  // t = 0, 0.5, 1.0, 1.5, 2.0
+  }
+  EXPECT_TRUE(fs::exists(dir + "/frames/000000.png"));
+  EXPECT_TRUE(fs::exists(dir + "/frames/000004.png"));
+  EXPECT_FALSE(fs::exists(dir + "/frames/000005.png"));
+  EXPECT_EQ(readPng(dir + "/frames/000004.png").width, 64);
+  const VideoResult v = encodeVideo(dir + "/frames", dir + "/video.mp4", 5);
+  if (findProgram("ffmpeg").empty()) {
+    EXPECT_FALSE(v.ok);
+    EXPECT_NE(v.message.find("ffmpeg"), std::string::npos);
+  } else {
+    EXPECT_TRUE(v.ok) << v.message;
+    EXPECT_GT(fs::file_size(dir + "/video.mp4"), 0u);
+  }
+}
+
+}  // namespace
+}  // namespace hapsim::render
