@@ -3,6 +3,7 @@ add_executable(hapsim
   hapsim/assets.cpp
   hapsim/atomic_file.cpp
   hapsim/cmd_bench_physics.cpp
+  hapsim/cmd_bench_planner.cpp
   hapsim/cmd_bench_render.cpp
   hapsim/cmd_demo.cpp
   hapsim/cmd_report.cpp
@@ -14,4 +15,4 @@ add_executable(hapsim
 )
 hapsim_target_defaults(hapsim)
 target_compile_definitions(hapsim PRIVATE HAPSIM_DEFAULT_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
-target_link_libraries(hapsim PRIVATE hapsim::scenarios hapsim::engine hapsim::planner hapsim::render CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(hapsim PRIVATE hapsim::scenarios hapsim::engine hapsim::planner hapsim::planner_testing hapsim::render CLI11::CLI11 nlohmann_json::nlohmann_json)

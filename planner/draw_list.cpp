@@ -3,12 +3,16 @@
 #include <cmath>
 
 #include "planner/hap.h"
+#include "planner/map_view.h"
 
 namespace hapsim::planner {
 namespace {
 // drawing heights: unknown z is drawn at 0
 Eigen::Vector3d at(const Eigen::Vector2f& p, float z) {
   return {p.x(), p.y(), std::isfinite(z) ? z : 0.0};
+}
+Eigen::Vector3d onMap(const Eigen::Vector2f& p, const MapView* map) {
+  return at(p, map ? static_cast<float>(map->heightAt(p.cast<double>())) : 0.0f);
 }
 template <class T>
 void appendAll(std::vector<T>& to, const std::vector<T>& from) {
@@ -35,20 +39,20 @@ void DrawList::append(const DrawList& o) {
   appendAll(texts, o.texts);
 }
 
-void drawTree(const Hap& hap, DrawList& out) {
+void drawTree(const Hap& hap, DrawList& out, const MapView* map) {
   const Tree& t = hap.tree();
   LineList edges{{}, palette::kTree, 1.0f, "tree"};
   for (NodeId v = 0; v < t.idBound(); ++v) {
     if (!t.alive(v) || t.node(v).parent == kNoNode) continue;
     const TreeNode& n = t.node(v);
     const TreeNode& p = t.node(n.parent);
-    edges.points.push_back(at(p.p, p.z));
-    edges.points.push_back(at(n.p, n.z));
+    edges.points.push_back(onMap(p.p, map));
+    edges.points.push_back(onMap(n.p, map));
   }
   out.lines.push_back(std::move(edges));
   if (!t.empty()) {
     const TreeNode& r = t.node(t.root());
-    out.points.push_back({{at(r.p, r.z)}, palette::kRoot, kRootPx, "tree"});
+    out.points.push_back({{onMap(r.p, map)}, palette::kRoot, kRootPx, "tree"});
   }
 }
 
@@ -71,12 +75,12 @@ void drawHazards(const Hap& hap, DrawList& out) {
     out.discs.push_back({at(h.p, 0.0f), h.radius, palette::kHazard, true, "hazards"});
 }
 
-void drawCandidates(const Hap& hap, DrawList& out) {
+void drawCandidates(const Hap& hap, DrawList& out, const MapView* map) {
   PointSet local{{}, palette::kCandidate, kCandidatePx, "candidates"};
   for (const Candidate& c : hap.candidates()) {
     if (!hap.tree().alive(c.node)) continue;
     const TreeNode& n = hap.tree().node(c.node.id);
-    local.points.push_back(at(n.p, n.z));
+    local.points.push_back(onMap(n.p, map));
   }
   PointSet global{{}, palette::kGlobalCandidate, kCandidatePx, "candidates"};
   const HistoryGraph& g = hap.graph();
@@ -120,12 +124,12 @@ void drawPath(const Plan& plan, DrawList& out) {
   out.polylines.push_back(std::move(line));
 }
 
-void drawPlanner(const Hap& hap, const Plan& plan, DrawList& out) {
+void drawPlanner(const Hap& hap, const Plan& plan, DrawList& out, const MapView* map) {
   drawWindow(hap, out);
   drawHazards(hap, out);
   drawGraph(hap, out);
-  drawTree(hap, out);
-  drawCandidates(hap, out);
+  drawTree(hap, out, map);
+  drawCandidates(hap, out, map);
   drawPath(plan, out);
   drawSubgoal(plan, out);
 }

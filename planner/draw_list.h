@@ -9,6 +9,7 @@
 namespace hapsim::planner {
 
 class Hap;
+class MapView;
 struct Plan;
 
 /// Linear RGBA, each in [0, 1].
@@ -87,14 +88,15 @@ inline constexpr Color kWindow{0.20f, 0.80f, 0.30f, 0.8f};
 inline constexpr Color kRoot{1.0f, 1.0f, 1.0f, 1.0f};
 }  // namespace palette
 
-/// Tree edges (layer "tree") and the root (a white dot).
-void drawTree(const Hap& hap, DrawList& out);
+/// Tree edges (layer "tree") and the root (a white dot). Heights come from `map` when given
+/// (the tree stores none), else 0.
+void drawTree(const Hap& hap, DrawList& out, const MapView* map = nullptr);
 /// Graph edges and vertices (layer "graph").
 void drawGraph(const Hap& hap, DrawList& out);
 /// Hazard bubbles (layer "hazards").
 void drawHazards(const Hap& hap, DrawList& out);
 /// Local candidates (green) and global frontier vertices (blue) (layer "candidates").
-void drawCandidates(const Hap& hap, DrawList& out);
+void drawCandidates(const Hap& hap, DrawList& out, const MapView* map = nullptr);
 /// The sliding window outline (layer "window").
 void drawWindow(const Hap& hap, DrawList& out);
 /// The current subgoal with its kind as text (layer "subgoal").
@@ -102,6 +104,6 @@ void drawSubgoal(const Plan& plan, DrawList& out);
 /// The planned path (layer "path").
 void drawPath(const Plan& plan, DrawList& out);
 /// All of the above.
-void drawPlanner(const Hap& hap, const Plan& plan, DrawList& out);
+void drawPlanner(const Hap& hap, const Plan& plan, DrawList& out, const MapView* map = nullptr);
 
 }  // namespace hapsim::planner

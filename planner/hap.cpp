@@ -110,7 +110,7 @@ Plan Hap::tick(const MapView& map, const Pose2& pose, const Eigen::Vector2d& goa
 bool Hap::followRobot(const MapView& map, const Pose2& pose, Plan& plan) {
   const Eigen::Vector2d r = pose.xy;
   auto newRoot = [&] {
-    const NodeId root = tree_.addRoot(r.cast<float>(), static_cast<float>(map.heightAt(r)));
+    const NodeId root = tree_.addRoot(r.cast<float>());
     root_vertex_ = addGraphVertex(map, root, VertexKind::root);
   };
   if (tree_.empty()) {
@@ -253,7 +253,7 @@ bool Hap::tryExtend(const MapView& map, const Eigen::Vector2d& s, Plan& plan) {
       break;
     }
   }
-  const NodeId v = tree_.addChild(parent, qf, static_cast<float>(map.heightAt(q)), edge_grad, pen);
+  const NodeId v = tree_.addChild(parent, qf, edge_grad, pen);
   q_rand_.push_back(tree_.ref(v));
   ++stats_.nodes_added;
   return true;
@@ -369,7 +369,7 @@ void Hap::rewireRoot(const MapView& map, int budget) {
       q_root_.clear();
       q_root_head_ = 0;
       ++sweep_;
-      tree_.mutableNode(tree_.root()).stamp = sweep_;
+      tree_.mutableNode(tree_.root()).stamp = sweep_;  // 16 bits: a wrap skips one re-queue
       q_root_.push_back(tree_.ref(tree_.root()));
       restarted = true;
     }
@@ -472,7 +472,7 @@ VertexId Hap::addGraphVertex(const MapView& map, NodeId n, VertexKind kind) {
   const Eigen::Vector2d p = tree_.pos(n);
   const VertexId near = graph_.nearestWithin(p, params_.graph_vertex_spacing);
   if (near != kNoVertex) return near;  // merged: the graph stays sparse
-  const VertexId v = graph_.addVertex(p, tree_.node(n).z, kind, tree_.ref(n));
+  const VertexId v = graph_.addVertex(p, static_cast<float>(map.heightAt(p)), kind, tree_.ref(n));
   connectVertex(map, v);
   return v;
 }
@@ -581,7 +581,7 @@ LocalTerms Hap::localTerms(NodeId n, const Eigen::Vector2d& goal) {
   LocalTerms t;
   const TreeNode& node = tree_.node(n);
   t.length = node.cost;
-  t.gradient = node.grad;
+  t.gradient = tree_.gradToRoot(n);
   t.dist_to_goal = (tree_.pos(n) - goal).norm();
   tree_.branch(n, branch_);
   for (std::size_t i = 1; i + 1 < branch_.size(); ++i) {  // Υ: turning between edges
@@ -756,7 +756,7 @@ void Hap::buildPath(const MapView& map, const Pose2& pose, Plan& plan) {
   if (subgoal_.kind == SubgoalKind::global) {
     const NodeId root = tree_.root();
     pts_.push_back(tree_.pos(root));
-    pts_z_.push_back(tree_.node(root).z);
+    pts_z_.push_back(map.heightAt(tree_.pos(root)));
     for (VertexId v : global_path_) {
       pts_.push_back(graph_.pos(v));
       pts_z_.push_back(graph_.vertex(v).z);
@@ -767,7 +767,7 @@ void Hap::buildPath(const MapView& map, const Pose2& pose, Plan& plan) {
     tree_.branch(subgoal_node_.id, branch_);
     for (std::size_t i = 0; i < branch_.size(); ++i) {
       pts_.push_back(tree_.pos(branch_[i]));
-      pts_z_.push_back(tree_.node(branch_[i]).z);
+      pts_z_.push_back(map.heightAt(tree_.pos(branch_[i])));
     }
     if (subgoal_.kind == SubgoalKind::goal && edgeOk(map, pts_.back(), subgoal_.xy, false)) {
       pts_.push_back(subgoal_.xy);

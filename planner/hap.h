@@ -186,7 +186,7 @@ class Hap {
   std::vector<Eigen::Vector2f> visited_;
   std::vector<NodeRef> q_rand_, q_root_;
   std::size_t q_rand_head_ = 0, q_root_head_ = 0;
-  std::uint32_t sweep_ = 0;
+  std::uint16_t sweep_ = 0;
   Box2 window_;
   bool pruned_this_tick_ = false;
 

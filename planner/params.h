@@ -123,9 +123,9 @@ struct HapParams {
 
   // --- history graph (§IV-B) ---
   /// A new vertex closer than this to an existing one is merged into it (m), (0, 10].
-  double graph_vertex_spacing = 0.8;
+  double graph_vertex_spacing = 1.5;
   /// Vertices closer than this try an edge (m), [graph_vertex_spacing, 20].
-  double graph_edge_radius = 2.0;
+  double graph_edge_radius = 3.0;
 
   // --- path post-processing ---
   /// Shortcut the waypoint path where a straight edge stays feasible.

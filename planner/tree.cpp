@@ -38,11 +38,10 @@ NodeId Tree::allocate() {
   return v;
 }
 
-NodeId Tree::addRoot(const Eigen::Vector2f& p, float z) {
+NodeId Tree::addRoot(const Eigen::Vector2f& p) {
   assert(root_ == kNoNode);
   const NodeId v = allocate();
   nodes_[v].p = p;
-  nodes_[v].z = z;
   root_ = v;
   index_.insert(v, p);
   return v;
@@ -67,17 +66,14 @@ void Tree::unlink(NodeId child) {
   nodes_[child].next_sibling = kNoNode;
 }
 
-NodeId Tree::addChild(NodeId parent, const Eigen::Vector2f& p, float z, float edge_grad,
-                      float penalty) {
+NodeId Tree::addChild(NodeId parent, const Eigen::Vector2f& p, float edge_grad, float penalty) {
   assert(alive(parent));
   const NodeId v = allocate();
   TreeNode& n = nodes_[v];
   n.p = p;
-  n.z = z;
   n.edge_grad = edge_grad;
   n.penalty = penalty;
   n.cost = costVia(parent, p, penalty);
-  n.grad = nodes_[parent].grad + edge_grad;
   link(v, parent);
   index_.insert(v, p);
   return v;
@@ -91,13 +87,7 @@ void Tree::updateSubtreeCosts(NodeId v) {
     const NodeId u = scratch_.back();
     scratch_.pop_back();
     TreeNode& n = nodes_[u];
-    if (n.parent == kNoNode) {
-      n.cost = 0.0f;
-      n.grad = 0.0f;
-    } else {
-      n.cost = costVia(n.parent, n.p, n.penalty);
-      n.grad = nodes_[n.parent].grad + n.edge_grad;
-    }
+    n.cost = n.parent == kNoNode ? 0.0f : costVia(n.parent, n.p, n.penalty);
     for (NodeId c = n.first_child; c != kNoNode; c = nodes_[c].next_sibling) scratch_.push_back(c);
   }
 }
@@ -160,6 +150,12 @@ void Tree::recomputeCosts() {
   if (root_ != kNoNode) updateSubtreeCosts(root_);
 }
 
+float Tree::gradToRoot(NodeId v) const {
+  float g = 0.0f;
+  for (NodeId u = v; nodes_[u].parent != kNoNode; u = nodes_[u].parent) g += nodes_[u].edge_grad;
+  return g;
+}
+
 void Tree::branch(NodeId v, std::vector<NodeId>& out) const {
   out.clear();
   for (NodeId u = v; u != kNoNode; u = nodes_[u].parent) out.push_back(u);
@@ -203,9 +199,6 @@ std::string Tree::checkInvariants() const {
     if (std::fabs(n.cost - want) > 1e-4f * (1.0f + want))
       return "node " + std::to_string(v) + " cost " + std::to_string(n.cost) +
              " != " + std::to_string(want);
-    const float want_grad = p.grad + n.edge_grad;
-    if (std::fabs(n.grad - want_grad) > 1e-4f * (1.0f + want_grad))
-      return "node " + std::to_string(v) + " grad inconsistent";
   }
   if (nodes_[root_].cost != 0.0f) return "root cost is not 0";
   if (live != live_) err << "live count " << live_ << " but " << live << " alive";

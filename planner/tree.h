@@ -23,19 +23,18 @@ struct NodeRef {
   std::uint16_t gen = 0;
 };
 
-/// One tree node (48 bytes). Costs are kept consistent: cost = parent.cost + |p - parent.p| *
-/// penalty and grad = parent.grad + edge_grad, for every node but the root (0, 0).
+/// One tree node (40 bytes). Costs are kept consistent: cost = parent.cost + |p - parent.p| *
+/// penalty for every node but the root (0). Γ (the summed gradability) is summed along the branch
+/// when a candidate is judged, and heights are read from the map when needed, so neither is stored.
 struct TreeNode {
   Eigen::Vector2f p = Eigen::Vector2f::Zero();  ///< position (m, world xy)
-  float z = 0.0f;                               ///< ground height (m), NaN if unknown at insertion
   float cost = 0.0f;       ///< T: penalty-weighted branch length from the root (m)
-  float grad = 0.0f;       ///< Γ: sum of the branch edges' mean gradability (ratio)
   float edge_grad = 0.0f;  ///< mean gradability of the edge to the parent (ratio)
   float penalty = 1.0f;    ///< soft-hazard factor on the edge to the parent (1 = none)
   NodeId parent = kNoNode;
   NodeId first_child = kNoNode;
   NodeId next_sibling = kNoNode;
-  std::uint32_t stamp = 0;   ///< last root-rewire sweep that queued this node
+  std::uint16_t stamp = 0;   ///< last root-rewire sweep that queued this node (wraps)
   std::uint16_t gen = 0;     ///< bumped each time the slot is freed
   std::uint8_t sectors = 0;  ///< Eq. 5 saturated vector V: bit k = a failed connection in sector k
   std::uint8_t flags = 0;    ///< kAlive | kCandidate | kDisqualified
@@ -51,9 +50,9 @@ class Tree {
   /// Drops every node (ids are freed, generations bumped).
   void clear();
   /// Creates the root at p (the tree must be empty).
-  NodeId addRoot(const Eigen::Vector2f& p, float z);
+  NodeId addRoot(const Eigen::Vector2f& p);
   /// Adds a leaf under `parent`; its costs follow from the parent.
-  NodeId addChild(NodeId parent, const Eigen::Vector2f& p, float z, float edge_grad, float penalty);
+  NodeId addChild(NodeId parent, const Eigen::Vector2f& p, float edge_grad, float penalty);
   /// Moves v (not the root) under new_parent and updates the costs of v's subtree. new_parent
   /// must not lie in v's subtree.
   void setParent(NodeId v, NodeId new_parent, float edge_grad);
@@ -62,7 +61,7 @@ class Tree {
   /// Makes v the root by reversing the parent chain from v to the old root, then recomputes
   /// every cost from the new root.
   void reroot(NodeId v);
-  /// Recomputes every node's cost and grad from the root (after penalties change).
+  /// Recomputes every node's cost from the root (after penalties change).
   void recomputeCosts();
   /// Sets a node's soft-hazard penalty (call recomputeCosts() after a batch).
   void setPenalty(NodeId v, float penalty) { nodes_[v].penalty = penalty; }
@@ -84,6 +83,8 @@ class Tree {
   NodeId idBound() const { return static_cast<NodeId>(nodes_.size()); }
   const SpatialHash& index() const { return index_; }
 
+  /// Γ of v: the sum of edge_grad from the root (walks the branch).
+  float gradToRoot(NodeId v) const;
   /// Ids from the root down to v (inclusive).
   void branch(NodeId v, std::vector<NodeId>& out) const;
   /// Calls f(child) for each child of v.

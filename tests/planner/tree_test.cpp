@@ -11,18 +11,18 @@ struct Small {
   Tree t{1.0};
   NodeId root, a, b, c, d;
   Small() {
-    root = t.addRoot({0.0f, 0.0f}, 0.0f);
-    a = t.addChild(root, {1.0f, 0.0f}, 0.0f, 0.1f, 1.0f);
-    b = t.addChild(a, {2.0f, 0.0f}, 0.0f, 0.2f, 1.0f);
-    c = t.addChild(b, {2.0f, 1.0f}, 0.0f, 0.3f, 1.0f);
-    d = t.addChild(a, {1.0f, 1.0f}, 0.0f, 0.4f, 2.0f);  // a soft penalty of 2 on d's edge
+    root = t.addRoot({0.0f, 0.0f});
+    a = t.addChild(root, {1.0f, 0.0f}, 0.1f, 1.0f);
+    b = t.addChild(a, {2.0f, 0.0f}, 0.2f, 1.0f);
+    c = t.addChild(b, {2.0f, 1.0f}, 0.3f, 1.0f);
+    d = t.addChild(a, {1.0f, 1.0f}, 0.4f, 2.0f);  // a soft penalty of 2 on d's edge
   }
 };
 
 TEST(Tree, CostsFollowParents) {
   Small s;
   EXPECT_FLOAT_EQ(s.t.node(s.c).cost, 3.0f);
-  EXPECT_FLOAT_EQ(s.t.node(s.c).grad, 0.6f);
+  EXPECT_FLOAT_EQ(s.t.gradToRoot(s.c), 0.6f);
   EXPECT_FLOAT_EQ(s.t.node(s.d).cost, 1.0f + 2.0f);
   EXPECT_EQ(s.t.size(), 5u);
   EXPECT_EQ(s.t.checkInvariants(), "");
@@ -51,7 +51,7 @@ TEST(Tree, RerootKeepsCostsConsistent) {
   EXPECT_FLOAT_EQ(s.t.node(s.d).cost, 2.0f + 2.0f);  // the penalty stays with d
   // each edge kept its gradient: the old c edge (0.3) now arrives at b
   EXPECT_FLOAT_EQ(s.t.node(s.b).edge_grad, 0.3f);
-  EXPECT_FLOAT_EQ(s.t.node(s.root).grad, 0.3f + 0.2f + 0.1f);
+  EXPECT_FLOAT_EQ(s.t.gradToRoot(s.root), 0.3f + 0.2f + 0.1f);
   // and back again
   s.t.reroot(s.root);
   EXPECT_EQ(s.t.checkInvariants(), "");
@@ -68,8 +68,8 @@ TEST(Tree, RemoveSubtreeFreesIdsAndBumpsGenerations) {
   EXPECT_FALSE(s.t.alive(old_b));
   EXPECT_EQ(s.t.checkInvariants(), "");
   // the slot is reused with a new generation: the old reference stays dead
-  const NodeId e = s.t.addChild(s.root, {0.0f, 1.0f}, 0.0f, 0.0f, 1.0f);
-  const NodeId f = s.t.addChild(e, {0.0f, 2.0f}, 0.0f, 0.0f, 1.0f);
+  const NodeId e = s.t.addChild(s.root, {0.0f, 1.0f}, 0.0f, 1.0f);
+  const NodeId f = s.t.addChild(e, {0.0f, 2.0f}, 0.0f, 1.0f);
   EXPECT_TRUE((e == s.b || e == s.c) && (f == s.b || f == s.c));
   EXPECT_FALSE(s.t.alive(old_b));
   EXPECT_EQ(s.t.created(), 7u);
@@ -87,7 +87,7 @@ TEST(Tree, BranchRunsFromTheRoot) {
   std::vector<NodeId> br;
   s.t.branch(s.c, br);
   EXPECT_EQ(br, (std::vector<NodeId>{s.root, s.a, s.b, s.c}));
-  EXPECT_LE(Tree::nodeBytes(), 48u);
+  EXPECT_LE(Tree::nodeBytes(), 40u);
 }
 
 }  // namespace
