@@ -54,6 +54,7 @@ VehicleSim::VehicleSim(const Terrain& terrain, const VehicleDef& vehicle, const 
   vehicle_ = std::make_unique<Vehicle>(world_, vehicle, base, kSpawnDrop);
   const TerrainStats st = terrainStats(terrain);
   monitor_.setBounds({st.min_xy.x(), st.min_xy.y(), st.z_min}, {st.max_xy.x(), st.max_xy.y(), st.z_max});
+  monitor_.update(world_, *vehicle_);  // so monitor().last() is the start pose before any step
 }
 
 void VehicleSim::step() {

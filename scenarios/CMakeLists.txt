@@ -1,11 +1,17 @@
 # hapsim::scenarios — the Lua 5.4 sandbox and schemas that turn scripts into plain structs.
 # The only module that sees a lua_State.
 add_library(hapsim_scenarios STATIC
+  atomic_file.cpp
+  lua_sim_api.cpp
   lua_state.cpp
+  planner_schema.cpp
+  scenario_schema.cpp
+  runner.cpp
+  scenario_terrain.cpp
   table_reader.cpp
   vehicle_schema.cpp
 )
 add_library(hapsim::scenarios ALIAS hapsim_scenarios)
 hapsim_target_defaults(hapsim_scenarios)
 target_include_directories(hapsim_scenarios SYSTEM PUBLIC ${LUA_INCLUDE_DIR})
-target_link_libraries(hapsim_scenarios PUBLIC hapsim::engine hapsim::planner ${LUA_LIBRARIES})
+target_link_libraries(hapsim_scenarios PUBLIC hapsim::engine hapsim::planner ${LUA_LIBRARIES} nlohmann_json::nlohmann_json)

@@ -1,11 +1,11 @@
-#include "apps/hapsim/atomic_file.h"
+#include "scenarios/atomic_file.h"
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
-namespace hapsim::cli {
+namespace hapsim {
 
 void writeFileAtomic(const std::string& path, const std::string& content) {
   const std::string tmp = path + ".tmp";
@@ -20,4 +20,4 @@ void writeFileAtomic(const std::string& path, const std::string& content) {
   if (ec) throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + ec.message());
 }
 
-}  // namespace hapsim::cli
+}  // namespace hapsim

@@ -4,9 +4,9 @@
 
 #include <string>
 
-namespace hapsim::cli {
+namespace hapsim {
 
 /// Writes `content` to `path` atomically; throws std::runtime_error on an I/O failure.
 void writeFileAtomic(const std::string& path, const std::string& content);
 
-}  // namespace hapsim::cli
+}  // namespace hapsim

@@ -58,13 +58,17 @@ LuaState::LuaState(uint64_t seed, long instruction_budget) : instruction_budget_
     lua_pushnil(L_);
     lua_setglobal(L_, name);
   }
+  seedRandom(seed);
+  lua_sethook(L_, budgetHook, LUA_MASKCOUNT, kHookInterval);
+}
+
+void LuaState::seedRandom(uint64_t seed) {
   // math.randomseed(seed): Lua 5.4's xoshiro256** is deterministic for a given seed
   lua_getglobal(L_, "math");
   lua_getfield(L_, -1, "randomseed");
   lua_pushinteger(L_, static_cast<lua_Integer>(seed));
   lua_call(L_, 1, 0);
   lua_pop(L_, 1);
-  lua_sethook(L_, budgetHook, LUA_MASKCOUNT, kHookInterval);
 }
 
 LuaState::~LuaState() {

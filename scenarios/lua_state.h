@@ -31,6 +31,9 @@ public:
   /// a traceback; leaves `results` values. Throws InputError with the traceback's first line.
   void call(int nargs, int results);
 
+  /// Reseeds math.random (deterministic for a seed).
+  void seedRandom(uint64_t seed);
+
   lua_State* L() const { return L_; }
   /// The chunk name of the last script run (for error messages).
   const std::string& chunkName() const { return chunk_name_; }

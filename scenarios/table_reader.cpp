@@ -64,6 +64,12 @@ bool TableReader::has(const char* key) const {
   return present;
 }
 
+int TableReader::type(const char* key) const {
+  const int t = lua_getfield(L_, index_, key);
+  lua_pop(L_, 1);
+  return t;
+}
+
 void TableReader::accept(const char* key) { accepted_.emplace_back(key); }
 
 void TableReader::push(const char* key) {

@@ -32,6 +32,8 @@ public:
   bool choice(const char* key, std::string& out, std::initializer_list<const char*> choices);
   /// True if the key is present (any type) — consumes nothing.
   bool has(const char* key) const;
+  /// Lua type of the value (LUA_TNIL when absent) — consumes nothing.
+  int type(const char* key) const;
   /// Marks a key as read (for keys handled by hand with push()).
   void accept(const char* key);
   /// Pushes the value of `key` on the Lua stack (nil when absent) and marks it read.

@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "apps/hapsim/assets.h"
-#include "apps/hapsim/atomic_file.h"
+#include "scenarios/atomic_file.h"
 #include "apps/hapsim/commands.h"
 #include "apps/hapsim/json_io.h"
 #include "apps/hapsim/render_run.h"
@@ -117,8 +117,8 @@ int runDemo(const DemoOptions& o) {
         {"goal_tolerance", o.goal_tolerance}, {"time_limit", o.time_limit}, {"vehicle", toJson(vehicle)}}},
   };
   std::filesystem::create_directories(o.out);
-  writeFileAtomic(o.out + "/trajectory.csv", csv.str());
-  writeFileAtomic(o.out + "/result.json", result.dump(2) + "\n");
+  hapsim::writeFileAtomic(o.out + "/trajectory.csv", csv.str());
+  hapsim::writeFileAtomic(o.out + "/result.json", result.dump(2) + "\n");
   if (const int rc = renderRunFolder(o.out, {&terrain, &vehicle, {o.start_x, o.start_y}, goal}, o.render, o.quiet || o.json))
     return rc;
   if (o.json) std::cout << result.dump(2) << "\n";

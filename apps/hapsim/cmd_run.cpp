@@ -1,0 +1,55 @@
+// hapsim run: one closed-loop run of a scenario script into a run folder (DESIGN §5, §6).
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "apps/hapsim/commands.h"
+#include "apps/hapsim/run_output.h"
+#include "scenarios/runner.h"
+#include "scenarios/scenario.h"
+
+namespace hapsim::cli {
+
+namespace {
+
+struct RunOptions {
+  std::string scenario;
+  std::string out;  // default runs/<name>
+  std::optional<uint64_t> seed;
+  std::vector<std::string> sets;
+  bool no_render = false;
+  bool quiet = false;
+};
+
+int runRun(const RunOptions& o) {
+  std::vector<scenarios::Override> overrides;
+  for (const std::string& s : o.sets) overrides.push_back(scenarios::parseOverride(s));
+  scenarios::Scenario sc = scenarios::loadScenario(o.scenario, overrides, o.seed);
+  const std::string out = o.out.empty() ? "runs/" + sc.spec.name : o.out;
+  RunOutputOptions ro;
+  ro.out_dir = out;
+  ro.render = !o.no_render;
+  ro.quiet = o.quiet;
+  ro.tty = isatty(STDERR_FILENO);
+  return runAndWrite(sc, ro);
+}
+
+}  // namespace
+
+void addRunCommand(CLI::App& parent, Runner& run) {
+  auto o = std::make_shared<RunOptions>();
+  auto* cmd = parent.add_subcommand("run", "One closed-loop run of a scenario script into a run folder");
+  cmd->add_option("scenario", o->scenario, "Scenario script (.lua)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--out", o->out, "Run folder (default runs/<scenario name>)");
+  cmd->add_option("--seed", o->seed, "Replaces the scenario's seed");
+  cmd->add_option("--set", o->sets, "Override a scenario key: --set planner.slope_max_deg=18 (repeatable)");
+  cmd->add_flag("--no-render", o->no_render, "Skip final.png, frames and report.html (no EGL needed)");
+  cmd->add_flag("--quiet", o->quiet, "No progress output");
+  cmd->callback([o, &run] { run = [o] { return runRun(*o); }; });
+}
+
+}  // namespace hapsim::cli

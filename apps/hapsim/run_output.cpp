@@ -1,0 +1,55 @@
+#include "apps/hapsim/run_output.h"
+
+#include <cstdio>
+
+#include "scenarios/runner.h"
+
+namespace hapsim::cli {
+
+namespace {
+
+constexpr double kTtyProgressEvery = 0.5;     // sim s between updates of the progress line
+constexpr double kPlainProgressEvery = 10.0;  // sim s between plain progress lines
+
+const char* statusName(planner::PlanStatus s) {
+  switch (s) {
+    case planner::PlanStatus::navigating: return "navigating";
+    case planner::PlanStatus::reached: return "reached";
+    case planner::PlanStatus::no_frontier: return "no_frontier";
+    case planner::PlanStatus::unreachable: return "unreachable";
+  }
+  return "?";
+}
+
+}  // namespace
+
+int runAndWrite(scenarios::Scenario& sc, const RunOutputOptions& o) {
+  scenarios::RunObserver obs;
+  if (!o.quiet) {
+    obs.progress_every_s = o.tty ? kTtyProgressEvery : kPlainProgressEvery;
+    const bool tty = o.tty;
+    obs.progress = [tty](const scenarios::RunView& v) {
+      const auto& s = v.sim.monitor().last();
+      const double dist = (s.position.head<2>() - v.goal).norm();
+      std::fprintf(stderr, "%s[%s] t %6.1f s  to goal %5.1f m  tree %4zu  hazards %3zu  %s%s",
+                   tty ? "\r" : "", v.spec.name.c_str(), s.t, dist, v.plan.stats.tree_nodes,
+                   v.plan.stats.hazards, statusName(v.plan.status), tty ? "   " : "\n");
+      std::fflush(stderr);
+    };
+  }
+  const scenarios::RunRecord rec = scenarios::runScenario(sc, obs);
+  if (!o.quiet && o.tty) std::fprintf(stderr, "\n");
+  scenarios::writeRunFolder(rec, sc.spec, o.out_dir);
+  if (!o.quiet) {
+    const auto& r = rec.result;
+    std::printf("%s: %s after %.1f s sim (%.1f s wall, %.1fx real time), %.1f m, %d subgoals, max roll %.1f deg, "
+                "max pitch %.1f deg -> %s/\n",
+                sc.spec.name.c_str(), rec.outcome.c_str(), r["sim_time_s"].get<double>(),
+                r["wall_time_s"].get<double>(), r["rtf"].get<double>(), r["path_length_m"].get<double>(),
+                r["subgoals"].get<int>(), r["max_roll_deg"].get<double>(), r["max_pitch_deg"].get<double>(),
+                o.out_dir.c_str());
+  }
+  return rec.exitCode();
+}
+
+}  // namespace hapsim::cli

@@ -1,0 +1,88 @@
+#include "engine/map_fill.h"
+
+#include <cmath>
+#include <vector>
+
+namespace hapsim::engine {
+
+namespace {
+
+// Linear interpolation across the unknown runs of one line of n cells (stride apart in `h`),
+// accumulated into sum/count for runs of at most max_gap cells bounded by known cells.
+void fillLine(const float* h, int n, int stride, int max_gap, float* sum, unsigned char* count) {
+  int last_known = -1;
+  for (int i = 0; i < n; ++i) {
+    if (std::isnan(h[i * stride])) continue;
+    const int gap = i - last_known - 1;
+    if (last_known >= 0 && gap > 0 && gap <= max_gap) {
+      const float a = h[last_known * stride], b = h[i * stride];
+      for (int k = last_known + 1; k < i; ++k) {
+        const float f = static_cast<float>(k - last_known) / static_cast<float>(i - last_known);
+        sum[k * stride] += a + (b - a) * f;
+        ++count[k * stride];
+      }
+    }
+    last_known = i;
+  }
+}
+
+}  // namespace
+
+void fillGaps(const planner::MapView& in, int max_gap, planner::GridMap& out) {
+  const int cols = in.cols(), rows = in.rows();
+  if (out.cols() != cols || out.rows() != rows || out.resolution() != in.resolution())
+    out = planner::GridMap(cols, rows, in.resolution(), in.origin());
+  out.setOrigin(in.origin());
+  std::vector<float> h(static_cast<size_t>(cols) * rows);
+  for (int iy = 0; iy < rows; ++iy)
+    for (int ix = 0; ix < cols; ++ix) h[static_cast<size_t>(iy) * cols + ix] = in.height(ix, iy);
+  std::vector<float> sum(h.size(), 0.0f);
+  std::vector<unsigned char> count(h.size(), 0);
+  for (int iy = 0; iy < rows; ++iy)
+    fillLine(&h[static_cast<size_t>(iy) * cols], cols, 1, max_gap, &sum[static_cast<size_t>(iy) * cols],
+             &count[static_cast<size_t>(iy) * cols]);
+  for (int ix = 0; ix < cols; ++ix) fillLine(&h[ix], rows, cols, max_gap, &sum[ix], &count[ix]);
+  for (int iy = 0; iy < rows; ++iy)
+    for (int ix = 0; ix < cols; ++ix) {
+      const size_t i = static_cast<size_t>(iy) * cols + ix;
+      out.set(ix, iy, count[i] ? sum[i] / count[i] : h[i]);
+    }
+}
+
+void fillBlindZone(planner::GridMap& map, const Eigen::Vector2d& center, double center_z, double radius) {
+  const double res = map.resolution(), step = 0.5 * res;
+  const Eigen::Vector2i lo = map.cellOf(center - Eigen::Vector2d::Constant(radius));
+  const Eigen::Vector2i hi = map.cellOf(center + Eigen::Vector2d::Constant(radius));
+  // first known height along center + dir * s for s from s0 towards s1 (sign of the step)
+  auto march = [&](const Eigen::Vector2d& dir, double s0, double s1, double& s_hit) {
+    const double ds = s1 > s0 ? step : -step;
+    for (double s = s0; ds > 0 ? s <= s1 : s >= s1; s += ds) {
+      const Eigen::Vector2i c = map.cellOf(center + dir * s);
+      const float h = map.height(c.x(), c.y());
+      if (!std::isnan(h)) {
+        s_hit = s;
+        return static_cast<double>(h);
+      }
+    }
+    return std::nan("");
+  };
+  std::vector<std::pair<Eigen::Vector2i, float>> fills;  // applied after the pass: reads see `map` as given
+  for (int iy = std::max(lo.y(), 0); iy <= std::min(hi.y(), map.rows() - 1); ++iy)
+    for (int ix = std::max(lo.x(), 0); ix <= std::min(hi.x(), map.cols() - 1); ++ix) {
+      if (map.known(ix, iy)) continue;
+      const Eigen::Vector2d p = map.cellCenter(ix, iy);
+      const double d = (p - center).norm();
+      if (d > radius || d < 1e-9) continue;
+      const Eigen::Vector2d dir = (p - center) / d;
+      double s_out = 0, s_in = 0;
+      const double h_out = march(dir, d, 2 * radius, s_out);
+      if (std::isnan(h_out)) continue;
+      double h_in = march(dir, d, 0.0, s_in);
+      if (std::isnan(h_in)) h_in = center_z, s_in = 0;
+      const double f = (d - s_in) / (s_out - s_in);
+      fills.push_back({{ix, iy}, static_cast<float>(h_in + (h_out - h_in) * f)});
+    }
+  for (const auto& [c, h] : fills) map.set(c.x(), c.y(), h);
+}
+
+}  // namespace hapsim::engine

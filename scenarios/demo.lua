@@ -1,0 +1,13 @@
+-- The README's main job: HAP drives the Scout across the hills (the paper's scenario 1), short.
+return {
+  name = "demo",
+  seed = 1,
+  terrain = { file = "../assets/terrain/hills.ply" },
+  start = { x = -12.0, y = -12.0, yaw = 0.785 },
+  goal = { x = 12.0, y = 12.0 },
+  goal_tolerance = 0.5,
+  vehicle = "scout2",
+  lidar = "vlp16",
+  planner = { mode = "hap", slope_max_deg = 20 },
+  limits = { sim_time_s = 180 },
+}

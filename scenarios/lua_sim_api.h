@@ -1,0 +1,47 @@
+#pragma once
+// The `sim` table scenario callbacks receive (docs/lua-api.md):
+//   sim.time()            -> sim time (s)
+//   sim.pose()            -> {x, y, z, roll, pitch, yaw} (m, rad)
+//   sim.speed()           -> forward speed (m/s)
+//   sim.goal()            -> {x, y} of the current goal
+//   sim.map_stats()       -> {known_cells, explored_fraction}
+//   sim.planner_stats()   -> {tree_nodes, graph_vertices, graph_edges, hazards, bytes}
+//   sim.set_goal(x, y)    replaces the current goal
+//   sim.push(fx, fy, fz)  an impulse on the chassis centre of mass (N s, world frame)
+//   sim.log(key, value)   records a number, string or boolean into result.json's "log"
+//   sim.stop(outcome)     ends the run with an outcome ("reached", "stuck", "timeout", ...)
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+#include <string>
+
+struct lua_State;
+
+namespace hapsim::engine {
+class VehicleSim;
+class ElevationMap;
+}  // namespace hapsim::engine
+namespace hapsim::planner {
+class Hap;
+}
+
+namespace hapsim::scenarios {
+
+/// What the callbacks can read and change; owned by the runner.
+struct SimControl {
+  engine::VehicleSim* sim = nullptr;
+  const engine::ElevationMap* map = nullptr;
+  const planner::Hap* hap = nullptr;
+  Eigen::Vector2d goal{0, 0};
+  bool goal_changed = false;
+  nlohmann::json log = nlohmann::json::object();
+  std::string stop_outcome;  // set by sim.stop()
+};
+
+/// Outcomes a script may pass to sim.stop().
+bool isOutcomeName(const std::string& name);
+
+/// Pushes a new `sim` table bound to `control` (which must outlive every call).
+void pushSimTable(lua_State* L, SimControl* control);
+
+}  // namespace hapsim::scenarios

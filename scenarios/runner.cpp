@@ -1,0 +1,337 @@
+#include "scenarios/runner.h"
+
+#include <lua.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "engine/hash.h"
+#include "engine/input_error.h"
+#include "engine/lidar.h"
+#include "engine/map_fill.h"
+#include "engine/ray_caster.h"
+#include "engine/terrain_stats.h"
+#include "planner/follower.h"
+#include "scenarios/atomic_file.h"
+#include "scenarios/lua_sim_api.h"
+
+namespace hapsim::scenarios {
+
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+// radius around the robot in which the planner's view interpolates the LiDAR's blind zone (m)
+constexpr double kBlindZoneRadius = 2.5;
+// the planner sees the map with LiDAR ring gaps up to this many cells filled (engine/map_fill.h)
+constexpr int kMaxFillGapCells = 5;
+// the vehicle is dropped onto the terrain and settles, brakes on, for this long before sensing,
+// planning and callbacks start (s); it is part of the run's sim time
+constexpr double kSettleS = 0.5;
+
+const char* kindName(planner::SubgoalKind k) {
+  switch (k) {
+    case planner::SubgoalKind::none: return "none";
+    case planner::SubgoalKind::local: return "local";
+    case planner::SubgoalKind::global: return "global";
+    case planner::SubgoalKind::goal: return "goal";
+  }
+  return "none";
+}
+
+const char* eventName(planner::PlanEventType e) {
+  switch (e) {
+    case planner::PlanEventType::subgoal_chosen: return "subgoal_chosen";
+    case planner::PlanEventType::mode_switch: return "mode_switch";
+    case planner::PlanEventType::hazard_marked: return "hazard_marked";
+    case planner::PlanEventType::subgoal_reached: return "subgoal_reached";
+    case planner::PlanEventType::root_changed: return "root_changed";
+    case planner::PlanEventType::tree_reset: return "tree_reset";
+    case planner::PlanEventType::unreachable: return "unreachable";
+  }
+  return "unknown";
+}
+
+// steps of `dt` in `period`, at least 1
+long stepsPer(double period, double dt) { return std::max(1L, std::lround(period / dt)); }
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size())))];
+}
+
+// the elevation map may hold points out to its window's half diagonal: the LiDAR need not cast
+// further (DESIGN §3: clip rays to what the map can hold)
+double mapRange(const engine::ElevationMapDef& m) { return 0.5 * std::hypot(m.width, m.height); }
+
+// one run's mutable state
+class Loop {
+public:
+  Loop(Scenario& sc, const RunObserver& obs, const LoopRates& rates)
+      : sc_(sc), spec_(sc.spec), obs_(obs), rates_(rates),
+        sim_(sc.terrain, spec_.vehicle, spec_.start, engine::WorldDef{}, engine::TerrainCollisionOptions{},
+             spec_.limits.monitor),
+        caster_(sc.terrain), lidar_(spec_.lidar),
+        map_(spec_.map, {spec_.start.x, spec_.start.y}, exploredBox(sc.terrain)),
+        hap_(spec_.planner.params), follower_(spec_.planner.follower), rng_(spec_.seed) {
+    control_.sim = &sim_;
+    control_.map = &map_;
+    control_.hap = &hap_;
+    control_.goal = spec_.goals.front();
+    record_.planner_csv = "t,tree_nodes,tree_nodes_created,graph_vertices,graph_edges,hazards,planner_bytes,tick_ms\n";
+  }
+
+  RunRecord run();
+
+private:
+  static Eigen::AlignedBox2d exploredBox(const engine::Terrain& t) {
+    const engine::TerrainStats st = engine::terrainStats(t);
+    return Eigen::AlignedBox2d(st.min_xy, st.max_xy);
+  }
+  planner::Pose2 pose2() const {
+    const auto& s = sim_.monitor().last();
+    return {s.position.head<2>(), s.yaw};
+  }
+  void sense();
+  void plan();
+  void logSample();
+  void event(const std::string& type, const nlohmann::json& fields);
+  void callback(int ref, int extra_args);
+  RunView view() const {
+    return {spec_, sc_.terrain, sim_, map_, hap_, plan_, record_.trajectory, control_.goal, outcome_};
+  }
+
+  Scenario& sc_;
+  const ScenarioSpec& spec_;
+  const RunObserver& obs_;
+  LoopRates rates_;
+  engine::VehicleSim sim_;
+  engine::RayCaster caster_;
+  engine::Lidar lidar_;
+  engine::LidarScan scan_;
+  std::vector<Eigen::Vector3f> patch_;  // proprioceptive ground points (scratch)
+  engine::ElevationMap map_;
+  planner::GridMap planner_map_{1, 1, 1.0, {0, 0}};  // map_ with gaps filled: what the planner sees
+  planner::Hap hap_;
+  planner::Follower follower_;
+  planner::Rng rng_;
+  planner::Plan plan_;
+  SimControl control_;
+  RunRecord record_;
+  std::string outcome_, outcome_reason_;
+  size_t goal_index_ = 0;
+  Fnv1a traj_hash_;
+  double path_length_ = 0;
+  std::vector<double> tick_ms_;
+  size_t peak_nodes_ = 0, peak_bytes_ = 0;
+  int subgoals_ = 0;
+};
+
+void Loop::sense() {
+  const Eigen::Isometry3d base = sim_.vehicle().basePose();
+  lidar_.scan(caster_, lidar_.sensorPose(base), scan_, &rng_, mapRange(spec_.map));
+  map_.move(base.translation().head<2>());
+  map_.integrate(scan_.points);
+  // proprioception: the robot stands on the ground under its footprint, which the LiDAR cannot
+  // see (its blind zone reaches ~1.7 m out: 0.45 m mount, -15 deg lowest beam)
+  patch_.clear();
+  const double res = spec_.map.resolution, hl = 0.5 * spec_.vehicle.length, hw = 0.5 * spec_.vehicle.width;
+  for (double x = -hl; x <= hl + 1e-9; x += res)
+    for (double y = -hw; y <= hw + 1e-9; y += res) {
+      const Eigen::Vector3d p = base * Eigen::Vector3d(x, y, 0);
+      const Eigen::Vector2i c = map_.cellOf(p.head<2>());
+      if (!map_.known(c.x(), c.y())) patch_.push_back(p.cast<float>());
+    }
+  map_.integrate(patch_);
+  // the planner's view: ring gaps closed, and the blind zone interpolated from the footprint out
+  engine::fillGaps(map_, kMaxFillGapCells, planner_map_);
+  engine::fillBlindZone(planner_map_, base.translation().head<2>(), base.translation().z(), kBlindZoneRadius);
+}
+
+void Loop::plan() {
+  const auto t0 = std::chrono::steady_clock::now();  // wall time for the tick_ms statistic only
+  plan_ = hap_.tick(planner_map_, pose2(), control_.goal, spec_.planner.budget, rng_);
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  tick_ms_.push_back(ms);
+  const planner::PlanStats& st = plan_.stats;
+  peak_nodes_ = std::max(peak_nodes_, st.tree_nodes);
+  peak_bytes_ = std::max(peak_bytes_, st.bytes);
+  char row[256];
+  std::snprintf(row, sizeof row, "%.3f,%zu,%llu,%zu,%zu,%zu,%zu,%.4f\n", sim_.time(), st.tree_nodes,
+                static_cast<unsigned long long>(st.tree_nodes_created), st.graph_vertices, st.graph_edges,
+                st.hazards, st.bytes, ms);
+  record_.planner_csv += row;
+  for (const planner::PlanEvent& e : plan_.events) {
+    if (e.type == planner::PlanEventType::root_changed) continue;  // every 0.5 m: too chatty
+    if (e.type == planner::PlanEventType::subgoal_chosen) ++subgoals_;
+    event(eventName(e.type), {{"kind", kindName(e.kind)}, {"x", e.xy.x()}, {"y", e.xy.y()}, {"value", e.value}});
+  }
+}
+
+void Loop::logSample() {
+  const engine::VehicleSample& s = sim_.monitor().last();
+  const TrajectorySample row{s.t, s.position.x(), s.position.y(), s.position.z(), s.roll * kRadToDeg,
+                             s.pitch * kRadToDeg, s.yaw * kRadToDeg, s.v, s.omega, s.ltr};
+  record_.trajectory.push_back(row);
+  traj_hash_.value(row);
+}
+
+void Loop::event(const std::string& type, const nlohmann::json& fields) {
+  nlohmann::json e = {{"t", sim_.time()}, {"type", type}};
+  e.update(fields);
+  record_.events_jsonl += e.dump() + "\n";
+  if (sc_.on_event < 0) return;
+  lua_State* L = sc_.lua->L();
+  lua_newtable(L);
+  for (const auto& [k, v] : e.items()) {
+    if (v.is_number()) lua_pushnumber(L, v.get<double>());
+    else if (v.is_string()) lua_pushstring(L, v.get<std::string>().c_str());
+    else if (v.is_boolean()) lua_pushboolean(L, v.get<bool>());
+    else continue;
+    lua_setfield(L, -2, k.c_str());
+  }
+  callback(sc_.on_event, 1);
+}
+
+// calls the callback `ref` with (sim, <extra_args already on the stack>)
+void Loop::callback(int ref, int extra_args) {
+  lua_State* L = sc_.lua->L();
+  lua_rawgeti(L, LUA_REGISTRYINDEX, ref);
+  pushSimTable(L, &control_);
+  // move function and sim below the extra arguments
+  lua_rotate(L, -(extra_args + 2), 2);
+  sc_.lua->call(1 + extra_args, 0);
+}
+
+RunRecord Loop::run() {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const double dt = sim_.world().dt();
+  const long sense_every = stepsPer(1.0 / spec_.lidar.rate_hz, dt);
+  const long plan_every = stepsPer(rates_.planner_period, dt);
+  const long log_every = stepsPer(rates_.log_period, dt);
+  const long tick_every = stepsPer(spec_.tick_every_s, dt);
+  const long frame_every = obs_.frame_every_s > 0 ? stepsPer(obs_.frame_every_s, dt) : 0;
+  const long progress_every = obs_.progress_every_s > 0 ? stepsPer(obs_.progress_every_s, dt) : 0;
+  const long max_steps = std::lround(spec_.limits.sim_time_s / dt);
+  double next_follow = 0;
+
+  sim_.vehicle().brake();
+  const long settle_steps = std::lround(kSettleS / dt);
+  for (long i = 0; i < settle_steps; ++i) sim_.step();
+  next_follow = sim_.time();
+
+  if (sc_.on_start >= 0) callback(sc_.on_start, 0);
+  Eigen::Vector2d last_xy = sim_.monitor().last().position.head<2>();
+  for (long step = 0; outcome_.empty(); ++step) {
+    const double t = sim_.time();
+    if (step % sense_every == 0) sense();
+    if (step % plan_every == 0) plan();
+    if (t + 1e-9 >= next_follow) {
+      // the follower's acceleration limit works from the speed being commanded, not the measured
+      // one: on a slope the vehicle lags its command, and limiting against the measured speed
+      // would keep the command from ever growing
+      const planner::Command c =
+          follower_.command(plan_.path, pose2(), sim_.vehicle().applied().v, rates_.follower_period, &planner_map_);
+      sim_.vehicle().setCommand({c.v, c.omega});
+      next_follow += rates_.follower_period;
+    }
+    if (step % log_every == 0) logSample();
+    if (sc_.on_tick >= 0 && step % tick_every == 0) {
+      lua_pushnumber(sc_.lua->L(), t);
+      callback(sc_.on_tick, 1);
+    }
+    if (frame_every && step % frame_every == 0 && obs_.frame) obs_.frame(view(), false);
+    if (progress_every && step % progress_every == 0 && obs_.progress) obs_.progress(view());
+
+    sim_.step();
+    const engine::VehicleSample& s = sim_.monitor().last();
+    path_length_ += (s.position.head<2>() - last_xy).norm();
+    last_xy = s.position.head<2>();
+
+    // outcomes, most specific first
+    if (sim_.monitor().outcome() != engine::Outcome::kNone) {
+      outcome_ = engine::toString(sim_.monitor().outcome());
+      outcome_reason_ = sim_.monitor().reason();
+    } else if (!control_.stop_outcome.empty()) {
+      outcome_ = control_.stop_outcome;
+      outcome_reason_ = "sim.stop() from the script";
+    } else if ((s.position.head<2>() - control_.goal).norm() < spec_.goal_tolerance) {
+      event("goal_reached", {{"x", control_.goal.x()}, {"y", control_.goal.y()}, {"index", goal_index_ + 1}});
+      if (++goal_index_ < spec_.goals.size()) control_.goal = spec_.goals[goal_index_];
+      else outcome_ = "reached", outcome_reason_ = "within goal_tolerance of the last goal";
+    } else if (plan_.status == planner::PlanStatus::unreachable) {
+      outcome_ = "unreachable";
+      outcome_reason_ = "the planner found no way to the goal";
+    } else if (sim_.world().steps() >= max_steps) {
+      outcome_ = "timeout";
+      outcome_reason_ = "limits.sim_time_s reached";
+    }
+  }
+  logSample();
+  event("outcome", {{"outcome", outcome_}, {"reason", outcome_reason_}});
+  if (obs_.frame) obs_.frame(view(), true);
+
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const engine::Monitor& m = sim_.monitor();
+  const planner::PlanStats& st = hap_.stats();
+  record_.outcome = outcome_;
+  record_.result = {
+      {"scenario", spec_.name},
+      {"seed", spec_.seed},
+      {"outcome", outcome_},
+      {"outcome_reason", outcome_reason_},
+      {"sim_time_s", sim_.time()},
+      {"wall_time_s", wall},
+      {"rtf", sim_.time() / wall},
+      {"path_length_m", path_length_},
+      {"max_roll_deg", m.maxAbsRoll() * kRadToDeg},
+      {"max_pitch_deg", m.maxAbsPitch() * kRadToDeg},
+      {"max_abs_ltr", m.maxAbsLtr()},
+      {"subgoals", subgoals_},
+      {"tree_nodes_peak", peak_nodes_},
+      {"tree_nodes_created", st.tree_nodes_created},
+      {"graph_vertices", st.graph_vertices},
+      {"graph_edges", st.graph_edges},
+      {"hazards", st.hazards},
+      {"planner_bytes_peak", peak_bytes_},
+      {"planner_tick_ms_p50", percentile(tick_ms_, 0.5)},
+      {"planner_tick_ms_p99", percentile(tick_ms_, 0.99)},
+      {"explored_fraction", map_.exploredFraction()},
+      {"goals_reached", goal_index_},
+      {"trajectory_hash", traj_hash_.hex()},
+      {"log", control_.log},
+  };
+  return std::move(record_);
+}
+
+}  // namespace
+
+RunRecord runScenario(Scenario& scenario, const RunObserver& observer, const LoopRates& rates) {
+  Loop loop(scenario, observer, rates);
+  return loop.run();
+}
+
+std::string trajectoryCsv(const std::vector<TrajectorySample>& trajectory) {
+  std::string out = "t,x,y,z,roll,pitch,yaw,v,omega,ltr\n";
+  char line[256];
+  for (const TrajectorySample& s : trajectory) {
+    std::snprintf(line, sizeof line, "%.3f,%.4f,%.4f,%.4f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f\n", s.t, s.x, s.y, s.z,
+                  s.roll, s.pitch, s.yaw, s.v, s.omega, s.ltr);
+    out += line;
+  }
+  return out;
+}
+
+void writeRunFolder(const RunRecord& record, const ScenarioSpec& spec, const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  writeFileAtomic(dir + "/trajectory.csv", trajectoryCsv(record.trajectory));
+  writeFileAtomic(dir + "/planner.csv", record.planner_csv);
+  writeFileAtomic(dir + "/events.jsonl", record.events_jsonl);
+  writeFileAtomic(dir + "/scenario.lua", spec.source);
+  writeFileAtomic(dir + "/result.json", record.result.dump(2) + "\n");
+}
+
+}  // namespace hapsim::scenarios

@@ -1,0 +1,81 @@
+#pragma once
+// The closed-loop runner: physics, sensing and the planner in lockstep on simulated time
+// (DESIGN §1).
+//
+//   every physics step (1/240 s): vehicle motors <- command, Bullet step, monitor
+//   every sensor period (1/lidar.rate_hz, 0.1 s): LiDAR scan -> elevation map (moved with the robot)
+//   every planner period (0.1 s): Hap::tick(map, pose, goal, budget, rng) -> plan
+//   every follower period (0.02 s): Follower::command(plan.path, pose) -> (v, omega)
+//
+// One seeded planner::Rng per run (the scenario's seed) is passed to everything that draws
+// random numbers, in a fixed order, so the same seed gives the same trajectory_hash.
+
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "engine/elevation_map.h"
+#include "engine/vehicle_sim.h"
+#include "planner/hap.h"
+#include "scenarios/scenario.h"
+
+namespace hapsim::scenarios {
+
+/// Fixed rates of the loop (s).
+struct LoopRates {
+  double planner_period = 0.1;
+  double follower_period = 0.02;
+  double log_period = 0.1;  // trajectory.csv and planner.csv rows
+};
+
+/// One trajectory sample (trajectory.csv row).
+struct TrajectorySample {
+  double t, x, y, z, roll, pitch, yaw, v, omega, ltr;  // m, deg, m/s, rad/s
+};
+
+/// What an observer (renderer, progress bar) may look at while a run goes on.
+struct RunView {
+  const ScenarioSpec& spec;
+  const engine::Terrain& terrain;
+  const engine::VehicleSim& sim;
+  const engine::ElevationMap& map;
+  const planner::Hap& hap;
+  const planner::Plan& plan;
+  const std::vector<TrajectorySample>& trajectory;
+  Eigen::Vector2d goal;
+  std::string outcome;  // "" while running
+};
+
+/// Hooks into a run; all optional.
+struct RunObserver {
+  /// Called every `frame_every_s` of sim time (0 = never) and once at the end.
+  double frame_every_s = 0;
+  std::function<void(const RunView&, bool final)> frame;
+  /// Called every progress_every_s of sim time.
+  double progress_every_s = 0;
+  std::function<void(const RunView&)> progress;
+};
+
+/// Everything a run produced; write() puts it in a run folder (DESIGN §6).
+struct RunRecord {
+  nlohmann::json result;                 // result.json
+  std::vector<TrajectorySample> trajectory;
+  std::string planner_csv;               // planner.csv
+  std::string events_jsonl;              // events.jsonl
+  std::string outcome;                   // reached | tipped | stuck | fell_off | timeout | unreachable | physics_error
+  /// Exit code per DESIGN §5: 0 reached, 1 anything else.
+  int exitCode() const { return outcome == "reached" ? 0 : 1; }
+};
+
+/// Runs a loaded scenario to an outcome. Script errors in callbacks throw InputError.
+RunRecord runScenario(Scenario& scenario, const RunObserver& observer = {}, const LoopRates& rates = {});
+
+/// Writes result.json, trajectory.csv, planner.csv, events.jsonl and scenario.lua into `dir`
+/// (created), each through a temporary name and a rename.
+void writeRunFolder(const RunRecord& record, const ScenarioSpec& spec, const std::string& dir);
+
+/// trajectory.csv text.
+std::string trajectoryCsv(const std::vector<TrajectorySample>& trajectory);
+
+}  // namespace hapsim::scenarios

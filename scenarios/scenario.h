@@ -1,0 +1,123 @@
+#pragma once
+// ScenarioSpec: a scenario script turned into a plain struct (DESIGN §4 names), and Scenario:
+// the spec together with the Lua state that keeps the script's callbacks alive.
+//
+// A scenario script returns a table:
+//   return {
+//     name = "hills", seed = 1,
+//     terrain = { file = "../assets/terrain/hills.ply" },   -- or generate = { kind = "hills" }
+//     start = { x = -12, y = -12, yaw = 0.78 }, goal = { x = 12, y = 12 }, goal_tolerance = 0.5,
+//     vehicle = "scout2", lidar = "vlp16", map = { width = 12, height = 12, resolution = 0.1 },
+//     planner = { mode = "hap", slope_max_deg = 20 },
+//     limits = { sim_time_s = 300 }, render = { every_s = 0 },
+//     on_start = function(sim) end, on_tick = function(sim, t) end, on_event = function(sim, ev) end,
+//   }
+// docs/lua-api.md documents every key.
+
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/elevation_map.h"
+#include "engine/lidar.h"
+#include "engine/monitor.h"
+#include "engine/terrain_gen.h"
+#include "engine/terrain_io.h"
+#include "engine/vehicle_def.h"
+#include "engine/vehicle_sim.h"
+#include "scenarios/lua_state.h"
+#include "scenarios/planner_schema.h"
+
+namespace hapsim::scenarios {
+
+/// A static obstacle the scenario adds to the terrain.
+struct ObstacleSpec {
+  std::string kind = "cylinder";  // cylinder | box | mesh
+  std::string file;               // mesh: a terrain-like file whose ground becomes the obstacle
+  double x = 0, y = 0, yaw = 0;   // placement on the ground (m, rad)
+  double radius = 0.2;            // cylinder (m)
+  double height = 1.0;            // cylinder, box (m)
+  double size_x = 1.0, size_y = 1.0;  // box footprint (m)
+  double scale = 1.0;             // mesh
+};
+
+struct TerrainSpec {
+  std::string file;  // resolved path (relative paths are taken from the script's folder)
+  engine::TerrainLoadOptions load;
+  std::optional<engine::TerrainGenOptions> generate;  // instead of a file
+  double friction = 1.0;                               // ground μ
+  std::vector<ObstacleSpec> obstacles;
+};
+
+struct LimitsSpec {
+  double sim_time_s = 300;  // the run times out after this much simulated time (s)
+  engine::MonitorDef monitor;
+};
+
+struct RenderSpec {
+  int width = 1024, height = 1024;  // pixels of final.png and frames
+  double every_s = 0;               // a frame every this many sim seconds (0 = final.png only)
+  std::vector<std::string> layers;  // empty = all
+  bool video = false;               // video.mp4 from the frames (needs every_s > 0 and ffmpeg)
+};
+
+struct ScenarioSpec {
+  std::string name;
+  std::string file;       // the script
+  std::string source;     // the script's text (copied into the run folder)
+  uint64_t seed = 1;
+  TerrainSpec terrain;
+  engine::StartPose start;
+  std::vector<Eigen::Vector2d> goals;  // visited in order
+  double goal_tolerance = 0.5;         // (m)
+  engine::VehicleDef vehicle = engine::defaultScout2();
+  engine::LidarDef lidar = engine::vlp16();
+  engine::ElevationMapDef map;
+  PlannerSpec planner;
+  LimitsSpec limits;
+  RenderSpec render;
+  double tick_every_s = 0.1;  // on_tick period (s)
+};
+
+/// A loaded scenario: the spec, its built terrain and, when the script has callbacks, its Lua
+/// state.
+struct Scenario {
+  ScenarioSpec spec;
+  engine::Terrain terrain;  // built by loadScenario (buildTerrain)
+  std::unique_ptr<LuaState> lua;  // keeps on_start / on_tick / on_event alive
+  int on_start = -1, on_tick = -1, on_event = -1;  // registry refs, -1 = absent
+};
+
+/// One `--set key.path=value` override (value parsed as a Lua literal: number, true/false, or a
+/// string otherwise).
+struct Override {
+  std::string path;
+  std::string value;
+};
+
+/// Parses "key.path=value"; throws InputError naming the flag.
+Override parseOverride(const std::string& text);
+
+/// Runs the script, applies the overrides, reads and validates everything (terrain file present,
+/// start and goals on the terrain's extent, ...). Throws InputError("file:line: ...").
+/// `seed`, when set, replaces the script's seed.
+Scenario loadScenario(const std::string& path, const std::vector<Override>& overrides = {},
+                      std::optional<uint64_t> seed = std::nullopt);
+
+/// The same from a string (tests); `name` stands in for the file name, relative terrain paths
+/// are taken from `dir`.
+Scenario loadScenarioString(const std::string& code, const std::string& name, const std::string& dir,
+                            const std::vector<Override>& overrides = {},
+                            std::optional<uint64_t> seed = std::nullopt);
+
+/// Builds the terrain a spec names: loads or generates it and adds the scenario's obstacles.
+/// Throws InputError naming the script.
+engine::Terrain buildTerrain(const ScenarioSpec& spec);
+
+/// Checks the poses against a built terrain: start and goals on the ground's extent and not
+/// inside an obstacle. Throws InputError naming the script and the key.
+void checkPoses(const ScenarioSpec& spec, const engine::Terrain& terrain);
+
+}  // namespace hapsim::scenarios

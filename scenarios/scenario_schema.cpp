@@ -1,0 +1,333 @@
+// Reading a scenario script against its schema (scenario.h, docs/lua-api.md).
+
+#include <lua.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "engine/input_error.h"
+#include "engine/terrain_shape.h"
+#include "engine/terrain_stats.h"
+#include "scenarios/scenario.h"
+#include "scenarios/table_reader.h"
+#include "scenarios/vehicle_schema.h"
+
+namespace hapsim::scenarios {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kBig = 1e6;  // sanity bound for coordinates (m)
+
+// --- small readers for sub-tables -----------------------------------------------------------
+
+// calls f(reader) on the table at `key` if present, then pops it
+template <class F>
+bool withTable(TableReader& t, const char* key, F&& f) {
+  if (!t.pushTable(key)) return false;
+  TableReader child(t.lua(), -1, t.childPath(key));
+  f(child);
+  child.finish();
+  lua_pop(t.L(), 1);
+  return true;
+}
+
+Eigen::Vector2d readXY(TableReader& t) {
+  Eigen::Vector2d p(NAN, NAN);
+  if (!t.number("x", p.x(), -kBig, kBig, "m")) t.fail("x", "a number (m): x is required");
+  if (!t.number("y", p.y(), -kBig, kBig, "m")) t.fail("y", "a number (m): y is required");
+  return p;
+}
+
+void readGenerate(TableReader& t, engine::TerrainGenOptions& g) {
+  std::string kind;
+  std::vector<const char*> kinds;
+  if (!t.has("kind")) t.fail("kind", "a terrain kind (hills, forest, ramp, tilt_table, flat)");
+  t.choice("kind", kind, {"hills", "forest", "ramp", "tilt_table", "flat"});
+  g.kind = kind;
+  long long seed = 0;
+  if (t.integer("seed", seed, 0, (1LL << 53))) g.seed = static_cast<uint64_t>(seed);
+  double r = 0;
+  if (t.number("resolution", r, 0.01, 10, "m")) g.resolution = r;
+  t.number("angle_deg", g.angle_deg, 0, 80, "deg");
+  t.number("length", g.length, 0.5, 1000, "m");
+  t.number("width", g.width, 0.5, 1000, "m");
+  t.number("size", g.size, 0.5, 1000, "m");
+}
+
+void readObstacle(TableReader& t, ObstacleSpec& o, const fs::path& dir) {
+  t.choice("kind", o.kind, {"cylinder", "box", "mesh"});
+  const Eigen::Vector2d p = readXY(t);
+  o.x = p.x();
+  o.y = p.y();
+  t.number("yaw", o.yaw, -10, 10, "rad");
+  t.number("radius", o.radius, 0.01, 100, "m");
+  t.number("height", o.height, 0.01, 1000, "m");
+  t.number("size_x", o.size_x, 0.01, 1000, "m");
+  t.number("size_y", o.size_y, 0.01, 1000, "m");
+  t.number("scale", o.scale, 1e-6, 1e6);
+  if (t.string("file", o.file)) o.file = (dir / o.file).lexically_normal().string();
+  if (o.kind == "mesh" && o.file.empty()) t.fail("file", "a mesh file for kind = \"mesh\"");
+}
+
+void readTerrain(TableReader& t, TerrainSpec& s, const fs::path& dir) {
+  if (t.string("file", s.file)) s.file = (dir / s.file).lexically_normal().string();
+  t.number("scale", s.load.scale, 1e-9, 1e9);
+  std::string up;
+  if (t.choice("up_axis", up, {"auto", "y", "z"}))
+    s.load.up_axis = up == "y" ? engine::UpAxis::kY : up == "z" ? engine::UpAxis::kZ : engine::UpAxis::kAuto;
+  withTable(t, "offset", [&](TableReader& o) {
+    o.number("x", s.load.offset.x(), -kBig, kBig, "m");
+    o.number("y", s.load.offset.y(), -kBig, kBig, "m");
+    o.number("z", s.load.offset.z(), -kBig, kBig, "m");
+  });
+  t.number("friction", s.friction, 0, 5);
+  withTable(t, "generate", [&](TableReader& g) {
+    s.generate.emplace();
+    readGenerate(g, *s.generate);
+  });
+  if (s.file.empty() == !s.generate) t.fail("file", "exactly one of terrain.file and terrain.generate");
+  if (t.pushTable("obstacles")) {
+    const int n = static_cast<int>(lua_rawlen(t.L(), -1));
+    for (int i = 1; i <= n; ++i) {
+      lua_rawgeti(t.L(), -1, i);
+      TableReader o(t.lua(), -1, t.childPath("obstacles") + "[" + std::to_string(i) + "]");
+      ObstacleSpec spec;
+      readObstacle(o, spec, dir);
+      o.finish();
+      s.obstacles.push_back(spec);
+      lua_pop(t.L(), 1);
+    }
+    lua_pop(t.L(), 1);
+  }
+}
+
+void readLidar(TableReader& t, engine::LidarDef& d) {
+  std::string preset;
+  if (t.choice("preset", preset, {"vlp16", "os32"})) d = preset == "os32" ? engine::os32() : engine::vlp16();
+  long long v = 0;
+  if (t.integer("beams", v, 1, 256)) d.beams = static_cast<int>(v);
+  t.number("vertical_min_deg", d.vertical_min_deg, -90, 90, "deg");
+  t.number("vertical_max_deg", d.vertical_max_deg, -90, 90, "deg");
+  if (t.integer("azimuth_steps", v, 1, 100000)) d.azimuth_steps = static_cast<int>(v);
+  t.number("rate_hz", d.rate_hz, 0.1, 100, "Hz");
+  t.number("range_min", d.range_min, 0, 1000, "m");
+  t.number("range_max", d.range_max, 0.01, 10000, "m");
+  double z = d.mount.translation().z(), x = d.mount.translation().x();
+  t.number("mount_height", z, 0, 10, "m");
+  t.number("mount_x", x, -10, 10, "m");
+  d.mount.translation() = Eigen::Vector3d(x, d.mount.translation().y(), z);
+  t.number("range_noise_sigma", d.range_noise_sigma, 0, 10, "m");
+  t.number("dropout", d.dropout, 0, 1);
+}
+
+void readMap(TableReader& t, engine::ElevationMapDef& d) {
+  t.number("width", d.width, 0.5, 1000, "m");
+  t.number("height", d.height, 0.5, 1000, "m");
+  t.number("resolution", d.resolution, 0.01, 10, "m");
+  t.number("fusion_gate", d.fusion_gate, 0, 100, "m");
+  long long v = 0;
+  if (t.integer("max_count", v, 1, 60000)) d.max_count = static_cast<int>(v);
+}
+
+void readLimits(TableReader& t, LimitsSpec& l) {
+  t.number("sim_time_s", l.sim_time_s, 0.01, 1e6, "s");
+  engine::MonitorDef& m = l.monitor;
+  t.number("roll_limit_deg", m.roll_limit_deg, 1, 180, "deg");
+  t.number("pitch_limit_deg", m.pitch_limit_deg, 1, 180, "deg");
+  t.number("stuck_window_s", m.stuck_window_s, 0.1, 1e5, "s");
+  t.number("stuck_distance_m", m.stuck_distance_m, 0, 1e3, "m");
+}
+
+void readRender(TableReader& t, RenderSpec& r) {
+  long long v = 0;
+  if (t.integer("width", v, 16, 8192)) r.width = static_cast<int>(v);
+  if (t.integer("height", v, 16, 8192)) r.height = static_cast<int>(v);
+  t.number("every_s", r.every_s, 0, 1e6, "s");
+  t.boolean("video", r.video);
+  if (t.pushTable("layers")) {
+    const int n = static_cast<int>(lua_rawlen(t.L(), -1));
+    for (int i = 1; i <= n; ++i) {
+      lua_rawgeti(t.L(), -1, i);
+      if (lua_type(t.L(), -1) != LUA_TSTRING) {
+        lua_pop(t.L(), 2);
+        t.fail("layers", "a list of layer names (strings)");
+      }
+      r.layers.emplace_back(lua_tostring(t.L(), -1));
+      lua_pop(t.L(), 1);
+    }
+    lua_pop(t.L(), 1);
+  }
+}
+
+// a function-valued key: a registry ref, or -1 when absent
+int readCallback(TableReader& t, const char* key) {
+  t.push(key);
+  const int type = lua_type(t.L(), -1);
+  if (type == LUA_TNIL) {
+    lua_pop(t.L(), 1);
+    return -1;
+  }
+  if (type != LUA_TFUNCTION) {
+    lua_pop(t.L(), 1);
+    t.fail(key, "a function");
+  }
+  return luaL_ref(t.L(), LUA_REGISTRYINDEX);
+}
+
+// sets table.path = value on the table at the top of the stack, creating sub-tables
+void applyOverride(lua_State* L, const Override& o, const std::string& chunk) {
+  std::vector<std::string> keys;
+  std::stringstream ss(o.path);
+  for (std::string k; std::getline(ss, k, '.');) keys.push_back(k);
+  const int top = lua_gettop(L);
+  lua_pushvalue(L, -1);
+  for (size_t i = 0; i + 1 < keys.size(); ++i) {
+    if (lua_getfield(L, -1, keys[i].c_str()) == LUA_TNIL) {
+      lua_pop(L, 1);
+      lua_newtable(L);
+      lua_pushvalue(L, -1);
+      lua_setfield(L, -3, keys[i].c_str());
+    } else if (!lua_istable(L, -1)) {
+      lua_settop(L, top);
+      throw InputError(chunk + ": --set " + o.path + "=" + o.value + ": '" + keys[i] +
+                       "' is not a table in the scenario");
+    }
+    lua_remove(L, -2);
+  }
+  char* end = nullptr;
+  const double num = std::strtod(o.value.c_str(), &end);
+  if (!o.value.empty() && end && *end == '\0') {
+    if (std::floor(num) == num && std::abs(num) < 9e15) lua_pushinteger(L, static_cast<lua_Integer>(num));
+    else lua_pushnumber(L, num);
+  } else if (o.value == "true" || o.value == "false") {
+    lua_pushboolean(L, o.value == "true");
+  } else {
+    lua_pushstring(L, o.value.c_str());
+  }
+  lua_setfield(L, -2, keys.back().c_str());
+  lua_settop(L, top);
+}
+
+Scenario readScenario(std::unique_ptr<LuaState> lua, const fs::path& dir,
+                      const std::vector<Override>& overrides, std::optional<uint64_t> seed) {
+  lua_State* L = lua->L();
+  if (!lua_istable(L, -1))
+    throw InputError(lua->chunkName() + ": expected the script to return a scenario table, got " +
+                     luaL_typename(L, -1));
+  for (const Override& o : overrides) applyOverride(L, o, lua->chunkName());
+
+  Scenario sc;
+  ScenarioSpec& s = sc.spec;
+  s.file = lua->chunkName();
+  s.source = lua->sourceText();
+  TableReader t(*lua, -1, "scenario");
+  s.name = fs::path(s.file).stem().string();
+  t.string("name", s.name);
+  long long v = 0;
+  if (t.integer("seed", v, 0, (1LL << 53))) s.seed = static_cast<uint64_t>(v);
+  if (seed) s.seed = *seed;
+
+  // terrain: a file name or a table
+  if (t.type("terrain") == LUA_TSTRING) {
+    t.string("terrain", s.terrain.file);
+    s.terrain.file = (dir / s.terrain.file).lexically_normal().string();
+  } else if (!withTable(t, "terrain", [&](TableReader& r) { readTerrain(r, s.terrain, dir); })) {
+    t.fail("terrain", "a terrain file name or table (terrain is required)");
+  }
+
+  if (!withTable(t, "start", [&](TableReader& r) {
+        const Eigen::Vector2d p = readXY(r);
+        s.start = {p.x(), p.y(), 0.0};
+        r.number("yaw", s.start.yaw, -10, 10, "rad");
+      }))
+    t.fail("start", "a table {x, y, yaw} (start is required)");
+
+  withTable(t, "goal", [&](TableReader& r) { s.goals.push_back(readXY(r)); });
+  if (t.pushTable("goals")) {
+    const int n = static_cast<int>(lua_rawlen(L, -1));
+    for (int i = 1; i <= n; ++i) {
+      lua_rawgeti(L, -1, i);
+      TableReader g(*lua, -1, "scenario.goals[" + std::to_string(i) + "]");
+      s.goals.push_back(readXY(g));
+      g.finish();
+      lua_pop(L, 1);
+    }
+    lua_pop(L, 1);
+  }
+  if (s.goals.empty()) t.fail("goal", "a table {x, y} or a non-empty goals list (a goal is required)");
+  t.number("goal_tolerance", s.goal_tolerance, 0.05, 100, "m");
+
+  if (t.type("vehicle") == LUA_TSTRING) {
+    std::string preset;
+    t.string("vehicle", preset);
+    s.vehicle = vehiclePreset(preset, t.where("vehicle") + "scenario.vehicle");
+  } else if (t.pushTable("vehicle")) {
+    TableReader r(*lua, -1, "scenario.vehicle");
+    s.vehicle = readVehicle(r);
+    lua_pop(L, 1);
+  }
+  if (t.type("lidar") == LUA_TSTRING) {
+    std::string preset;
+    t.choice("lidar", preset, {"vlp16", "os32"});
+    s.lidar = preset == "os32" ? engine::os32() : engine::vlp16();
+  } else {
+    withTable(t, "lidar", [&](TableReader& r) { readLidar(r, s.lidar); });
+  }
+  engine::validate(s.lidar, t.where("lidar") + "scenario.lidar");
+  withTable(t, "map", [&](TableReader& r) { readMap(r, s.map); });
+  engine::validate(s.map, t.where("map") + "scenario.map");
+  if (t.pushTable("planner")) {
+    TableReader r(*lua, -1, "scenario.planner");
+    s.planner = readPlanner(r);
+    lua_pop(L, 1);
+  }
+  s.planner.params.goal_tolerance = s.goal_tolerance;
+  withTable(t, "limits", [&](TableReader& r) { readLimits(r, s.limits); });
+  withTable(t, "render", [&](TableReader& r) { readRender(r, s.render); });
+  t.number("tick_every_s", s.tick_every_s, 0.001, 1e6, "s");
+
+  sc.on_start = readCallback(t, "on_start");
+  sc.on_tick = readCallback(t, "on_tick");
+  sc.on_event = readCallback(t, "on_event");
+  t.finish();
+  lua_pop(L, 1);
+  lua->seedRandom(s.seed);  // math.random in callbacks follows the run's seed
+  sc.lua = std::move(lua);
+  return sc;
+}
+
+}  // namespace
+
+Override parseOverride(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError("--set " + text + ": expected key.path=value");
+  return {text.substr(0, eq), text.substr(eq + 1)};
+}
+
+Scenario loadScenario(const std::string& path, const std::vector<Override>& overrides,
+                      std::optional<uint64_t> seed) {
+  // the seed is known only after reading the script; math.random is reseeded before callbacks
+  auto lua = std::make_unique<LuaState>(seed.value_or(0));
+  lua->runFile(path);
+  Scenario sc = readScenario(std::move(lua), fs::path(path).parent_path(), overrides, seed);
+  sc.terrain = buildTerrain(sc.spec);
+  checkPoses(sc.spec, sc.terrain);
+  return sc;
+}
+
+Scenario loadScenarioString(const std::string& code, const std::string& name, const std::string& dir,
+                            const std::vector<Override>& overrides, std::optional<uint64_t> seed) {
+  auto lua = std::make_unique<LuaState>(seed.value_or(0));
+  lua->runString(code, name);
+  Scenario sc = readScenario(std::move(lua), dir, overrides, seed);
+  sc.terrain = buildTerrain(sc.spec);
+  checkPoses(sc.spec, sc.terrain);
+  return sc;
+}
+
+}  // namespace hapsim::scenarios

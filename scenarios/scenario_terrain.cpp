@@ -1,0 +1,123 @@
+// Building a scenario's terrain (file or generator, plus placed obstacles) and checking its poses.
+
+#include <cmath>
+#include <string>
+
+#include "engine/input_error.h"
+#include "engine/terrain_shape.h"
+#include "engine/terrain_stats.h"
+#include "scenarios/scenario.h"
+
+namespace hapsim::scenarios {
+
+namespace {
+
+constexpr int kCylinderSides = 16;
+// obstacles sit this far into the ground so no gap shows on a slope (m)
+constexpr double kObstacleSink = 0.05;
+// a start closer than this to an obstacle's footprint box is inside it (m): about half the
+// vehicle's width
+constexpr double kStartClearance = 0.35;
+
+engine::TriangleMesh cylinderMesh(double r, double h) {
+  engine::TriangleMesh m;
+  for (int i = 0; i < kCylinderSides; ++i) {
+    const double a = 2 * M_PI * i / kCylinderSides;
+    const float x = static_cast<float>(r * std::cos(a)), y = static_cast<float>(r * std::sin(a));
+    m.vertices.emplace_back(x, y, 0.0f);
+    m.vertices.emplace_back(x, y, static_cast<float>(h));
+  }
+  const auto top = static_cast<uint32_t>(m.vertices.size());
+  m.vertices.emplace_back(0.0f, 0.0f, static_cast<float>(h));
+  for (uint32_t i = 0; i < kCylinderSides; ++i) {
+    const uint32_t j = (i + 1) % kCylinderSides;
+    const uint32_t b0 = 2 * i, t0 = 2 * i + 1, b1 = 2 * j, t1 = 2 * j + 1;
+    m.triangles.push_back({b0, b1, t1});
+    m.triangles.push_back({b0, t1, t0});
+    m.triangles.push_back({t0, t1, top});
+  }
+  return m;
+}
+
+engine::TriangleMesh boxMesh(double sx, double sy, double h) {
+  engine::TriangleMesh m;
+  const float x = static_cast<float>(sx / 2), y = static_cast<float>(sy / 2), z = static_cast<float>(h);
+  m.vertices = {{-x, -y, 0}, {x, -y, 0}, {x, y, 0}, {-x, y, 0}, {-x, -y, z}, {x, -y, z}, {x, y, z}, {-x, y, z}};
+  m.triangles = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
+                 {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
+  return m;
+}
+
+std::string fmtXY(double x, double y) {
+  char s[64];
+  std::snprintf(s, sizeof s, "(%g, %g)", x, y);
+  return s;
+}
+
+}  // namespace
+
+engine::Terrain buildTerrain(const ScenarioSpec& spec) {
+  engine::Terrain t;
+  try {
+    t = spec.terrain.generate ? engine::generateTerrain(*spec.terrain.generate)
+                              : engine::loadTerrain(spec.terrain.file, spec.terrain.load);
+  } catch (const InputError& e) {
+    throw InputError(spec.file + ": terrain: " + e.what());
+  }
+  t.friction = spec.terrain.friction;
+  int n = 0;
+  for (const ObstacleSpec& o : spec.terrain.obstacles) {
+    ++n;
+    engine::Obstacle ob;
+    ob.name = "obstacle_" + std::to_string(n);
+    if (o.kind == "cylinder") ob.mesh = cylinderMesh(o.radius, o.height);
+    else if (o.kind == "box") ob.mesh = boxMesh(o.size_x, o.size_y, o.height);
+    else {
+      engine::TerrainLoadOptions load;
+      load.scale = o.scale;
+      try {
+        ob.mesh = engine::loadTerrain(o.file, load).ground;
+      } catch (const InputError& e) {
+        throw InputError(spec.file + ": terrain.obstacles[" + std::to_string(n) + "]: " + e.what());
+      }
+    }
+    const double z = engine::groundHeight(t, o.x, o.y);
+    if (std::isnan(z))
+      throw InputError(spec.file + ": terrain.obstacles[" + std::to_string(n) + "] at " + fmtXY(o.x, o.y) +
+                       ": expected a position on the terrain");
+    ob.pose = Eigen::Translation3d(o.x, o.y, z - kObstacleSink) * Eigen::AngleAxisd(o.yaw, Eigen::Vector3d::UnitZ());
+    t.obstacles.push_back(std::move(ob));
+  }
+  return t;
+}
+
+void checkPoses(const ScenarioSpec& spec, const engine::Terrain& terrain) {
+  auto onGround = [&](const Eigen::Vector2d& p, const std::string& what) {
+    if (std::isnan(engine::groundHeight(terrain, p.x(), p.y()))) {
+      const engine::TerrainStats st = engine::terrainStats(terrain);
+      throw InputError(spec.file + ": " + what + " " + fmtXY(p.x(), p.y()) +
+                       " is off the terrain (expected x in [" + std::to_string(st.min_xy.x()) + ", " +
+                       std::to_string(st.max_xy.x()) + "], y in [" + std::to_string(st.min_xy.y()) +
+                       ", " + std::to_string(st.max_xy.y()) + "])");
+    }
+  };
+  auto clearOfObstacles = [&](const Eigen::Vector2d& p, const std::string& what, double clearance) {
+    for (const engine::Obstacle& o : terrain.obstacles) {
+      Eigen::AlignedBox2d box;
+      for (const auto& v : o.mesh.vertices) box.extend((o.pose * v.cast<double>()).head<2>());
+      if (box.exteriorDistance(p) < clearance)
+        throw InputError(spec.file + ": " + what + " " + fmtXY(p.x(), p.y()) + " is inside obstacle '" +
+                         o.name + "' (expected a free spot)");
+    }
+  };
+  const Eigen::Vector2d start(spec.start.x, spec.start.y);
+  onGround(start, "start");
+  clearOfObstacles(start, "start", kStartClearance);
+  for (size_t i = 0; i < spec.goals.size(); ++i) {
+    const std::string what = spec.goals.size() == 1 ? "goal" : "goals[" + std::to_string(i + 1) + "]";
+    onGround(spec.goals[i], what);
+    clearOfObstacles(spec.goals[i], what, 0.0);
+  }
+}
+
+}  // namespace hapsim::scenarios
