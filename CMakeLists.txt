@@ -29,6 +29,8 @@ find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3.10 REQUIRED CONFIG)
 find_package(Threads REQUIRED)
 find_package(Lua 5.4 EXACT REQUIRED)
+# Embree 3 (libembree-dev): the LiDAR's ray caster (lidar-measurements.md); imported target `embree`.
+find_package(embree 3 REQUIRED CONFIG)
 
 add_library(hapsim_bullet INTERFACE)
 target_include_directories(hapsim_bullet SYSTEM INTERFACE ${BULLET_INCLUDE_DIRS})

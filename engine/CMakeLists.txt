@@ -1,7 +1,10 @@
 # hapsim::engine — terrain import and generation, the Bullet world, the vehicle, sensing, rigs.
 # Depends on Bullet, assimp, Eigen and the planner's MapView interface; never on Lua or GL.
 add_library(hapsim_engine STATIC
+  elevation_map.cpp
+  lidar.cpp
   monitor.cpp
+  ray_caster.cpp
   terrain_gen.cpp
   terrain_io.cpp
   terrain_shape.cpp
@@ -15,3 +18,4 @@ add_library(hapsim_engine STATIC
 add_library(hapsim::engine ALIAS hapsim_engine)
 hapsim_target_defaults(hapsim_engine)
 target_link_libraries(hapsim_engine PUBLIC hapsim::planner hapsim::bullet assimp::assimp Eigen3::Eigen)
+target_link_libraries(hapsim_engine PRIVATE embree Threads::Threads)

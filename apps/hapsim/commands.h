@@ -21,6 +21,7 @@ void addReportCommand(CLI::App& parent, Runner& run);
 // `hapsim bench <what>`: each adds itself under the bench command.
 void addBenchPhysicsCommand(CLI::App& bench, Runner& run);
 void addBenchRenderCommand(CLI::App& bench, Runner& run);
+void addBenchLidarCommand(CLI::App& bench, Runner& run);
 void addBenchPlannerCommand(CLI::App& bench, Runner& run);
 void addTerrainCommand(CLI::App& parent, Runner& run);
 

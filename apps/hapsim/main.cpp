@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   bench->require_subcommand(1);
   addBenchPhysicsCommand(*bench, run);
   addBenchRenderCommand(*bench, run);
+  addBenchLidarCommand(*bench, run);
   addBenchPlannerCommand(*bench, run);
 
   // name an unknown command (CLI11 would only say "a subcommand is required")

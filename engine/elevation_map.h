@@ -1,0 +1,122 @@
+#pragma once
+// ElevationMap: the robot-centric 2.5D height grid the planner lives on (docs/sensing.md).
+//
+// - A W x H m window of square cells on a fixed world lattice (cell (gx, gy) covers
+//   [gx, gx + 1) x [gy, gy + 1) times the resolution), stored as a circular buffer in the spirit
+//   of grid_map: global cell (gx, gy) always lives in slot (gx mod cols, gy mod rows), so move()
+//   only changes the window origin and clears the slots of cells that come into view. Cells that
+//   stay keep their values bit for bit; cells that leave are forgotten; new cells are unknown.
+// - Fusion, per scan then across scans: a scan's points are binned into cells and each cell takes
+//   the highest point of the scan (so a trunk or rock shows as a tall cell). That per-scan height
+//   h is fused into the cell's height z with n scans behind it:
+//     unknown cell        -> z = h, n = 1
+//     h > z + fusion_gate -> z = h, n = 1      (something taller was seen: it wins at once)
+//     h < z - fusion_gate -> ignored           (a lower return beside a thin obstacle)
+//     otherwise           -> z += (h - z) / (n + 1), n += 1, n capped at max_count
+//   i.e. a running mean of per-scan maxima, which averages range noise away.
+// - Also a global explored mask (cells with at least one return) over a fixed world box, for
+//   metrics and pictures; the planner never reads it.
+// Heights are world z (m); unknown is NaN.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "planner/map_view.h"
+
+namespace hapsim::engine {
+
+/// Window size, resolution and fusion parameters.
+struct ElevationMapDef {
+  double width = 12.0;       // window extent along world x (m)
+  double height = 12.0;      // window extent along world y (m)
+  double resolution = 0.1;   // cell edge (m)
+  double fusion_gate = 0.1;  // per-scan heights further than this from the cell's are not
+                             // averaged in (m); keep it above 3 sigma of the range noise
+  int max_count = 20;        // scans a cell's mean remembers (caps n, so it keeps adapting)
+};
+
+/// Throws InputError naming `where` and the first invalid field.
+void validate(const ElevationMapDef& def, const std::string& where);
+
+class ElevationMap final : public planner::MapView {
+ public:
+  /// An all-unknown window centred on `center` (world xy, m). The explored mask covers
+  /// `explored_box` (world xy, m; empty box: no mask).
+  ElevationMap(const ElevationMapDef& def, const Eigen::Vector2d& center,
+               const Eigen::AlignedBox2d& explored_box = Eigen::AlignedBox2d());
+
+  // planner::MapView
+  double resolution() const override { return def_.resolution; }
+  int cols() const override { return cols_; }
+  int rows() const override { return rows_; }
+  Eigen::Vector2d origin() const override { return origin_cell_.cast<double>() * def_.resolution; }
+  float height(int ix, int iy) const override {
+    if (ix < 0 || iy < 0 || ix >= cols_ || iy >= rows_) return kUnknown;
+    return z_[slot(ix, iy)];
+  }
+  double heightAt(const Eigen::Vector2d& p) const override;
+  void sampleSegment(const Eigen::Vector2d& a, const Eigen::Vector2d& b, int n,
+                     double* out) const override;
+
+  /// Re-centres the window on `center` (world xy, m), snapped to whole cells.
+  void move(const Eigen::Vector2d& center);
+  /// Fuses one scan's world-frame points (the rule in the file comment). Points outside the
+  /// window only mark the explored mask.
+  void integrate(std::span<const Eigen::Vector3f> points);
+  /// Forgets every cell of the window (the explored mask stays).
+  void clear();
+
+  /// Scans fused into a cell (0 = unknown; capped at max_count).
+  int count(int ix, int iy) const;
+  /// Known cells in the window.
+  int knownCells() const;
+
+  /// The explored mask: cells of `explored_box` at the map's resolution, row-major from its
+  /// lower-left corner; 1 where any return landed.
+  const std::vector<uint8_t>& explored() const { return explored_; }
+  int exploredCols() const { return explored_cols_; }
+  int exploredRows() const { return explored_rows_; }
+  /// Share of the explored mask's cells that are explored (0..1).
+  double exploredFraction() const;
+
+  /// FNV-1a of the window (origin, heights and counts in logical order) and the explored mask.
+  uint64_t hash() const;
+
+  const ElevationMapDef& def() const { return def_; }
+
+  static constexpr float kUnknown = std::numeric_limits<float>::quiet_NaN();
+
+ private:
+  // storage slot of logical cell (ix, iy), both inside the window
+  size_t slot(int ix, int iy) const {
+    int sx = ix + slot_x0_, sy = iy + slot_y0_;
+    if (sx >= cols_) sx -= cols_;
+    if (sy >= rows_) sy -= rows_;
+    return static_cast<size_t>(sy) * cols_ + sx;
+  }
+  void setOriginCell(const Eigen::Vector2i& cell);
+  void clearSlotColumn(int sx);
+  void clearSlotRow(int sy);
+
+  ElevationMapDef def_;
+  int cols_ = 0, rows_ = 0;
+  Eigen::Vector2i origin_cell_{0, 0};  // global cell of logical (0, 0)
+  int slot_x0_ = 0, slot_y0_ = 0;      // slot of logical (0, 0): origin_cell_ mod (cols, rows)
+  std::vector<float> z_;               // fused height per slot (m), NaN unknown
+  std::vector<uint16_t> n_;            // scans fused per slot
+
+  // per-scan scratch: highest point per slot and the slots touched
+  std::vector<float> scan_max_;
+  std::vector<uint32_t> touched_;
+
+  Eigen::Vector2i explored_cell0_{0, 0};  // global cell of the mask's (0, 0)
+  int explored_cols_ = 0, explored_rows_ = 0;
+  std::vector<uint8_t> explored_;
+};
+
+}  // namespace hapsim::engine

@@ -1,0 +1,237 @@
+#include "engine/lidar.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "engine/input_error.h"
+
+namespace hapsim::engine {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegToRad = kPi / 180.0;
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+constexpr float kInf = std::numeric_limits<float>::infinity();
+// the obstacle cull's height test is widened by this much against rounding (m)
+constexpr double kCullMargin = 0.01;
+
+// OS-32-like: 32 channels over a 45 deg vertical field, 120 m
+constexpr int kOs32Beams = 32;
+constexpr double kOs32HalfFovDeg = 22.5;
+constexpr double kOs32RangeMax = 120.0;
+
+// Bullet's closest-hit callback, skipping objects the caller names (the vehicle's own bodies)
+struct SkippingRayCallback : btCollisionWorld::ClosestRayResultCallback {
+  SkippingRayCallback(const btVector3& from, const btVector3& to,
+                      const std::function<bool(const btCollisionObject*)>& skip)
+      : ClosestRayResultCallback(from, to), skip_(skip) {}
+  bool needsCollision(btBroadphaseProxy* proxy) const override {
+    if (skip_ && skip_(static_cast<const btCollisionObject*>(proxy->m_clientObject))) return false;
+    return ClosestRayResultCallback::needsCollision(proxy);
+  }
+  const std::function<bool(const btCollisionObject*)>& skip_;
+};
+
+}  // namespace
+
+LidarDef vlp16() { return LidarDef{}; }
+
+LidarDef os32(int azimuth_steps) {
+  LidarDef d;
+  d.beams = kOs32Beams;
+  d.vertical_min_deg = -kOs32HalfFovDeg;
+  d.vertical_max_deg = kOs32HalfFovDeg;
+  d.azimuth_steps = azimuth_steps;
+  d.range_max = kOs32RangeMax;
+  return d;
+}
+
+void validate(const LidarDef& d, const std::string& where) {
+  auto fail = [&](const char* field, double value, const char* expected) {
+    char num[32];
+    std::snprintf(num, sizeof num, "%g", value);
+    throw InputError(where + "." + field + " = " + num + ": expected " + expected);
+  };
+  if (d.beams < 1) fail("beams", d.beams, "at least 1");
+  if (!d.vertical_deg.empty() && static_cast<int>(d.vertical_deg.size()) != d.beams)
+    fail("vertical_deg", static_cast<double>(d.vertical_deg.size()), "one angle per beam");
+  for (double a : d.vertical_deg)
+    if (!(a > -90 && a < 90)) fail("vertical_deg", a, "angles in (-90, 90) deg");
+  if (!(d.vertical_min_deg > -90 && d.vertical_min_deg < 90))
+    fail("vertical_min_deg", d.vertical_min_deg, "a value in (-90, 90) deg");
+  if (!(d.vertical_max_deg >= d.vertical_min_deg && d.vertical_max_deg < 90))
+    fail("vertical_max_deg", d.vertical_max_deg, "vertical_min_deg <= value < 90 deg");
+  if (d.azimuth_steps < 1) fail("azimuth_steps", d.azimuth_steps, "at least 1");
+  if (!(d.rate_hz > 0) || !std::isfinite(d.rate_hz))
+    fail("rate_hz", d.rate_hz, "a finite value > 0");
+  if (!(d.range_min >= 0)) fail("range_min", d.range_min, "a value >= 0 m");
+  if (!(d.range_max > d.range_min) || !std::isfinite(d.range_max))
+    fail("range_max", d.range_max, "a finite value > range_min");
+  if (!(d.range_noise_sigma >= 0) || !std::isfinite(d.range_noise_sigma))
+    fail("range_noise_sigma", d.range_noise_sigma, "a finite value >= 0 m");
+  if (!(d.dropout >= 0 && d.dropout <= 1)) fail("dropout", d.dropout, "a probability in [0, 1]");
+}
+
+double gaussian(planner::Rng& rng) {
+  // 1 - u lies in (0, 1], so the log is finite
+  const double u1 = 1.0 - rng.uniform();
+  const double u2 = rng.uniform();
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2);
+}
+
+Lidar::Lidar(const LidarDef& def) : def_(def) {
+  validate(def_, "lidar");
+  for (int b = 0; b < def_.beams; ++b) {
+    const double t = def_.beams == 1 ? 0.5 : static_cast<double>(b) / (def_.beams - 1);
+    elevation_deg_.push_back(def_.vertical_deg.empty()
+                                 ? def_.vertical_min_deg +
+                                       t * (def_.vertical_max_deg - def_.vertical_min_deg)
+                                 : def_.vertical_deg[b]);
+  }
+  dirs_.reserve(static_cast<size_t>(def_.beams) * def_.azimuth_steps);
+  for (int b = 0; b < def_.beams; ++b) {
+    for (int a = 0; a < def_.azimuth_steps; ++a) {
+      const double az = 2.0 * kPi * a / def_.azimuth_steps;
+      const double el = elevation_deg_[b] * kDegToRad;
+      dirs_.push_back(
+          Eigen::Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el))
+              .cast<float>());
+    }
+  }
+  world_dirs_.resize(dirs_.size());
+  hits_.resize(dirs_.size());
+  obstacle_min_range_.resize(dirs_.size());
+}
+
+void Lidar::scan(const RayCaster& caster, const Eigen::Isometry3d& sensor_pose, LidarScan& out,
+                 planner::Rng* rng, double max_range) const {
+  const Eigen::Matrix3f rot = sensor_pose.linear().cast<float>();
+  for (size_t r = 0; r < dirs_.size(); ++r) world_dirs_[r] = rot * dirs_[r];
+  const Eigen::Vector3f origin = sensor_pose.translation().cast<float>();
+  const float reach = static_cast<float>(std::min(def_.range_max, max_range));
+  const bool cull = !caster.obstacleBoxes().empty();
+  if (cull) markNearObstacles(caster, sensor_pose, reach);
+  caster.castFan(origin, world_dirs_.data(), rays(), reach, hits_.data(),
+                 cull ? obstacle_min_range_.data() : nullptr);
+  out.sensor_pose = sensor_pose;
+  finish(out, rng);
+}
+
+void Lidar::markNearObstacles(const RayCaster& caster, const Eigen::Isometry3d& sensor_pose,
+                              double reach) const {
+  // A ray that meets an obstacle meets its bounding box. In the sensor frame take the box's
+  // corners: their xy projection spans azimuths [phi + lo, phi + hi] and lies no nearer than rho
+  // (the distance to the corners' 2D box); a hit at range t has horizontal distance t cos(e) >=
+  // rho, so t >= rho; and beam e is at height rho tan(e) there, so it can only meet the box if that
+  // is inside the corners' z range, widened along the ray. Each test is conservative.
+  const int steps = def_.azimuth_steps;
+  const double step = 2.0 * kPi / steps;
+  std::fill(obstacle_min_range_.begin(), obstacle_min_range_.end(), kInf);
+  const Eigen::Isometry3d world_to_sensor = sensor_pose.inverse();
+  const Eigen::Vector3d origin = sensor_pose.translation();
+  for (const Eigen::AlignedBox3d& box : caster.obstacleBoxes()) {
+    if (box.exteriorDistance(origin) > reach) continue;
+    Eigen::AlignedBox3d local;
+    Eigen::Vector2d corner[8];
+    for (int k = 0; k < 8; ++k) {
+      const Eigen::Vector3d c =
+          world_to_sensor * box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k));
+      local.extend(c);
+      corner[k] = c.head<2>();
+    }
+    const Eigen::AlignedBox2d flat(local.min().head<2>(), local.max().head<2>());
+    const double rho = flat.exteriorDistance(Eigen::Vector2d::Zero());
+    int a0 = 0, a1 = steps - 1;  // every azimuth unless the box is clearly to one side
+    if (rho > 0) {
+      const Eigen::Vector2d mid = flat.center();
+      const double phi = std::atan2(mid.y(), mid.x());
+      double lo = 0, hi = 0;
+      for (const Eigen::Vector2d& c : corner) {
+        const double d = std::remainder(std::atan2(c.y(), c.x()) - phi, 2.0 * kPi);
+        lo = std::min(lo, d), hi = std::max(hi, d);
+      }
+      if (hi - lo < kPi / 2) {  // one extra step each side against rounding
+        a0 = static_cast<int>(std::floor((phi + lo) / step)) - 1;
+        a1 = static_cast<int>(std::ceil((phi + hi) / step)) + 1;
+      }
+    }
+    const float near = static_cast<float>(rho);
+    for (int b = 0; b < def_.beams; ++b) {
+      const double z = rho * std::tan(elevation_deg_[b] * kDegToRad);
+      const bool above = elevation_deg_[b] > 0 && z > local.max().z() + kCullMargin;
+      const bool below = elevation_deg_[b] < 0 && z < local.min().z() - kCullMargin;
+      if (rho > 0 && (above || below)) continue;
+      float* row = obstacle_min_range_.data() + static_cast<ptrdiff_t>(b) * steps;
+      for (int a = a0; a <= a1; ++a) {
+        float& r = row[((a % steps) + steps) % steps];
+        r = std::min(r, near);
+      }
+    }
+  }
+}
+
+void Lidar::scanBullet(const btCollisionWorld& world, const Eigen::Isometry3d& sensor_pose,
+                       LidarScan& out, const std::function<bool(const btCollisionObject*)>& skip,
+                       double max_range) const {
+  const Eigen::Matrix3f rot = sensor_pose.linear().cast<float>();
+  const Eigen::Vector3f origin = sensor_pose.translation().cast<float>();
+  const float reach = static_cast<float>(std::min(def_.range_max, max_range));
+  const btVector3 from(origin.x(), origin.y(), origin.z());
+  for (size_t r = 0; r < dirs_.size(); ++r) {
+    world_dirs_[r] = rot * dirs_[r];
+    const Eigen::Vector3f end = origin + reach * world_dirs_[r];
+    const btVector3 to(end.x(), end.y(), end.z());
+    SkippingRayCallback cb(from, to, skip);
+    world.rayTest(from, to, cb);
+    hits_[r] = cb.hasHit() ? RayHit{cb.m_closestHitFraction * reach, kGroundTarget}
+                           : RayHit{std::numeric_limits<float>::infinity(), kNoTarget};
+  }
+  out.sensor_pose = sensor_pose;
+  finish(out, nullptr);
+}
+
+void Lidar::finish(LidarScan& out, planner::Rng* rng) const {
+  const int n = rays();
+  out.range.assign(n, kNaN);
+  out.target.assign(n, kNoTarget);
+  out.points.clear();
+  const bool noisy = def_.range_noise_sigma > 0 || def_.dropout > 0;
+  if (noisy && !rng) throw std::invalid_argument("Lidar::scan: noise or dropout needs an rng");
+  const Eigen::Vector3f origin = out.sensor_pose.translation().cast<float>();
+  const float range_min = static_cast<float>(def_.range_min);
+  for (int r = 0; r < n; ++r) {
+    if (hits_[r].target == kNoTarget || hits_[r].range < range_min) continue;  // too close: lost
+    float range = hits_[r].range;
+    if (def_.dropout > 0 && rng->uniform() < def_.dropout) continue;
+    if (def_.range_noise_sigma > 0) {
+      range = static_cast<float>(range + def_.range_noise_sigma * gaussian(*rng));
+      if (range < range_min) continue;
+    }
+    out.range[r] = range;
+    out.target[r] = hits_[r].target;
+    out.points.push_back(origin + range * world_dirs_[r]);
+  }
+}
+
+ScanAgreement compareScans(const LidarScan& a, const LidarScan& b, double tolerance) {
+  ScanAgreement s;
+  s.rays = static_cast<int>(std::min(a.range.size(), b.range.size()));
+  for (int r = 0; r < s.rays; ++r) {
+    const bool ha = !std::isnan(a.range[r]), hb = !std::isnan(b.range[r]);
+    if (ha && hb) {
+      const double d = std::abs(static_cast<double>(a.range[r]) - b.range[r]);
+      s.max_abs_diff = std::max(s.max_abs_diff, d);
+      if (d <= tolerance) ++s.agree;
+    } else if (ha) {
+      ++s.only_a;
+    } else if (hb) {
+      ++s.only_b;
+    } else {
+      ++s.agree;
+    }
+  }
+  return s;
+}
+
+}  // namespace hapsim::engine
