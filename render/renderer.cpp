@@ -30,9 +30,9 @@ constexpr int kMinFontPx = 8;
 
 // --- hillshade: light from the north-west, 45 degrees up ---
 constexpr double kLightAzimuthDeg = 315, kLightAltitudeDeg = 45;
-constexpr double kShadeZFactor = 1.5;   // exaggerates relief so gentle hills read
-constexpr double kShadeAmbient = 0.45;  // flat ground keeps its colour; slopes go 0.45..1.15
-constexpr double kShadeMax = 1.15;
+constexpr double kShadeZFactor = 3.0;   // exaggerates relief so gentle hills read
+constexpr double kShadeAmbient = 0.35;  // flat ground keeps its colour; slopes go 0.35..1.25
+constexpr double kShadeMax = 1.25;
 
 // --- colours ---
 constexpr Color kBackground{0.93f, 0.93f, 0.92f, 1.0f};
@@ -59,7 +59,9 @@ constexpr double kGoalRadius = 13, kGoalInner = 0.42, kStartRadius = 6;
 constexpr double kSaturatedNodePx = 5;
 constexpr double kMinDotRadius = 1.5;  // px: smaller dots can fall between pixel centres
 constexpr double kTextOffset = 5;
-constexpr double kRoundJoinMinPx = 2.5;  // thinner lines need no round joins
+constexpr double kRoundJoinMinPx = 2.5;      // thinner lines need no round joins
+constexpr double kMinPointSpacingPx = 0.75;  // polyline points closer than this are merged
+constexpr double kMiterMinCos = 0.5;         // joins sharper than 120 degrees are round, not mitred
 
 Color withAlpha(Color c, float a) {
   c.a = a;
@@ -148,17 +150,56 @@ class Batch {
       triangle(a, f, e, col);
     }
   }
-  /// Polyline with per-point colours; round joins for thick lines.
-  void polyline(const std::vector<Vec2>& p, const std::vector<Color>& colors, double width,
+  /// Polyline with per-point colours: one quad per segment, mitred at the joins so neighbouring
+  /// quads share edges (no overlap, so translucent lines stay even); sharp turns get round joins.
+  void polyline(const std::vector<Vec2>& pts, const std::vector<Color>& cols, double width,
                 bool closed) {
-    const size_t n = p.size();
-    if (n < 2) return;
-    const size_t segs = closed ? n : n - 1;
-    for (size_t i = 0; i < segs; ++i)
-      segment(p[i], p[(i + 1) % n], width, colors[i], colors[(i + 1) % n]);
+    // points closer than a fraction of a pixel add triangles but nothing visible
+    std::vector<Vec2> p;
+    std::vector<Color> c;
+    for (size_t i = 0; i < pts.size(); ++i)
+      if (p.empty() || (pts[i] - p.back()).norm() >= kMinPointSpacingPx || i + 1 == pts.size()) {
+        if (!p.empty() && (pts[i] - p.back()).norm() < kMinPointSpacingPx)
+          p.pop_back(), c.pop_back();
+        p.push_back(pts[i]);
+        c.push_back(cols[i]);
+      }
+    if (closed && p.size() > 2 && (p.front() - p.back()).norm() < kMinPointSpacingPx)
+      p.pop_back(), c.pop_back();
+    if (p.size() < 2) return;
+    if (closed) p.push_back(p[0]), c.push_back(c[0]);
+    const size_t segs = p.size() - 1;
+    std::vector<Vec2> normal(segs);
+    for (size_t i = 0; i < segs; ++i) {
+      const Vec2 d = p[i + 1] - p[i];
+      const double len = d.norm();
+      normal[i] = len > 1e-12 ? Vec2(-d.y(), d.x()) / len : Vec2(0, 0);
+    }
+    const double h = 0.5 * width;
+    std::vector<bool> sharp(p.size(), false);
+    // offset of the segment's edge at vertex v, given the segment's own normal
+    auto offset = [&](size_t v, size_t seg) -> Vec2 {
+      const bool has_prev = v > 0 || closed, has_next = v < segs || closed;
+      if (!has_prev || !has_next) return normal[seg] * h;
+      const Vec2& a = normal[v > 0 ? v - 1 : segs - 1];
+      const Vec2& b = normal[v < segs ? v : 0];
+      const Vec2 m = a + b;
+      const double mn = m.norm();
+      const double cos_half = mn > 1e-12 ? (m / mn).dot(a) : 0.0;
+      if (cos_half < kMiterMinCos) {
+        sharp[v] = true;
+        return normal[seg] * h;
+      }
+      return m / mn * (h / cos_half);
+    };
+    for (size_t i = 0; i < segs; ++i) {
+      const Vec2 oa = offset(i, i), ob = offset(i + 1, i);
+      triangle(p[i] + oa, p[i] - oa, p[i + 1] - ob, c[i], c[i], c[i + 1]);
+      triangle(p[i] + oa, p[i + 1] - ob, p[i + 1] + ob, c[i], c[i + 1], c[i + 1]);
+    }
     if (width >= kRoundJoinMinPx)
-      for (size_t i = closed ? 0 : 1; i < (closed ? n : n - 1); ++i)
-        disc(p[i], 0.5 * width, colors[i]);
+      for (size_t v = 0; v < p.size(); ++v)
+        if (sharp[v]) disc(p[v], h, c[v]);
   }
   void rect(const Vec2& lo, const Vec2& hi, const Color& c) {
     triangle(lo, {hi.x(), lo.y()}, hi, c);
@@ -212,18 +253,20 @@ void main() {
 }
 )";
 
-constexpr const char* kFragmentShader = R"(#version 330 core
+// one program per mode: llvmpipe runs both sides of a branch, so a shared shader would sample a
+// texture for every plain-coloured fragment
+constexpr const char* kFragmentHead = R"(#version 330 core
 in vec4 v_color;
 in vec2 v_uv;
-uniform int u_mode;
 uniform sampler2D u_tex;
 out vec4 o_color;
-void main() {
-  if (u_mode == 0) o_color = v_color;
-  else if (u_mode == 1) o_color = texture(u_tex, v_uv) * v_color;
-  else o_color = vec4(v_color.rgb, v_color.a * texture(u_tex, v_uv).r);
-}
 )";
+constexpr const char* kFragmentBody[] = {
+    "void main() { o_color = v_color; }\n",
+    "void main() { o_color = texture(u_tex, v_uv) * v_color; }\n",
+    "void main() { o_color = vec4(v_color.rgb, v_color.a * texture(u_tex, v_uv).r); }\n",
+};
+constexpr int kModes = 3;
 
 GLuint compile(GLenum kind, const char* src) {
   GLuint s = glCreateShader(kind);
@@ -378,8 +421,8 @@ Layout Layout::compute(const Scene& s, int width, int height) {
 
 struct Renderer::Impl {
   EglContext ctx;
-  GLuint program = 0, vao = 0, vbo = 0;
-  GLint u_size = -1, u_mode = -1, u_tex = -1;
+  GLuint program[kModes] = {}, vao = 0, vbo = 0;
+  GLint u_size[kModes] = {}, u_tex[kModes] = {};
   // framebuffers: multisampled draw target resolved into a plain one for readback
   GLuint fbo_ms = 0, rb_ms = 0, fbo = 0, rb = 0;
   int fb_w = 0, fb_h = 0, fb_samples = -1;
@@ -394,20 +437,22 @@ struct Renderer::Impl {
   std::vector<uint8_t> readback;
 
   explicit Impl(const std::string& cache_dir) : ctx(cache_dir) {
-    GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader),
-           fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
-    program = glCreateProgram();
-    glAttachShader(program, vs);
-    glAttachShader(program, fs);
-    glLinkProgram(program);
+    const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader);
+    for (int m = 0; m < kModes; ++m) {
+      const GLuint fs =
+          compile(GL_FRAGMENT_SHADER, (std::string(kFragmentHead) + kFragmentBody[m]).c_str());
+      program[m] = glCreateProgram();
+      glAttachShader(program[m], vs);
+      glAttachShader(program[m], fs);
+      glLinkProgram(program[m]);
+      glDeleteShader(fs);
+      GLint ok = 0;
+      glGetProgramiv(program[m], GL_LINK_STATUS, &ok);
+      if (!ok) throw RenderError("render: shader link failed");
+      u_size[m] = glGetUniformLocation(program[m], "u_size");
+      u_tex[m] = glGetUniformLocation(program[m], "u_tex");
+    }
     glDeleteShader(vs);
-    glDeleteShader(fs);
-    GLint ok = 0;
-    glGetProgramiv(program, GL_LINK_STATUS, &ok);
-    if (!ok) throw RenderError("render: shader link failed");
-    u_size = glGetUniformLocation(program, "u_size");
-    u_mode = glGetUniformLocation(program, "u_mode");
-    u_tex = glGetUniformLocation(program, "u_tex");
     glGenVertexArrays(1, &vao);
     glGenBuffers(1, &vbo);
     glBindVertexArray(vao);
@@ -434,7 +479,7 @@ struct Renderer::Impl {
     deleteFramebuffers();
     glDeleteBuffers(1, &vbo);
     glDeleteVertexArrays(1, &vao);
-    glDeleteProgram(program);
+    for (GLuint p : program) glDeleteProgram(p);
   }
 
   void deleteFramebuffers() {
@@ -544,14 +589,16 @@ struct Renderer::Impl {
     glBindBuffer(GL_ARRAY_BUFFER, vbo);
     glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(verts.size() * sizeof(Vertex)),
                  verts.data(), GL_STREAM_DRAW);
-    glUseProgram(program);
-    glUniform2f(u_size, static_cast<float>(w), static_cast<float>(h));
-    glUniform1i(u_tex, 0);
     glActiveTexture(GL_TEXTURE0);
     glBindVertexArray(vao);
+    for (int m = 0; m < kModes; ++m) {
+      glUseProgram(program[m]);
+      glUniform2f(u_size[m], static_cast<float>(w), static_cast<float>(h));
+      glUniform1i(u_tex[m], 0);
+    }
     for (const Command& c : batch.commands()) {
       if (c.count == 0) continue;
-      glUniform1i(u_mode, static_cast<GLint>(c.mode));
+      glUseProgram(program[static_cast<int>(c.mode)]);
       glBindTexture(GL_TEXTURE_2D, c.texture);
       glDrawArrays(GL_TRIANGLES, static_cast<GLint>(c.first), static_cast<GLsizei>(c.count));
     }

@@ -32,6 +32,28 @@ constexpr int kPlotWidth = 860, kPlotHeight = 340;  // SVG size (px)
 constexpr double kBandStepFraction =
     1.0 / 200;  // comparison curves: ~200 samples over the longest run
 constexpr size_t kMaxEventsShown = 200;
+// result.json keys in the order of DESIGN §6
+constexpr const char* kMetricOrder[] = {"scenario",
+                                        "seed",
+                                        "outcome",
+                                        "outcome_reason",
+                                        "sim_time_s",
+                                        "wall_time_s",
+                                        "rtf",
+                                        "path_length_m",
+                                        "max_roll_deg",
+                                        "max_pitch_deg",
+                                        "max_abs_ltr",
+                                        "subgoals",
+                                        "tree_nodes_peak",
+                                        "tree_nodes_created",
+                                        "graph_vertices",
+                                        "graph_edges",
+                                        "hazards",
+                                        "planner_bytes_peak",
+                                        "planner_tick_ms_p50",
+                                        "planner_tick_ms_p99",
+                                        "trajectory_hash"};
 constexpr double kBytesPerKiB = 1024;
 constexpr double kLtrHeadroom = 1.3;  // LTR axis spans ±1.3 so the ±1 lines are inside
 
@@ -101,7 +123,7 @@ Plot runGnuplot(const std::string& dir, const std::string& rel_svg, const std::s
   const std::string script = svg.string() + ".gp", log = svg.string() + ".log";
   std::string pre = "set terminal svg size " + std::to_string(kPlotWidth) + "," +
                     std::to_string(kPlotHeight) +
-                    " dynamic enhanced font 'DejaVu Sans,12' background '#ffffff'\n";
+                    " dynamic noenhanced font 'DejaVu Sans,12' background '#ffffff'\n";
   pre += "set output " + gnuplotQuote(svg.string() + ".tmp") + "\n";
   pre +=
       "set grid lc rgb '#dddddd'\nset key outside top center horizontal\nset border lc rgb "
@@ -141,17 +163,13 @@ std::string plotHtml(const Plot& p, const std::string& alt) {
          "\">\n";
 }
 
-std::string hline(const std::string& axis, double y, const std::string& color,
-                  const std::string& label) {
+// plot elements for a limit at ±y: a dashed line each side, one key entry
+std::string limitLines(double y, const std::string& axes, const std::string& color,
+                       const std::string& title) {
   if (!std::isfinite(y)) return "";
-  // a horizontal line as an arrow from graph x 0 to 1 at the axis value
-  const std::string coord = axis == "y2" ? "second" : "first";
-  std::string s = "set arrow from graph 0, " + coord + " " + num(y) + " to graph 1, " + coord +
-                  " " + num(y) + " nohead dt 2 lw 1.2 lc rgb '" + color + "'\n";
-  if (!label.empty())
-    s += "set label " + gnuplotQuote(label) + " at graph 0.01, " + coord + " " + num(y) +
-         " offset 0,0.6 font ',10' tc rgb '" + color + "'\n";
-  return s;
+  const std::string style = " axes " + axes + " with lines dt 2 lw 1.3 lc rgb '" + color + "'";
+  return ", " + num(y) + style + " title " + gnuplotQuote(title) + ", " + num(-y) + style +
+         " notitle";
 }
 
 // --- one run ---
@@ -193,20 +211,24 @@ Plot stabilityPlot(const RunFolder& run, const ReportLimits& lim) {
   body += "set yrange [" + num(-1.1 * amax) + ":" + num(1.1 * amax) + "]\n";
   body += "set y2range [" + num(-kLtrHeadroom * lim.ltr_limit) + ":" +
           num(kLtrHeadroom * lim.ltr_limit) + "]\n";
-  for (double sgn : {1.0, -1.0}) {
-    const bool top = sgn > 0;
-    body += hline("y", sgn * lim.roll_limit_deg, "#d62728",
-                  top ? "monitor roll/pitch limit " + num(lim.roll_limit_deg, 3) + " deg" : "");
-    if (std::abs(lim.pitch_limit_deg - lim.roll_limit_deg) > 1e-9)
-      body += hline("y", sgn * lim.pitch_limit_deg, "#ff7f0e", top ? "monitor pitch limit" : "");
-    body += hline("y", sgn * lim.static_tip_deg, "#9467bd",
-                  top ? "static tip angle " + num(lim.static_tip_deg, 3) + " deg" : "");
-    body += hline("y2", sgn * lim.ltr_limit, "#7f7f7f", top ? "|LTR| = 1 (wheel lift)" : "");
-  }
+  body += "set samples 2\n";  // the limit lines are constants
+  std::string limits =
+      limitLines(lim.roll_limit_deg, "x1y1", "#d62728",
+                 std::abs(lim.pitch_limit_deg - lim.roll_limit_deg) < 1e-9
+                     ? "monitor tip limit ±" + num(lim.roll_limit_deg, 3) + " deg (roll, pitch)"
+                     : "monitor roll limit ±" + num(lim.roll_limit_deg, 3) + " deg");
+  if (std::abs(lim.pitch_limit_deg - lim.roll_limit_deg) >= 1e-9)
+    limits += limitLines(lim.pitch_limit_deg, "x1y1", "#ff7f0e",
+                         "monitor pitch limit ±" + num(lim.pitch_limit_deg, 3) + " deg");
+  limits += limitLines(lim.static_tip_deg, "x1y1", "#9467bd",
+                       "static tip angle ±" + num(lim.static_tip_deg, 3) + " deg");
+  limits += limitLines(lim.ltr_limit, "x1y2", "#7f7f7f",
+                       "|LTR| = " + num(lim.ltr_limit, 3) + " (wheel lift)");
   body +=
       "plot $d using 1:2 with lines lw 1.6 lc rgb '#1f77b4' title 'roll (deg)', "
       "$d using 1:3 with lines lw 1.6 lc rgb '#2ca02c' title 'pitch (deg)', "
-      "$d using 1:4 axes x1y2 with lines lw 1.2 lc rgb '#444444' title 'LTR'\n";
+      "$d using 1:4 axes x1y2 with lines lw 1.0 lc rgb '#444444' title 'LTR'" +
+      limits + "\n";
   return runGnuplot(run.dir, "plots/stability.svg", body);
 }
 
@@ -366,9 +388,16 @@ std::string writeRunReport(const std::string& dir, const ReportLimits& limits,
 
   h +=
       "<section id=\"metrics\"><h2>Metrics</h2>\n<table>\n<tr><th>metric</th><th>value</th></tr>\n";
-  for (const auto& [key, value] : run.result.items()) {
+  // DESIGN §6 order first, then anything else the run wrote
+  std::vector<std::string> keys(std::begin(kMetricOrder), std::end(kMetricOrder));
+  for (const auto& [key, value] : run.result.items())
+    if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
+  for (const std::string& key : keys) {
+    if (!run.result.contains(key)) continue;
+    const nlohmann::json& value = run.result[key];
     if (key == "params" || value.is_object() || value.is_array()) continue;
-    h += "<tr><td>" + htmlEscape(key) + "</td><td class=\"n\">" + valueHtml(value) + "</td></tr>\n";
+    h += "<tr><td>" + htmlEscape(key) + "</td><td" + (value.is_number() ? " class=\"n\"" : "") +
+         ">" + valueHtml(value) + "</td></tr>\n";
   }
   h += "</table>\n";
   if (run.result.contains("params"))

@@ -30,17 +30,21 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 struct BenchRenderOptions {
-  int size = 1024;       // px
-  int frames = 10;       // timed frames (median)
-  double sim_s = 30;     // simulated seconds of the share measurement
-  double every_s = 1.0;  // a frame every this many simulated seconds
+  int size = 1024;        // px
+  int frames = 10;        // timed frames (median)
+  double sim_s = 30;      // simulated seconds of the share measurement
+  double every_s = 1.0;   // a frame every this many simulated seconds
+  int msaa = kFrameMsaa;  // multisampling of the frames (final.png uses kFinalMsaa)
+  std::string layers = "all";
   bool json = false;
 };
 
 constexpr int kWarmupFrames = 2;
+constexpr int kFinalFrames = 5;
 constexpr double kTargetShare = 0.10;
 // the synthetic planner overlay: about what a HAP tree holds in a 12 m window
 constexpr int kTreeNodes = 1500, kHazards = 40, kCandidates = 30;
+constexpr int kSpiralNeighbour = 21;
 
 double ms(Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
 double median(std::vector<double> v) {
@@ -51,7 +55,8 @@ double median(std::vector<double> v) {
 // the drive: the demo's diagonal with a gentle weave
 engine::DriveCommand drive(double t) { return {0.8, 0.3 * std::sin(0.4 * t)}; }
 
-// a deterministic tree-like overlay (no RNG: a golden-angle spiral with parents toward the root)
+// a deterministic tree-like overlay (no RNG: nodes on a golden-angle spiral, each linked to a
+// near neighbour closer to the root)
 planner::DrawList plannerOverlay(const Eigen::Vector2d& centre) {
   planner::DrawList d;
   planner::LineList edges{{}, planner::palette::kTree, 1.0f, "tree"};
@@ -60,8 +65,9 @@ planner::DrawList plannerOverlay(const Eigen::Vector2d& centre) {
     const double r = 0.16 * std::sqrt(double(i)), a = i * 2.39996;
     nodes.emplace_back(centre.x() + r * std::cos(a), centre.y() + r * std::sin(a), 0.0);
     if (i > 0) {
+      // on a golden-angle spiral node i - 21 is a near neighbour: edges ~0.3 m, like RRT steps
       edges.points.push_back(nodes[i]);
-      edges.points.push_back(nodes[static_cast<size_t>(i * 0.6)]);
+      edges.points.push_back(nodes[i >= kSpiralNeighbour ? i - kSpiralNeighbour : 0]);
     }
   }
   d.lines.push_back(edges);
@@ -90,6 +96,8 @@ int runBench(const BenchRenderOptions& o) {
   scene.goal = Eigen::Vector3d(13, 13, 0);
   render::RenderOptions ro;
   ro.width = ro.height = o.size;
+  ro.msaa_samples = o.msaa;
+  ro.layers = render::LayerSet::parse(o.layers);
 
   const auto t_ctx = Clock::now();
   render::Renderer renderer;
@@ -121,6 +129,17 @@ int runBench(const BenchRenderOptions& o) {
     frame_ms.push_back(ms(t2 - t0));
   }
   const double png_kb = fs::file_size(tmp + "/frame.png") / 1024.0;
+  // the final picture's quality (multisampled), for comparison
+  std::vector<double> final_ms;
+  {
+    render::RenderOptions fo = ro;
+    fo.msaa_samples = kFinalMsaa;
+    for (int i = 0; i < kWarmupFrames + std::min(o.frames, kFinalFrames); ++i) {
+      const auto t0 = Clock::now();
+      render::writePng(tmp + "/final.png", renderer.render(scene, fo));
+      if (i >= kWarmupFrames) final_ms.push_back(ms(Clock::now() - t0));
+    }
+  }
 
   // 2. share of a run: the same physics without and with a frame every every_s of sim time
   auto run = [&](int mode) {  // 0 physics only, 1 frames written off-thread (as runs do), 2 all on
@@ -167,10 +186,13 @@ int runBench(const BenchRenderOptions& o) {
   const nlohmann::json out = {
       {"renderer", renderer.description()},
       {"size_px", o.size},
+      {"msaa_samples", o.msaa},
       {"frame_ms", median(frame_ms)},
       {"render_ms", median(render_ms)},
       {"png_ms", median(png_ms)},
       {"png_kb", png_kb},
+      {"final_frame_ms", median(final_ms)},
+      {"final_msaa_samples", kFinalMsaa},
       {"png_share_of_frame", median(png_ms) / median(frame_ms)},
       {"context_ms", context_ms},
       {"first_frame_ms", first_frame_ms},
@@ -198,6 +220,7 @@ int runBench(const BenchRenderOptions& o) {
     std::printf("renderer      %s\n", renderer.description().c_str());
     std::printf("frame         %.1f ms per %dx%d frame (render %.1f ms + PNG %.1f ms, %.0f KB)\n",
                 median(frame_ms), o.size, o.size, median(render_ms), median(png_ms), png_kb);
+    std::printf("final.png     %.1f ms with %dx MSAA\n", median(final_ms), kFinalMsaa);
     std::printf("physics       %.1f ms wall per sim second\n", 1000 * wall_physics / o.sim_s);
     std::printf(
         "render_share  %.3f with a frame every %.1f sim s, PNG off the sim thread (target <= "
@@ -225,6 +248,11 @@ void addBenchRenderCommand(CLI::App& bench, Runner& run) {
       ->capture_default_str();
   cmd->add_option("--every", o->every_s, "Sim seconds between frames in the share run")
       ->check(CLI::Range(0.01, 60.0))
+      ->capture_default_str();
+  cmd->add_option("--msaa", o->msaa, "Multisampling (0: none)")
+      ->check(CLI::Range(0, 16))
+      ->capture_default_str();
+  cmd->add_option("--layers", o->layers, "Layers drawn (as hapsim demo --layers)")
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->callback([o, &run] { run = [o] { return runBench(*o); }; });

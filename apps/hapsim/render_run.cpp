@@ -113,6 +113,14 @@ void addRenderOptions(CLI::App& cmd, RenderRunOptions& o) {
                "Skip all pictures (no EGL needed); report.html is still written");
   cmd.add_option("--layers", o.layers,
                  "Picture layers: all, or a comma list; -name removes one (e.g. all,-header)")
+      ->check([](const std::string& spec) {
+        try {
+          render::LayerSet::parse(spec);
+          return std::string();
+        } catch (const std::invalid_argument& e) {
+          return std::string(e.what());
+        }
+      })
       ->capture_default_str();
   cmd.add_option("--image-size", o.size, "final.png and frames are SIZE x SIZE px")
       ->check(CLI::Range(64, 8192))
@@ -223,6 +231,7 @@ int renderRunFolder(const std::string& dir, const RunPicture& pic, const RenderR
       for (size_t i = 0; i < traj.rows.size(); ++i) {
         if (!frames.due(traj.rows[i][ct])) continue;
         setTrajectory(scene, traj, i, pic);
+        ro.msaa_samples = kFrameMsaa;
         frames.add(traj.rows[i][ct], renderer.render(scene, ro));
       }
       frames.finish();
@@ -237,6 +246,7 @@ int renderRunFolder(const std::string& dir, const RunPicture& pic, const RenderR
     if (!traj.rows.empty()) setTrajectory(scene, traj, traj.rows.size() - 1, pic);
     scene.header.outcome = run.outcome();
     scene.header.time_s = run.number("sim_time_s", scene.header.time_s);
+    ro.msaa_samples = kFinalMsaa;
     render::writePng(dir + "/final.png", renderer.render(scene, ro));
   } catch (const render::RenderError& e) {
     std::cerr << e.what() << "\n";

@@ -36,6 +36,9 @@ render::HeightRaster terrainRaster(const engine::Terrain& terrain);
 /// Each obstacle's footprint as a bounding circle in xy.
 std::vector<render::ObstacleMark> obstacleMarks(const engine::Terrain& terrain);
 
+/// Multisampling of final.png (smooth edges) and of frames (llvmpipe pays ~3x for 4x MSAA, so
+/// frames, which a run draws many of, go without).
+inline constexpr int kFinalMsaa = 4, kFrameMsaa = 0;
 /// Largest raster side handed to the renderer (samples).
 inline constexpr int kMaxRasterSide = 2048;
 /// Samples along the longer side when a non-grid mesh is rasterized.

@@ -1,5 +1,14 @@
 # Renderer and report tests: headless (no DISPLAY; Mesa llvmpipe on CI).
 hapsim_add_test(render_tests
   renderer_test.cpp
+  report_test.cpp
 )
 target_link_libraries(render_tests PRIVATE hapsim::render)
+
+# The render side of the CLI (the real hapsim binary).
+hapsim_add_test(render_cli_tests
+  cli_render_test.cpp
+  ${PROJECT_SOURCE_DIR}/tests/apps/cli_runner.cpp
+)
+add_dependencies(render_cli_tests hapsim)
+target_link_libraries(render_cli_tests PRIVATE hapsim::render)
