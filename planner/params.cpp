@@ -86,4 +86,32 @@ const char* toString(SectorRule m) {
   return m == SectorRule::paper_round ? "paper_round" : "code_ceil";
 }
 
+namespace {
+template <class E, std::size_t N>
+bool parseEnum(const std::string& s, E& out, const E (&values)[N]) {
+  for (E v : values)
+    if (s == toString(v)) {
+      out = v;
+      return true;
+    }
+  return false;
+}
+}  // namespace
+
+bool parse(const std::string& s, Mode& out) {
+  return parseEnum(s, out, {Mode::hap, Mode::full_tree});
+}
+bool parse(const std::string& s, HazardMode& out) {
+  return parseEnum(s, out, {HazardMode::hard, HazardMode::soft});
+}
+bool parse(const std::string& s, DecideOn& out) {
+  return parseEnum(s, out, {DecideOn::root_change, DecideOn::arrival});
+}
+bool parse(const std::string& s, CostModelKind& out) {
+  return parseEnum(s, out, {CostModelKind::paper, CostModelKind::code});
+}
+bool parse(const std::string& s, SectorRule& out) {
+  return parseEnum(s, out, {SectorRule::paper_round, SectorRule::code_ceil});
+}
+
 }  // namespace hapsim::planner

@@ -169,6 +169,77 @@ struct FollowerParams {
   void validate() const;
 };
 
+/// Calls v(name, field) for every HapParams field, in declaration order, with `field` a
+/// reference of its own type (double, int, bool or one of the enums above). One table for
+/// loaders (set by name; an unknown name is an error) and for writers (all resolved values).
+/// P is HapParams or const HapParams.
+template <class P, class V>
+void visitFields(P& p, V&& v) {
+  v("mode", p.mode);
+  v("window_size", p.window_size);
+  v("step", p.step);
+  v("neighbor_radius", p.neighbor_radius);
+  v("min_node_distance", p.min_node_distance);
+  v("goal_bias", p.goal_bias);
+  v("sample_retries", p.sample_retries);
+  v("slope_max", p.slope_max);
+  v("slope_sum_max", p.slope_sum_max);
+  v("meta_segments", p.meta_segments);
+  v("meta_segment_length", p.meta_segment_length);
+  v("footprint_half_width", p.footprint_half_width);
+  v("unknown_is_infeasible", p.unknown_is_infeasible);
+  v("saturation_sectors", p.saturation_sectors);
+  v("sector_rule", p.sector_rule);
+  v("saturate_leaves_only", p.saturate_leaves_only);
+  v("hazard_mode", p.hazard_mode);
+  v("hazard_radius", p.hazard_radius);
+  v("soft_hazard_radius", p.soft_hazard_radius);
+  v("soft_max_penalty", p.soft_max_penalty);
+  v("soft_regression", p.soft_regression);
+  v("frontier_radius", p.frontier_radius);
+  v("frontier_known_max", p.frontier_known_max);
+  v("min_local_candidates", p.min_local_candidates);
+  v("visited_radius", p.visited_radius);
+  v("cost_model", p.cost_model);
+  v("cost_w_length", p.cost_w_length);
+  v("cost_w_gradient", p.cost_w_gradient);
+  v("cost_lambda", p.cost_lambda);
+  v("decide_on", p.decide_on);
+  v("subgoal_switch_margin", p.subgoal_switch_margin);
+  v("root_change_distance", p.root_change_distance);
+  v("subgoal_tolerance", p.subgoal_tolerance);
+  v("goal_tolerance", p.goal_tolerance);
+  v("no_frontier_patience", p.no_frontier_patience);
+  v("graph_vertex_spacing", p.graph_vertex_spacing);
+  v("graph_edge_radius", p.graph_edge_radius);
+  v("shortcut_path", p.shortcut_path);
+  v("smooth_passes", p.smooth_passes);
+}
+
+/// The same for FollowerParams.
+template <class P, class V>
+void visitFollowerFields(P& p, V&& v) {
+  v("max_speed", p.max_speed);
+  v("max_accel", p.max_accel);
+  v("max_decel", p.max_decel);
+  v("max_yaw_rate", p.max_yaw_rate);
+  v("max_yaw_accel", p.max_yaw_accel);
+  v("lookahead_min", p.lookahead_min);
+  v("lookahead_gain", p.lookahead_gain);
+  v("max_lat_accel", p.max_lat_accel);
+  v("slope_full_slow", p.slope_full_slow);
+  v("slope_speed_min_ratio", p.slope_speed_min_ratio);
+  v("rotate_in_place_angle", p.rotate_in_place_angle);
+  v("stop_distance", p.stop_distance);
+}
+
+/// Parses an enum from its toString() name; false (value untouched) if the name is unknown.
+bool parse(const std::string& s, Mode& out);
+bool parse(const std::string& s, HazardMode& out);
+bool parse(const std::string& s, DecideOn& out);
+bool parse(const std::string& s, CostModelKind& out);
+bool parse(const std::string& s, SectorRule& out);
+
 /// Text name of an enum value, for logs and JSON.
 const char* toString(Mode m);
 const char* toString(HazardMode m);

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
 #include <stdexcept>
+#include <type_traits>
 
 #include "planner/draw_list.h"
 #include "tests/planner/test_maps.h"
@@ -54,6 +56,34 @@ TEST(HapParams, ValidateNamesFieldValueAndRange) {
   FollowerParams f;
   f.max_accel = 0.0;
   EXPECT_THROW(f.validate(), std::invalid_argument);
+}
+
+TEST(HapParams, FieldTableCoversEveryFieldOnce) {
+  HapParams p;
+  std::set<std::string> names;
+  int doubles = 0;
+  visitFields(p, [&](const char* name, auto& field) {
+    EXPECT_TRUE(names.insert(name).second) << name;
+    if constexpr (std::is_same_v<std::decay_t<decltype(field)>, double>) {
+      field = field + 1.0;  // writable through the table
+      ++doubles;
+    }
+  });
+  EXPECT_EQ(names.size(), 39u);
+  EXPECT_NEAR(p.step, HapParams{}.step + 1.0, 1e-12);
+  EXPECT_GT(doubles, 20);
+  FollowerParams f;
+  int n = 0;
+  visitFollowerFields(f, [&](const char*, auto&) { ++n; });
+  EXPECT_EQ(n, 12);
+  Mode m = Mode::hap;
+  EXPECT_TRUE(parse("full_tree", m));
+  EXPECT_EQ(m, Mode::full_tree);
+  EXPECT_FALSE(parse("fulltree", m));
+  EXPECT_EQ(m, Mode::full_tree);
+  SectorRule r = SectorRule::paper_round;
+  EXPECT_TRUE(parse("code_ceil", r));
+  EXPECT_EQ(r, SectorRule::code_ceil);
 }
 
 TEST(Hap, PruneKeepsEverythingInsideTheWindow) {
