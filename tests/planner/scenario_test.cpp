@@ -9,6 +9,11 @@
 namespace hapsim::planner {
 namespace {
 
+using planner::Budget;
+using planner::Hap;
+using planner::Plan;
+using planner::Pose2;
+using planner::Rng;
 using testing::LoopConfig;
 using testing::LoopResult;
 using testing::World;
@@ -104,6 +109,41 @@ TEST(Scenario, FullTreeBaselineAlsoGetsThere) {
   EXPECT_EQ(flat.reached, 5);
   const Summary wall = runSeeds(testing::wallWorld(), p, 5);
   EXPECT_EQ(wall.reached, 5);
+}
+
+// the same scripted 35 m drive for both modes (no timing: memory is deterministic)
+planner::PlanStats scriptedDrive(Mode mode, double at_m, planner::PlanStats* midway) {
+  const World w = testing::hillsWorld(35.0);
+  HapParams p;
+  p.mode = mode;
+  Hap hap(p);
+  Rng rng(1);
+  testing::RevealingMap map(w, p.window_size, 6.0);
+  Plan plan;
+  for (int t = -30; t <= 350; ++t) {
+    const double s = std::max(0, t) * 0.1;
+    const Pose2 pose{{w.start.x() + s, w.start.y() + 1.5 * std::sin(s / 4.0)}, 0.0};
+    map.update(pose.xy);
+    plan = hap.tick(map, pose, w.goal, Budget{}, rng);
+    if (t == static_cast<int>(at_m * 10.0) && midway) *midway = plan.stats;
+  }
+  return plan.stats;
+}
+
+TEST(Scenario, HapTreeMemoryStaysFlatWhileTheFullTreeGrows) {
+  planner::PlanStats hap_mid, full_mid;
+  const planner::PlanStats hap = scriptedDrive(Mode::hap, 10.0, &hap_mid);
+  const planner::PlanStats full = scriptedDrive(Mode::full_tree, 10.0, &full_mid);
+  // HAP's tree stays the window's size; the Full Tree keeps everything it ever grew
+  EXPECT_LT(static_cast<double>(hap.tree_nodes), 1.2 * static_cast<double>(hap_mid.tree_nodes));
+  EXPECT_LT(static_cast<double>(hap.tree_bytes), 1.2 * static_cast<double>(hap_mid.tree_bytes));
+  EXPECT_GT(static_cast<double>(full.tree_nodes), 2.0 * static_cast<double>(full_mid.tree_nodes));
+  EXPECT_LT(static_cast<double>(hap.tree_bytes), 0.3 * static_cast<double>(full.tree_bytes));
+  EXPECT_LT(hap.bytes, full.bytes);
+  // the graph and the hazards are kept by both
+  EXPECT_GT(hap.graph_vertices, hap_mid.graph_vertices);
+  EXPECT_GT(hap.tree_nodes_pruned, 1000u);
+  EXPECT_EQ(full.tree_nodes_pruned, 0u);
 }
 
 TEST(Scenario, AuthorsCodeSwitchesStillDriveOnOpenGround) {
