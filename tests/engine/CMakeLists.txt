@@ -12,3 +12,10 @@ hapsim_add_test(terrain_tests
   terrain_shape_test.cpp
 )
 target_link_libraries(terrain_tests PRIVATE hapsim::engine)
+
+# Sensing: the LiDAR and the elevation map.
+hapsim_add_test(sensing_tests
+  elevation_map_test.cpp
+  lidar_test.cpp
+)
+target_link_libraries(sensing_tests PRIVATE hapsim::engine)

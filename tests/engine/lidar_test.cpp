@@ -1,0 +1,237 @@
+// Lidar: agreement with Bullet's rayTest on the shipped assets, never seeing the vehicle, the
+// obstacle cull, presets, and deterministic noise and dropout.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/input_error.h"
+#include "engine/lidar.h"
+#include "engine/terrain_gen.h"
+#include "engine/terrain_shape.h"
+#include "engine/vehicle_sim.h"
+#include "engine/world.h"
+#include "tests/engine/sensing_test_util.h"
+
+namespace hapsim::engine {
+namespace {
+
+constexpr double kAgreeTolerance = 1e-3;  // m, DESIGN §3
+constexpr double kAgreeFraction = 0.999;
+
+Eigen::Isometry3d poseAt(const Terrain& t, double x, double y, double yaw, double tilt_deg) {
+  const double z = groundHeight(t, x, y) + 0.45;
+  return Eigen::Translation3d(x, y, z) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+         Eigen::AngleAxisd(tilt_deg * M_PI / 180.0, Eigen::Vector3d::UnitY()) *
+         Eigen::Isometry3d::Identity();
+}
+
+// our scan vs the same rays through btCollisionWorld::rayTest on a BVH-mesh world
+void expectAgreesWithBullet(const std::string& asset) {
+  const Terrain terrain = loadTerrain(test::assetFile(asset));
+  const RayCaster caster(terrain);
+  World world;
+  TerrainCollisionOptions col;
+  col.force_mesh = true;
+  world.setTerrain(terrain, col);
+  const Lidar lidar;
+  const double where[][3] = {{0.37, 0.51, 0.3}, {-6.03, 4.02, 2.0}, {5.02, -7.01, 4.1}};
+  for (const auto& w : where) {
+    const Eigen::Isometry3d pose = poseAt(terrain, w[0], w[1], w[2], 3.0);
+    LidarScan ours, ref;
+    lidar.scan(caster, pose, ours);
+    lidar.scanBullet(world.bullet(), pose, ref);
+    const ScanAgreement a = compareScans(ours, ref, kAgreeTolerance);
+    EXPECT_EQ(a.rays, 28800);
+    EXPECT_GE(a.fraction(), kAgreeFraction)
+        << asset << " at (" << w[0] << ", " << w[1] << "): only ours " << a.only_a
+        << ", only Bullet " << a.only_b << ", max diff " << a.max_abs_diff << " m";
+    EXPECT_GT(ours.returns(), 0.3 * a.rays);  // the rays do hit something
+  }
+}
+
+TEST(Lidar, AgreesWithBulletOnHills) { expectAgreesWithBullet("terrain/hills.ply"); }
+TEST(Lidar, AgreesWithBulletOnForest) { expectAgreesWithBullet("terrain/forest.glb"); }
+
+TEST(Lidar, ForestScanHitsTrees) {
+  const Terrain terrain = loadTerrain(test::assetFile("terrain/forest.glb"));
+  ASSERT_GT(terrain.obstacles.size(), 10u);
+  const RayCaster caster(terrain);
+  LidarScan s;
+  Lidar().scan(caster, poseAt(terrain, 0.37, 0.51, 0, 0), s);
+  int trees = 0;
+  for (int16_t t : s.target) trees += t >= kFirstObstacleTarget;
+  EXPECT_GT(trees, 100);
+}
+
+TEST(Lidar, ObstacleCullMatchesUnculledCast) {
+  // the per-ray obstacle bound is a promise: with it or without it, every answer is the same
+  const Terrain terrain = loadTerrain(test::assetFile("terrain/forest.glb"));
+  const RayCaster caster(terrain);
+  const Lidar lidar;
+  const Eigen::Isometry3d pose = poseAt(terrain, -3.1, 2.2, 1.0, 6.0);
+  LidarScan culled;
+  lidar.scan(caster, pose, culled);
+  std::vector<Eigen::Vector3f> dirs(lidar.rays());
+  for (int r = 0; r < lidar.rays(); ++r) dirs[r] = pose.linear().cast<float>() * lidar.direction(r);
+  std::vector<RayHit> hits(lidar.rays());
+  caster.castFan(pose.translation().cast<float>(), dirs.data(), lidar.rays(),
+                 static_cast<float>(lidar.def().range_max), hits.data());
+  int same = 0;
+  for (int r = 0; r < lidar.rays(); ++r) {
+    const bool kept = hits[r].target != kNoTarget && hits[r].range >= lidar.def().range_min;
+    const float want = kept ? hits[r].range : std::nanf("");
+    same += (std::isnan(want) && std::isnan(culled.range[r])) || want == culled.range[r];
+  }
+  EXPECT_EQ(same, lidar.rays());
+}
+
+TEST(Lidar, ThreadsGiveTheSameScan) {
+  const Terrain terrain = loadTerrain(test::assetFile("terrain/forest.glb"));
+  RayCaster caster(terrain);
+  const Lidar lidar;
+  const Eigen::Isometry3d pose = poseAt(terrain, 2.0, -1.0, 0.5, 0);
+  LidarScan one, two;
+  lidar.scan(caster, pose, one);
+  caster.setThreads(2);
+  lidar.scan(caster, pose, two);
+  ASSERT_EQ(one.points.size(), two.points.size());
+  for (size_t i = 0; i < one.points.size(); ++i) ASSERT_EQ(one.points[i], two.points[i]);
+}
+
+TEST(Lidar, NeverHitsTheVehicle) {
+  // the -15 deg beam from a 0.45 m mount crosses the 0.349 m chassis top about 0.38 m out, so a
+  // Bullet ray in the sim world does hit the robot; ours must not
+  const Terrain terrain = test::flatTerrain(30.0);
+  TerrainCollisionOptions col;
+  col.force_mesh = true;
+  VehicleSim sim(terrain, defaultScout2(), {0.0, 0.0, 0.3}, {}, col);
+  for (int i = 0; i < 240; ++i) sim.step();  // settle
+  const Lidar lidar;
+  const RayCaster caster(terrain);
+  const Eigen::Isometry3d base = sim.vehicle().basePose();
+  const Eigen::Isometry3d sensor = lidar.sensorPose(base);
+  LidarScan ours, bullet_all, bullet_skip;
+  lidar.scan(caster, sensor, ours);
+  lidar.scanBullet(sim.world().bullet(), sensor, bullet_all);
+  const Vehicle& v = sim.vehicle();
+  lidar.scanBullet(sim.world().bullet(), sensor, bullet_skip,
+                   [&v](const btCollisionObject* o) { return v.isPart(o); });
+  const VehicleDef& d = v.def();
+  auto onVehicle = [&](const LidarScan& s) {
+    int n = 0;
+    for (const Eigen::Vector3f& p : s.points) {
+      const Eigen::Vector3d q = base.inverse() * p.cast<double>();
+      n += std::abs(q.x()) < 0.5 * d.length + 0.02 && std::abs(q.y()) < 0.5 * d.width + 0.02 &&
+           q.z() > 0.02 && q.z() < d.height + 0.02;
+    }
+    return n;
+  };
+  EXPECT_GT(onVehicle(bullet_all), 50);  // the robot is in reach of its own beams
+  EXPECT_EQ(onVehicle(ours), 0);
+  EXPECT_GE(compareScans(ours, bullet_skip, kAgreeTolerance).fraction(), kAgreeFraction);
+}
+
+TEST(Lidar, Presets) {
+  const Lidar vlp(vlp16());
+  EXPECT_EQ(vlp.rays(), 16 * 1800);
+  EXPECT_DOUBLE_EQ(vlp.beamElevationDeg(0), -15.0);
+  EXPECT_DOUBLE_EQ(vlp.beamElevationDeg(15), 15.0);
+  EXPECT_DOUBLE_EQ(vlp.def().rate_hz, 10.0);
+  const Lidar os(os32(2048));
+  EXPECT_EQ(os.rays(), 32 * 2048);
+  EXPECT_DOUBLE_EQ(os.beamElevationDeg(0), -22.5);
+  EXPECT_DOUBLE_EQ(os.beamElevationDeg(31), 22.5);
+  EXPECT_DOUBLE_EQ(os.def().range_max, 120.0);
+  // ray r = beam * azimuth_steps + step; step 450 of 1800 looks along +y
+  const Eigen::Vector3f d = vlp.direction(8 * 1800 + 450);
+  EXPECT_NEAR(d.x(), 0.0, 1e-6);
+  EXPECT_GT(d.y(), 0.99);
+}
+
+TEST(Lidar, MaxRangeClipsRays) {
+  const Terrain terrain = loadTerrain(test::assetFile("terrain/hills.ply"));
+  const RayCaster caster(terrain);
+  const Lidar lidar;
+  LidarScan full, clipped;
+  const Eigen::Isometry3d pose = poseAt(terrain, 0.2, 0.3, 0, 0);
+  lidar.scan(caster, pose, full);
+  lidar.scan(caster, pose, clipped, nullptr, 8.0);
+  int kept = 0;
+  for (int r = 0; r < lidar.rays(); ++r) {
+    if (!std::isnan(clipped.range[r])) {
+      EXPECT_LE(clipped.range[r], 8.0f);
+      EXPECT_EQ(clipped.range[r], full.range[r]);
+      ++kept;
+    } else if (!std::isnan(full.range[r])) {
+      EXPECT_GT(full.range[r], 7.999f);
+    }
+  }
+  EXPECT_GT(kept, 1000);
+  EXPECT_LT(clipped.returns(), full.returns());
+}
+
+TEST(Lidar, NoiseAndDropoutAreSeededAndSized) {
+  const Terrain terrain = test::flatTerrain(60.0);
+  const RayCaster caster(terrain);
+  LidarDef def;
+  def.range_noise_sigma = 0.02;
+  def.dropout = 0.1;
+  const Lidar noisy(def), clean;
+  const Eigen::Isometry3d pose(Eigen::Translation3d(0.013, 0.021, 0.45));
+  LidarScan a, b, c, truth;
+  planner::Rng r1(7), r2(7), r3(8);
+  noisy.scan(caster, pose, a, &r1);
+  noisy.scan(caster, pose, b, &r2);
+  noisy.scan(caster, pose, c, &r3);
+  clean.scan(caster, pose, truth);
+  ASSERT_EQ(a.points.size(), b.points.size());
+  for (size_t i = 0; i < a.points.size(); ++i) ASSERT_EQ(a.points[i], b.points[i]);
+  int differ = 0;
+  for (int r = 0; r < noisy.rays(); ++r) differ += !(a.range[r] == c.range[r]);
+  EXPECT_GT(differ, 1000);
+
+  // dropout share near 0.1 and range error ~ N(0, 0.02^2) over the ~14k ground returns
+  int returns = 0, dropped = 0;
+  double sum = 0, sum2 = 0;
+  for (int r = 0; r < noisy.rays(); ++r) {
+    if (std::isnan(truth.range[r])) continue;
+    ++returns;
+    if (std::isnan(a.range[r])) {
+      ++dropped;
+      continue;
+    }
+    const double e = a.range[r] - truth.range[r];
+    sum += e, sum2 += e * e;
+  }
+  ASSERT_GT(returns, 10000);
+  const double p = static_cast<double>(dropped) / returns;
+  EXPECT_NEAR(p, 0.1, 4 * std::sqrt(0.1 * 0.9 / returns));
+  const int kept = returns - dropped;
+  const double mean = sum / kept, sd = std::sqrt(sum2 / kept - mean * mean);
+  EXPECT_NEAR(mean, 0.0, 4 * 0.02 / std::sqrt(kept));
+  EXPECT_NEAR(sd, 0.02, 0.001);
+  // no rng with noise asked for is a programming error, not a silent default
+  EXPECT_THROW(noisy.scan(caster, pose, a), std::invalid_argument);
+}
+
+TEST(Lidar, BadDefinitionNamesTheField) {
+  LidarDef d;
+  d.dropout = 1.5;
+  try {
+    validate(d, "scenario.lidar");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("scenario.lidar.dropout = 1.5"), std::string::npos)
+        << e.what();
+  }
+  d = LidarDef{};
+  d.vertical_deg = {1.0, 2.0};  // 16 beams
+  EXPECT_THROW(validate(d, "lidar"), InputError);
+  d = LidarDef{};
+  d.range_max = 0.1;  // below range_min
+  EXPECT_THROW(Lidar{d}, InputError);
+}
+
+}  // namespace
+}  // namespace hapsim::engine
