@@ -244,6 +244,8 @@ int renderRunFolder(const std::string& dir, const RunPicture& pic, const RenderR
     }
     // the final picture: the whole trajectory, the outcome
     if (!traj.rows.empty()) setTrajectory(scene, traj, traj.rows.size() - 1, pic);
+    if (pic.overlays) scene.overlays = *pic.overlays;
+    if (pic.explored) scene.explored = *pic.explored;
     scene.header.outcome = run.outcome();
     scene.header.time_s = run.number("sim_time_s", scene.header.time_s);
     ro.msaa_samples = kFinalMsaa;

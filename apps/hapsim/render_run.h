@@ -50,6 +50,10 @@ struct RunPicture {
   const engine::VehicleDef* vehicle =
       nullptr;  ///< footprint and tip limits; null: the default vehicle
   Eigen::Vector2d start{0, 0}, goal{0, 0};
+  /// The planner's state at the end of the run (tree, graph, hazards, …), drawn on final.png.
+  const planner::DrawList* overlays = nullptr;
+  /// The explored mask at the end of the run, drawn on final.png.
+  const render::MaskRaster* explored = nullptr;
 };
 
 /// Tip limits for a run's report: the monitor's rule-1 limits and the statics of `vehicle`.

@@ -1,9 +1,10 @@
 # Renderer and report tests: headless (no DISPLAY; Mesa llvmpipe on CI).
 hapsim_add_test(render_tests
+  planner_picture_test.cpp
   renderer_test.cpp
   report_test.cpp
 )
-target_link_libraries(render_tests PRIVATE hapsim::render)
+target_link_libraries(render_tests PRIVATE hapsim::render hapsim::planner_testing)
 
 # The render side of the CLI (the real hapsim binary).
 hapsim_add_test(render_cli_tests
