@@ -41,6 +41,7 @@ struct BenchRenderOptions {
 
 constexpr int kWarmupFrames = 2;
 constexpr int kFinalFrames = 5;
+constexpr int kShareRepeats = 3;
 constexpr double kTargetShare = 0.10;
 // the synthetic planner overlay: about what a HAP tree holds in a 12 m window
 constexpr int kTreeNodes = 1500, kHazards = 40, kCandidates = 30;
@@ -174,11 +175,17 @@ int runBench(const BenchRenderOptions& o) {
     if (frames) frames->finish();
     return std::make_pair(std::chrono::duration<double>(Clock::now() - t0).count(), count);
   };
-  const auto [wall_physics, n0] = run(0);
-  const auto [wall_frames, n_frames] = run(1);
-  const auto [wall_serial, n1] = run(2);
-  (void)n0;
-  (void)n1;
+  // the three cases interleaved, median of kShareRepeats each: other load on the machine drifts
+  std::vector<double> walls[3];
+  int n_frames = 0;
+  for (int rep = 0; rep < kShareRepeats; ++rep)
+    for (int mode = 0; mode < 3; ++mode) {
+      const auto [wall, count] = run(mode);
+      walls[mode].push_back(wall);
+      if (mode == 1) n_frames = count;
+    }
+  const double wall_physics = median(walls[0]), wall_frames = median(walls[1]),
+               wall_serial = median(walls[2]);
   fs::remove_all(tmp);
   const double share = std::max(0.0, (wall_frames - wall_physics) / wall_frames);
   const double share_serial = std::max(0.0, (wall_serial - wall_physics) / wall_serial);
