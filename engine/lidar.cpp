@@ -12,7 +12,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegToRad = kPi / 180.0;
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
-constexpr float kInf = std::numeric_limits<float>::infinity();
 // the obstacle cull's height test is widened by this much against rounding (m)
 constexpr double kCullMargin = 0.01;
 
@@ -101,7 +100,6 @@ Lidar::Lidar(const LidarDef& def) : def_(def) {
   }
   world_dirs_.resize(dirs_.size());
   hits_.resize(dirs_.size());
-  obstacle_min_range_.resize(dirs_.size());
 }
 
 void Lidar::scan(const RayCaster& caster, const Eigen::Isometry3d& sensor_pose, LidarScan& out,
@@ -110,33 +108,34 @@ void Lidar::scan(const RayCaster& caster, const Eigen::Isometry3d& sensor_pose, 
   for (size_t r = 0; r < dirs_.size(); ++r) world_dirs_[r] = rot * dirs_[r];
   const Eigen::Vector3f origin = sensor_pose.translation().cast<float>();
   const float reach = static_cast<float>(std::min(def_.range_max, max_range));
-  const bool cull = !caster.obstacleBoxes().empty();
-  if (cull) markNearObstacles(caster, sensor_pose, reach);
-  caster.castFan(origin, world_dirs_.data(), rays(), reach, hits_.data(),
-                 cull ? obstacle_min_range_.data() : nullptr);
+  caster.castGround(origin, world_dirs_.data(), rays(), reach, hits_.data());
+  castObstacles(caster, sensor_pose, reach);
   out.sensor_pose = sensor_pose;
   finish(out, rng);
 }
 
-void Lidar::markNearObstacles(const RayCaster& caster, const Eigen::Isometry3d& sensor_pose,
-                              double reach) const {
-  // A ray that meets an obstacle meets its bounding box. In the sensor frame take the box's
-  // corners: their xy projection spans azimuths [phi + lo, phi + hi] and lies no nearer than rho
-  // (the distance to the corners' 2D box); a hit at range t has horizontal distance t cos(e) >=
-  // rho, so t >= rho; and beam e is at height rho tan(e) there, so it can only meet the box if that
-  // is inside the corners' z range, widened along the ray. Each test is conservative.
+void Lidar::castObstacles(const RayCaster& caster, const Eigen::Isometry3d& sensor_pose,
+                          float reach) const {
+  // Each obstacle is tried only with the rays that can meet it. A ray that meets an obstacle
+  // meets its bounding box; in the sensor frame, the box corners' xy projection spans azimuths
+  // [phi + lo, phi + hi] and lies no nearer than rho (the distance to the corners' 2D box). A hit
+  // at range t has horizontal distance t cos(e) >= rho, so t >= rho: rays whose ground hit is
+  // nearer are done. And beam e is at height rho tan(e) there, rising (or falling) further out,
+  // so it can only meet the box if that does not already lie above (below) the corners' z range.
+  // Each test is conservative, so the answers are castFan()'s.
   const int steps = def_.azimuth_steps;
   const double step = 2.0 * kPi / steps;
-  std::fill(obstacle_min_range_.begin(), obstacle_min_range_.end(), kInf);
   const Eigen::Isometry3d world_to_sensor = sensor_pose.inverse();
   const Eigen::Vector3d origin = sensor_pose.translation();
-  for (const Eigen::AlignedBox3d& box : caster.obstacleBoxes()) {
-    if (box.exteriorDistance(origin) > reach) continue;
+  const Eigen::Vector3f origin_f = origin.cast<float>();
+  const auto& boxes = caster.obstacleBoxes();
+  for (size_t i = 0; i < boxes.size(); ++i) {
+    if (boxes[i].exteriorDistance(origin) > reach) continue;
     Eigen::AlignedBox3d local;
     Eigen::Vector2d corner[8];
     for (int k = 0; k < 8; ++k) {
       const Eigen::Vector3d c =
-          world_to_sensor * box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k));
+          world_to_sensor * boxes[i].corner(static_cast<Eigen::AlignedBox3d::CornerType>(k));
       local.extend(c);
       corner[k] = c.head<2>();
     }
@@ -151,23 +150,26 @@ void Lidar::markNearObstacles(const RayCaster& caster, const Eigen::Isometry3d& 
         const double d = std::remainder(std::atan2(c.y(), c.x()) - phi, 2.0 * kPi);
         lo = std::min(lo, d), hi = std::max(hi, d);
       }
-      if (hi - lo < kPi / 2) {  // one extra step each side against rounding
-        a0 = static_cast<int>(std::floor((phi + lo) / step)) - 1;
-        a1 = static_cast<int>(std::ceil((phi + hi) / step)) + 1;
+      // the boxes' 1 cm margin dwarfs the rounding of a ray's azimuth (~1e-7 rad)
+      if (hi - lo < kPi / 2) {
+        a0 = static_cast<int>(std::floor((phi + lo) / step));
+        a1 = static_cast<int>(std::ceil((phi + hi) / step));
       }
     }
     const float near = static_cast<float>(rho);
+    candidates_.clear();
     for (int b = 0; b < def_.beams; ++b) {
       const double z = rho * std::tan(elevation_deg_[b] * kDegToRad);
       const bool above = elevation_deg_[b] > 0 && z > local.max().z() + kCullMargin;
       const bool below = elevation_deg_[b] < 0 && z < local.min().z() - kCullMargin;
       if (rho > 0 && (above || below)) continue;
-      float* row = obstacle_min_range_.data() + static_cast<ptrdiff_t>(b) * steps;
       for (int a = a0; a <= a1; ++a) {
-        float& r = row[((a % steps) + steps) % steps];
-        r = std::min(r, near);
+        const int r = b * steps + ((a % steps) + steps) % steps;
+        if (hits_[r].range > near) candidates_.push_back(r);
       }
     }
+    caster.castObstacle(static_cast<int>(i), origin_f, world_dirs_.data(), candidates_.data(),
+                        static_cast<int>(candidates_.size()), reach, hits_.data());
   }
 }
 

@@ -88,15 +88,15 @@ class Lidar {
 
  private:
   void finish(LidarScan& out, planner::Rng* rng) const;
-  void markNearObstacles(const RayCaster& caster, const Eigen::Isometry3d& sensor_pose,
-                         double reach) const;
+  void castObstacles(const RayCaster& caster, const Eigen::Isometry3d& sensor_pose,
+                     float reach) const;
 
   LidarDef def_;
   std::vector<Eigen::Vector3f> dirs_;  // sensor frame, unit
   std::vector<double> elevation_deg_;
   mutable std::vector<Eigen::Vector3f> world_dirs_;  // scratch, one per ray
   mutable std::vector<RayHit> hits_;                 // scratch
-  mutable std::vector<float> obstacle_min_range_;    // scratch: per ray, no obstacle nearer (m)
+  mutable std::vector<int> candidates_;              // scratch: rays that may meet one obstacle
 };
 
 /// How two scans of the same rays compare.

@@ -23,9 +23,10 @@ constexpr const char* kDeviceConfig = "threads=1";
 constexpr unsigned kFtzDazBits = 0x8040;
 // packets of 8: one beam's adjacent azimuths are nearly parallel and walk the same BVH nodes
 // (about 15% faster than single rays here; 4 and 16 were slower than 8)
-static_assert(RayCaster::kPacket == 8, "castFan uses rtcIntersect8");
+static_assert(RayCaster::kPacket == 8, "the cast loops use rtcIntersect8");
 // an obstacle's bounding box is grown by this much against float rounding (m)
 constexpr double kBoxMargin = 0.01;
+constexpr float kInf = std::numeric_limits<float>::infinity();
 
 // sets FTZ/DAZ for the lifetime of the object and restores the caller's MXCSR after
 class FlushDenormals {
@@ -58,13 +59,55 @@ void addMesh(RTCDevice device, RTCScene scene, const TriangleMesh& mesh,
   rtcReleaseGeometry(geom);
 }
 
+// one packet of up to 8 rays from `origin`; lane k is ray rays[k] (or k itself when rays is null)
+struct Packet {
+  alignas(32) int valid[RayCaster::kPacket];
+  RTCRayHit8 rh;
+
+  Packet(const Eigen::Vector3f& origin, const Eigen::Vector3f* dirs, const int* rays, int first,
+         int m, float max_range, const RayHit* prior) {
+    for (int k = 0; k < RayCaster::kPacket; ++k) {
+      const int r = index(rays, first, std::min(k, m - 1));
+      valid[k] = k < m ? -1 : 0;
+      rh.ray.org_x[k] = origin.x(), rh.ray.org_y[k] = origin.y(), rh.ray.org_z[k] = origin.z();
+      rh.ray.dir_x[k] = dirs[r].x(), rh.ray.dir_y[k] = dirs[r].y(), rh.ray.dir_z[k] = dirs[r].z();
+      rh.ray.tnear[k] = 0.0f;
+      rh.ray.tfar[k] = prior ? std::min(prior[r].range, max_range) : max_range;
+      rh.ray.time[k] = 0.0f;
+      rh.ray.mask[k] = ~0u;
+      rh.ray.id[k] = 0;
+      rh.ray.flags[k] = 0;
+      rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+      rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+    }
+  }
+  static int index(const int* rays, int first, int k) { return rays ? rays[first + k] : first + k; }
+  void intersect(RTCScene scene) {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    rtcIntersect8(valid, scene, &context, &rh);
+  }
+  // writes lanes that hit into hits[], and misses too when `all`
+  void store(const int* rays, int first, int m, RayHit* hits, bool all) const {
+    for (int k = 0; k < m; ++k) {
+      const int r = index(rays, first, k);
+      if (rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID)
+        hits[r] = {rh.ray.tfar[k], static_cast<int16_t>(rh.hit.geomID[k])};
+      else if (all)
+        hits[r] = {kInf, kNoTarget};
+    }
+  }
+};
+
 }  // namespace
 
 struct RayCaster::Impl {
   RTCDevice device = nullptr;
   RTCScene ground = nullptr;
-  RTCScene obstacles = nullptr;  // null when the terrain has none
+  RTCScene obstacles = nullptr;         // all obstacles; null when the terrain has none
+  std::vector<RTCScene> each_obstacle;  // one scene per obstacle
   ~Impl() {
+    for (RTCScene s : each_obstacle) rtcReleaseScene(s);
     if (obstacles) rtcReleaseScene(obstacles);
     if (ground) rtcReleaseScene(ground);
     if (device) rtcReleaseDevice(device);
@@ -87,26 +130,33 @@ RayCaster::RayCaster(const Terrain& terrain, int threads) : impl_(std::make_uniq
           kGroundTarget);
   rtcCommitScene(impl_->ground);
   triangles_ = static_cast<int64_t>(terrain.ground.triangles.size());
-  if (!terrain.obstacles.empty()) {
-    impl_->obstacles = impl_->newScene();
-    for (size_t i = 0; i < terrain.obstacles.size(); ++i) {
-      const Obstacle& ob = terrain.obstacles[i];
-      addMesh(impl_->device, impl_->obstacles, ob.mesh, ob.pose,
-              static_cast<unsigned>(i + kFirstObstacleTarget));
-      triangles_ += static_cast<int64_t>(ob.mesh.triangles.size());
-      Eigen::AlignedBox3d box;
-      for (const auto& v : ob.mesh.vertices) box.extend(ob.pose * v.cast<double>());
-      box.min().array() -= kBoxMargin;
-      box.max().array() += kBoxMargin;
-      boxes_.push_back(box);
-    }
-    rtcCommitScene(impl_->obstacles);
+  if (!terrain.obstacles.empty()) impl_->obstacles = impl_->newScene();
+  for (size_t i = 0; i < terrain.obstacles.size(); ++i) {
+    const Obstacle& ob = terrain.obstacles[i];
+    const auto id = static_cast<unsigned>(i + kFirstObstacleTarget);
+    addMesh(impl_->device, impl_->obstacles, ob.mesh, ob.pose, id);
+    RTCScene own = impl_->newScene();
+    addMesh(impl_->device, own, ob.mesh, ob.pose, id);
+    rtcCommitScene(own);
+    impl_->each_obstacle.push_back(own);
+    triangles_ += static_cast<int64_t>(ob.mesh.triangles.size());
+    Eigen::AlignedBox3d box;
+    for (const auto& v : ob.mesh.vertices) box.extend(ob.pose * v.cast<double>());
+    box.min().array() -= kBoxMargin;
+    box.max().array() += kBoxMargin;
+    boxes_.push_back(box);
   }
+  if (impl_->obstacles) rtcCommitScene(impl_->obstacles);
   if (const RTCError e = rtcGetDeviceError(impl_->device); e != RTC_ERROR_NONE)
     throw std::runtime_error("embree: scene build failed, error " + std::to_string(e));
 }
 
 RayCaster::~RayCaster() = default;
+
+void RayCaster::setThreads(int threads) {
+  if (threads < 1) throw std::invalid_argument("RayCaster: threads must be >= 1");
+  threads_ = threads;
+}
 
 RayHit RayCaster::cast(const Eigen::Vector3f& origin, const Eigen::Vector3f& dir,
                        float max_range) const {
@@ -115,13 +165,29 @@ RayHit RayCaster::cast(const Eigen::Vector3f& origin, const Eigen::Vector3f& dir
   return hit;
 }
 
-void RayCaster::setThreads(int threads) {
-  if (threads < 1) throw std::invalid_argument("RayCaster: threads must be >= 1");
-  threads_ = threads;
+void RayCaster::castFan(const Eigen::Vector3f& origin, const Eigen::Vector3f* dirs, int n,
+                        float max_range, RayHit* hits) const {
+  castSplit(origin, dirs, n, max_range, hits, true);
 }
 
-void RayCaster::castFan(const Eigen::Vector3f& origin, const Eigen::Vector3f* dirs, int n,
-                        float max_range, RayHit* hits, const float* obstacle_min_range) const {
+void RayCaster::castGround(const Eigen::Vector3f& origin, const Eigen::Vector3f* dirs, int n,
+                           float max_range, RayHit* hits) const {
+  castSplit(origin, dirs, n, max_range, hits, false);
+}
+
+void RayCaster::castSplit(const Eigen::Vector3f& origin, const Eigen::Vector3f* dirs, int n,
+                          float max_range, RayHit* hits, bool obstacles) const {
+  const auto cast = [&](int begin, int end) {
+    const FlushDenormals ftz;
+    for (int i0 = begin; i0 < end; i0 += kPacket) {
+      const int m = std::min(kPacket, end - i0);
+      Packet p(origin, dirs, nullptr, i0, m, max_range, nullptr);
+      // the ground's hit shortens tfar, so the obstacle pass only looks in front of it
+      p.intersect(impl_->ground);
+      if (obstacles && impl_->obstacles) p.intersect(impl_->obstacles);
+      p.store(nullptr, i0, m, hits, true);
+    }
+  };
   // chunks start on packet boundaries, so every packet (and so every answer) is the same
   // whatever the thread count
   const int packets = (n + kPacket - 1) / kPacket;
@@ -130,55 +196,21 @@ void RayCaster::castFan(const Eigen::Vector3f& origin, const Eigen::Vector3f* di
   for (int t = 1; t < threads_; ++t) {
     const int begin = std::min(n, t * per_thread * kPacket);
     const int end = std::min(n, (t + 1) * per_thread * kPacket);
-    if (begin < end)
-      workers.emplace_back([=, this] {
-        castPackets(origin, dirs, begin, end, max_range, hits, obstacle_min_range);
-      });
+    if (begin < end) workers.emplace_back(cast, begin, end);
   }
-  castPackets(origin, dirs, 0, std::min(n, per_thread * kPacket), max_range, hits,
-              obstacle_min_range);
+  cast(0, std::min(n, per_thread * kPacket));
   for (std::thread& w : workers) w.join();
 }
 
-void RayCaster::castPackets(const Eigen::Vector3f& origin, const Eigen::Vector3f* dirs, int begin,
-                            int end, float max_range, RayHit* hits,
-                            const float* obstacle_min_range) const {
+void RayCaster::castObstacle(int index, const Eigen::Vector3f& origin, const Eigen::Vector3f* dirs,
+                             const int* rays, int count, float max_range, RayHit* hits) const {
   const FlushDenormals ftz;
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  for (int i0 = begin; i0 < end; i0 += kPacket) {
-    const int m = std::min(kPacket, end - i0);
-    alignas(32) int valid[kPacket];
-    RTCRayHit8 rh;
-    for (int k = 0; k < kPacket; ++k) {
-      valid[k] = k < m ? -1 : 0;
-      const Eigen::Vector3f& d = dirs[i0 + std::min(k, m - 1)];
-      rh.ray.org_x[k] = origin.x(), rh.ray.org_y[k] = origin.y(), rh.ray.org_z[k] = origin.z();
-      rh.ray.dir_x[k] = d.x(), rh.ray.dir_y[k] = d.y(), rh.ray.dir_z[k] = d.z();
-      rh.ray.tnear[k] = 0.0f;
-      rh.ray.tfar[k] = max_range;
-      rh.ray.time[k] = 0.0f;
-      rh.ray.mask[k] = ~0u;
-      rh.ray.id[k] = 0;
-      rh.ray.flags[k] = 0;
-      rh.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-      rh.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
-    }
-    // the ground hit shortens tfar, so the obstacle pass only looks in front of it
-    rtcIntersect8(valid, impl_->ground, &context, &rh);
-    bool obstacles = impl_->obstacles != nullptr;
-    if (obstacles && obstacle_min_range) {
-      obstacles = false;
-      for (int k = 0; k < m; ++k)
-        obstacles = obstacles || obstacle_min_range[i0 + k] < rh.ray.tfar[k];
-    }
-    if (obstacles) rtcIntersect8(valid, impl_->obstacles, &context, &rh);
-    for (int k = 0; k < m; ++k) {
-      if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID)
-        hits[i0 + k] = {std::numeric_limits<float>::infinity(), kNoTarget};
-      else
-        hits[i0 + k] = {rh.ray.tfar[k], static_cast<int16_t>(rh.hit.geomID[k])};
-    }
+  RTCScene scene = impl_->each_obstacle.at(static_cast<size_t>(index));
+  for (int i0 = 0; i0 < count; i0 += kPacket) {
+    const int m = std::min(kPacket, count - i0);
+    Packet p(origin, dirs, rays, i0, m, max_range, hits);
+    p.intersect(scene);
+    p.store(rays, i0, m, hits, false);
   }
 }
 

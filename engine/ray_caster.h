@@ -4,10 +4,12 @@
 // Built once per terrain on Embree 3 with RTC_SCENE_FLAG_ROBUST: the default triangle test lets
 // rays that run exactly along shared edges slip through (lidar-measurements.md, pitfall 3). It
 // holds world-frame copies of the ground and of every obstacle at its pose, nothing else: a
-// vehicle is never in it, so a sensor on the vehicle cannot see itself. Two scenes: obstacles
-// first (few triangles; a hit shortens the ray), then the ground; one shared BVH would stretch the
-// ground's flat boxes around every tall trunk. Embree's own threads are off, so the build and the
-// answers are the same on every run; castFan may be called from several threads at once.
+// vehicle is never in it, so a sensor on the vehicle cannot see itself. The ground and the
+// obstacles are separate scenes (the ground's hit shortens the ray before obstacles are tried;
+// tall trunks in the ground's BVH would stretch its flat boxes), and each obstacle also has a
+// scene of its own, so a caller that knows which rays can meet which obstacle tests only those.
+// Embree's own threads are off, so the build and the answers are the same on every run; the
+// cast functions may be called from several threads at once.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -32,9 +34,9 @@ struct RayHit {
 
 class RayCaster {
  public:
-  /// Builds the acceleration structure (about 0.1 s for a 320k-triangle terrain). The terrain may
-  /// be destroyed afterwards. castFan() splits its rays over `threads` threads (1 = the caller's
-  /// only); the answers do not depend on it.
+  /// Builds the acceleration structures (about 0.1 s for a 320k-triangle terrain). The terrain
+  /// may be destroyed afterwards. castFan() and castGround() split their rays over `threads`
+  /// threads (1 = the caller's only); the answers do not depend on it.
   explicit RayCaster(const Terrain& terrain, int threads = 1);
   ~RayCaster();
   RayCaster(const RayCaster&) = delete;
@@ -43,34 +45,42 @@ class RayCaster {
   /// First surface along origin + t * dir for t in [0, max_range] (dir unit length, world frame).
   RayHit cast(const Eigen::Vector3f& origin, const Eigen::Vector3f& dir, float max_range) const;
 
-  /// n rays from one origin: dirs[i] (unit, world frame) into hits[i]. Same answers as cast().
-  /// Rays go in packets of kPacket consecutive entries, so order them so neighbours are nearly
-  /// parallel. `obstacle_min_range` (optional, one per ray) is a promise: ray i meets no obstacle
-  /// closer than this (m; +inf: none at all), e.g. from a conservative test against
-  /// obstacleBoxes(). The obstacle pass is skipped for packets it rules out.
+  /// n rays from one origin: dirs[i] (unit, world frame) into hits[i], ground and obstacles.
+  /// Same answers as cast(). Rays go in packets of kPacket consecutive entries, so order them so
+  /// neighbours are nearly parallel.
   void castFan(const Eigen::Vector3f& origin, const Eigen::Vector3f* dirs, int n, float max_range,
-               RayHit* hits, const float* obstacle_min_range = nullptr) const;
+               RayHit* hits) const;
+
+  /// The ground only: castFan() without obstacles.
+  void castGround(const Eigen::Vector3f& origin, const Eigen::Vector3f* dirs, int n,
+                  float max_range, RayHit* hits) const;
+  /// Obstacle `index` only, for the rays listed in rays[0..count) (indices into dirs and hits):
+  /// a hit nearer than hits[r] (and than max_range) replaces it. castGround() followed by this
+  /// for every obstacle a ray may meet gives castFan()'s answers; a caller that knows which rays
+  /// can meet which obstacle (the Lidar does, from obstacleBoxes()) skips the rest.
+  void castObstacle(int index, const Eigen::Vector3f& origin, const Eigen::Vector3f* dirs,
+                    const int* rays, int count, float max_range, RayHit* hits) const;
 
   /// World-frame bounding box of each obstacle (m), in Terrain order.
   const std::vector<Eigen::AlignedBox3d>& obstacleBoxes() const { return boxes_; }
-  /// Threads castFan() uses (>= 1).
+  /// Threads castFan() and castGround() use (>= 1).
   int threads() const { return threads_; }
   void setThreads(int threads);
   /// Triangles in the scene (ground and obstacles).
   int64_t triangles() const { return triangles_; }
 
-  /// Rays traced together (see castFan).
+  /// Rays traced together.
   static constexpr int kPacket = 8;
 
  private:
-  struct Impl;  // Embree device and scene
+  struct Impl;  // Embree device and scenes
   std::unique_ptr<Impl> impl_;
   std::vector<Eigen::AlignedBox3d> boxes_;
   int64_t triangles_ = 0;
   int threads_ = 1;
 
-  void castPackets(const Eigen::Vector3f& origin, const Eigen::Vector3f* dirs, int begin, int end,
-                   float max_range, RayHit* hits, const float* obstacle_min_range) const;
+  void castSplit(const Eigen::Vector3f& origin, const Eigen::Vector3f* dirs, int n, float max_range,
+                 RayHit* hits, bool obstacles) const;
 };
 
 }  // namespace hapsim::engine

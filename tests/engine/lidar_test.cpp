@@ -65,25 +65,34 @@ TEST(Lidar, ForestScanHitsTrees) {
 }
 
 TEST(Lidar, ObstacleCullMatchesUnculledCast) {
-  // the per-ray obstacle bound is a promise: with it or without it, every answer is the same
+  // the scan tries each obstacle only with the rays its bounding box allows; a plain castFan()
+  // tries every ray against every obstacle: the answers must be the same
   const Terrain terrain = loadTerrain(test::assetFile("terrain/forest.glb"));
   const RayCaster caster(terrain);
   const Lidar lidar;
-  const Eigen::Isometry3d pose = poseAt(terrain, -3.1, 2.2, 1.0, 6.0);
-  LidarScan culled;
-  lidar.scan(caster, pose, culled);
-  std::vector<Eigen::Vector3f> dirs(lidar.rays());
-  for (int r = 0; r < lidar.rays(); ++r) dirs[r] = pose.linear().cast<float>() * lidar.direction(r);
-  std::vector<RayHit> hits(lidar.rays());
-  caster.castFan(pose.translation().cast<float>(), dirs.data(), lidar.rays(),
-                 static_cast<float>(lidar.def().range_max), hits.data());
-  int same = 0;
-  for (int r = 0; r < lidar.rays(); ++r) {
-    const bool kept = hits[r].target != kNoTarget && hits[r].range >= lidar.def().range_min;
-    const float want = kept ? hits[r].range : std::nanf("");
-    same += (std::isnan(want) && std::isnan(culled.range[r])) || want == culled.range[r];
+  const double where[][4] = {{-3.1, 2.2, 1.0, 6.0}, {8.3, -4.4, -2.0, -9.0}, {0.2, 12.1, 3.0, 0.0}};
+  for (const auto& w : where) {
+    const Eigen::Isometry3d pose = poseAt(terrain, w[0], w[1], w[2], w[3]);
+    LidarScan culled;
+    lidar.scan(caster, pose, culled);
+    std::vector<Eigen::Vector3f> dirs(lidar.rays());
+    for (int r = 0; r < lidar.rays(); ++r)
+      dirs[r] = pose.linear().cast<float>() * lidar.direction(r);
+    std::vector<RayHit> hits(lidar.rays());
+    caster.castFan(pose.translation().cast<float>(), dirs.data(), lidar.rays(),
+                   static_cast<float>(lidar.def().range_max), hits.data());
+    int same = 0, trees = 0;
+    for (int r = 0; r < lidar.rays(); ++r) {
+      const bool kept = hits[r].target != kNoTarget && hits[r].range >= lidar.def().range_min;
+      const float want = kept ? hits[r].range : std::nanf("");
+      const int16_t target = kept ? hits[r].target : kNoTarget;
+      same += ((std::isnan(want) && std::isnan(culled.range[r])) || want == culled.range[r]) &&
+              target == culled.target[r];
+      trees += target >= kFirstObstacleTarget;
+    }
+    EXPECT_EQ(same, lidar.rays());
+    EXPECT_GT(trees, 100);
   }
-  EXPECT_EQ(same, lidar.rays());
 }
 
 TEST(Lidar, ThreadsGiveTheSameScan) {
