@@ -1,7 +1,6 @@
 # The hapsim command-line tool: a thin layer over the libraries. Each command lives in its own file.
 add_executable(hapsim
   hapsim/assets.cpp
-  hapsim/atomic_file.cpp
   hapsim/cmd_bench_lidar.cpp
   hapsim/cmd_bench_physics.cpp
   hapsim/cmd_bench_planner.cpp
@@ -9,9 +8,10 @@ add_executable(hapsim
   hapsim/cmd_demo.cpp
   hapsim/cmd_report.cpp
   hapsim/render_run.cpp
+  hapsim/cmd_run.cpp
+  hapsim/run_output.cpp
   hapsim/cmd_terrain.cpp
   hapsim/cmd_tilt.cpp
-  hapsim/json_io.cpp
   hapsim/main.cpp
 )
 hapsim_target_defaults(hapsim)

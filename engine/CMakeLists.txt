@@ -3,6 +3,7 @@
 add_library(hapsim_engine STATIC
   elevation_map.cpp
   lidar.cpp
+  map_fill.cpp
   monitor.cpp
   ray_caster.cpp
   terrain_gen.cpp

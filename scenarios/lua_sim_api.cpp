@@ -76,7 +76,9 @@ int simSetGoal(lua_State* L) {
 int simPush(lua_State* L) {
   const btVector3 j(static_cast<btScalar>(luaL_checknumber(L, 1)), static_cast<btScalar>(luaL_checknumber(L, 2)),
                     static_cast<btScalar>(luaL_optnumber(L, 3, 0.0)));
-  control(L).sim->vehicle().chassis()->applyCentralImpulse(j);
+  // applied `dz` m above the chassis centre of mass (world z): a lateral push up high rolls it
+  const btVector3 at(0, 0, static_cast<btScalar>(luaL_optnumber(L, 4, 0.0)));
+  control(L).sim->vehicle().chassis()->applyImpulse(j, at);
   return 0;
 }
 

@@ -7,7 +7,8 @@
 //   sim.map_stats()       -> {known_cells, explored_fraction}
 //   sim.planner_stats()   -> {tree_nodes, graph_vertices, graph_edges, hazards, bytes}
 //   sim.set_goal(x, y)    replaces the current goal
-//   sim.push(fx, fy, fz)  an impulse on the chassis centre of mass (N s, world frame)
+//   sim.push(fx, fy, fz [, dz])  an impulse on the chassis (N s, world frame), applied dz m
+//                         above its centre of mass (default 0)
 //   sim.log(key, value)   records a number, string or boolean into result.json's "log"
 //   sim.stop(outcome)     ends the run with an outcome ("reached", "stuck", "timeout", ...)
 

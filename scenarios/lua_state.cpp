@@ -112,7 +112,10 @@ void LuaState::call(int nargs, int results) {
   if (rc != LUA_OK) {
     std::string msg = lua_tostring(L_, -1) ? lua_tostring(L_, -1) : "unknown Lua error";
     lua_pop(L_, 1);
-    throw InputError(firstLine(msg));
+    msg = firstLine(msg);
+    // errors raised outside Lua code (the budget hook) carry no position: name the script
+    if (msg.rfind(chunk_name_, 0) != 0) msg = chunk_name_ + ": " + msg;
+    throw InputError(msg);
   }
 }
 

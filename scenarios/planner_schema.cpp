@@ -121,6 +121,7 @@ PlannerSpec readPlanner(TableReader& t, const PlannerSpec& base) {
            {{"root_change", planner::DecideOn::root_change}, {"arrival", planner::DecideOn::arrival}});
   t.number("root_change_distance", p.root_change_distance, 0, 10, "m");
   t.number("subgoal_tolerance", p.subgoal_tolerance, 0, 10, "m");
+  t.number("subgoal_switch_margin", p.subgoal_switch_margin, 0, 100, "m");
   if (t.integer("no_frontier_patience", v, 1, 1'000'000'000)) p.no_frontier_patience = static_cast<int>(v);
   t.number("graph_vertex_spacing", p.graph_vertex_spacing, 0, 10, "m");
   t.number("graph_edge_radius", p.graph_edge_radius, 0, 20, "m");

@@ -16,6 +16,7 @@
 #include "engine/terrain_stats.h"
 #include "planner/follower.h"
 #include "scenarios/atomic_file.h"
+#include "scenarios/json_io.h"
 #include "scenarios/lua_sim_api.h"
 
 namespace hapsim::scenarios {
@@ -66,6 +67,27 @@ double percentile(std::vector<double> v, double q) {
 // the elevation map may hold points out to its window's half diagonal: the LiDAR need not cast
 // further (DESIGN §3: clip rays to what the map can hold)
 double mapRange(const engine::ElevationMapDef& m) { return 0.5 * std::hypot(m.width, m.height); }
+
+nlohmann::json paramsJson(const ScenarioSpec& s) {
+  nlohmann::json goals = nlohmann::json::array();
+  for (const auto& g : s.goals) goals.push_back({{"x", g.x()}, {"y", g.y()}});
+  return {{"terrain", s.terrain.generate ? "generated:" + s.terrain.generate->kind : s.terrain.file},
+          {"terrain_friction", s.terrain.friction},
+          {"obstacles_added", s.terrain.obstacles.size()},
+          {"start", {{"x", s.start.x}, {"y", s.start.y}, {"yaw", s.start.yaw}}},
+          {"goals", goals},
+          {"goal_tolerance", s.goal_tolerance},
+          {"vehicle", toJson(s.vehicle)},
+          {"lidar", toJson(s.lidar)},
+          {"map", toJson(s.map)},
+          {"planner", toJson(s.planner)},
+          {"limits", {{"sim_time_s", s.limits.sim_time_s},
+                      {"roll_limit_deg", s.limits.monitor.roll_limit_deg},
+                      {"pitch_limit_deg", s.limits.monitor.pitch_limit_deg},
+                      {"stuck_window_s", s.limits.monitor.stuck_window_s},
+                      {"stuck_distance_m", s.limits.monitor.stuck_distance_m}}},
+          {"tick_every_s", s.tick_every_s}};
+}
 
 // one run's mutable state
 class Loop {
@@ -278,6 +300,12 @@ RunRecord Loop::run() {
   const engine::Monitor& m = sim_.monitor();
   const planner::PlanStats& st = hap_.stats();
   record_.outcome = outcome_;
+  planner::drawPlanner(hap_, plan_, record_.overlays, &planner_map_);
+  record_.explored = map_.explored();
+  record_.explored_cols = map_.exploredCols();
+  record_.explored_rows = map_.exploredRows();
+  record_.explored_resolution = spec_.map.resolution;
+  record_.explored_origin = map_.exploredOrigin();
   record_.result = {
       {"scenario", spec_.name},
       {"seed", spec_.seed},
@@ -303,6 +331,7 @@ RunRecord Loop::run() {
       {"goals_reached", goal_index_},
       {"trajectory_hash", traj_hash_.hex()},
       {"log", control_.log},
+      {"params", paramsJson(spec_)},
   };
   return std::move(record_);
 }

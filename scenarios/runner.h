@@ -17,6 +17,7 @@
 
 #include "engine/elevation_map.h"
 #include "engine/vehicle_sim.h"
+#include "planner/draw_list.h"
 #include "planner/hap.h"
 #include "scenarios/scenario.h"
 
@@ -64,6 +65,13 @@ struct RunRecord {
   std::string planner_csv;               // planner.csv
   std::string events_jsonl;              // events.jsonl
   std::string outcome;                   // reached | tipped | stuck | fell_off | timeout | unreachable | physics_error
+  planner::DrawList overlays;            // the planner's state at the end (tree, graph, hazards, path, ...)
+  // the explored mask at the end: explored_cols x explored_rows cells of `resolution` m from
+  // explored_origin (world xy), 1 = seen
+  std::vector<uint8_t> explored;
+  int explored_cols = 0, explored_rows = 0;
+  double explored_resolution = 0;
+  Eigen::Vector2d explored_origin{0, 0};
   /// Exit code per DESIGN §5: 0 reached, 1 anything else.
   int exitCode() const { return outcome == "reached" ? 0 : 1; }
 };

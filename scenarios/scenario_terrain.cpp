@@ -105,7 +105,7 @@ void checkPoses(const ScenarioSpec& spec, const engine::Terrain& terrain) {
     for (const engine::Obstacle& o : terrain.obstacles) {
       Eigen::AlignedBox2d box;
       for (const auto& v : o.mesh.vertices) box.extend((o.pose * v.cast<double>()).head<2>());
-      if (box.exteriorDistance(p) < clearance)
+      if (box.exteriorDistance(p) <= clearance)
         throw InputError(spec.file + ": " + what + " " + fmtXY(p.x(), p.y()) + " is inside obstacle '" +
                          o.name + "' (expected a free spot)");
     }

@@ -22,10 +22,14 @@ int lineOf(const std::string& text, const std::string& key) {
   });
   if (!identifier) return 0;
   const std::regex re("(^|[^A-Za-z0-9_])(" + key + "|\\[\\s*[\"']" + key + "[\"']\\s*\\])\\s*=[^=]");
-  std::smatch m;
-  if (!std::regex_search(text, m, re)) return 0;
-  const auto pos = static_cast<size_t>(m.position(0));
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
+  // the first match that is not inside a comment
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator(); ++it) {
+    const auto pos = static_cast<size_t>(it->position(0));
+    const size_t line_start = text.rfind('\n', pos) == std::string::npos ? 0 : text.rfind('\n', pos) + 1;
+    if (text.substr(line_start, pos - line_start).find("--") != std::string::npos) continue;
+    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
+  }
+  return 0;
 }
 
 }  // namespace
@@ -47,6 +51,8 @@ std::string TableReader::valueText(const char* key) const {
   lua_getfield(L_, index_, key);
   std::string s;
   if (lua_type(L_, -1) == LUA_TSTRING) s = std::string("\"") + lua_tostring(L_, -1) + "\"";
+  else if (lua_type(L_, -1) == LUA_TNUMBER && std::isnan(lua_tonumber(L_, -1))) s = "nan";  // not "-nan"
+
   else if (lua_isnumber(L_, -1) || lua_isboolean(L_, -1) || lua_isnil(L_, -1)) s = luaL_tolstring(L_, -1, nullptr), lua_pop(L_, 1);
   else s = std::string("<") + luaL_typename(L_, -1) + ">";
   lua_pop(L_, 1);

@@ -13,6 +13,7 @@ add_subdirectory(planner)
 add_subdirectory(engine)
 add_subdirectory(render)
 add_subdirectory(apps)
+add_subdirectory(scenarios)
 
 # Layering: planner/ sees Eigen only; engine/ never sees Lua or GL (DESIGN §2).
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}

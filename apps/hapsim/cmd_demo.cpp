@@ -15,7 +15,7 @@
 #include "apps/hapsim/assets.h"
 #include "scenarios/atomic_file.h"
 #include "apps/hapsim/commands.h"
-#include "apps/hapsim/json_io.h"
+#include "scenarios/json_io.h"
 #include "apps/hapsim/render_run.h"
 #include "engine/hash.h"
 #include "engine/input_error.h"
@@ -114,7 +114,7 @@ int runDemo(const DemoOptions& o) {
        }()},
       {"params",
        {{"start", {o.start_x, o.start_y}}, {"goal", {o.goal_x, o.goal_y}}, {"speed", o.speed},
-        {"goal_tolerance", o.goal_tolerance}, {"time_limit", o.time_limit}, {"vehicle", toJson(vehicle)}}},
+        {"goal_tolerance", o.goal_tolerance}, {"time_limit", o.time_limit}, {"vehicle", scenarios::toJson(vehicle)}}},
   };
   std::filesystem::create_directories(o.out);
   hapsim::writeFileAtomic(o.out + "/trajectory.csv", csv.str());

@@ -21,7 +21,7 @@ struct RunOptions {
   std::string out;  // default runs/<name>
   std::optional<uint64_t> seed;
   std::vector<std::string> sets;
-  bool no_render = false;
+  RenderRunOptions render;
   bool quiet = false;
 };
 
@@ -32,7 +32,7 @@ int runRun(const RunOptions& o) {
   const std::string out = o.out.empty() ? "runs/" + sc.spec.name : o.out;
   RunOutputOptions ro;
   ro.out_dir = out;
-  ro.render = !o.no_render;
+  ro.render = o.render;
   ro.quiet = o.quiet;
   ro.tty = isatty(STDERR_FILENO);
   return runAndWrite(sc, ro);
@@ -47,7 +47,7 @@ void addRunCommand(CLI::App& parent, Runner& run) {
   cmd->add_option("--out", o->out, "Run folder (default runs/<scenario name>)");
   cmd->add_option("--seed", o->seed, "Replaces the scenario's seed");
   cmd->add_option("--set", o->sets, "Override a scenario key: --set planner.slope_max_deg=18 (repeatable)");
-  cmd->add_flag("--no-render", o->no_render, "Skip final.png, frames and report.html (no EGL needed)");
+  addRenderOptions(*cmd, o->render);
   cmd->add_flag("--quiet", o->quiet, "No progress output");
   cmd->callback([o, &run] { run = [o] { return runRun(*o); }; });
 }

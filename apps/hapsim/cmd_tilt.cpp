@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "apps/hapsim/commands.h"
-#include "apps/hapsim/json_io.h"
+#include "scenarios/json_io.h"
 #include "engine/rigs.h"
 #include "scenarios/vehicle_schema.h"
 
@@ -49,7 +49,7 @@ int runTilt(const TiltOptions& o) {
       {"torque_climb_deg", st.torque_climb_deg},
       {"rolling_resistance", 0.0},
       {"climb", climb},
-      {"vehicle", toJson(d)},
+      {"vehicle", scenarios::toJson(d)},
   };
   if (!lat.tipped || !pitch.tipped) j["warning"] = "did not tip before the rig's max angle";
   if (o.json) {

@@ -18,6 +18,7 @@ using Runner = std::function<int()>;
 void addTiltCommand(CLI::App& parent, Runner& run);
 void addDemoCommand(CLI::App& parent, Runner& run);
 void addReportCommand(CLI::App& parent, Runner& run);
+void addRunCommand(CLI::App& parent, Runner& run);
 // `hapsim bench <what>`: each adds itself under the bench command.
 void addBenchPhysicsCommand(CLI::App& bench, Runner& run);
 void addBenchRenderCommand(CLI::App& bench, Runner& run);

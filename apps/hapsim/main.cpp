@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", hapsim::versionString());
 
   Runner run;
+  addRunCommand(app, run);
   addDemoCommand(app, run);
   addReportCommand(app, run);
   addTiltCommand(app, run);

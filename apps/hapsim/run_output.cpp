@@ -40,6 +40,15 @@ int runAndWrite(scenarios::Scenario& sc, const RunOutputOptions& o) {
   const scenarios::RunRecord rec = scenarios::runScenario(sc, obs);
   if (!o.quiet && o.tty) std::fprintf(stderr, "\n");
   scenarios::writeRunFolder(rec, sc.spec, o.out_dir);
+  render::MaskRaster explored;
+  explored.nx = rec.explored_cols;
+  explored.ny = rec.explored_rows;
+  explored.dx = explored.dy = rec.explored_resolution;
+  explored.origin = rec.explored_origin;
+  explored.value = rec.explored;
+  RunPicture picture{&sc.terrain, &sc.spec.vehicle, {sc.spec.start.x, sc.spec.start.y}, sc.spec.goals.back(),
+                     &rec.overlays, &explored};
+  if (const int rc = renderRunFolder(o.out_dir, picture, o.render, o.quiet)) return rc;
   if (!o.quiet) {
     const auto& r = rec.result;
     std::printf("%s: %s after %.1f s sim (%.1f s wall, %.1fx real time), %.1f m, %d subgoals, max roll %.1f deg, "

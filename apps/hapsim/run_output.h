@@ -4,13 +4,14 @@
 
 #include <string>
 
+#include "apps/hapsim/render_run.h"
 #include "scenarios/scenario.h"
 
 namespace hapsim::cli {
 
 struct RunOutputOptions {
   std::string out_dir;
-  bool render = true;  // final.png, frames, report.html (when the renderer is available)
+  RenderRunOptions render;  // final.png, frames, video, report.html (render_run.h)
   bool quiet = false;  // no progress output
   bool tty = false;    // progress as one updating line (else a plain line every 10 s of sim time)
 };

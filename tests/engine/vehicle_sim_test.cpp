@@ -87,7 +87,7 @@ TEST(VehicleSim, CommandingIntoAWallIsStuck) {
   wall.name = "obstacle_wall";
   // a 0.6 m high, 6 m wide wall 2 m ahead (two triangles per face are enough for a box)
   const float x0 = 2.0f, x1 = 2.3f, y0 = -3.0f, y1 = 3.0f, z1 = 0.6f;
-  wall.mesh.vertices = {{x0, y0, 0}, {x1, y0, 0}, {x1, y1, 0}, {x0, y1, 0},
+  wall.mesh.vertices = {{x0, y0, 0},  {x1, y0, 0},  {x1, y1, 0},  {x0, y1, 0},
                         {x0, y0, z1}, {x1, y0, z1}, {x1, y1, z1}, {x0, y1, z1}};
   wall.mesh.triangles = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
                          {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};

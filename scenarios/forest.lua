@@ -1,0 +1,14 @@
+-- The paper's scenario 2: a 43.76 x 43.79 m forest floor (0.582-1.426 m) with trees and rocks.
+-- HAP crosses it corner to corner with no prior map.
+return {
+  name = "forest",
+  seed = 1,
+  terrain = { file = "../assets/terrain/forest.glb" },
+  start = { x = -18.8, y = -18.8, yaw = 0.785 },
+  goal = { x = 18.8, y = 18.8 },
+  goal_tolerance = 0.5,
+  vehicle = "scout2",
+  lidar = "vlp16",
+  planner = { mode = "hap", slope_max_deg = 20 },
+  limits = { sim_time_s = 300 },
+}

@@ -1,0 +1,6 @@
+-- expect: unknown vehicle preset "husky"
+return {
+  terrain = { file = "../../../assets/terrain/hills.ply" },
+  start = { x = 0, y = 0 }, goal = { x = 5, y = 5 },
+  vehicle = "husky",
+}

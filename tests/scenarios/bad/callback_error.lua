@@ -1,0 +1,6 @@
+-- expect: callback_error.lua:5:
+return {
+  terrain = { generate = { kind = "flat", size = 10 } },
+  start = { x = 0, y = 0 }, goal = { x = 3, y = 0 },
+  on_start = function(sim) error("boom") end,
+}

@@ -1,0 +1,2 @@
+-- expect: instruction budget exhausted
+while true do end

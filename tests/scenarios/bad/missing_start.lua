@@ -1,0 +1,5 @@
+-- expect: start is required
+return {
+  terrain = { file = "../../../assets/terrain/hills.ply" },
+  goal = { x = 5, y = 5 },
+}

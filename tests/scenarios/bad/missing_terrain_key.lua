@@ -1,0 +1,4 @@
+-- expect: terrain is required
+return {
+  start = { x = 0, y = 0 }, goal = { x = 5, y = 5 },
+}

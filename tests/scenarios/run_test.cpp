@@ -1,0 +1,129 @@
+// Closed-loop runs of small scenarios through the real binary: folder contract, callbacks,
+// overrides, determinism across processes.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "tests/apps/cli_runner.h"
+
+namespace fs = std::filesystem;
+using hapsim::test::runHapsim;
+
+namespace {
+
+// a flat plate with a wall of boxes between start and goal: short, but the planner must go around
+const char* kScenario = R"(
+return {
+  name = "wall",
+  seed = 3,
+  terrain = { generate = { kind = "flat", size = 16 },
+              obstacles = { { kind = "box", x = 0, y = 0.5, size_x = 0.4, size_y = 3.0, height = 0.6 } } },
+  start = { x = -3, y = 0, yaw = 0 },
+  goal = { x = 3, y = 0 },
+  planner = { footprint_half_width = 0.5 },
+  limits = { sim_time_s = 60 },
+  tick_every_s = 1.0,
+  on_start = function(sim) sim.log("start_x", sim.pose().x) end,
+  on_tick = function(sim, t) sim.log("last_tick", t); sim.log("random", math.random()) end,
+  on_event = function(sim, ev) if ev.type == "outcome" then sim.log("outcome_seen", ev.outcome) end end,
+}
+)";
+
+std::string writeScenario(const std::string& name, const std::string& text) {
+  const fs::path p = fs::path(testing::TempDir()) / name;
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+nlohmann::json result(const fs::path& dir) {
+  std::ifstream f(dir / "result.json");
+  return nlohmann::json::parse(f);
+}
+
+TEST(Run, WritesTheRunFolderContractAndReachesAroundAWall) {
+  const std::string file = writeScenario("wall.lua", kScenario);
+  const fs::path out = fs::path(testing::TempDir()) / "run_wall";
+  const auto r = runHapsim("run '" + file + "' --out '" + out.string() + "' --no-render --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* f : {"result.json", "trajectory.csv", "planner.csv", "events.jsonl", "scenario.lua"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  const auto j = result(out);
+  EXPECT_EQ(j["outcome"], "reached");
+  EXPECT_EQ(j["scenario"], "wall");
+  EXPECT_EQ(j["seed"], 3);
+  for (const char* k : {"sim_time_s", "wall_time_s", "rtf", "path_length_m", "max_roll_deg", "max_pitch_deg",
+                        "max_abs_ltr", "subgoals", "tree_nodes_peak", "tree_nodes_created", "graph_vertices",
+                        "graph_edges", "hazards", "planner_bytes_peak", "planner_tick_ms_p50",
+                        "planner_tick_ms_p99", "trajectory_hash", "params"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  // the path had to leave the straight line to pass the wall
+  EXPECT_GT(j["path_length_m"].get<double>(), 6.2);
+  // callbacks ran and logged
+  EXPECT_NEAR(j["log"]["start_x"].get<double>(), -3.0, 0.02);  // after the 0.5 s settle
+  EXPECT_GT(j["log"]["last_tick"].get<double>(), 1.0);
+  EXPECT_EQ(j["log"]["outcome_seen"], "reached");
+  std::ifstream csv(out / "trajectory.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "t,x,y,z,roll,pitch,yaw,v,omega,ltr");
+  std::ifstream pcsv(out / "planner.csv");
+  std::getline(pcsv, header);
+  EXPECT_EQ(header, "t,tree_nodes,tree_nodes_created,graph_vertices,graph_edges,hazards,planner_bytes,tick_ms");
+}
+
+TEST(Run, SameSeedSameTrajectoryHashInTwoProcessesAndAnotherSeedDiffers) {
+  const std::string file = writeScenario("wall_det.lua", kScenario);
+  auto hashOf = [&](const std::string& extra, const std::string& dir) {
+    const fs::path out = fs::path(testing::TempDir()) / dir;
+    const auto r = runHapsim("run '" + file + "' --out '" + out.string() + "' --no-render --quiet " + extra);
+    EXPECT_LE(r.exit_code, 1) << r.err;
+    const auto j = result(out);
+    return std::make_pair(j["trajectory_hash"].get<std::string>(), j["log"]["random"].get<double>());
+  };
+  const auto a = hashOf("", "det_a"), b = hashOf("", "det_b"), c = hashOf("--seed 4", "det_c");
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a.first, c.first);
+  EXPECT_NE(a.second, c.second);  // math.random follows the run's seed too
+}
+
+TEST(Run, SetOverridesAKeyAndTheScriptCanStopTheRun) {
+  const std::string file = writeScenario("wall_set.lua", kScenario);
+  const fs::path out = fs::path(testing::TempDir()) / "run_set";
+  const auto r = runHapsim("run '" + file + "' --out '" + out.string() +
+                           "' --no-render --quiet --set limits.sim_time_s=2 --set name=short");
+  EXPECT_EQ(r.exit_code, 1);
+  const auto j = result(out);
+  EXPECT_EQ(j["outcome"], "timeout");
+  EXPECT_EQ(j["scenario"], "short");
+  EXPECT_NEAR(j["sim_time_s"].get<double>(), 2.0, 0.01);
+
+  const std::string stopper = writeScenario("stopper.lua", R"(
+return {
+  terrain = { generate = { kind = "flat", size = 10 } },
+  start = { x = 0, y = 0 }, goal = { x = 4, y = 0 },
+  on_tick = function(sim, t) if t > 1 then sim.stop("stuck") end end,
+}
+)");
+  const fs::path out2 = fs::path(testing::TempDir()) / "run_stop";
+  EXPECT_EQ(runHapsim("run '" + stopper + "' --out '" + out2.string() + "' --no-render --quiet").exit_code, 1);
+  EXPECT_EQ(result(out2)["outcome"], "stuck");
+}
+
+TEST(Run, APushTipsTheVehicleAndTheOutcomeSaysSo) {
+  const std::string file = writeScenario("push.lua", R"(
+return {
+  terrain = { generate = { kind = "flat", size = 10 } },
+  start = { x = 0, y = 0 }, goal = { x = 4, y = 0 },
+  tick_every_s = 0.5,
+  on_tick = function(sim, t) if t > 1 and t < 1.6 then sim.push(0, 150, 0, 0.3) end end,
+}
+)");
+  const fs::path out = fs::path(testing::TempDir()) / "run_push";
+  EXPECT_EQ(runHapsim("run '" + file + "' --out '" + out.string() + "' --no-render --quiet").exit_code, 1);
+  EXPECT_EQ(result(out)["outcome"], "tipped");
+}
+
+}  // namespace
