@@ -15,5 +15,6 @@ add_executable(hapsim
   hapsim/main.cpp
 )
 hapsim_target_defaults(hapsim)
-target_compile_definitions(hapsim PRIVATE HAPSIM_DEFAULT_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+target_compile_definitions(hapsim PRIVATE HAPSIM_DEFAULT_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
+                                          HAPSIM_DEFAULT_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 target_link_libraries(hapsim PRIVATE hapsim::scenarios hapsim::engine hapsim::planner hapsim::planner_testing hapsim::render CLI11::CLI11 nlohmann_json::nlohmann_json)

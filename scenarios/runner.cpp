@@ -330,6 +330,11 @@ RunRecord Loop::run() {
       {"explored_fraction", map_.exploredFraction()},
       {"goals_reached", goal_index_},
       {"trajectory_hash", traj_hash_.hex()},
+      {"final_state_hash", [&] {
+         Fnv1a h;
+         h.value(sim_.stateHash());
+         return h.hex();
+       }()},
       {"log", control_.log},
       {"params", paramsJson(spec_)},
   };

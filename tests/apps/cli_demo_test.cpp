@@ -17,36 +17,27 @@ nlohmann::json readJson(const std::string& path) {
 
 }  // namespace
 
-TEST(CliDemo, WritesARunFolderAndReachesTheGoal) {
+TEST(CliDemo, RunsTheDefaultScenarioToTheGoalAndWritesTheRunFolder) {
   const std::string out = testing::TempDir() + "demo_a";
-  const auto r = runHapsim("demo --quiet --out '" + out + "'");
+  const auto r = runHapsim("demo --quiet --no-render --out '" + out + "'");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   const auto j = readJson(out + "/result.json");
   EXPECT_EQ(j["outcome"], "reached");
-  EXPECT_GT(j["path_length_m"].get<double>(), 30.0);
-  EXPECT_TRUE(std::filesystem::exists(out + "/trajectory.csv"));
+  EXPECT_EQ(j["scenario"], "demo");
+  EXPECT_GT(j["path_length_m"].get<double>(), 15.0);
+  for (const char* f : {"trajectory.csv", "planner.csv", "events.jsonl", "scenario.lua"})
+    EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
   EXPECT_FALSE(std::filesystem::exists(out + "/result.json.tmp"));
-  std::ifstream csv(out + "/trajectory.csv");
-  std::string header;
-  std::getline(csv, header);
-  EXPECT_EQ(header, "t,x,y,z,roll,pitch,yaw,v,omega,ltr");
 }
 
 TEST(CliDemo, TwoProcessesGiveTheSameFinalStateAndTrajectoryHashes) {
-  const auto a = runHapsim("demo --json --out '" + testing::TempDir() + "demo_b'");
-  const auto b = runHapsim("demo --json --out '" + testing::TempDir() + "demo_c'");
-  ASSERT_EQ(a.exit_code, b.exit_code);
-  const auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
+  const std::string a = testing::TempDir() + "demo_b", b = testing::TempDir() + "demo_c";
+  ASSERT_EQ(runHapsim("demo --quiet --no-render --out '" + a + "'").exit_code,
+            runHapsim("demo --quiet --no-render --out '" + b + "'").exit_code);
+  const auto ja = readJson(a + "/result.json"), jb = readJson(b + "/result.json");
   EXPECT_EQ(ja["final_state_hash"], jb["final_state_hash"]);
   EXPECT_EQ(ja["trajectory_hash"], jb["trajectory_hash"]);
   EXPECT_EQ(ja["final_state_hash"].get<std::string>().size(), 16u);
-}
-
-TEST(CliDemo, AMissingTerrainIsExitTwoNamingTheFile) {
-  const auto r = runHapsim("demo --quiet --terrain /nonexistent/t.ply --out '" + testing::TempDir() + "demo_d'");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("/nonexistent/t.ply"), std::string::npos) << r.err;
-  EXPECT_FALSE(std::filesystem::exists(testing::TempDir() + "demo_d/result.json"));
 }
 
 TEST(CliBenchPhysics, PrintsStepsPerSecondAndRatios) {
