@@ -32,6 +32,23 @@ struct SkippingRayCallback : btCollisionWorld::ClosestRayResultCallback {
   const std::function<bool(const btCollisionObject*)>& skip_;
 };
 
+// slab test: does origin + t dir meet the box for some t in [0, t_end]?
+bool meetsBox(const Eigen::AlignedBox3d& box, const Eigen::Vector3d& origin,
+              const Eigen::Vector3d& dir, double t_end) {
+  double t0 = 0, t1 = t_end;
+  for (int k = 0; k < 3; ++k) {
+    if (dir[k] == 0) {
+      if (origin[k] < box.min()[k] || origin[k] > box.max()[k]) return false;
+      continue;
+    }
+    double ta = (box.min()[k] - origin[k]) / dir[k], tb = (box.max()[k] - origin[k]) / dir[k];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta), t1 = std::min(t1, tb);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 LidarDef vlp16() { return LidarDef{}; }
@@ -122,7 +139,8 @@ void Lidar::castObstacles(const RayCaster& caster, const Eigen::Isometry3d& sens
   // at range t has horizontal distance t cos(e) >= rho, so t >= rho: rays whose ground hit is
   // nearer are done. And beam e is at height rho tan(e) there, rising (or falling) further out,
   // so it can only meet the box if that does not already lie above (below) the corners' z range.
-  // Each test is conservative, so the answers are castFan()'s.
+  // Rays that pass those cheap tests get an exact slab test against the box. Each test is
+  // conservative (the boxes carry a 1 cm margin), so the answers are castFan()'s.
   const int steps = def_.azimuth_steps;
   const double step = 2.0 * kPi / steps;
   const Eigen::Isometry3d world_to_sensor = sensor_pose.inverse();
@@ -165,7 +183,9 @@ void Lidar::castObstacles(const RayCaster& caster, const Eigen::Isometry3d& sens
       if (rho > 0 && (above || below)) continue;
       for (int a = a0; a <= a1; ++a) {
         const int r = b * steps + ((a % steps) + steps) % steps;
-        if (hits_[r].range > near) candidates_.push_back(r);
+        const double t_end = std::min(hits_[r].range, reach);
+        if (t_end > near && meetsBox(boxes[i], origin, world_dirs_[r].cast<double>(), t_end))
+          candidates_.push_back(r);
       }
     }
     caster.castObstacle(static_cast<int>(i), origin_f, world_dirs_.data(), candidates_.data(),
