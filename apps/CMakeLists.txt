@@ -9,6 +9,7 @@ add_executable(hapsim
   hapsim/cmd_report.cpp
   hapsim/render_run.cpp
   hapsim/cmd_run.cpp
+  hapsim/cmd_sweep.cpp
   hapsim/run_output.cpp
   hapsim/cmd_terrain.cpp
   hapsim/cmd_tilt.cpp

@@ -9,6 +9,7 @@ add_library(hapsim_scenarios STATIC
   scenario_schema.cpp
   runner.cpp
   scenario_terrain.cpp
+  sweep.cpp
   table_reader.cpp
   vehicle_schema.cpp
 )

@@ -19,6 +19,7 @@ void addTiltCommand(CLI::App& parent, Runner& run);
 void addDemoCommand(CLI::App& parent, Runner& run);
 void addReportCommand(CLI::App& parent, Runner& run);
 void addRunCommand(CLI::App& parent, Runner& run);
+void addSweepCommand(CLI::App& parent, Runner& run);
 // `hapsim bench <what>`: each adds itself under the bench command.
 void addBenchPhysicsCommand(CLI::App& bench, Runner& run);
 void addBenchRenderCommand(CLI::App& bench, Runner& run);

@@ -3,6 +3,7 @@ hapsim_add_test(scenarios_tests
   bad_scenarios_test.cpp
   run_test.cpp
   scenario_schema_test.cpp
+  sweep_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/apps/cli_runner.cpp
 )
 add_dependencies(scenarios_tests hapsim)

@@ -1,0 +1,81 @@
+// hapsim sweep through the real binary: expansion, results.jsonl, resume, shards, bad input.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "tests/apps/cli_runner.h"
+
+namespace fs = std::filesystem;
+using hapsim::test::runHapsim;
+
+namespace {
+
+fs::path sweepDir() {
+  const fs::path d = fs::path(testing::TempDir()) / "sweep_case";
+  fs::create_directories(d);
+  std::ofstream(d / "flat.lua") << R"(
+return {
+  terrain = { generate = { kind = "flat", size = 12 } },
+  start = { x = -2, y = 0 }, goal = { x = 2, y = 0 },
+  limits = { sim_time_s = 20 },
+}
+)";
+  std::ofstream(d / "sweep.lua") << R"(
+return {
+  name = "tiny",
+  runs = { { scenario = "flat.lua", label = "east", seeds = { 1, 2 } } },
+  grid = { scenarios = { "flat.lua" }, params = { ["goal.y"] = { 1, -1 } }, seeds = { 5 } },
+}
+)";
+  return d;
+}
+
+std::vector<nlohmann::json> results(const fs::path& out) {
+  std::vector<nlohmann::json> rows;
+  std::ifstream f(out / "results.jsonl");
+  for (std::string line; std::getline(f, line);) rows.push_back(nlohmann::json::parse(line));
+  return rows;
+}
+
+TEST(Sweep, RunsEveryCombinationAndResumesWithoutRedoingRuns) {
+  const fs::path d = sweepDir(), out = d / "out_all";
+  fs::remove_all(out);
+  const auto r = runHapsim("sweep '" + (d / "sweep.lua").string() + "' --out '" + out.string() + "' --jobs 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const auto rows = results(out);
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[0]["id"], "east-s1");
+  EXPECT_EQ(rows[1]["id"], "east-s2");
+  EXPECT_EQ(rows[2]["set"]["goal.y"], "1");  // grid values in the order the script lists them
+  EXPECT_EQ(rows[3]["set"]["goal.y"], "-1");
+  for (const auto& row : rows) EXPECT_EQ(row["outcome"], "reached") << row.dump();
+  EXPECT_NE(r.out.find("reached 4 of 4"), std::string::npos) << r.out;
+
+  const auto again = runHapsim("sweep '" + (d / "sweep.lua").string() + "' --out '" + out.string() + "'");
+  EXPECT_EQ(again.exit_code, 0);
+  EXPECT_NE(again.err.find("0 to run, 4 already done"), std::string::npos) << again.err;
+}
+
+TEST(Sweep, TwoShardsTogetherCoverTheSweepOnce) {
+  const fs::path d = sweepDir(), out = d / "out_shards";
+  fs::remove_all(out);
+  const std::string base = "sweep '" + (d / "sweep.lua").string() + "' --out '" + out.string() + "' --jobs 1 ";
+  EXPECT_EQ(runHapsim(base + "--shard 1/2").exit_code, 1);  // only half the sweep is there yet
+  EXPECT_EQ(results(out).size(), 2u);
+  EXPECT_EQ(runHapsim(base + "--shard 2/2").exit_code, 0);
+  EXPECT_EQ(results(out).size(), 4u);
+}
+
+TEST(Sweep, BadInputIsExitTwo) {
+  const fs::path d = sweepDir();
+  std::ofstream(d / "bad.lua") << "return { runs = { { scenario = 'nope.lua' } } }\n";
+  const auto r = runHapsim("sweep '" + (d / "bad.lua").string() + "' --out '" + (d / "out_bad").string() + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("nope.lua"), std::string::npos) << r.err;
+  EXPECT_EQ(runHapsim("sweep '" + (d / "sweep.lua").string() + "' --shard 3/2").exit_code, 2);
+}
+
+}  // namespace
