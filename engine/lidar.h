@@ -54,6 +54,7 @@ struct LidarScan {
   int returns() const { return static_cast<int>(points.size()); }
 };
 
+/// A sensor and its scratch buffers: scan() reuses them, so use one Lidar per thread.
 class Lidar {
  public:
   explicit Lidar(const LidarDef& def = {});
