@@ -2,6 +2,7 @@
 add_executable(hapsim
   hapsim/assets.cpp
   hapsim/cmd_bench_lidar.cpp
+  hapsim/cmd_bench_loop.cpp
   hapsim/cmd_bench_physics.cpp
   hapsim/cmd_bench_planner.cpp
   hapsim/cmd_bench_render.cpp

@@ -22,6 +22,7 @@ void addRunCommand(CLI::App& parent, Runner& run);
 void addSweepCommand(CLI::App& parent, Runner& run);
 // `hapsim bench <what>`: each adds itself under the bench command.
 void addBenchPhysicsCommand(CLI::App& bench, Runner& run);
+void addBenchLoopCommand(CLI::App& bench, Runner& run);
 void addBenchRenderCommand(CLI::App& bench, Runner& run);
 void addBenchLidarCommand(CLI::App& bench, Runner& run);
 void addBenchPlannerCommand(CLI::App& bench, Runner& run);

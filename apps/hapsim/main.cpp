@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   auto* bench = app.add_subcommand("bench", "Side-by-side benchmarks that print JSON with ratios");
   bench->require_subcommand(1);
   addBenchPhysicsCommand(*bench, run);
+  addBenchLoopCommand(*bench, run);
   addBenchRenderCommand(*bench, run);
   addBenchLidarCommand(*bench, run);
   addBenchPlannerCommand(*bench, run);

@@ -127,3 +127,24 @@ return {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(BenchLoop, ReportsLoopAndPhysicsRealTimeFactorsAndTheirRatio) {
+  const std::string file = writeScenario("bench_flat.lua", R"(
+return {
+  terrain = { generate = { kind = "flat", size = 12 } },
+  start = { x = -2, y = 0 }, goal = { x = 2, y = 0 },
+  limits = { sim_time_s = 20 },
+}
+)");
+  const auto r = runHapsim("bench loop --json --scenario '" + file + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_GT(j["rtf_loop"].get<double>(), 0.0);
+  EXPECT_GT(j["rtf_physics"].get<double>(), 0.0);
+  EXPECT_NEAR(j["ratio"].get<double>(), j["rtf_loop"].get<double>() / j["rtf_physics"].get<double>(), 1e-9);
+  EXPECT_EQ(j["outcome"], "reached");
+}
+
+}  // namespace

@@ -1,0 +1,78 @@
+// hapsim bench loop: the closed loop's real-time factor next to physics alone, in one run.
+// The physics-only pass drives the same vehicle on the same terrain for the same sim time with
+// the commands the loop's vehicle actually followed (replayed at 10 Hz), so the two differ only by
+// sensing, mapping, planning and following.
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "apps/hapsim/assets.h"
+#include "apps/hapsim/commands.h"
+#include "scenarios/runner.h"
+#include "scenarios/scenario.h"
+
+namespace hapsim::cli {
+
+namespace {
+
+struct BenchLoopOptions {
+  std::string scenario;  // default: the shipped hills scenario
+  bool json = false;
+};
+
+constexpr double kTargetRatio = 0.66;
+
+int runBenchLoop(const BenchLoopOptions& o) {
+  std::string path = o.scenario;
+  if (path.empty()) path = scenarioPath("hills.lua");
+  scenarios::Scenario sc = scenarios::loadScenario(path);
+  const scenarios::RunRecord rec = scenarios::runScenario(sc);
+  const double loop_sim = rec.result["sim_time_s"].get<double>();
+  const double loop_wall = rec.result["wall_time_s"].get<double>();
+
+  // physics alone: replay the loop's measured (v, omega) samples as commands
+  engine::VehicleSim sim(sc.terrain, sc.spec.vehicle, sc.spec.start, engine::WorldDef{},
+                         engine::TerrainCollisionOptions{}, sc.spec.limits.monitor);
+  const auto& traj = rec.trajectory;
+  const auto t0 = std::chrono::steady_clock::now();
+  size_t k = 0;
+  while (sim.time() < loop_sim) {
+    while (k + 1 < traj.size() && traj[k + 1].t <= sim.time()) ++k;
+    if (!traj.empty()) sim.vehicle().setCommand({traj[k].v, traj[k].omega});
+    sim.step();
+  }
+  const double phys_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double rtf_loop = loop_sim / loop_wall, rtf_physics = sim.time() / phys_wall;
+  const nlohmann::json j = {{"bench", "loop"},
+                            {"scenario", sc.spec.name},
+                            {"outcome", rec.outcome},
+                            {"sim_time_s", loop_sim},
+                            {"loop_wall_s", loop_wall},
+                            {"physics_wall_s", phys_wall},
+                            {"rtf_loop", rtf_loop},
+                            {"rtf_physics", rtf_physics},
+                            {"ratio", rtf_loop / rtf_physics},
+                            {"target_ratio", kTargetRatio},
+                            {"planner_tick_ms_p50", rec.result["planner_tick_ms_p50"]},
+                            {"planner_tick_ms_p99", rec.result["planner_tick_ms_p99"]}};
+  std::cout << j.dump(o.json ? 2 : -1) << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+void addBenchLoopCommand(CLI::App& bench, Runner& run) {
+  auto o = std::make_shared<BenchLoopOptions>();
+  auto* cmd = bench.add_subcommand(
+      "loop", "Closed-loop real-time factor vs physics alone on a scenario (default: hills), rendering off");
+  cmd->add_option("--scenario", o->scenario, "Scenario script (default: the shipped hills.lua)")
+      ->check(CLI::ExistingFile);
+  cmd->add_flag("--json", o->json, "Print one JSON object (pretty)");
+  cmd->callback([o, &run] { run = [o] { return runBenchLoop(*o); }; });
+}
+
+}  // namespace hapsim::cli
