@@ -2,8 +2,6 @@
 // Scout across the hills) to a run folder with final.png and report.html. The same as
 // `hapsim run scenarios/demo.lua --out DIR`, without having to know where the scripts live.
 
-#include <unistd.h>
-
 #include <memory>
 
 #include "apps/hapsim/assets.h"
@@ -24,12 +22,7 @@ struct DemoOptions {
 
 int runDemo(const DemoOptions& o) {
   scenarios::Scenario sc = scenarios::loadScenario(scenarioPath("demo.lua"), {}, o.seed);
-  RunOutputOptions ro;
-  ro.out_dir = o.out;
-  ro.render = o.render;
-  ro.quiet = o.quiet;
-  ro.tty = isatty(STDERR_FILENO);
-  return runAndWrite(sc, ro);
+  return runAndWrite(sc, {o.out, o.render, o.quiet});
 }
 
 }  // namespace

@@ -1,7 +1,5 @@
 // hapsim run: one closed-loop run of a scenario script into a run folder (DESIGN §5, §6).
 
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -30,12 +28,7 @@ int runRun(const RunOptions& o) {
   for (const std::string& s : o.sets) overrides.push_back(scenarios::parseOverride(s));
   scenarios::Scenario sc = scenarios::loadScenario(o.scenario, overrides, o.seed);
   const std::string out = o.out.empty() ? "runs/" + sc.spec.name : o.out;
-  RunOutputOptions ro;
-  ro.out_dir = out;
-  ro.render = o.render;
-  ro.quiet = o.quiet;
-  ro.tty = isatty(STDERR_FILENO);
-  return runAndWrite(sc, ro);
+  return runAndWrite(sc, {out, o.render, o.quiet});
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "apps/hapsim/run_output.h"
 
+#include <unistd.h>
+
 #include <cstdio>
 
 #include "scenarios/runner.h"
@@ -25,9 +27,9 @@ const char* statusName(planner::PlanStatus s) {
 
 int runAndWrite(scenarios::Scenario& sc, const RunOutputOptions& o) {
   scenarios::RunObserver obs;
+  const bool tty = isatty(STDERR_FILENO);
   if (!o.quiet) {
-    obs.progress_every_s = o.tty ? kTtyProgressEvery : kPlainProgressEvery;
-    const bool tty = o.tty;
+    obs.progress_every_s = tty ? kTtyProgressEvery : kPlainProgressEvery;
     obs.progress = [tty](const scenarios::RunView& v) {
       const auto& s = v.sim.monitor().last();
       const double dist = (s.position.head<2>() - v.goal).norm();
@@ -38,7 +40,7 @@ int runAndWrite(scenarios::Scenario& sc, const RunOutputOptions& o) {
     };
   }
   const scenarios::RunRecord rec = scenarios::runScenario(sc, obs);
-  if (!o.quiet && o.tty) std::fprintf(stderr, "\n");
+  if (!o.quiet && tty) std::fprintf(stderr, "\n");
   scenarios::writeRunFolder(rec, sc.spec, o.out_dir);
   render::MaskRaster explored;
   explored.nx = rec.explored_cols;

@@ -13,11 +13,11 @@ struct RunOutputOptions {
   std::string out_dir;
   RenderRunOptions render;  // final.png, frames, video, report.html (render_run.h)
   bool quiet = false;  // no progress output
-  bool tty = false;    // progress as one updating line (else a plain line every 10 s of sim time)
 };
 
 /// Runs `sc`, writes the run folder, prints a one-line summary; returns the exit code (0 reached,
-/// 1 another outcome).
+/// 1 another outcome). Progress goes to stderr: one updating line on a terminal, else a plain line
+/// every 10 s of sim time.
 int runAndWrite(scenarios::Scenario& sc, const RunOutputOptions& o);
 
 }  // namespace hapsim::cli
