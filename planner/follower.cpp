@@ -8,6 +8,8 @@ namespace hapsim::planner {
 namespace {
 // the slope is probed this far ahead of the robot (m): about one robot length
 constexpr double kSlopeProbe = 0.8;
+// an in-place turn ends when the heading error falls below this fraction of rotate_in_place_angle
+constexpr double kRotateExitFraction = 0.5;
 // below this curvature (1/m) the curvature limits do not apply
 constexpr double kStraight = 1e-6;
 
@@ -41,11 +43,11 @@ double Follower::slopeAhead(const MapView& map, const Eigen::Vector2d& from,
   return std::fabs(h1 - h0) / probe;
 }
 
-Command Follower::limit(double v_target, double kappa_or_omega, double speed_now, double dt,
-                        bool is_curvature) {
+Command Follower::limit(double v_target, double kappa_or_omega, double dt, bool is_curvature) {
   Command c;
-  c.v = std::clamp(v_target, speed_now - p_.max_decel * dt, speed_now + p_.max_accel * dt);
+  c.v = std::clamp(v_target, last_v_ - p_.max_decel * dt, last_v_ + p_.max_accel * dt);
   c.v = std::clamp(c.v, 0.0, p_.max_speed);  // forward only
+  last_v_ = c.v;
   // on an arc the turn rate follows the speed actually commanded
   const double omega_target = is_curvature ? c.v * kappa_or_omega : kappa_or_omega;
   c.omega = std::clamp(omega_target, last_omega_ - p_.max_yaw_accel * dt,
@@ -57,7 +59,10 @@ Command Follower::limit(double v_target, double kappa_or_omega, double speed_now
 
 Command Follower::command(const std::vector<Eigen::Vector3d>& path, const Pose2& pose,
                           double speed_now, double dt, const MapView* map) {
-  if (path.size() < 2) return limit(0.0, 0.0, speed_now, dt);
+  if (path.size() < 2) {
+    rotating_ = false;
+    return limit(0.0, 0.0, dt);
+  }
 
   // project the robot on the path: arc length of the closest point
   double s_proj = 0.0, best = std::numeric_limits<double>::infinity(), s_acc = 0.0, total = 0.0;
@@ -74,7 +79,7 @@ Command Follower::command(const std::vector<Eigen::Vector3d>& path, const Pose2&
   const double remaining = std::max(0.0, total - s_proj);
   const Eigen::Vector2d end = path.back().head<2>();
   if (remaining <= p_.stop_distance && (end - pose.xy).norm() <= p_.stop_distance)
-    return limit(0.0, 0.0, speed_now, dt);
+    return limit(0.0, 0.0, dt);
 
   const double look = p_.lookahead_min + p_.lookahead_gain * std::fabs(speed_now);
   const Eigen::Vector2d target = pointAt(path, s_proj + look);
@@ -82,8 +87,13 @@ Command Follower::command(const std::vector<Eigen::Vector3d>& path, const Pose2&
   const double ld = std::max(to.norm(), 1e-6);
   const double alpha = wrapAngle(std::atan2(to.y(), to.x()) - pose.yaw);
 
-  if (std::fabs(alpha) > p_.rotate_in_place_angle)  // skid steer: turn on the spot
-    return limit(0.0, alpha > 0 ? p_.max_yaw_rate : -p_.max_yaw_rate, speed_now, dt);
+  // skid steer: turn on the spot beyond rotate_in_place_angle, and keep turning until the
+  // heading error is below half of it (hysteresis: alternating between an in-place turn and a
+  // tight slow arc at the threshold leaves the vehicle stalled on side slopes)
+  if (std::fabs(alpha) > p_.rotate_in_place_angle) rotating_ = true;
+  if (rotating_ && std::fabs(alpha) < kRotateExitFraction * p_.rotate_in_place_angle)
+    rotating_ = false;
+  if (rotating_) return limit(0.0, alpha > 0 ? p_.max_yaw_rate : -p_.max_yaw_rate, dt);
 
   const double kappa = 2.0 * std::sin(alpha) / ld;  // pure-pursuit arc through the target
   double v = p_.max_speed;
@@ -97,7 +107,7 @@ Command Follower::command(const std::vector<Eigen::Vector3d>& path, const Pose2&
     v *= 1.0 - (1.0 - p_.slope_speed_min_ratio) * f;
   }
   v = std::min(v, std::sqrt(2.0 * p_.max_decel * remaining));  // stop at the end
-  return limit(v, kappa, speed_now, dt, true);
+  return limit(v, kappa, dt, true);
 }
 
 }  // namespace hapsim::planner

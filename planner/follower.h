@@ -23,13 +23,20 @@ class Follower {
   explicit Follower(const FollowerParams& params);
 
   /// Command for this control step. `path`: waypoints from the planner (xy used, z ignored);
-  /// `speed_now`: measured forward speed (m/s); `dt`: control period (s); `map`: when given, the
-  /// slope ahead slows the robot. An empty or one-point path brings the robot to a stop.
+  /// `speed_now`: the vehicle's forward speed (m/s), which sets the look-ahead distance; `dt`:
+  /// control period (s); `map`: when given, the slope ahead slows the robot. An empty or
+  /// one-point path brings the robot to a stop. The acceleration and turn-rate limits work from
+  /// the follower's own previous command, never from a measured speed: on a slope the vehicle
+  /// trails its command, and limiting against the measurement keeps the command from growing.
   Command command(const std::vector<Eigen::Vector3d>& path, const Pose2& pose, double speed_now,
                   double dt, const MapView* map = nullptr);
 
-  /// Forgets the last command (turn-rate limiting starts from 0).
-  void reset() { last_omega_ = 0.0; }
+  /// Forgets the last command (speed and turn-rate limiting start from 0) and any in-place turn.
+  void reset() {
+    last_v_ = 0.0;
+    last_omega_ = 0.0;
+    rotating_ = false;
+  }
   const FollowerParams& params() const { return p_; }
 
   /// Slope ratio |Δh|/Δl ahead of `from` toward `to` over `probe` m, 0 if unknown.
@@ -37,11 +44,12 @@ class Follower {
                            const Eigen::Vector2d& to, double probe);
 
  private:
-  Command limit(double v_target, double kappa_or_omega, double speed_now, double dt,
-                bool is_curvature = false);
+  Command limit(double v_target, double kappa_or_omega, double dt, bool is_curvature = false);
 
   FollowerParams p_;
+  double last_v_ = 0.0;  // previous command (m/s, rad/s)
   double last_omega_ = 0.0;
+  bool rotating_ = false;  // in an in-place turn (hysteresis, see command())
 };
 
 }  // namespace hapsim::planner

@@ -64,8 +64,10 @@ struct HapParams {
   double meta_segment_length = 0.0;
   /// Half width (m) of the strip an edge is checked on, [0, 5]: the centre line and two parallel
   /// lines this far to each side. The paper checks a line (a mass point); the 0.7 m wide robot
-  /// is not one, and a line check lets paths graze wall corners. 0 = the paper's line.
-  double footprint_half_width = 0.3;
+  /// is not one, and a line check lets paths graze wall corners. 0.5 = the Scout's half width
+  /// (0.35) + 0.15 for path-following error: at 0.3 the closed loop drove into trees in the
+  /// forest, at 0.4 it clipped a rock edge (34° pitch). 0 = the paper's line.
+  double footprint_half_width = 0.5;
   /// Edges that touch an unknown (NaN) cell are infeasible. The paper is silent; off = the code.
   bool unknown_is_infeasible = true;
 
@@ -161,7 +163,8 @@ struct FollowerParams {
   double slope_full_slow = 0.36397023426620234;
   /// Lowest speed fraction on the steepest slope, (0, 1].
   double slope_speed_min_ratio = 0.4;
-  /// Heading error (rad) above which the robot turns in place, (0, pi].
+  /// Heading error (rad) above which the robot turns in place, (0, pi]; the in-place turn goes on
+  /// until the error is below half of this (hysteresis).
   double rotate_in_place_angle = 1.0;
   /// Distance to the path end (m) counted as arrived: stop, (0, 10].
   double stop_distance = 0.1;

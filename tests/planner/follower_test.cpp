@@ -79,7 +79,41 @@ TEST(Follower, SlowsInCurvesAndTurnsInPlaceForAPathBehind) {
   EXPECT_EQ(c.v, 0.0);
   EXPECT_GT(std::fabs(c.omega), 0.0);
   Follower h(FollowerParams{});
-  EXPECT_EQ(h.command({}, pose, 0.5, 0.1).v, 0.4);  // empty path: brake at max_decel
+  Pose2 start;
+  double vh = 0.0;
+  for (int i = 0; i < 10; ++i) vh = h.command(straight(10.0), start, 0.0, 0.1).v;
+  EXPECT_NEAR(vh, 0.5, 1e-9);                                // 10 x 0.1 s at 0.5 m/s²
+  EXPECT_NEAR(h.command({}, start, 0.5, 0.1).v, 0.4, 1e-9);  // empty path: brake at max_decel
+}
+
+// the limits run from the follower's own command: a vehicle that trails its command (uphill,
+// measured speed 0) still gets a growing command, up to cruise
+TEST(Follower, CommandGrowsWhileTheMeasuredSpeedLags) {
+  Follower f(FollowerParams{});
+  Pose2 pose;
+  double v = 0.0;
+  for (int i = 0; i < 150; ++i) {
+    const double before = v;
+    v = f.command(straight(20.0), pose, 0.0, 0.02).v;
+    EXPECT_LE(v - before, f.params().max_accel * 0.02 + 1e-12);
+  }
+  EXPECT_NEAR(v, f.params().max_speed, 1e-9);
+}
+
+// an in-place turn goes on until the heading error is half the threshold, so a heading error
+// just at the threshold does not alternate between turning on the spot and a slow arc
+TEST(Follower, InPlaceTurnHasHysteresis) {
+  Follower f(FollowerParams{});
+  const double a = f.params().rotate_in_place_angle;
+  Pose2 pose{{0.0, 0.0}, -(a + 0.05)};  // path straight ahead along +x, heading error a + 0.05
+  EXPECT_EQ(f.command(straight(10.0), pose, 0.0, 0.02).v, 0.0);
+  pose.yaw = -(a - 0.05);  // inside the threshold: still turning on the spot
+  EXPECT_EQ(f.command(straight(10.0), pose, 0.0, 0.02).v, 0.0);
+  pose.yaw = -0.4 * a;  // below half of it: driving again
+  EXPECT_GT(f.command(straight(10.0), pose, 0.0, 0.02).v, 0.0);
+  Follower g(FollowerParams{});
+  pose.yaw = -(a - 0.05);  // a fresh follower at the same heading drives an arc
+  EXPECT_GT(g.command(straight(10.0), pose, 0.0, 0.02).v, 0.0);
 }
 
 }  // namespace
