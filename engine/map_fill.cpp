@@ -39,8 +39,8 @@ void fillGaps(const planner::MapView& in, int max_gap, planner::GridMap& out) {
   std::vector<float> sum(h.size(), 0.0f);
   std::vector<unsigned char> count(h.size(), 0);
   for (int iy = 0; iy < rows; ++iy)
-    fillLine(&h[static_cast<size_t>(iy) * cols], cols, 1, max_gap, &sum[static_cast<size_t>(iy) * cols],
-             &count[static_cast<size_t>(iy) * cols]);
+    fillLine(&h[static_cast<size_t>(iy) * cols], cols, 1, max_gap,
+             &sum[static_cast<size_t>(iy) * cols], &count[static_cast<size_t>(iy) * cols]);
   for (int ix = 0; ix < cols; ++ix) fillLine(&h[ix], rows, cols, max_gap, &sum[ix], &count[ix]);
   for (int iy = 0; iy < rows; ++iy)
     for (int ix = 0; ix < cols; ++ix) {
@@ -49,7 +49,8 @@ void fillGaps(const planner::MapView& in, int max_gap, planner::GridMap& out) {
     }
 }
 
-void fillBlindZone(planner::GridMap& map, const Eigen::Vector2d& center, double center_z, double radius) {
+void fillBlindZone(planner::GridMap& map, const Eigen::Vector2d& center, double center_z,
+                   double radius) {
   const double res = map.resolution(), step = 0.5 * res;
   const Eigen::Vector2i lo = map.cellOf(center - Eigen::Vector2d::Constant(radius));
   const Eigen::Vector2i hi = map.cellOf(center + Eigen::Vector2d::Constant(radius));
@@ -66,7 +67,8 @@ void fillBlindZone(planner::GridMap& map, const Eigen::Vector2d& center, double 
     }
     return std::nan("");
   };
-  std::vector<std::pair<Eigen::Vector2i, float>> fills;  // applied after the pass: reads see `map` as given
+  std::vector<std::pair<Eigen::Vector2i, float>>
+      fills;  // applied after the pass: reads see `map` as given
   for (int iy = std::max(lo.y(), 0); iy <= std::min(hi.y(), map.rows() - 1); ++iy)
     for (int ix = std::max(lo.x(), 0); ix <= std::min(hi.x(), map.cols() - 1); ++ix) {
       if (map.known(ix, iy)) continue;
@@ -83,6 +85,12 @@ void fillBlindZone(planner::GridMap& map, const Eigen::Vector2d& center, double 
       fills.push_back({{ix, iy}, static_cast<float>(h_in + (h_out - h_in) * f)});
     }
   for (const auto& [c, h] : fills) map.set(c.x(), c.y(), h);
+}
+
+void fenceOutside(planner::GridMap& map, const Eigen::AlignedBox2d& area, float wall_z) {
+  for (int iy = 0; iy < map.rows(); ++iy)
+    for (int ix = 0; ix < map.cols(); ++ix)
+      if (!area.contains(map.cellCenter(ix, iy))) map.set(ix, iy, wall_z);
 }
 
 }  // namespace hapsim::engine

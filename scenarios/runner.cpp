@@ -28,6 +28,11 @@ constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr double kBlindZoneRadius = 2.5;
 // the planner sees the map with LiDAR ring gaps up to this many cells filled (engine/map_fill.h)
 constexpr int kMaxFillGapCells = 5;
+// the planner's view is fenced this far inside the terrain's edge (m): about half the vehicle's
+// length, so with the footprint strip the centre line keeps ~1 m from the rim
+constexpr double kFenceInset = 0.5;
+// the fence is a wall this high above the terrain's highest point (m)
+constexpr double kFenceWallHeight = 2.0;
 // the vehicle is dropped onto the terrain and settles, brakes on, for this long before sensing,
 // planning and callbacks start (s); it is part of the run's sim time
 constexpr double kSettleS = 0.5;
@@ -103,6 +108,10 @@ public:
     control_.map = &map_;
     control_.hap = &hap_;
     control_.goal = spec_.goals.front();
+    const engine::TerrainStats st = engine::terrainStats(sc.terrain);
+    fence_ = Eigen::AlignedBox2d(st.min_xy + Eigen::Vector2d::Constant(kFenceInset),
+                                 st.max_xy - Eigen::Vector2d::Constant(kFenceInset));
+    fence_z_ = static_cast<float>(st.z_max + kFenceWallHeight);
     record_.planner_csv = "t,tree_nodes,tree_nodes_created,graph_vertices,graph_edges,hazards,planner_bytes,tick_ms\n";
   }
 
@@ -137,6 +146,8 @@ private:
   std::vector<Eigen::Vector3f> patch_;  // proprioceptive ground points (scratch)
   engine::ElevationMap map_;
   planner::GridMap planner_map_{1, 1, 1.0, {0, 0}};  // map_ with gaps filled: what the planner sees
+  Eigen::AlignedBox2d fence_;                         // the operating area (m, world)
+  float fence_z_ = 0;                                 // height of the wall outside it (m)
   planner::Hap hap_;
   planner::Follower follower_;
   planner::Rng rng_;
@@ -171,6 +182,8 @@ void Loop::sense() {
   // the planner's view: ring gaps closed, and the blind zone interpolated from the footprint out
   engine::fillGaps(map_, kMaxFillGapCells, planner_map_);
   engine::fillBlindZone(planner_map_, base.translation().head<2>(), base.translation().z(), kBlindZoneRadius);
+  // the operating area: the terrain's extent, as a mission's fence (engine/map_fill.h)
+  engine::fenceOutside(planner_map_, fence_, fence_z_);
 }
 
 void Loop::plan() {
