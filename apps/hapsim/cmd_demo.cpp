@@ -16,12 +16,15 @@ namespace {
 struct DemoOptions {
   std::string out = "runs/demo";
   std::optional<uint64_t> seed;
+  std::vector<std::string> sets;
   bool quiet = false;
   RenderRunOptions render;
 };
 
 int runDemo(const DemoOptions& o) {
-  scenarios::Scenario sc = scenarios::loadScenario(scenarioPath("demo.lua"), {}, o.seed);
+  std::vector<scenarios::Override> overrides;
+  for (const std::string& s : o.sets) overrides.push_back(scenarios::parseOverride(s));
+  scenarios::Scenario sc = scenarios::loadScenario(scenarioPath("demo.lua"), overrides, o.seed);
   return runAndWrite(sc, {o.out, o.render, o.quiet});
 }
 
@@ -34,6 +37,7 @@ void addDemoCommand(CLI::App& parent, Runner& run) {
               "run folder with final.png and report.html");
   cmd->add_option("--out", o->out, "Run folder to write")->capture_default_str();
   cmd->add_option("--seed", o->seed, "Replaces the scenario's seed");
+  cmd->add_option("--set", o->sets, "Override a scenario key, as hapsim run --set (repeatable)");
   cmd->add_flag("--quiet", o->quiet, "No progress output");
   addRenderOptions(*cmd, o->render);
   cmd->callback([o, &run] { run = [o] { return runDemo(*o); }; });
