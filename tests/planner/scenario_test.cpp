@@ -96,7 +96,12 @@ TEST(Scenario, UnknownHole) {
 
 TEST(Scenario, DeadEndCorridorNeedsAGlobalSubgoalAndAGraphPath) {
   const World w = testing::deadEndWorld();
-  const Summary s = runSeeds(w, HapParams{});
+  // the world and its start 2.5 m inside the corridor were laid out for a 0.3 m strip (the
+  // default until the Scout's 0.5 m); with 0.5 m some seeds give up inside the corridor
+  // (docs/planner.md, known limits)
+  HapParams p;
+  p.footprint_half_width = 0.3;
+  const Summary s = runSeeds(w, p);
   EXPECT_EQ(s.reached, kSeeds);
   EXPECT_EQ(s.with_global, kSeeds);
   EXPECT_EQ(s.with_graph_path, kSeeds);

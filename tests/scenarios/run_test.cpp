@@ -115,7 +115,7 @@ return {
 TEST(Run, APushTipsTheVehicleAndTheOutcomeSaysSo) {
   const std::string file = writeScenario("push.lua", R"(
 return {
-  terrain = { generate = { kind = "flat", size = 10 } },
+  terrain = { generate = { kind = "flat", size = 16 } },
   start = { x = 0, y = 0 }, goal = { x = 4, y = 0 },
   tick_every_s = 0.5,
   on_tick = function(sim, t) if t > 1 and t < 1.6 then sim.push(0, 150, 0, 0.3) end end,
