@@ -36,6 +36,8 @@ constexpr double kFenceWallHeight = 2.0;
 // the vehicle is dropped onto the terrain and settles, brakes on, for this long before sensing,
 // planning and callbacks start (s); it is part of the run's sim time
 constexpr double kSettleS = 0.5;
+// LiDAR rays are cast on two threads (the answers are the same with any count: RayCaster)
+constexpr int kRayThreads = 2;
 
 const char* kindName(planner::SubgoalKind k) {
   switch (k) {
@@ -101,7 +103,7 @@ public:
       : sc_(sc), spec_(sc.spec), obs_(obs), rates_(rates),
         sim_(sc.terrain, spec_.vehicle, spec_.start, engine::WorldDef{}, engine::TerrainCollisionOptions{},
              spec_.limits.monitor),
-        caster_(sc.terrain), lidar_(spec_.lidar),
+        caster_(sc.terrain, kRayThreads), lidar_(spec_.lidar),
         map_(spec_.map, {spec_.start.x, spec_.start.y}, exploredBox(sc.terrain)),
         hap_(spec_.planner.params), follower_(spec_.planner.follower), rng_(spec_.seed) {
     control_.sim = &sim_;
