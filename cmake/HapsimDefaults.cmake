@@ -1,7 +1,7 @@
 # Compile settings shared by every hapsim target.
 #
 # Floating point is pinned for bit-identical runs across processes: no FMA contraction in our code
-# (Bullet's inline math compiles into it), no -ffast-math, no -march=native.
+# (Bullet's inline math compiles into it); never the fast-math or native-architecture flags.
 
 function(hapsim_target_defaults target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
