@@ -2,7 +2,6 @@
 
 #include <lua.hpp>
 
-#include "engine/elevation_map.h"
 #include "engine/vehicle_sim.h"
 #include "planner/hap.h"
 
@@ -50,13 +49,13 @@ int simGoal(lua_State* L) {
 int simMapStats(lua_State* L) {
   const SimControl& c = control(L);
   lua_createtable(L, 0, 2);
-  setNumber(L, "known_cells", c.map->knownCells());
-  setNumber(L, "explored_fraction", c.map->exploredFraction());
+  setNumber(L, "known_cells", c.known_cells);
+  setNumber(L, "explored_fraction", c.explored_fraction);
   return 1;
 }
 
 int simPlannerStats(lua_State* L) {
-  const planner::PlanStats& s = control(L).hap->stats();
+  const planner::PlanStats& s = control(L).planner_stats;
   lua_createtable(L, 0, 5);
   setNumber(L, "tree_nodes", static_cast<double>(s.tree_nodes));
   setNumber(L, "graph_vertices", static_cast<double>(s.graph_vertices));

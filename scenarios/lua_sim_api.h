@@ -18,21 +18,21 @@
 
 struct lua_State;
 
+#include "planner/hap.h"
+
 namespace hapsim::engine {
 class VehicleSim;
-class ElevationMap;
 }  // namespace hapsim::engine
-namespace hapsim::planner {
-class Hap;
-}
 
 namespace hapsim::scenarios {
 
 /// What the callbacks can read and change; owned by the runner.
 struct SimControl {
   engine::VehicleSim* sim = nullptr;
-  const engine::ElevationMap* map = nullptr;
-  const planner::Hap* hap = nullptr;
+  // copies as of the last planner tick (the live map and planner may be busy on another thread)
+  int known_cells = 0;
+  double explored_fraction = 0;
+  planner::PlanStats planner_stats;
   Eigen::Vector2d goal{0, 0};
   bool goal_changed = false;
   nlohmann::json log = nlohmann::json::object();

@@ -6,7 +6,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
+#include <thread>
+#include <utility>
 
 #include "engine/hash.h"
 #include "engine/input_error.h"
@@ -36,8 +39,8 @@ constexpr double kFenceWallHeight = 2.0;
 // the vehicle is dropped onto the terrain and settles, brakes on, for this long before sensing,
 // planning and callbacks start (s); it is part of the run's sim time
 constexpr double kSettleS = 0.5;
-// LiDAR rays are cast on two threads (the answers are the same with any count: RayCaster)
-constexpr int kRayThreads = 2;
+// LiDAR ray threads: one, since the loop runs sensing on the second core beside physics
+constexpr int kRayThreads = 1;
 
 const char* kindName(planner::SubgoalKind k) {
   switch (k) {
@@ -107,8 +110,6 @@ public:
         map_(spec_.map, {spec_.start.x, spec_.start.y}, exploredBox(sc.terrain)),
         hap_(spec_.planner.params), follower_(spec_.planner.follower), rng_(spec_.seed) {
     control_.sim = &sim_;
-    control_.map = &map_;
-    control_.hap = &hap_;
     control_.goal = spec_.goals.front();
     const engine::TerrainStats st = engine::terrainStats(sc.terrain);
     fence_ = Eigen::AlignedBox2d(st.min_xy + Eigen::Vector2d::Constant(kFenceInset),
@@ -128,8 +129,14 @@ private:
     const auto& s = sim_.monitor().last();
     return {s.position.head<2>(), s.yaw};
   }
-  void sense();
-  void plan();
+  // sensing into `out` (the planner's view) from the vehicle's base pose at scan time
+  void sense(const Eigen::Isometry3d& base, planner::GridMap& out);
+  // one planner tick on `view` into next_plan_ (and its wall time into next_ms_)
+  void tick(const planner::GridMap& view, const planner::Pose2& pose, const Eigen::Vector2d& goal);
+  // main thread: makes the last tick's plan and view current; logs its stats and events
+  void adopt();
+  // pipelined mode: waits for the worker (rethrowing what it threw) and adopts its result
+  void joinWorker();
   void logSample();
   void event(const std::string& type, const nlohmann::json& fields);
   void callback(int ref, int extra_args);
@@ -148,6 +155,11 @@ private:
   std::vector<Eigen::Vector3f> patch_;  // proprioceptive ground points (scratch)
   engine::ElevationMap map_;
   planner::GridMap planner_map_{1, 1, 1.0, {0, 0}};  // map_ with gaps filled: what the planner sees
+  planner::GridMap back_map_{1, 1, 1.0, {0, 0}};     // the next view, built while physics runs
+  planner::Plan next_plan_;                           // the next plan, likewise
+  double next_ms_ = 0, next_t_ = 0;                   // its tick's wall time (ms) and sim time (s)
+  std::thread worker_;                                // sensing + planning for one tick
+  std::exception_ptr worker_error_;
   Eigen::AlignedBox2d fence_;                         // the operating area (m, world)
   float fence_z_ = 0;                                 // height of the wall outside it (m)
   planner::Hap hap_;
@@ -162,11 +174,12 @@ private:
   double path_length_ = 0;
   std::vector<double> tick_ms_;
   size_t peak_nodes_ = 0, peak_bytes_ = 0;
+  int next_known_ = 0;
+  double next_explored_ = 0;
   int subgoals_ = 0;
 };
 
-void Loop::sense() {
-  const Eigen::Isometry3d base = sim_.vehicle().basePose();
+void Loop::sense(const Eigen::Isometry3d& base, planner::GridMap& out) {
   lidar_.scan(caster_, lidar_.sensorPose(base), scan_, &rng_, mapRange(spec_.map));
   map_.move(base.translation().head<2>());
   map_.integrate(scan_.points);
@@ -182,30 +195,47 @@ void Loop::sense() {
     }
   map_.integrate(patch_);
   // the planner's view: ring gaps closed, and the blind zone interpolated from the footprint out
-  engine::fillGaps(map_, kMaxFillGapCells, planner_map_);
-  engine::fillBlindZone(planner_map_, base.translation().head<2>(), base.translation().z(), kBlindZoneRadius);
+  engine::fillGaps(map_, kMaxFillGapCells, out);
+  engine::fillBlindZone(out, base.translation().head<2>(), base.translation().z(), kBlindZoneRadius);
   // the operating area: the terrain's extent, as a mission's fence (engine/map_fill.h)
-  engine::fenceOutside(planner_map_, fence_, fence_z_);
+  engine::fenceOutside(out, fence_, fence_z_);
+  next_known_ = map_.knownCells();
+  next_explored_ = map_.exploredFraction();
 }
 
-void Loop::plan() {
+void Loop::tick(const planner::GridMap& view, const planner::Pose2& pose, const Eigen::Vector2d& goal) {
   const auto t0 = std::chrono::steady_clock::now();  // wall time for the tick_ms statistic only
-  plan_ = hap_.tick(planner_map_, pose2(), control_.goal, spec_.planner.budget, rng_);
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  tick_ms_.push_back(ms);
+  next_plan_ = hap_.tick(view, pose, goal, spec_.planner.budget, rng_);
+  next_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void Loop::adopt() {
+  plan_ = std::move(next_plan_);
+  control_.planner_stats = plan_.stats;
+  control_.known_cells = next_known_;
+  control_.explored_fraction = next_explored_;
+  tick_ms_.push_back(next_ms_);
   const planner::PlanStats& st = plan_.stats;
   peak_nodes_ = std::max(peak_nodes_, st.tree_nodes);
   peak_bytes_ = std::max(peak_bytes_, st.bytes);
   char row[256];
-  std::snprintf(row, sizeof row, "%.3f,%zu,%llu,%zu,%zu,%zu,%zu,%.4f\n", sim_.time(), st.tree_nodes,
+  std::snprintf(row, sizeof row, "%.3f,%zu,%llu,%zu,%zu,%zu,%zu,%.4f\n", next_t_, st.tree_nodes,
                 static_cast<unsigned long long>(st.tree_nodes_created), st.graph_vertices, st.graph_edges,
-                st.hazards, st.bytes, ms);
+                st.hazards, st.bytes, next_ms_);
   record_.planner_csv += row;
   for (const planner::PlanEvent& e : plan_.events) {
     if (e.type == planner::PlanEventType::root_changed) continue;  // every 0.5 m: too chatty
     if (e.type == planner::PlanEventType::subgoal_chosen) ++subgoals_;
     event(eventName(e.type), {{"kind", kindName(e.kind)}, {"x", e.xy.x()}, {"y", e.xy.y()}, {"value", e.value}});
   }
+}
+
+void Loop::joinWorker() {
+  if (!worker_.joinable()) return;
+  worker_.join();
+  if (worker_error_) std::rethrow_exception(std::exchange(worker_error_, nullptr));
+  std::swap(planner_map_, back_map_);
+  adopt();
 }
 
 void Loop::logSample() {
@@ -262,10 +292,34 @@ RunRecord Loop::run() {
 
   if (sc_.on_start >= 0) callback(sc_.on_start, 0);
   Eigen::Vector2d last_xy = sim_.monitor().last().position.head<2>();
+  // Sensing and planning for the tick at step k run on a worker thread while physics advances to
+  // the next tick, whose plan they become (a fixed one-period latency, so runs stay bit-identical
+  // whatever the thread timing). With a LiDAR rate other than the planner's, both run in line.
+  const bool pipelined = sense_every == plan_every;
   for (long step = 0; outcome_.empty(); ++step) {
     const double t = sim_.time();
-    if (step % sense_every == 0) sense();
-    if (step % plan_every == 0) plan();
+    if (pipelined && step % plan_every == 0) {
+      joinWorker();
+      const Eigen::Isometry3d base = sim_.vehicle().basePose();
+      const planner::Pose2 pose = pose2();
+      const Eigen::Vector2d goal = control_.goal;
+      next_t_ = t;
+      worker_ = std::thread([this, base, pose, goal] {
+        try {
+          sense(base, back_map_);
+          tick(back_map_, pose, goal);
+        } catch (...) {
+          worker_error_ = std::current_exception();
+        }
+      });
+    } else if (!pipelined) {
+      if (step % sense_every == 0) sense(sim_.vehicle().basePose(), planner_map_);
+      if (step % plan_every == 0) {
+        next_t_ = t;
+        tick(planner_map_, pose2(), control_.goal);
+        adopt();
+      }
+    }
     if (t + 1e-9 >= next_follow) {
       // the follower's acceleration limit works from the speed being commanded, not the measured
       // one: on a slope the vehicle lags its command, and limiting against the measured speed
@@ -280,7 +334,9 @@ RunRecord Loop::run() {
       lua_pushnumber(sc_.lua->L(), t);
       callback(sc_.on_tick, 1);
     }
-    if (frame_every && step % frame_every == 0 && obs_.frame) obs_.frame(view(), false);
+    // observers look at the map and planner only between ticks, when no worker is running
+    const bool quiet_now = !pipelined || !worker_.joinable();
+    if (quiet_now && frame_every && step % frame_every == 0 && obs_.frame) obs_.frame(view(), false);
     if (progress_every && step % progress_every == 0 && obs_.progress) obs_.progress(view());
 
     sim_.step();
@@ -307,6 +363,7 @@ RunRecord Loop::run() {
       outcome_reason_ = "limits.sim_time_s reached";
     }
   }
+  joinWorker();
   logSample();
   event("outcome", {{"outcome", outcome_}, {"reason", outcome_reason_}});
   if (obs_.frame) obs_.frame(view(), true);

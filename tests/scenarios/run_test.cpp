@@ -148,3 +148,19 @@ return {
 }
 
 }  // namespace
+
+namespace {
+
+// every shipped scenario script loads against the schema and starts a run (1 s of sim time)
+TEST(ShippedScenarios, EachLoadsAndRuns) {
+  for (const char* name : {"demo.lua", "hills.lua", "forest.lua"}) {
+    const std::string file = hapsim::test::sourceDir() + "/scenarios/" + name;
+    const fs::path out = fs::path(testing::TempDir()) / (std::string("shipped_") + name);
+    const auto r = runHapsim("run '" + file + "' --out '" + out.string() +
+                             "' --no-render --quiet --set limits.sim_time_s=1");
+    EXPECT_EQ(r.exit_code, 1) << name << ": " << r.err;  // a 1 s run ends in timeout
+    EXPECT_EQ(result(out)["outcome"], "timeout") << name;
+  }
+}
+
+}  // namespace
