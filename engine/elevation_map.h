@@ -82,7 +82,9 @@ class ElevationMap final : public planner::MapView {
   int exploredCols() const { return explored_cols_; }
   int exploredRows() const { return explored_rows_; }
   /// World xy (m) of the lower-left corner of the explored mask's cell (0, 0).
-  Eigen::Vector2d exploredOrigin() const { return explored_cell0_.cast<double>() * def_.resolution; }
+  Eigen::Vector2d exploredOrigin() const {
+    return explored_cell0_.cast<double>() * def_.resolution;
+  }
   /// Share of the explored mask's cells that are explored (0..1).
   double exploredFraction() const;
 

@@ -8,7 +8,7 @@
 namespace hapsim {
 
 class Fnv1a {
-public:
+ public:
   void bytes(const void* data, size_t n) {
     const auto* p = static_cast<const unsigned char*>(data);
     for (size_t i = 0; i < n; ++i) {
@@ -16,7 +16,10 @@ public:
       h_ *= 0x100000001b3ull;
     }
   }
-  template <class T> void value(const T& v) { bytes(&v, sizeof(T)); }
+  template <class T>
+  void value(const T& v) {
+    bytes(&v, sizeof(T));
+  }
   uint64_t digest() const { return h_; }
   /// 16 lowercase hex digits.
   std::string hex() const {
@@ -26,7 +29,7 @@ public:
     return s;
   }
 
-private:
+ private:
   uint64_t h_ = 0xcbf29ce484222325ull;
 };
 

@@ -37,11 +37,16 @@ bool heldFor(bool cond, double t, double hold, double& since) {
 
 const char* toString(Outcome o) {
   switch (o) {
-    case Outcome::kNone: return "none";
-    case Outcome::kTipped: return "tipped";
-    case Outcome::kStuck: return "stuck";
-    case Outcome::kFellOff: return "fell_off";
-    case Outcome::kPhysicsError: return "physics_error";
+    case Outcome::kNone:
+      return "none";
+    case Outcome::kTipped:
+      return "tipped";
+    case Outcome::kStuck:
+      return "stuck";
+    case Outcome::kFellOff:
+      return "fell_off";
+    case Outcome::kPhysicsError:
+      return "physics_error";
   }
   return "none";
 }
@@ -133,8 +138,10 @@ void Monitor::decide(const Vehicle& vehicle) {
   const bool lifted = any_contact && ((side_lift && roll > def_.lift_min_tilt_deg) ||
                                       (end_lift && pitch > def_.lift_min_tilt_deg));
   if (heldFor(lifted, s.t, def_.lift_hold_s, lift_since_)) {
-    setOutcome(Outcome::kTipped, side_lift ? fmt("side wheels lifted at roll", roll, def_.lift_min_tilt_deg, def_.lift_hold_s)
-                                           : fmt("end wheels lifted at pitch", pitch, def_.lift_min_tilt_deg, def_.lift_hold_s));
+    setOutcome(Outcome::kTipped, side_lift ? fmt("side wheels lifted at roll", roll,
+                                                 def_.lift_min_tilt_deg, def_.lift_hold_s)
+                                           : fmt("end wheels lifted at pitch", pitch,
+                                                 def_.lift_min_tilt_deg, def_.lift_hold_s));
     return;
   }
   // rule 3: chassis on its side or roof
@@ -157,11 +164,13 @@ void Monitor::decide(const Vehicle& vehicle) {
     double cmd = 0;
     for (const auto& h : history_) cmd += h.cmd;
     cmd /= static_cast<double>(history_.size());
-    const double moved = std::hypot(s.position.x() - history_.front().x, s.position.y() - history_.front().y);
+    const double moved =
+        std::hypot(s.position.x() - history_.front().x, s.position.y() - history_.front().y);
     if (cmd > def_.stuck_min_command && moved < def_.stuck_distance_m) {
       std::ostringstream r;
       r.precision(3);
-      r << "moved " << moved << " m in " << def_.stuck_window_s << " s while commanded " << cmd << " m/s";
+      r << "moved " << moved << " m in " << def_.stuck_window_s << " s while commanded " << cmd
+        << " m/s";
       setOutcome(Outcome::kStuck, r.str());
     }
   }

@@ -29,37 +29,37 @@ enum class Outcome { kNone, kTipped, kStuck, kFellOff, kPhysicsError };
 const char* toString(Outcome o);
 
 struct MonitorDef {
-  double roll_limit_deg = 60;        // rule 1
-  double pitch_limit_deg = 60;       // rule 1
-  double tilt_hold_s = 0.3;          // rule 1 hold time
-  double lift_min_tilt_deg = 30;     // rule 2: tilt needed before a two-wheel lift counts
-  double lift_hold_s = 0.5;          // rule 2 hold time
-  double chassis_hold_s = 0.2;       // rule 3 hold time
+  double roll_limit_deg = 60;            // rule 1
+  double pitch_limit_deg = 60;           // rule 1
+  double tilt_hold_s = 0.3;              // rule 1 hold time
+  double lift_min_tilt_deg = 30;         // rule 2: tilt needed before a two-wheel lift counts
+  double lift_hold_s = 0.5;              // rule 2 hold time
+  double chassis_hold_s = 0.2;           // rule 3 hold time
   double contact_load_fraction = 0.002;  // a wheel is in contact above this fraction of m g
-  double stuck_window_s = 10;        // stuck: look-back window
-  double stuck_distance_m = 0.15;    // stuck: moved less than this over the window
-  double stuck_min_command = 0.05;   // stuck: while commanding more than this speed (m/s)
-  double fall_margin_m = 2.0;        // fell off: below terrain min z by this much
-  double max_linear_speed = 30;      // physics error above this (m/s)
-  double max_angular_speed = 60;     // physics error above this (rad/s)
+  double stuck_window_s = 10;            // stuck: look-back window
+  double stuck_distance_m = 0.15;        // stuck: moved less than this over the window
+  double stuck_min_command = 0.05;       // stuck: while commanding more than this speed (m/s)
+  double fall_margin_m = 2.0;            // fell off: below terrain min z by this much
+  double max_linear_speed = 30;          // physics error above this (m/s)
+  double max_angular_speed = 60;         // physics error above this (rad/s)
 };
 
 /// What the monitor read after one step.
 struct VehicleSample {
-  double t = 0;                      // sim time (s)
-  Eigen::Vector3d position{0, 0, 0}; // base frame origin (m)
+  double t = 0;                         // sim time (s)
+  Eigen::Vector3d position{0, 0, 0};    // base frame origin (m)
   double roll = 0, pitch = 0, yaw = 0;  // ZYX Euler angles of the chassis (rad)
-  double v = 0;                      // forward speed (m/s)
-  double omega = 0;                  // yaw rate about world z (rad/s)
-  std::array<double, 4> wheel_load{};    // normal force per wheel (N)
+  double v = 0;                         // forward speed (m/s)
+  double omega = 0;                     // yaw rate about world z (rad/s)
+  std::array<double, 4> wheel_load{};   // normal force per wheel (N)
   std::array<bool, 4> wheel_contact{};
-  double ltr = 0;                    // (F_right - F_left) / (F_right + F_left); 0 when airborne
-  bool chassis_contact = false;      // chassis touches the ground or an obstacle
-  bool chassis_upset = false;        // ... on a side or the roof (rule 3)
+  double ltr = 0;                // (F_right - F_left) / (F_right + F_left); 0 when airborne
+  bool chassis_contact = false;  // chassis touches the ground or an obstacle
+  bool chassis_upset = false;    // ... on a side or the roof (rule 3)
 };
 
 class Monitor {
-public:
+ public:
   explicit Monitor(const MonitorDef& def = {}) : def_(def) {}
 
   /// Reads the state after a World::step(); returns it. Updates the outcome once.
@@ -79,7 +79,7 @@ public:
   /// Limits used for "fell off" (world z of the lowest ground, xy bounds); unset = no check.
   void setBounds(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) { bounds_ = {lo, hi}; }
 
-private:
+ private:
   void decide(const Vehicle& vehicle);
   void setOutcome(Outcome o, std::string reason);
 
@@ -90,7 +90,9 @@ private:
   double outcome_time_ = 0;
   double max_roll_ = 0, max_pitch_ = 0, max_ltr_ = 0;
   double tilt_since_ = -1, lift_since_ = -1, upset_since_ = -1;  // start of a held condition
-  struct Track { double t, x, y, cmd; };
+  struct Track {
+    double t, x, y, cmd;
+  };
   std::deque<Track> history_;  // for the stuck rule
   std::optional<std::pair<Eigen::Vector3d, Eigen::Vector3d>> bounds_;
 };

@@ -74,9 +74,9 @@ void addGrid(RTCDevice device, RTCScene scene, const HeightGrid& g, unsigned id)
       v[3 * i + 1] = static_cast<float>(g.origin.y() + iy * g.dy);
       v[3 * i + 2] = g.at(ix, iy);
     }
-  auto* q = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-      geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT4, 4 * sizeof(unsigned),
-      static_cast<size_t>(g.nx - 1) * (g.ny - 1)));
+  auto* q = static_cast<unsigned*>(
+      rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT4,
+                              4 * sizeof(unsigned), static_cast<size_t>(g.nx - 1) * (g.ny - 1)));
   const auto nx = static_cast<unsigned>(g.nx);
   size_t k = 0;
   for (int iy = 0; iy + 1 < g.ny; ++iy)

@@ -11,10 +11,10 @@ namespace {
 
 constexpr double kDegToRad = M_PI / 180.0;
 constexpr double kGravity = 9.81;
-constexpr double kPlateHalf = 20.0;      // the plate: 40 x 40 m
+constexpr double kPlateHalf = 20.0;  // the plate: 40 x 40 m
 constexpr double kPlateThickness = 0.5;
-constexpr double kChockGap = 0.002;      // chock rail clearance from the wheel (m)
-constexpr double kSettleS = 1.0;         // standing still before the tilt starts (s)
+constexpr double kChockGap = 0.002;  // chock rail clearance from the wheel (m)
+constexpr double kSettleS = 1.0;     // standing still before the tilt starts (s)
 
 struct Rig {
   World world;
@@ -54,7 +54,8 @@ TiltResult tilt(const VehicleDef& vdef, const TiltTableDef& def, int axis) {
     rig.rail({0, y, h / 2}, {vdef.wheelbase, h / 2, h / 2}, def.table_friction);
   } else {
     // rail behind the rear (downhill) wheels, touching the tread
-    const double x = -(vdef.wheelbase / 2 + std::sqrt(r * r - (r - h) * (r - h)) + kChockGap + h / 2);
+    const double x =
+        -(vdef.wheelbase / 2 + std::sqrt(r * r - (r - h) * (r - h)) + kChockGap + h / 2);
     rig.rail({x, 0, h / 2}, {h / 2, vdef.track, h / 2}, def.table_friction);
   }
   Vehicle v(rig.world, vdef, Eigen::Isometry3d::Identity());
@@ -74,8 +75,10 @@ TiltResult tilt(const VehicleDef& vdef, const TiltTableDef& def, int axis) {
     rig.step(v);
     const VehicleSample& s = monitor.update(rig.world, v);
     const bool lifted = s.wheel_load[up_a] + s.wheel_load[up_b] < def.lift_load_fraction * weight;
-    if (!lifted) lift_angle = -1;
-    else if (lift_angle < 0) lift_angle = angle;
+    if (!lifted)
+      lift_angle = -1;
+    else if (lift_angle < 0)
+      lift_angle = angle;
     const double off_plate = std::abs(axis == 0 ? s.roll : s.pitch) / kDegToRad;
     if (off_plate > def.tipped_roll_deg) {
       res.tipped = true;
@@ -89,8 +92,12 @@ TiltResult tilt(const VehicleDef& vdef, const TiltTableDef& def, int axis) {
 
 }  // namespace
 
-TiltResult tiltLateral(const VehicleDef& vehicle, const TiltTableDef& def) { return tilt(vehicle, def, 0); }
-TiltResult tiltPitch(const VehicleDef& vehicle, const TiltTableDef& def) { return tilt(vehicle, def, 1); }
+TiltResult tiltLateral(const VehicleDef& vehicle, const TiltTableDef& def) {
+  return tilt(vehicle, def, 0);
+}
+TiltResult tiltPitch(const VehicleDef& vehicle, const TiltTableDef& def) {
+  return tilt(vehicle, def, 1);
+}
 
 bool climbs(const VehicleDef& vdef, double mu, double grade_deg, const InclineDef& def) {
   Rig rig(def.ground_friction);
@@ -104,12 +111,14 @@ bool climbs(const VehicleDef& vdef, double mu, double grade_deg, const InclineDe
   double x_from = 0;
   v.setCommand({def.command_speed, 0});
   for (double t = 0; t < def.measure_to_s; t += dt) {
-    if (t < def.measure_from_s && t + dt >= def.measure_from_s) x_from = v.basePose().translation().x();
+    if (t < def.measure_from_s && t + dt >= def.measure_from_s)
+      x_from = v.basePose().translation().x();
     rig.step(v);
     monitor.update(rig.world, v);
     if (monitor.outcome() != Outcome::kNone) return false;  // flipped over
   }
-  const double speed = (v.basePose().translation().x() - x_from) / (def.measure_to_s - def.measure_from_s);
+  const double speed =
+      (v.basePose().translation().x() - x_from) / (def.measure_to_s - def.measure_from_s);
   return speed >= def.climb_fraction * def.command_speed;
 }
 

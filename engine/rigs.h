@@ -13,14 +13,14 @@
 namespace hapsim::engine {
 
 struct TiltTableDef {
-  double fast_rate_deg_s = 5.0;   // tilt rate up to start_slow_deg (deg/s)
-  double start_slow_deg = 25.0;   // from here on the tilt is quasi-static
-  double rate_deg_s = 0.5;        // quasi-static rate (deg/s), <= 1 per SAE J2180
-  double max_deg = 80.0;          // give up above this
-  double table_friction = 1.5;    // plate μ (the product with the tyre μ is the contact μ)
-  double chock_height = 0.03;     // rail against the downhill wheels (m); none for sphere wheels
+  double fast_rate_deg_s = 5.0;  // tilt rate up to start_slow_deg (deg/s)
+  double start_slow_deg = 25.0;  // from here on the tilt is quasi-static
+  double rate_deg_s = 0.5;       // quasi-static rate (deg/s), <= 1 per SAE J2180
+  double max_deg = 80.0;         // give up above this
+  double table_friction = 1.5;   // plate μ (the product with the tyre μ is the contact μ)
+  double chock_height = 0.03;    // rail against the downhill wheels (m); none for sphere wheels
   double lift_load_fraction = 0.002;  // lifted when the uphill wheels carry less than this x m g
-  double tipped_roll_deg = 5;     // tipped when the vehicle has rotated this far off the plate
+  double tipped_roll_deg = 5;         // tipped when the vehicle has rotated this far off the plate
 };
 
 struct TiltResult {
@@ -36,13 +36,13 @@ TiltResult tiltLateral(const VehicleDef& vehicle, const TiltTableDef& def = {});
 TiltResult tiltPitch(const VehicleDef& vehicle, const TiltTableDef& def = {});
 
 struct InclineDef {
-  double command_speed = 0.5;      // (m/s)
-  double command_accel = 0.5;      // ramp of the command (m/s^2)
-  double measure_from_s = 2.0;     // average the speed over [from, to]
+  double command_speed = 0.5;   // (m/s)
+  double command_accel = 0.5;   // ramp of the command (m/s^2)
+  double measure_from_s = 2.0;  // average the speed over [from, to]
   double measure_to_s = 6.0;
-  double climb_fraction = 0.5;     // climbs when it averages at least this x command_speed
-  double ground_friction = 1.0;    // plate μ; the tyre μ is the swept variable
-  double resolution_deg = 0.15;    // bisection stops at this bracket width
+  double climb_fraction = 0.5;   // climbs when it averages at least this x command_speed
+  double ground_friction = 1.0;  // plate μ; the tyre μ is the swept variable
+  double resolution_deg = 0.15;  // bisection stops at this bracket width
   double max_deg = 60.0;
 };
 

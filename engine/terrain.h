@@ -26,9 +26,9 @@ struct TriangleMesh {
 /// Triangulated as (ix,iy)-(ix+1,iy)-(ix+1,iy+1) and (ix,iy)-(ix+1,iy+1)-(ix,iy+1).
 struct HeightGrid {
   int nx = 0, ny = 0;
-  double dx = 0, dy = 0;      // sample spacing (m)
+  double dx = 0, dy = 0;         // sample spacing (m)
   Eigen::Vector2d origin{0, 0};  // world xy of sample (0, 0)
-  std::vector<float> z;       // z[iy * nx + ix], metres
+  std::vector<float> z;          // z[iy * nx + ix], metres
   float at(int ix, int iy) const { return z[static_cast<size_t>(iy) * nx + ix]; }
 };
 
@@ -41,12 +41,12 @@ struct Obstacle {
 
 /// The terrain of one world.
 struct Terrain {
-  std::string source;            // file it came from, or "generated:<kind>"
+  std::string source;  // file it came from, or "generated:<kind>"
   TriangleMesh ground;
   std::optional<HeightGrid> grid;  // set when ground is a regular grid
   std::vector<Obstacle> obstacles;
-  double friction = 1.0;         // ground μ (combined with the wheel's μ by product, as Bullet does)
-  int dropped_degenerate = 0;    // degenerate triangles the loader dropped (ground and obstacles)
+  double friction = 1.0;  // ground μ (combined with the wheel's μ by product, as Bullet does)
+  int dropped_degenerate = 0;  // degenerate triangles the loader dropped (ground and obstacles)
   std::vector<std::string> warnings;  // one line each: what the loader dropped, ignored or fixed
 };
 

@@ -20,7 +20,9 @@ constexpr double kCcdFraction = 0.5;
 // collision margin of the wheel shapes (m)
 constexpr double kWheelMargin = 0.005;
 
-btVector3 bt(double x, double y, double z) { return btVector3(btScalar(x), btScalar(y), btScalar(z)); }
+btVector3 bt(double x, double y, double z) {
+  return btVector3(btScalar(x), btScalar(y), btScalar(z));
+}
 
 double approach(double current, double target, double max_delta) {
   return current + std::clamp(target - current, -max_delta, max_delta);
@@ -74,7 +76,8 @@ void validate(const VehicleDef& d, const std::string& where) {
 VehicleStatics computeStatics(const VehicleDef& d, double g) {
   VehicleStatics s;
   // a cylinder tips about its outer tread edge, a sphere about the point under its centre
-  s.lateral_lever = d.track / 2 + (d.wheel_shape == WheelShape::kCylinder ? d.wheel_width / 2 : 0.0);
+  s.lateral_lever =
+      d.track / 2 + (d.wheel_shape == WheelShape::kCylinder ? d.wheel_width / 2 : 0.0);
   s.tip_deg = std::atan(s.lateral_lever / d.com_height) * 180 / M_PI;
   s.rear_lever = d.wheelbase / 2 + d.com_x;
   s.pitch_over_deg = std::atan(s.rear_lever / d.com_height) * 180 / M_PI;
@@ -97,7 +100,8 @@ Vehicle::Vehicle(World& world, const VehicleDef& def, const Eigen::Isometry3d& b
   const double body_width = def_.track - def_.wheel_width - 2 * kBodyWheelGap;
   const double body_height = def_.height - def_.ground_clearance;
   const btVector3 half = bt(def_.length / 2, body_width / 2, body_height / 2);
-  const btVector3 box_offset = bt(-com_x_chassis, 0, def_.ground_clearance + body_height / 2 - chassis_com_height_);
+  const btVector3 box_offset =
+      bt(-com_x_chassis, 0, def_.ground_clearance + body_height / 2 - chassis_com_height_);
   auto* box = world_.own(std::make_unique<btBoxShape>(half));
   auto* compound = world_.own(std::make_unique<btCompoundShape>());
   compound->addChildShape(btTransform(btQuaternion::getIdentity(), box_offset), box);
@@ -110,7 +114,8 @@ Vehicle::Vehicle(World& world, const VehicleDef& def, const Eigen::Isometry3d& b
   const btTransform base = toBt(base_pose);
   const double lift = drop_m;
   btRigidBody::btRigidBodyConstructionInfo cci(btScalar(chassis_mass), nullptr, compound, inertia);
-  cci.m_startWorldTransform = base * btTransform(btQuaternion::getIdentity(), bt(com_x_chassis, 0, chassis_com_height_ + lift));
+  cci.m_startWorldTransform = base * btTransform(btQuaternion::getIdentity(),
+                                                 bt(com_x_chassis, 0, chassis_com_height_ + lift));
   cci.m_friction = 0.5;
   cci.m_rollingFriction = 0;
   chassis_ = world_.own(std::make_unique<btRigidBody>(cci));
@@ -131,8 +136,10 @@ Vehicle::Vehicle(World& world, const VehicleDef& def, const Eigen::Isometry3d& b
 
   for (int i = 0; i < kWheels; ++i) {
     const Eigen::Vector3d mount = wheelMount(i);
-    btRigidBody::btRigidBodyConstructionInfo wci(btScalar(def_.wheel_mass), nullptr, wheel_shape, wheel_inertia);
-    wci.m_startWorldTransform = base * btTransform(btQuaternion::getIdentity(), bt(mount.x(), mount.y(), mount.z() + lift));
+    btRigidBody::btRigidBodyConstructionInfo wci(btScalar(def_.wheel_mass), nullptr, wheel_shape,
+                                                 wheel_inertia);
+    wci.m_startWorldTransform =
+        base * btTransform(btQuaternion::getIdentity(), bt(mount.x(), mount.y(), mount.z() + lift));
     wci.m_friction = btScalar(def_.wheel_friction);
     wci.m_rollingFriction = 0;
     btRigidBody* w = world_.own(std::make_unique<btRigidBody>(wci));
@@ -146,8 +153,9 @@ Vehicle::Vehicle(World& world, const VehicleDef& def, const Eigen::Isometry3d& b
     const btVector3 pivot_in_chassis =
         bt(mount.x() - com_x_chassis, mount.y(), mount.z() - chassis_com_height_);
     if (def_.axle == Axle::kRigid) {
-      auto* hinge = world_.own(std::make_unique<btHingeConstraint>(
-          *chassis_, *w, pivot_in_chassis, btVector3(0, 0, 0), btVector3(0, 1, 0), btVector3(0, 1, 0)));
+      auto* hinge = world_.own(
+          std::make_unique<btHingeConstraint>(*chassis_, *w, pivot_in_chassis, btVector3(0, 0, 0),
+                                              btVector3(0, 1, 0), btVector3(0, 1, 0)));
       joints_[i] = hinge;
     } else {
       btVector3 anchor = w->getWorldTransform().getOrigin();
@@ -193,7 +201,8 @@ void Vehicle::preStep(double dt) {
   // skid steer: each side's wheels turn at the speed of that side's track
   const double left = (applied_.v - applied_.omega * def_.track / 2) / def_.wheel_radius;
   const double right = (applied_.v + applied_.omega * def_.track / 2) / def_.wheel_radius;
-  for (int i = 0; i < kWheels; ++i) setWheelSpeed(i, i % 2 == 0 ? left : right, def_.motor_torque_max);
+  for (int i = 0; i < kWheels; ++i)
+    setWheelSpeed(i, i % 2 == 0 ? left : right, def_.motor_torque_max);
 }
 
 void Vehicle::setWheelSpeed(int i, double omega, double torque_max) {
@@ -218,7 +227,8 @@ Eigen::Isometry3d Vehicle::basePose() const {
 }
 
 Eigen::Vector3d Vehicle::centerOfMass() const {
-  Eigen::Vector3d sum = (def_.mass - 4 * def_.wheel_mass) * toEigen(chassis_->getCenterOfMassPosition());
+  Eigen::Vector3d sum =
+      (def_.mass - 4 * def_.wheel_mass) * toEigen(chassis_->getCenterOfMassPosition());
   for (auto* w : wheels_) sum += def_.wheel_mass * toEigen(w->getCenterOfMassPosition());
   return sum / def_.mass;
 }
@@ -226,9 +236,7 @@ Eigen::Vector3d Vehicle::centerOfMass() const {
 Eigen::Vector3d Vehicle::linearVelocity() const { return toEigen(chassis_->getLinearVelocity()); }
 Eigen::Vector3d Vehicle::angularVelocity() const { return toEigen(chassis_->getAngularVelocity()); }
 
-double Vehicle::forwardSpeed() const {
-  return linearVelocity().dot(chassisPose().linear().col(0));
-}
+double Vehicle::forwardSpeed() const { return linearVelocity().dot(chassisPose().linear().col(0)); }
 
 int Vehicle::wheelIndex(const btCollisionObject* o) const {
   for (int i = 0; i < kWheels; ++i)

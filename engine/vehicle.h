@@ -18,7 +18,7 @@ struct DriveCommand {
 };
 
 class Vehicle {
-public:
+ public:
   static constexpr int kWheels = 4;
 
   /// Builds the vehicle in `world` with its base frame (origin on the ground under the wheel
@@ -61,7 +61,7 @@ public:
   /// Wheel centre in the base frame (m).
   Eigen::Vector3d wheelMount(int i) const;
 
-private:
+ private:
   void setWheelSpeed(int i, double omega_rad_s, double torque_max);
 
   World& world_;

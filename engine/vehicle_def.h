@@ -25,27 +25,27 @@ struct VehicleDef {
   std::string name = "scout2";
 
   // body
-  double mass = 68.0;              // total mass, wheels included (kg)
-  double wheel_mass = 2.0;         // each of 4 wheels (kg)
-  double length = 0.930;           // overall length (m)
-  double width = 0.699;            // overall width, wheels included (m)
-  double height = 0.349;           // overall height above flat ground (m)
-  double ground_clearance = 0.135; // chassis bottom above flat ground (m)
-  double com_height = 0.25;        // centre of mass of the whole vehicle above flat ground (m)
-  double com_x = 0.0;              // centre of mass ahead of the wheelbase centre (m)
+  double mass = 68.0;               // total mass, wheels included (kg)
+  double wheel_mass = 2.0;          // each of 4 wheels (kg)
+  double length = 0.930;            // overall length (m)
+  double width = 0.699;             // overall width, wheels included (m)
+  double height = 0.349;            // overall height above flat ground (m)
+  double ground_clearance = 0.135;  // chassis bottom above flat ground (m)
+  double com_height = 0.25;         // centre of mass of the whole vehicle above flat ground (m)
+  double com_x = 0.0;               // centre of mass ahead of the wheelbase centre (m)
 
   // wheels
-  double wheelbase = 0.498;        // front-rear axle distance (m)
-  double track = 0.582;            // left-right wheel centre distance (m)
-  double wheel_radius = 0.165;     // (m)
-  double wheel_width = 0.117;      // tread width (m)
+  double wheelbase = 0.498;     // front-rear axle distance (m)
+  double track = 0.582;         // left-right wheel centre distance (m)
+  double wheel_radius = 0.165;  // (m)
+  double wheel_width = 0.117;   // tread width (m)
   WheelShape wheel_shape = WheelShape::kCylinder;
   Axle axle = Axle::kRigid;
 
   // suspension (kSuspended only)
-  double suspension_travel = 0.04;      // +- travel from rest (m)
-  double suspension_stiffness = 6000;   // per wheel (N/m); Bullet caps k at m_red/(16 dt^2)
-  double suspension_damping = 300;      // per wheel (N s/m)
+  double suspension_travel = 0.04;     // +- travel from rest (m)
+  double suspension_stiffness = 6000;  // per wheel (N/m); Bullet caps k at m_red/(16 dt^2)
+  double suspension_damping = 300;     // per wheel (N s/m)
 
   // drive
   double wheel_friction = 1.0;     // μ of the tyre; Bullet's contact μ is tyre μ x ground μ
@@ -64,11 +64,11 @@ void validate(const VehicleDef& def, const std::string& where);
 
 /// Analytic stability numbers of a rigid vehicle on a plane (for rigs and reports).
 struct VehicleStatics {
-  double lateral_lever = 0;      // horizontal distance CoM -> lateral tip axis (m)
-  double tip_deg = 0;            // atan(lateral_lever / com_height)
-  double rear_lever = 0;         // CoM -> rear contact line (m), nose-up pitch-over
-  double pitch_over_deg = 0;     // atan(rear_lever / com_height)
-  double torque_climb_deg = 0;   // asin(4 torque / (r m g)), 90 when torque is never the limit
+  double lateral_lever = 0;     // horizontal distance CoM -> lateral tip axis (m)
+  double tip_deg = 0;           // atan(lateral_lever / com_height)
+  double rear_lever = 0;        // CoM -> rear contact line (m), nose-up pitch-over
+  double pitch_over_deg = 0;    // atan(rear_lever / com_height)
+  double torque_climb_deg = 0;  // asin(4 torque / (r m g)), 90 when torque is never the limit
 };
 
 /// Statics of `def` under gravity g (m/s^2).

@@ -37,7 +37,8 @@ Eigen::Isometry3d placeOnGround(const Terrain& terrain, const VehicleDef& v, con
       const double h = groundHeight(terrain, p.x(), p.y());
       if (std::isnan(h)) {
         throw InputError("start (" + std::to_string(s.x) + ", " + std::to_string(s.y) +
-                         "): the vehicle does not fit on the terrain there (expected a start inside the ground's extent)");
+                         "): the vehicle does not fit on the terrain there (expected a start "
+                         "inside the ground's extent)");
       }
       z = std::max(z, h);
     }
@@ -53,7 +54,8 @@ VehicleSim::VehicleSim(const Terrain& terrain, const VehicleDef& vehicle, const 
   const Eigen::Isometry3d base = placeOnGround(terrain, vehicle, start);
   vehicle_ = std::make_unique<Vehicle>(world_, vehicle, base, kSpawnDrop);
   const TerrainStats st = terrainStats(terrain);
-  monitor_.setBounds({st.min_xy.x(), st.min_xy.y(), st.z_min}, {st.max_xy.x(), st.max_xy.y(), st.z_max});
+  monitor_.setBounds({st.min_xy.x(), st.min_xy.y(), st.z_min},
+                     {st.max_xy.x(), st.max_xy.y(), st.z_max});
   monitor_.update(world_, *vehicle_);  // so monitor().last() is the start pose before any step
 }
 

@@ -19,7 +19,7 @@ struct StartPose {
 };
 
 class VehicleSim {
-public:
+ public:
   VehicleSim(const Terrain& terrain, const VehicleDef& vehicle, const StartPose& start,
              const WorldDef& world = {}, const TerrainCollisionOptions& collision = {},
              const MonitorDef& monitor = {});
@@ -39,7 +39,7 @@ public:
   /// FNV-1a of every body's pose and velocity (bit-exact, for determinism checks).
   uint64_t stateHash() const;
 
-private:
+ private:
   World world_;
   Monitor monitor_;
   std::unique_ptr<Vehicle> vehicle_;
@@ -47,6 +47,7 @@ private:
 
 /// Base pose for a vehicle standing at `start` on the ground: heading `yaw`, level, z at the
 /// highest ground point under its wheels. Throws InputError when (x, y) is off the terrain.
-Eigen::Isometry3d placeOnGround(const Terrain& terrain, const VehicleDef& vehicle, const StartPose& start);
+Eigen::Isometry3d placeOnGround(const Terrain& terrain, const VehicleDef& vehicle,
+                                const StartPose& start);
 
 }  // namespace hapsim::engine

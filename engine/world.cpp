@@ -38,8 +38,8 @@ void World::setTerrain(const Terrain& terrain, const TerrainCollisionOptions& op
   terrain_collision_->addTo(*dynamics_);
 }
 
-btRigidBody* World::addStaticBox(const Eigen::Vector3d& half_extents,
-                                 const Eigen::Isometry3d& pose, double friction) {
+btRigidBody* World::addStaticBox(const Eigen::Vector3d& half_extents, const Eigen::Isometry3d& pose,
+                                 double friction) {
   auto* shape = own(std::make_unique<btBoxShape>(toBt(half_extents)));
   btRigidBody::btRigidBodyConstructionInfo ci(0.0, nullptr, shape);
   ci.m_startWorldTransform = toBt(pose);
@@ -62,8 +62,9 @@ Eigen::Vector3d World::gravity() const { return toEigen(dynamics_->getGravity())
 
 btTransform toBt(const Eigen::Isometry3d& pose) {
   const Eigen::Quaterniond q(pose.rotation());
-  return btTransform(btQuaternion(btScalar(q.x()), btScalar(q.y()), btScalar(q.z()), btScalar(q.w())),
-                     toBt(Eigen::Vector3d(pose.translation())));
+  return btTransform(
+      btQuaternion(btScalar(q.x()), btScalar(q.y()), btScalar(q.z()), btScalar(q.w())),
+      toBt(Eigen::Vector3d(pose.translation())));
 }
 
 Eigen::Isometry3d toEigen(const btTransform& t) {

@@ -17,13 +17,13 @@ struct TerrainCollisionOptions;
 class TerrainCollision;
 
 struct WorldDef {
-  double dt = 1.0 / 240.0;                  // fixed physics step (s)
-  Eigen::Vector3d gravity{0.0, 0.0, -9.81}; // (m/s^2)
-  int solver_iterations = 10;               // sequential-impulse iterations per step
+  double dt = 1.0 / 240.0;                   // fixed physics step (s)
+  Eigen::Vector3d gravity{0.0, 0.0, -9.81};  // (m/s^2)
+  int solver_iterations = 10;                // sequential-impulse iterations per step
 };
 
 class World {
-public:
+ public:
   explicit World(const WorldDef& def = {});
   ~World();
   World(const World&) = delete;
@@ -56,13 +56,14 @@ public:
   const btDiscreteDynamicsWorld& bullet() const { return *dynamics_; }
 
   /// Keeps an object alive for the world's lifetime (bodies, shapes, constraints it references).
-  template <class T> T* own(std::unique_ptr<T> p) {
+  template <class T>
+  T* own(std::unique_ptr<T> p) {
     T* raw = p.get();
     owned_.push_back(std::shared_ptr<void>(std::move(p)));
     return raw;
   }
 
-private:
+ private:
   WorldDef def_;
   long steps_ = 0;
   std::unique_ptr<btDefaultCollisionConfiguration> config_;
@@ -70,7 +71,7 @@ private:
   std::unique_ptr<btBroadphaseInterface> broadphase_;
   std::unique_ptr<btSequentialImpulseConstraintSolver> solver_;
   std::unique_ptr<btDiscreteDynamicsWorld> dynamics_;
-  std::vector<std::shared_ptr<void>> owned_; // destroyed after the dynamics world
+  std::vector<std::shared_ptr<void>> owned_;  // destroyed after the dynamics world
   std::unique_ptr<TerrainCollision> terrain_collision_;
   const Terrain* terrain_ = nullptr;
 };

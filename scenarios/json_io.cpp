@@ -60,7 +60,8 @@ nlohmann::json toJson(const PlannerSpec& s) {
   const planner::HapParams& p = s.params;
   const planner::FollowerParams& f = s.follower;
   // JSON has no infinity: slope_sum_max = inf is written as the string "inf", as Lua accepts it
-  const nlohmann::json beta = std::isinf(p.slope_sum_max) ? nlohmann::json("inf") : nlohmann::json(p.slope_sum_max);
+  const nlohmann::json beta =
+      std::isinf(p.slope_sum_max) ? nlohmann::json("inf") : nlohmann::json(p.slope_sum_max);
   return {
       {"mode", planner::toString(p.mode)},
       {"window_size", p.window_size},
@@ -103,7 +104,9 @@ nlohmann::json toJson(const PlannerSpec& s) {
       {"shortcut_path", p.shortcut_path},
       {"smooth_passes", p.smooth_passes},
       {"budget",
-       {{"iterations", s.budget.iterations}, {"rewire_random", s.budget.rewire_random}, {"rewire_root", s.budget.rewire_root}}},
+       {{"iterations", s.budget.iterations},
+        {"rewire_random", s.budget.rewire_random},
+        {"rewire_root", s.budget.rewire_root}}},
       {"follower",
        {{"max_speed", f.max_speed},
         {"max_accel", f.max_accel},

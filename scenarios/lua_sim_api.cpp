@@ -9,7 +9,9 @@ namespace hapsim::scenarios {
 
 namespace {
 
-SimControl& control(lua_State* L) { return *static_cast<SimControl*>(lua_touserdata(L, lua_upvalueindex(1))); }
+SimControl& control(lua_State* L) {
+  return *static_cast<SimControl*>(lua_touserdata(L, lua_upvalueindex(1)));
+}
 
 void setNumber(lua_State* L, const char* key, double v) {
   lua_pushnumber(L, v);
@@ -73,7 +75,8 @@ int simSetGoal(lua_State* L) {
 }
 
 int simPush(lua_State* L) {
-  const btVector3 j(static_cast<btScalar>(luaL_checknumber(L, 1)), static_cast<btScalar>(luaL_checknumber(L, 2)),
+  const btVector3 j(static_cast<btScalar>(luaL_checknumber(L, 1)),
+                    static_cast<btScalar>(luaL_checknumber(L, 2)),
                     static_cast<btScalar>(luaL_optnumber(L, 3, 0.0)));
   // applied `dz` m above the chassis centre of mass (world z): a lateral push up high rolls it
   const btVector3 at(0, 0, static_cast<btScalar>(luaL_optnumber(L, 4, 0.0)));
@@ -85,10 +88,17 @@ int simLog(lua_State* L) {
   SimControl& c = control(L);
   const char* key = luaL_checkstring(L, 1);
   switch (lua_type(L, 2)) {
-    case LUA_TNUMBER: c.log[key] = lua_tonumber(L, 2); break;
-    case LUA_TBOOLEAN: c.log[key] = static_cast<bool>(lua_toboolean(L, 2)); break;
-    case LUA_TSTRING: c.log[key] = lua_tostring(L, 2); break;
-    default: return luaL_argerror(L, 2, "expected a number, string or boolean");
+    case LUA_TNUMBER:
+      c.log[key] = lua_tonumber(L, 2);
+      break;
+    case LUA_TBOOLEAN:
+      c.log[key] = static_cast<bool>(lua_toboolean(L, 2));
+      break;
+    case LUA_TSTRING:
+      c.log[key] = lua_tostring(L, 2);
+      break;
+    default:
+      return luaL_argerror(L, 2, "expected a number, string or boolean");
   }
   return 0;
 }
@@ -96,7 +106,8 @@ int simLog(lua_State* L) {
 int simStop(lua_State* L) {
   const std::string outcome = luaL_checkstring(L, 1);
   if (!isOutcomeName(outcome))
-    return luaL_argerror(L, 1, "expected reached, tipped, stuck, fell_off, timeout, unreachable or physics_error");
+    return luaL_argerror(
+        L, 1, "expected reached, tipped, stuck, fell_off, timeout, unreachable or physics_error");
   control(L).stop_outcome = outcome;
   return 0;
 }
@@ -104,17 +115,18 @@ int simStop(lua_State* L) {
 }  // namespace
 
 bool isOutcomeName(const std::string& n) {
-  for (const char* o : {"reached", "tipped", "stuck", "fell_off", "timeout", "unreachable", "physics_error"})
+  for (const char* o :
+       {"reached", "tipped", "stuck", "fell_off", "timeout", "unreachable", "physics_error"})
     if (n == o) return true;
   return false;
 }
 
 void pushSimTable(lua_State* L, SimControl* c) {
   static const luaL_Reg kFunctions[] = {
-      {"time", simTime},         {"pose", simPose},       {"speed", simSpeed},
-      {"goal", simGoal},         {"map_stats", simMapStats}, {"planner_stats", simPlannerStats},
-      {"set_goal", simSetGoal},  {"push", simPush},       {"log", simLog},
-      {"stop", simStop},         {nullptr, nullptr},
+      {"time", simTime},        {"pose", simPose},          {"speed", simSpeed},
+      {"goal", simGoal},        {"map_stats", simMapStats}, {"planner_stats", simPlannerStats},
+      {"set_goal", simSetGoal}, {"push", simPush},          {"log", simLog},
+      {"stop", simStop},        {nullptr, nullptr},
   };
   luaL_newlibtable(L, kFunctions);
   lua_pushlightuserdata(L, c);

@@ -46,7 +46,8 @@ std::string firstLine(const std::string& s) { return s.substr(0, s.find('\n')); 
 
 }  // namespace
 
-LuaState::LuaState(uint64_t seed, long instruction_budget) : instruction_budget_(instruction_budget) {
+LuaState::LuaState(uint64_t seed, long instruction_budget)
+    : instruction_budget_(instruction_budget) {
   L_ = lua_newstate(alloc, new Budget{instruction_budget});
   if (!L_) throw std::runtime_error("lua: out of memory");
   luaL_requiref(L_, "_G", luaopen_base, 1);
@@ -86,7 +87,9 @@ void LuaState::runFile(const std::string& path) {
   run(text.str(), path);
 }
 
-void LuaState::runString(const std::string& code, const std::string& chunk_name) { run(code, chunk_name); }
+void LuaState::runString(const std::string& code, const std::string& chunk_name) {
+  run(code, chunk_name);
+}
 
 void LuaState::run(const std::string& code, const std::string& chunk_name) {
   chunk_name_ = chunk_name;

@@ -14,7 +14,7 @@ struct lua_State;
 namespace hapsim::scenarios {
 
 class LuaState {
-public:
+ public:
   /// `seed` seeds math.random; `instruction_budget` bounds any one call (Lua VM instructions).
   explicit LuaState(uint64_t seed = 0, long instruction_budget = 200'000'000);
   ~LuaState();
@@ -40,7 +40,7 @@ public:
   /// The text of the last script run (for finding the line of a key).
   const std::string& sourceText() const { return source_; }
 
-private:
+ private:
   void run(const std::string& code, const std::string& chunk_name);
 
   lua_State* L_ = nullptr;

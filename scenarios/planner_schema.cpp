@@ -36,7 +36,8 @@ void readFollower(TableReader& t, planner::FollowerParams& f) {
   t.number("max_lat_accel", f.max_lat_accel, 0, 20, "m/s^2");
   double deg = 0;
   t.number("slope_full_slow", f.slope_full_slow, 0, 100);
-  if (t.number("slope_full_slow_deg", deg, 0, 89, "deg")) f.slope_full_slow = planner::slopeFromDeg(deg);
+  if (t.number("slope_full_slow_deg", deg, 0, 89, "deg"))
+    f.slope_full_slow = planner::slopeFromDeg(deg);
   t.number("slope_speed_min_ratio", f.slope_speed_min_ratio, 0, 1);
   t.number("rotate_in_place_angle", f.rotate_in_place_angle, 0, M_PI, "rad");
   t.number("stop_distance", f.stop_distance, 0, 10, "m");
@@ -44,7 +45,8 @@ void readFollower(TableReader& t, planner::FollowerParams& f) {
 }
 
 template <class E>
-void readEnum(TableReader& t, const char* key, E& out, std::initializer_list<std::pair<const char*, E>> options) {
+void readEnum(TableReader& t, const char* key, E& out,
+              std::initializer_list<std::pair<const char*, E>> options) {
   std::string s;
   if (!t.string(key, s)) return;
   std::string list;
@@ -100,7 +102,8 @@ PlannerSpec readPlanner(TableReader& t, const PlannerSpec& base) {
   t.boolean("unknown_is_infeasible", p.unknown_is_infeasible);
   if (t.integer("saturation_sectors", v, 1, 8)) p.saturation_sectors = static_cast<int>(v);
   readEnum(t, "sector_rule", p.sector_rule,
-           {{"paper_round", planner::SectorRule::paper_round}, {"code_ceil", planner::SectorRule::code_ceil}});
+           {{"paper_round", planner::SectorRule::paper_round},
+            {"code_ceil", planner::SectorRule::code_ceil}});
   t.boolean("saturate_leaves_only", p.saturate_leaves_only);
   readEnum(t, "hazard_mode", p.hazard_mode,
            {{"hard", planner::HazardMode::hard}, {"soft", planner::HazardMode::soft}});
@@ -117,12 +120,14 @@ PlannerSpec readPlanner(TableReader& t, const PlannerSpec& base) {
   t.number("cost_w_length", p.cost_w_length, 0, 1e6);
   t.number("cost_w_gradient", p.cost_w_gradient, 0, 1e6);
   t.number("cost_lambda", p.cost_lambda, 0, 100);
-  readEnum(t, "decide_on", p.decide_on,
-           {{"root_change", planner::DecideOn::root_change}, {"arrival", planner::DecideOn::arrival}});
+  readEnum(
+      t, "decide_on", p.decide_on,
+      {{"root_change", planner::DecideOn::root_change}, {"arrival", planner::DecideOn::arrival}});
   t.number("root_change_distance", p.root_change_distance, 0, 10, "m");
   t.number("subgoal_tolerance", p.subgoal_tolerance, 0, 10, "m");
   t.number("subgoal_switch_margin", p.subgoal_switch_margin, 0, 100, "m");
-  if (t.integer("no_frontier_patience", v, 1, 1'000'000'000)) p.no_frontier_patience = static_cast<int>(v);
+  if (t.integer("no_frontier_patience", v, 1, 1'000'000'000))
+    p.no_frontier_patience = static_cast<int>(v);
   t.number("graph_vertex_spacing", p.graph_vertex_spacing, 0, 10, "m");
   t.number("graph_edge_radius", p.graph_edge_radius, 0, 20, "m");
   t.boolean("shortcut_path", p.shortcut_path);

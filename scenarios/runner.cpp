@@ -44,23 +44,34 @@ constexpr int kRayThreads = 1;
 
 const char* kindName(planner::SubgoalKind k) {
   switch (k) {
-    case planner::SubgoalKind::none: return "none";
-    case planner::SubgoalKind::local: return "local";
-    case planner::SubgoalKind::global: return "global";
-    case planner::SubgoalKind::goal: return "goal";
+    case planner::SubgoalKind::none:
+      return "none";
+    case planner::SubgoalKind::local:
+      return "local";
+    case planner::SubgoalKind::global:
+      return "global";
+    case planner::SubgoalKind::goal:
+      return "goal";
   }
   return "none";
 }
 
 const char* eventName(planner::PlanEventType e) {
   switch (e) {
-    case planner::PlanEventType::subgoal_chosen: return "subgoal_chosen";
-    case planner::PlanEventType::mode_switch: return "mode_switch";
-    case planner::PlanEventType::hazard_marked: return "hazard_marked";
-    case planner::PlanEventType::subgoal_reached: return "subgoal_reached";
-    case planner::PlanEventType::root_changed: return "root_changed";
-    case planner::PlanEventType::tree_reset: return "tree_reset";
-    case planner::PlanEventType::unreachable: return "unreachable";
+    case planner::PlanEventType::subgoal_chosen:
+      return "subgoal_chosen";
+    case planner::PlanEventType::mode_switch:
+      return "mode_switch";
+    case planner::PlanEventType::hazard_marked:
+      return "hazard_marked";
+    case planner::PlanEventType::subgoal_reached:
+      return "subgoal_reached";
+    case planner::PlanEventType::root_changed:
+      return "root_changed";
+    case planner::PlanEventType::tree_reset:
+      return "tree_reset";
+    case planner::PlanEventType::unreachable:
+      return "unreachable";
   }
   return "unknown";
 }
@@ -81,46 +92,56 @@ double mapRange(const engine::ElevationMapDef& m) { return 0.5 * std::hypot(m.wi
 nlohmann::json paramsJson(const ScenarioSpec& s) {
   nlohmann::json goals = nlohmann::json::array();
   for (const auto& g : s.goals) goals.push_back({{"x", g.x()}, {"y", g.y()}});
-  return {{"terrain", s.terrain.generate ? "generated:" + s.terrain.generate->kind : s.terrain.file},
-          {"terrain_friction", s.terrain.friction},
-          {"obstacles_added", s.terrain.obstacles.size()},
-          {"start", {{"x", s.start.x}, {"y", s.start.y}, {"yaw", s.start.yaw}}},
-          {"goals", goals},
-          {"goal_tolerance", s.goal_tolerance},
-          {"vehicle", toJson(s.vehicle)},
-          {"lidar", toJson(s.lidar)},
-          {"map", toJson(s.map)},
-          {"planner", toJson(s.planner)},
-          {"limits", {{"sim_time_s", s.limits.sim_time_s},
-                      {"roll_limit_deg", s.limits.monitor.roll_limit_deg},
-                      {"pitch_limit_deg", s.limits.monitor.pitch_limit_deg},
-                      {"stuck_window_s", s.limits.monitor.stuck_window_s},
-                      {"stuck_distance_m", s.limits.monitor.stuck_distance_m}}},
-          {"tick_every_s", s.tick_every_s}};
+  return {
+      {"terrain", s.terrain.generate ? "generated:" + s.terrain.generate->kind : s.terrain.file},
+      {"terrain_friction", s.terrain.friction},
+      {"obstacles_added", s.terrain.obstacles.size()},
+      {"start", {{"x", s.start.x}, {"y", s.start.y}, {"yaw", s.start.yaw}}},
+      {"goals", goals},
+      {"goal_tolerance", s.goal_tolerance},
+      {"vehicle", toJson(s.vehicle)},
+      {"lidar", toJson(s.lidar)},
+      {"map", toJson(s.map)},
+      {"planner", toJson(s.planner)},
+      {"limits",
+       {{"sim_time_s", s.limits.sim_time_s},
+        {"roll_limit_deg", s.limits.monitor.roll_limit_deg},
+        {"pitch_limit_deg", s.limits.monitor.pitch_limit_deg},
+        {"stuck_window_s", s.limits.monitor.stuck_window_s},
+        {"stuck_distance_m", s.limits.monitor.stuck_distance_m}}},
+      {"tick_every_s", s.tick_every_s}};
 }
 
 // one run's mutable state
 class Loop {
-public:
+ public:
   Loop(Scenario& sc, const RunObserver& obs, const LoopRates& rates)
-      : sc_(sc), spec_(sc.spec), obs_(obs), rates_(rates),
-        sim_(sc.terrain, spec_.vehicle, spec_.start, engine::WorldDef{}, engine::TerrainCollisionOptions{},
-             spec_.limits.monitor),
-        caster_(sc.terrain, kRayThreads), lidar_(spec_.lidar),
+      : sc_(sc),
+        spec_(sc.spec),
+        obs_(obs),
+        rates_(rates),
+        sim_(sc.terrain, spec_.vehicle, spec_.start, engine::WorldDef{},
+             engine::TerrainCollisionOptions{}, spec_.limits.monitor),
+        caster_(sc.terrain, kRayThreads),
+        lidar_(spec_.lidar),
         map_(spec_.map, {spec_.start.x, spec_.start.y}, exploredBox(sc.terrain)),
-        hap_(spec_.planner.params), follower_(spec_.planner.follower), rng_(spec_.seed) {
+        hap_(spec_.planner.params),
+        follower_(spec_.planner.follower),
+        rng_(spec_.seed) {
     control_.sim = &sim_;
     control_.goal = spec_.goals.front();
     const engine::TerrainStats st = engine::terrainStats(sc.terrain);
     fence_ = Eigen::AlignedBox2d(st.min_xy + Eigen::Vector2d::Constant(kFenceInset),
                                  st.max_xy - Eigen::Vector2d::Constant(kFenceInset));
     fence_z_ = static_cast<float>(st.z_max + kFenceWallHeight);
-    record_.planner_csv = "t,tree_nodes,tree_nodes_created,graph_vertices,graph_edges,hazards,planner_bytes,tick_ms\n";
+    record_.planner_csv =
+        "t,tree_nodes,tree_nodes_created,graph_vertices,graph_edges,hazards,planner_bytes,tick_"
+        "ms\n";
   }
 
   RunRecord run();
 
-private:
+ private:
   static Eigen::AlignedBox2d exploredBox(const engine::Terrain& t) {
     const engine::TerrainStats st = engine::terrainStats(t);
     return Eigen::AlignedBox2d(st.min_xy, st.max_xy);
@@ -141,7 +162,8 @@ private:
   void event(const std::string& type, const nlohmann::json& fields);
   void callback(int ref, int extra_args);
   RunView view() const {
-    return {spec_, sc_.terrain, sim_, map_, hap_, plan_, record_.trajectory, control_.goal, outcome_};
+    return {spec_, sc_.terrain,        sim_,          map_,    hap_,
+            plan_, record_.trajectory, control_.goal, outcome_};
   }
 
   Scenario& sc_;
@@ -156,12 +178,12 @@ private:
   engine::ElevationMap map_;
   planner::GridMap planner_map_{1, 1, 1.0, {0, 0}};  // map_ with gaps filled: what the planner sees
   planner::GridMap back_map_{1, 1, 1.0, {0, 0}};     // the next view, built while physics runs
-  planner::Plan next_plan_;                           // the next plan, likewise
-  double next_ms_ = 0, next_t_ = 0;                   // its tick's wall time (ms) and sim time (s)
-  std::thread worker_;                                // sensing + planning for one tick
+  planner::Plan next_plan_;                          // the next plan, likewise
+  double next_ms_ = 0, next_t_ = 0;                  // its tick's wall time (ms) and sim time (s)
+  std::thread worker_;                               // sensing + planning for one tick
   std::exception_ptr worker_error_;
-  Eigen::AlignedBox2d fence_;                         // the operating area (m, world)
-  float fence_z_ = 0;                                 // height of the wall outside it (m)
+  Eigen::AlignedBox2d fence_;  // the operating area (m, world)
+  float fence_z_ = 0;          // height of the wall outside it (m)
   planner::Hap hap_;
   planner::Follower follower_;
   planner::Rng rng_;
@@ -186,7 +208,8 @@ void Loop::sense(const Eigen::Isometry3d& base, planner::GridMap& out) {
   // proprioception: the robot stands on the ground under its footprint, which the LiDAR cannot
   // see (its blind zone reaches ~1.7 m out: 0.45 m mount, -15 deg lowest beam)
   patch_.clear();
-  const double res = spec_.map.resolution, hl = 0.5 * spec_.vehicle.length, hw = 0.5 * spec_.vehicle.width;
+  const double res = spec_.map.resolution, hl = 0.5 * spec_.vehicle.length,
+               hw = 0.5 * spec_.vehicle.width;
   for (double x = -hl; x <= hl + 1e-9; x += res)
     for (double y = -hw; y <= hw + 1e-9; y += res) {
       const Eigen::Vector3d p = base * Eigen::Vector3d(x, y, 0);
@@ -196,17 +219,20 @@ void Loop::sense(const Eigen::Isometry3d& base, planner::GridMap& out) {
   map_.integrate(patch_);
   // the planner's view: ring gaps closed, and the blind zone interpolated from the footprint out
   engine::fillGaps(map_, kMaxFillGapCells, out);
-  engine::fillBlindZone(out, base.translation().head<2>(), base.translation().z(), kBlindZoneRadius);
+  engine::fillBlindZone(out, base.translation().head<2>(), base.translation().z(),
+                        kBlindZoneRadius);
   // the operating area: the terrain's extent, as a mission's fence (engine/map_fill.h)
   engine::fenceOutside(out, fence_, fence_z_);
   next_known_ = map_.knownCells();
   next_explored_ = map_.exploredFraction();
 }
 
-void Loop::tick(const planner::GridMap& view, const planner::Pose2& pose, const Eigen::Vector2d& goal) {
+void Loop::tick(const planner::GridMap& view, const planner::Pose2& pose,
+                const Eigen::Vector2d& goal) {
   const auto t0 = std::chrono::steady_clock::now();  // wall time for the tick_ms statistic only
   next_plan_ = hap_.tick(view, pose, goal, spec_.planner.budget, rng_);
-  next_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  next_ms_ =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 void Loop::adopt() {
@@ -220,13 +246,14 @@ void Loop::adopt() {
   peak_bytes_ = std::max(peak_bytes_, st.bytes);
   char row[256];
   std::snprintf(row, sizeof row, "%.3f,%zu,%llu,%zu,%zu,%zu,%zu,%.4f\n", next_t_, st.tree_nodes,
-                static_cast<unsigned long long>(st.tree_nodes_created), st.graph_vertices, st.graph_edges,
-                st.hazards, st.bytes, next_ms_);
+                static_cast<unsigned long long>(st.tree_nodes_created), st.graph_vertices,
+                st.graph_edges, st.hazards, st.bytes, next_ms_);
   record_.planner_csv += row;
   for (const planner::PlanEvent& e : plan_.events) {
     if (e.type == planner::PlanEventType::root_changed) continue;  // every 0.5 m: too chatty
     if (e.type == planner::PlanEventType::subgoal_chosen) ++subgoals_;
-    event(eventName(e.type), {{"kind", kindName(e.kind)}, {"x", e.xy.x()}, {"y", e.xy.y()}, {"value", e.value}});
+    event(eventName(e.type),
+          {{"kind", kindName(e.kind)}, {"x", e.xy.x()}, {"y", e.xy.y()}, {"value", e.value}});
   }
 }
 
@@ -240,8 +267,16 @@ void Loop::joinWorker() {
 
 void Loop::logSample() {
   const engine::VehicleSample& s = sim_.monitor().last();
-  const TrajectorySample row{s.t, s.position.x(), s.position.y(), s.position.z(), s.roll * kRadToDeg,
-                             s.pitch * kRadToDeg, s.yaw * kRadToDeg, s.v, s.omega, s.ltr};
+  const TrajectorySample row{s.t,
+                             s.position.x(),
+                             s.position.y(),
+                             s.position.z(),
+                             s.roll * kRadToDeg,
+                             s.pitch * kRadToDeg,
+                             s.yaw * kRadToDeg,
+                             s.v,
+                             s.omega,
+                             s.ltr};
   record_.trajectory.push_back(row);
   traj_hash_.value(row);
 }
@@ -254,10 +289,14 @@ void Loop::event(const std::string& type, const nlohmann::json& fields) {
   lua_State* L = sc_.lua->L();
   lua_newtable(L);
   for (const auto& [k, v] : e.items()) {
-    if (v.is_number()) lua_pushnumber(L, v.get<double>());
-    else if (v.is_string()) lua_pushstring(L, v.get<std::string>().c_str());
-    else if (v.is_boolean()) lua_pushboolean(L, v.get<bool>());
-    else continue;
+    if (v.is_number())
+      lua_pushnumber(L, v.get<double>());
+    else if (v.is_string())
+      lua_pushstring(L, v.get<std::string>().c_str());
+    else if (v.is_boolean())
+      lua_pushboolean(L, v.get<bool>());
+    else
+      continue;
     lua_setfield(L, -2, k.c_str());
   }
   callback(sc_.on_event, 1);
@@ -324,8 +363,8 @@ RunRecord Loop::run() {
       // the follower's acceleration limit works from the speed being commanded, not the measured
       // one: on a slope the vehicle lags its command, and limiting against the measured speed
       // would keep the command from ever growing
-      const planner::Command c =
-          follower_.command(plan_.path, pose2(), sim_.vehicle().applied().v, rates_.follower_period, &planner_map_);
+      const planner::Command c = follower_.command(plan_.path, pose2(), sim_.vehicle().applied().v,
+                                                   rates_.follower_period, &planner_map_);
       sim_.vehicle().setCommand({c.v, c.omega});
       next_follow += rates_.follower_period;
     }
@@ -336,7 +375,8 @@ RunRecord Loop::run() {
     }
     // observers look at the map and planner only between ticks, when no worker is running
     const bool quiet_now = !pipelined || !worker_.joinable();
-    if (quiet_now && frame_every && step % frame_every == 0 && obs_.frame) obs_.frame(view(), false);
+    if (quiet_now && frame_every && step % frame_every == 0 && obs_.frame)
+      obs_.frame(view(), false);
     if (progress_every && step % progress_every == 0 && obs_.progress) obs_.progress(view());
 
     sim_.step();
@@ -352,9 +392,12 @@ RunRecord Loop::run() {
       outcome_ = control_.stop_outcome;
       outcome_reason_ = "sim.stop() from the script";
     } else if ((s.position.head<2>() - control_.goal).norm() < spec_.goal_tolerance) {
-      event("goal_reached", {{"x", control_.goal.x()}, {"y", control_.goal.y()}, {"index", goal_index_ + 1}});
-      if (++goal_index_ < spec_.goals.size()) control_.goal = spec_.goals[goal_index_];
-      else outcome_ = "reached", outcome_reason_ = "within goal_tolerance of the last goal";
+      event("goal_reached",
+            {{"x", control_.goal.x()}, {"y", control_.goal.y()}, {"index", goal_index_ + 1}});
+      if (++goal_index_ < spec_.goals.size())
+        control_.goal = spec_.goals[goal_index_];
+      else
+        outcome_ = "reached", outcome_reason_ = "within goal_tolerance of the last goal";
     } else if (plan_.status == planner::PlanStatus::unreachable) {
       outcome_ = "unreachable";
       outcome_reason_ = "the planner found no way to the goal";
@@ -368,7 +411,8 @@ RunRecord Loop::run() {
   event("outcome", {{"outcome", outcome_}, {"reason", outcome_reason_}});
   if (obs_.frame) obs_.frame(view(), true);
 
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   const engine::Monitor& m = sim_.monitor();
   const planner::PlanStats& st = hap_.stats();
   record_.outcome = outcome_;
@@ -402,7 +446,8 @@ RunRecord Loop::run() {
       {"explored_fraction", map_.exploredFraction()},
       {"goals_reached", goal_index_},
       {"trajectory_hash", traj_hash_.hex()},
-      {"final_state_hash", [&] {
+      {"final_state_hash",
+       [&] {
          Fnv1a h;
          h.value(sim_.stateHash());
          return h.hex();
@@ -424,8 +469,8 @@ std::string trajectoryCsv(const std::vector<TrajectorySample>& trajectory) {
   std::string out = "t,x,y,z,roll,pitch,yaw,v,omega,ltr\n";
   char line[256];
   for (const TrajectorySample& s : trajectory) {
-    std::snprintf(line, sizeof line, "%.3f,%.4f,%.4f,%.4f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f\n", s.t, s.x, s.y, s.z,
-                  s.roll, s.pitch, s.yaw, s.v, s.omega, s.ltr);
+    std::snprintf(line, sizeof line, "%.3f,%.4f,%.4f,%.4f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f\n", s.t,
+                  s.x, s.y, s.z, s.roll, s.pitch, s.yaw, s.v, s.omega, s.ltr);
     out += line;
   }
   return out;

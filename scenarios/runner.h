@@ -3,9 +3,9 @@
 // (DESIGN §1).
 //
 //   every physics step (1/240 s): vehicle motors <- command, Bullet step, monitor
-//   every sensor period (1/lidar.rate_hz, 0.1 s): LiDAR scan -> elevation map (moved with the robot)
-//   every planner period (0.1 s): Hap::tick(map, pose, goal, budget, rng) -> plan
-//   every follower period (0.02 s): Follower::command(plan.path, pose) -> (v, omega)
+//   every sensor period (1/lidar.rate_hz, 0.1 s): LiDAR scan -> elevation map (moved with the
+//   robot) every planner period (0.1 s): Hap::tick(map, pose, goal, budget, rng) -> plan every
+//   follower period (0.02 s): Follower::command(plan.path, pose) -> (v, omega)
 //
 // One seeded planner::Rng per run (the scenario's seed) is passed to everything that draws
 // random numbers, in a fixed order, so the same seed gives the same trajectory_hash.
@@ -60,12 +60,13 @@ struct RunObserver {
 
 /// Everything a run produced; write() puts it in a run folder (DESIGN §6).
 struct RunRecord {
-  nlohmann::json result;                 // result.json
+  nlohmann::json result;  // result.json
   std::vector<TrajectorySample> trajectory;
-  std::string planner_csv;               // planner.csv
-  std::string events_jsonl;              // events.jsonl
-  std::string outcome;                   // reached | tipped | stuck | fell_off | timeout | unreachable | physics_error
-  planner::DrawList overlays;            // the planner's state at the end (tree, graph, hazards, path, ...)
+  std::string planner_csv;   // planner.csv
+  std::string events_jsonl;  // events.jsonl
+  std::string
+      outcome;  // reached | tipped | stuck | fell_off | timeout | unreachable | physics_error
+  planner::DrawList overlays;  // the planner's state at the end (tree, graph, hazards, path, ...)
   // the explored mask at the end: explored_cols x explored_rows cells of `resolution` m from
   // explored_origin (world xy), 1 = seen
   std::vector<uint8_t> explored;
@@ -77,7 +78,8 @@ struct RunRecord {
 };
 
 /// Runs a loaded scenario to an outcome. Script errors in callbacks throw InputError.
-RunRecord runScenario(Scenario& scenario, const RunObserver& observer = {}, const LoopRates& rates = {});
+RunRecord runScenario(Scenario& scenario, const RunObserver& observer = {},
+                      const LoopRates& rates = {});
 
 /// Writes result.json, trajectory.csv, planner.csv, events.jsonl and scenario.lua into `dir`
 /// (created), each through a temporary name and a rename.

@@ -10,7 +10,8 @@
 //     vehicle = "scout2", lidar = "vlp16", map = { width = 12, height = 12, resolution = 0.1 },
 //     planner = { mode = "hap", slope_max_deg = 20 },
 //     limits = { sim_time_s = 300 }, render = { every_s = 0 },
-//     on_start = function(sim) end, on_tick = function(sim, t) end, on_event = function(sim, ev) end,
+//     on_start = function(sim) end, on_tick = function(sim, t) end, on_event = function(sim, ev)
+//     end,
 //   }
 // docs/lua-api.md documents every key.
 
@@ -34,20 +35,20 @@ namespace hapsim::scenarios {
 
 /// A static obstacle the scenario adds to the terrain.
 struct ObstacleSpec {
-  std::string kind = "cylinder";  // cylinder | box | mesh
-  std::string file;               // mesh: a terrain-like file whose ground becomes the obstacle
-  double x = 0, y = 0, yaw = 0;   // placement on the ground (m, rad)
-  double radius = 0.2;            // cylinder (m)
-  double height = 1.0;            // cylinder, box (m)
+  std::string kind = "cylinder";      // cylinder | box | mesh
+  std::string file;                   // mesh: a terrain-like file whose ground becomes the obstacle
+  double x = 0, y = 0, yaw = 0;       // placement on the ground (m, rad)
+  double radius = 0.2;                // cylinder (m)
+  double height = 1.0;                // cylinder, box (m)
   double size_x = 1.0, size_y = 1.0;  // box footprint (m)
-  double scale = 1.0;             // mesh
+  double scale = 1.0;                 // mesh
 };
 
 struct TerrainSpec {
   std::string file;  // resolved path (relative paths are taken from the script's folder)
   engine::TerrainLoadOptions load;
   std::optional<engine::TerrainGenOptions> generate;  // instead of a file
-  double friction = 1.0;                               // ground μ
+  double friction = 1.0;                              // ground μ
   std::vector<ObstacleSpec> obstacles;
 };
 
@@ -65,8 +66,8 @@ struct RenderSpec {
 
 struct ScenarioSpec {
   std::string name;
-  std::string file;       // the script
-  std::string source;     // the script's text (copied into the run folder)
+  std::string file;    // the script
+  std::string source;  // the script's text (copied into the run folder)
   uint64_t seed = 1;
   TerrainSpec terrain;
   engine::StartPose start;
@@ -85,8 +86,8 @@ struct ScenarioSpec {
 /// state.
 struct Scenario {
   ScenarioSpec spec;
-  engine::Terrain terrain;  // built by loadScenario (buildTerrain)
-  std::unique_ptr<LuaState> lua;  // keeps on_start / on_tick / on_event alive
+  engine::Terrain terrain;                         // built by loadScenario (buildTerrain)
+  std::unique_ptr<LuaState> lua;                   // keeps on_start / on_tick / on_event alive
   int on_start = -1, on_tick = -1, on_event = -1;  // registry refs, -1 = absent
 };
 
@@ -108,8 +109,8 @@ Scenario loadScenario(const std::string& path, const std::vector<Override>& over
 
 /// The same from a string (tests); `name` stands in for the file name, relative terrain paths
 /// are taken from `dir`.
-Scenario loadScenarioString(const std::string& code, const std::string& name, const std::string& dir,
-                            const std::vector<Override>& overrides = {},
+Scenario loadScenarioString(const std::string& code, const std::string& name,
+                            const std::string& dir, const std::vector<Override>& overrides = {},
                             std::optional<uint64_t> seed = std::nullopt);
 
 /// Builds the terrain a spec names: loads or generates it and adds the scenario's obstacles.

@@ -78,7 +78,9 @@ void readTerrain(TableReader& t, TerrainSpec& s, const fs::path& dir) {
   t.number("scale", s.load.scale, 1e-9, 1e9);
   std::string up;
   if (t.choice("up_axis", up, {"auto", "y", "z"}))
-    s.load.up_axis = up == "y" ? engine::UpAxis::kY : up == "z" ? engine::UpAxis::kZ : engine::UpAxis::kAuto;
+    s.load.up_axis = up == "y"   ? engine::UpAxis::kY
+                     : up == "z" ? engine::UpAxis::kZ
+                                 : engine::UpAxis::kAuto;
   withTable(t, "offset", [&](TableReader& o) {
     o.number("x", s.load.offset.x(), -kBig, kBig, "m");
     o.number("y", s.load.offset.y(), -kBig, kBig, "m");
@@ -89,7 +91,8 @@ void readTerrain(TableReader& t, TerrainSpec& s, const fs::path& dir) {
     s.generate.emplace();
     readGenerate(g, *s.generate);
   });
-  if (s.file.empty() == !s.generate) t.fail("file", "exactly one of terrain.file and terrain.generate");
+  if (s.file.empty() == !s.generate)
+    t.fail("file", "exactly one of terrain.file and terrain.generate");
   if (t.pushTable("obstacles")) {
     const int n = static_cast<int>(lua_rawlen(t.L(), -1));
     for (int i = 1; i <= n; ++i) {
@@ -107,7 +110,8 @@ void readTerrain(TableReader& t, TerrainSpec& s, const fs::path& dir) {
 
 void readLidar(TableReader& t, engine::LidarDef& d) {
   std::string preset;
-  if (t.choice("preset", preset, {"vlp16", "os32"})) d = preset == "os32" ? engine::os32() : engine::vlp16();
+  if (t.choice("preset", preset, {"vlp16", "os32"}))
+    d = preset == "os32" ? engine::os32() : engine::vlp16();
   long long v = 0;
   if (t.integer("beams", v, 1, 256)) d.beams = static_cast<int>(v);
   t.number("vertical_min_deg", d.vertical_min_deg, -90, 90, "deg");
@@ -201,8 +205,10 @@ void applyOverride(lua_State* L, const Override& o, const std::string& chunk) {
   char* end = nullptr;
   const double num = std::strtod(o.value.c_str(), &end);
   if (!o.value.empty() && end && *end == '\0') {
-    if (std::floor(num) == num && std::abs(num) < 9e15) lua_pushinteger(L, static_cast<lua_Integer>(num));
-    else lua_pushnumber(L, num);
+    if (std::floor(num) == num && std::abs(num) < 9e15)
+      lua_pushinteger(L, static_cast<lua_Integer>(num));
+    else
+      lua_pushnumber(L, num);
   } else if (o.value == "true" || o.value == "false") {
     lua_pushboolean(L, o.value == "true");
   } else {
@@ -258,7 +264,8 @@ Scenario readScenario(std::unique_ptr<LuaState> lua, const fs::path& dir,
     }
     lua_pop(L, 1);
   }
-  if (s.goals.empty()) t.fail("goal", "a table {x, y} or a non-empty goals list (a goal is required)");
+  if (s.goals.empty())
+    t.fail("goal", "a table {x, y} or a non-empty goals list (a goal is required)");
   t.number("goal_tolerance", s.goal_tolerance, 0.05, 100, "m");
 
   if (t.type("vehicle") == LUA_TSTRING) {
@@ -320,8 +327,9 @@ Scenario loadScenario(const std::string& path, const std::vector<Override>& over
   return sc;
 }
 
-Scenario loadScenarioString(const std::string& code, const std::string& name, const std::string& dir,
-                            const std::vector<Override>& overrides, std::optional<uint64_t> seed) {
+Scenario loadScenarioString(const std::string& code, const std::string& name,
+                            const std::string& dir, const std::vector<Override>& overrides,
+                            std::optional<uint64_t> seed) {
   auto lua = std::make_unique<LuaState>(seed.value_or(0));
   lua->runString(code, name);
   Scenario sc = readScenario(std::move(lua), dir, overrides, seed);

@@ -41,8 +41,10 @@ engine::TriangleMesh cylinderMesh(double r, double h) {
 
 engine::TriangleMesh boxMesh(double sx, double sy, double h) {
   engine::TriangleMesh m;
-  const float x = static_cast<float>(sx / 2), y = static_cast<float>(sy / 2), z = static_cast<float>(h);
-  m.vertices = {{-x, -y, 0}, {x, -y, 0}, {x, y, 0}, {-x, y, 0}, {-x, -y, z}, {x, -y, z}, {x, y, z}, {-x, y, z}};
+  const float x = static_cast<float>(sx / 2), y = static_cast<float>(sy / 2),
+              z = static_cast<float>(h);
+  m.vertices = {{-x, -y, 0}, {x, -y, 0}, {x, y, 0}, {-x, y, 0},
+                {-x, -y, z}, {x, -y, z}, {x, y, z}, {-x, y, z}};
   m.triangles = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
                  {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
   return m;
@@ -70,8 +72,10 @@ engine::Terrain buildTerrain(const ScenarioSpec& spec) {
     ++n;
     engine::Obstacle ob;
     ob.name = "obstacle_" + std::to_string(n);
-    if (o.kind == "cylinder") ob.mesh = cylinderMesh(o.radius, o.height);
-    else if (o.kind == "box") ob.mesh = boxMesh(o.size_x, o.size_y, o.height);
+    if (o.kind == "cylinder")
+      ob.mesh = cylinderMesh(o.radius, o.height);
+    else if (o.kind == "box")
+      ob.mesh = boxMesh(o.size_x, o.size_y, o.height);
     else {
       engine::TerrainLoadOptions load;
       load.scale = o.scale;
@@ -83,9 +87,10 @@ engine::Terrain buildTerrain(const ScenarioSpec& spec) {
     }
     const double z = engine::groundHeight(t, o.x, o.y);
     if (std::isnan(z))
-      throw InputError(spec.file + ": terrain.obstacles[" + std::to_string(n) + "] at " + fmtXY(o.x, o.y) +
-                       ": expected a position on the terrain");
-    ob.pose = Eigen::Translation3d(o.x, o.y, z - kObstacleSink) * Eigen::AngleAxisd(o.yaw, Eigen::Vector3d::UnitZ());
+      throw InputError(spec.file + ": terrain.obstacles[" + std::to_string(n) + "] at " +
+                       fmtXY(o.x, o.y) + ": expected a position on the terrain");
+    ob.pose = Eigen::Translation3d(o.x, o.y, z - kObstacleSink) *
+              Eigen::AngleAxisd(o.yaw, Eigen::Vector3d::UnitZ());
     t.obstacles.push_back(std::move(ob));
   }
   return t;
@@ -96,9 +101,9 @@ void checkPoses(const ScenarioSpec& spec, const engine::Terrain& terrain) {
     if (std::isnan(engine::groundHeight(terrain, p.x(), p.y()))) {
       const engine::TerrainStats st = engine::terrainStats(terrain);
       throw InputError(spec.file + ": " + what + " " + fmtXY(p.x(), p.y()) +
-                       " is off the terrain (expected x in [" + std::to_string(st.min_xy.x()) + ", " +
-                       std::to_string(st.max_xy.x()) + "], y in [" + std::to_string(st.min_xy.y()) +
-                       ", " + std::to_string(st.max_xy.y()) + "])");
+                       " is off the terrain (expected x in [" + std::to_string(st.min_xy.x()) +
+                       ", " + std::to_string(st.max_xy.x()) + "], y in [" +
+                       std::to_string(st.min_xy.y()) + ", " + std::to_string(st.max_xy.y()) + "])");
     }
   };
   auto clearOfObstacles = [&](const Eigen::Vector2d& p, const std::string& what, double clearance) {
@@ -106,15 +111,16 @@ void checkPoses(const ScenarioSpec& spec, const engine::Terrain& terrain) {
       Eigen::AlignedBox2d box;
       for (const auto& v : o.mesh.vertices) box.extend((o.pose * v.cast<double>()).head<2>());
       if (box.exteriorDistance(p) <= clearance)
-        throw InputError(spec.file + ": " + what + " " + fmtXY(p.x(), p.y()) + " is inside obstacle '" +
-                         o.name + "' (expected a free spot)");
+        throw InputError(spec.file + ": " + what + " " + fmtXY(p.x(), p.y()) +
+                         " is inside obstacle '" + o.name + "' (expected a free spot)");
     }
   };
   const Eigen::Vector2d start(spec.start.x, spec.start.y);
   onGround(start, "start");
   clearOfObstacles(start, "start", kStartClearance);
   for (size_t i = 0; i < spec.goals.size(); ++i) {
-    const std::string what = spec.goals.size() == 1 ? "goal" : "goals[" + std::to_string(i + 1) + "]";
+    const std::string what =
+        spec.goals.size() == 1 ? "goal" : "goals[" + std::to_string(i + 1) + "]";
     onGround(spec.goals[i], what);
     clearOfObstacles(spec.goals[i], what, 0.0);
   }

@@ -31,7 +31,8 @@ std::string literal(lua_State* L) {
 
 std::string safeName(const std::string& s) {
   std::string out;
-  for (char c : s) out += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '.' ? c : '_';
+  for (char c : s)
+    out += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '.' ? c : '_';
   return out;
 }
 
@@ -73,7 +74,8 @@ SweepSpec loadSweep(const std::string& path) {
   lua.runFile(path);
   lua_State* L = lua.L();
   if (!lua_istable(L, -1))
-    throw InputError(path + ": expected the script to return a sweep table, got " + luaL_typename(L, -1));
+    throw InputError(path + ": expected the script to return a sweep table, got " +
+                     luaL_typename(L, -1));
   const fs::path dir = fs::path(path).parent_path();
   SweepSpec s;
   s.file = path;
@@ -104,7 +106,8 @@ SweepSpec loadSweep(const std::string& path) {
         }
         lua_pop(L, 1);
         // pairs() order is not fixed: sort for a deterministic command line
-        std::sort(overrides.begin(), overrides.end(), [](const Override& a, const Override& b) { return a.path < b.path; });
+        std::sort(overrides.begin(), overrides.end(),
+                  [](const Override& a, const Override& b) { return a.path < b.path; });
       }
       const std::vector<uint64_t> seeds = readSeeds(r);
       r.finish();
@@ -130,7 +133,8 @@ SweepSpec loadSweep(const std::string& path) {
     if (g.pushTable("params")) {
       lua_pushnil(L);
       while (lua_next(L, -2) != 0) {
-        if (lua_type(L, -2) != LUA_TSTRING || !lua_istable(L, -1)) g.fail("params", "a table {[\"key.path\"] = {values...}}");
+        if (lua_type(L, -2) != LUA_TSTRING || !lua_istable(L, -1))
+          g.fail("params", "a table {[\"key.path\"] = {values...}}");
         std::vector<std::string> values;
         for (int i = 1; i <= static_cast<int>(lua_rawlen(L, -1)); ++i) {
           lua_rawgeti(L, -1, i);
@@ -175,10 +179,12 @@ SweepSpec loadSweep(const std::string& path) {
     lua_pop(L, 1);
   }
   t.finish();
-  if (s.runs.empty()) throw InputError(path + ": the sweep has no runs (expected `runs` or `grid`)");
+  if (s.runs.empty())
+    throw InputError(path + ": the sweep has no runs (expected `runs` or `grid`)");
   std::set<std::string> ids;
   for (const SweepRun& r : s.runs)
-    if (!ids.insert(r.id).second) throw InputError(path + ": two runs share the id '" + r.id + "' (give them labels)");
+    if (!ids.insert(r.id).second)
+      throw InputError(path + ": two runs share the id '" + r.id + "' (give them labels)");
   return s;
 }
 

@@ -25,9 +25,9 @@ namespace hapsim::scenarios {
 
 /// One run of a sweep.
 struct SweepRun {
-  std::string id;         // unique, file-name safe: "<label>-s<seed>"
-  std::string group;      // the id without the seed (runs that differ only by seed)
-  std::string scenario;   // path of the scenario script
+  std::string id;        // unique, file-name safe: "<label>-s<seed>"
+  std::string group;     // the id without the seed (runs that differ only by seed)
+  std::string scenario;  // path of the scenario script
   std::vector<Override> overrides;
   uint64_t seed = 1;
 };

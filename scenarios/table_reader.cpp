@@ -21,13 +21,17 @@ int lineOf(const std::string& text, const std::string& key) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
   });
   if (!identifier) return 0;
-  const std::regex re("(^|[^A-Za-z0-9_])(" + key + "|\\[\\s*[\"']" + key + "[\"']\\s*\\])\\s*=[^=]");
+  const std::regex re("(^|[^A-Za-z0-9_])(" + key + "|\\[\\s*[\"']" + key +
+                      "[\"']\\s*\\])\\s*=[^=]");
   // the first match that is not inside a comment
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator();
+       ++it) {
     const auto pos = static_cast<size_t>(it->position(0));
-    const size_t line_start = text.rfind('\n', pos) == std::string::npos ? 0 : text.rfind('\n', pos) + 1;
+    const size_t line_start =
+        text.rfind('\n', pos) == std::string::npos ? 0 : text.rfind('\n', pos) + 1;
     if (text.substr(line_start, pos - line_start).find("--") != std::string::npos) continue;
-    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
+    return 1 +
+           static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
   }
   return 0;
 }
@@ -50,17 +54,23 @@ std::string TableReader::where(const char* key) const {
 std::string TableReader::valueText(const char* key) const {
   lua_getfield(L_, index_, key);
   std::string s;
-  if (lua_type(L_, -1) == LUA_TSTRING) s = std::string("\"") + lua_tostring(L_, -1) + "\"";
-  else if (lua_type(L_, -1) == LUA_TNUMBER && std::isnan(lua_tonumber(L_, -1))) s = "nan";  // not "-nan"
-
-  else if (lua_isnumber(L_, -1) || lua_isboolean(L_, -1) || lua_isnil(L_, -1)) s = luaL_tolstring(L_, -1, nullptr), lua_pop(L_, 1);
-  else s = std::string("<") + luaL_typename(L_, -1) + ">";
+  if (lua_type(L_, -1) == LUA_TSTRING) {
+    s = std::string("\"") + lua_tostring(L_, -1) + "\"";
+  } else if (lua_type(L_, -1) == LUA_TNUMBER && std::isnan(lua_tonumber(L_, -1))) {
+    s = "nan";  // not "-nan"
+  } else if (lua_isnumber(L_, -1) || lua_isboolean(L_, -1) || lua_isnil(L_, -1)) {
+    s = luaL_tolstring(L_, -1, nullptr);
+    lua_pop(L_, 1);  // the string luaL_tolstring pushed
+  } else {
+    s = std::string("<") + luaL_typename(L_, -1) + ">";
+  }
   lua_pop(L_, 1);
   return s;
 }
 
 void TableReader::fail(const char* key, const std::string& expected) const {
-  throw InputError(where(key) + path_ + "." + key + " = " + valueText(key) + ": expected " + expected);
+  throw InputError(where(key) + path_ + "." + key + " = " + valueText(key) + ": expected " +
+                   expected);
 }
 
 bool TableReader::has(const char* key) const {
@@ -134,7 +144,8 @@ bool TableReader::string(const char* key, std::string& out) {
   return true;
 }
 
-bool TableReader::choice(const char* key, std::string& out, std::initializer_list<const char*> choices) {
+bool TableReader::choice(const char* key, std::string& out,
+                         std::initializer_list<const char*> choices) {
   std::string v;
   if (!string(key, v)) return false;
   std::string list;
@@ -164,8 +175,10 @@ void TableReader::finish() const {
   while (lua_next(L_, index_) != 0) {
     lua_pop(L_, 1);  // value
     std::string key;
-    if (lua_type(L_, -1) == LUA_TSTRING) key = lua_tostring(L_, -1);
-    else key = "[" + std::string(luaL_typename(L_, -1)) + " key]";
+    if (lua_type(L_, -1) == LUA_TSTRING)
+      key = lua_tostring(L_, -1);
+    else
+      key = "[" + std::string(luaL_typename(L_, -1)) + " key]";
     if (std::find(accepted_.begin(), accepted_.end(), key) == accepted_.end()) {
       lua_pop(L_, 1);
       std::string list;

@@ -18,7 +18,7 @@ namespace hapsim::scenarios {
 class LuaState;
 
 class TableReader {
-public:
+ public:
   /// Reads the table at stack index `index` of `lua`; `path` names it in errors ("vehicle").
   TableReader(const LuaState& lua, int index, std::string path);
 
@@ -56,7 +56,7 @@ public:
   lua_State* L() const { return L_; }
   int index() const { return index_; }
 
-private:
+ private:
   std::string valueText(const char* key) const;
 
   const LuaState* lua_ = nullptr;

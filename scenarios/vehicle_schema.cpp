@@ -72,7 +72,8 @@ VehicleDef loadVehicleFile(const std::string& path) {
   lua.runFile(path);
   if (lua_type(lua.L(), -1) == LUA_TSTRING) return vehiclePreset(lua_tostring(lua.L(), -1), path);
   if (!lua_istable(lua.L(), -1))
-    throw InputError(path + ": expected the script to return a vehicle table or a preset name, got " +
+    throw InputError(path +
+                     ": expected the script to return a vehicle table or a preset name, got " +
                      luaL_typename(lua.L(), -1));
   TableReader t(lua, -1, "vehicle");
   return readVehicle(t);

@@ -45,7 +45,8 @@ int runBenchLoop(const BenchLoopOptions& o) {
     if (!traj.empty()) sim.vehicle().setCommand({traj[k].v, traj[k].omega});
     sim.step();
   }
-  const double phys_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double phys_wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double rtf_loop = loop_sim / loop_wall, rtf_physics = sim.time() / phys_wall;
   const nlohmann::json j = {{"bench", "loop"},
                             {"scenario", sc.spec.name},
@@ -67,8 +68,9 @@ int runBenchLoop(const BenchLoopOptions& o) {
 
 void addBenchLoopCommand(CLI::App& bench, Runner& run) {
   auto o = std::make_shared<BenchLoopOptions>();
-  auto* cmd = bench.add_subcommand(
-      "loop", "Closed-loop real-time factor vs physics alone on a scenario (default: hills), rendering off");
+  auto* cmd = bench.add_subcommand("loop",
+                                   "Closed-loop real-time factor vs physics alone on a scenario "
+                                   "(default: hills), rendering off");
   cmd->add_option("--scenario", o->scenario, "Scenario script (default: the shipped hills.lua)")
       ->check(CLI::ExistingFile);
   cmd->add_flag("--json", o->json, "Print one JSON object (pretty)");

@@ -19,9 +19,9 @@ namespace hapsim::cli {
 namespace {
 
 struct BenchPhysicsOptions {
-  std::string terrain;    // default: the shipped hills asset
-  double sim_s = 20.0;    // simulated seconds per case
-  int repeats = 3;        // median of this many runs per case
+  std::string terrain;  // default: the shipped hills asset
+  double sim_s = 20.0;  // simulated seconds per case
+  int repeats = 3;      // median of this many runs per case
   bool json = false;
 };
 
@@ -49,7 +49,8 @@ CaseResult runCase(const engine::Terrain& terrain, const Case& c, double sim_s) 
   col.force_mesh = c.mesh;
   const auto& xy = terrain.ground.vertices;
   Eigen::Vector2d lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
-  for (const auto& p : xy) lo = lo.cwiseMin(p.head<2>().cast<double>()), hi = hi.cwiseMax(p.head<2>().cast<double>());
+  for (const auto& p : xy)
+    lo = lo.cwiseMin(p.head<2>().cast<double>()), hi = hi.cwiseMax(p.head<2>().cast<double>());
   const Eigen::Vector2d centre = 0.5 * (lo + hi);
   engine::VehicleSim sim(terrain, v, {centre.x(), centre.y(), 0.0}, {}, col);
   const long n = std::lround(sim_s / sim.world().dt());
@@ -69,7 +70,8 @@ int runBenchPhysics(const BenchPhysicsOptions& o) {
   const Case cases[] = {
       {"heightfield_rigid_cylinder", false, engine::Axle::kRigid, engine::WheelShape::kCylinder},
       {"mesh_rigid_cylinder", true, engine::Axle::kRigid, engine::WheelShape::kCylinder},
-      {"heightfield_suspended_cylinder", false, engine::Axle::kSuspended, engine::WheelShape::kCylinder},
+      {"heightfield_suspended_cylinder", false, engine::Axle::kSuspended,
+       engine::WheelShape::kCylinder},
       {"heightfield_rigid_sphere", false, engine::Axle::kRigid, engine::WheelShape::kSphere},
   };
   const double dt = engine::WorldDef{}.dt;
@@ -86,14 +88,15 @@ int runBenchPhysics(const BenchPhysicsOptions& o) {
     const double median = sps[sps.size() / 2];
     if (c.name == cases[0].name) default_sps = median;
     if (c.mesh) mesh_sps = median;
-    results.push_back({{"name", c.name},
-                       {"ground", c.mesh ? "bvh_mesh" : "heightfield"},
-                       {"axle", c.axle == engine::Axle::kRigid ? "rigid" : "suspended"},
-                       {"wheels", c.wheels == engine::WheelShape::kCylinder ? "cylinder" : "sphere"},
-                       {"steps", r.steps},
-                       {"steps_per_s", median},
-                       {"rtf", median * dt},
-                       {"outcome", r.outcome}});
+    results.push_back(
+        {{"name", c.name},
+         {"ground", c.mesh ? "bvh_mesh" : "heightfield"},
+         {"axle", c.axle == engine::Axle::kRigid ? "rigid" : "suspended"},
+         {"wheels", c.wheels == engine::WheelShape::kCylinder ? "cylinder" : "sphere"},
+         {"steps", r.steps},
+         {"steps_per_s", median},
+         {"rtf", median * dt},
+         {"outcome", r.outcome}});
     if (!o.json)
       std::fprintf(stderr, "%-32s %9.0f steps/s  RTF %6.1f  (%ld steps, %s)\n", c.name, median,
                    median * dt, r.steps, r.outcome.c_str());
@@ -117,10 +120,13 @@ int runBenchPhysics(const BenchPhysicsOptions& o) {
 void addBenchPhysicsCommand(CLI::App& bench, Runner& run) {
   auto o = std::make_shared<BenchPhysicsOptions>();
   auto* cmd = bench.add_subcommand(
-      "physics", "Steps/s and real-time factor at 240 Hz: heightfield vs mesh ground, vehicle variants");
+      "physics",
+      "Steps/s and real-time factor at 240 Hz: heightfield vs mesh ground, vehicle variants");
   cmd->add_option("--terrain", o->terrain, "Terrain file (default: the shipped hills asset)");
-  cmd->add_option("--sim-s", o->sim_s, "Simulated seconds per case")->check(CLI::Range(0.1, 3600.0));
-  cmd->add_option("--repeats", o->repeats, "Runs per case (median reported)")->check(CLI::Range(1, 100));
+  cmd->add_option("--sim-s", o->sim_s, "Simulated seconds per case")
+      ->check(CLI::Range(0.1, 3600.0));
+  cmd->add_option("--repeats", o->repeats, "Runs per case (median reported)")
+      ->check(CLI::Range(1, 100));
   cmd->add_flag("--json", o->json, "Print one JSON object (pretty) and no progress lines");
   cmd->callback([o, &run] { run = [o] { return runBenchPhysics(*o); }; });
 }

@@ -33,8 +33,9 @@ int runDemo(const DemoOptions& o) {
 void addDemoCommand(CLI::App& parent, Runner& run) {
   auto o = std::make_shared<DemoOptions>();
   auto* cmd = parent.add_subcommand(
-      "demo", "The main job: run the default scenario (scenarios/demo.lua, HAP across the hills) into a "
-              "run folder with final.png and report.html");
+      "demo",
+      "The main job: run the default scenario (scenarios/demo.lua, HAP across the hills) into a "
+      "run folder with final.png and report.html");
   cmd->add_option("--out", o->out, "Run folder to write")->capture_default_str();
   cmd->add_option("--seed", o->seed, "Replaces the scenario's seed");
   cmd->add_option("--set", o->sets, "Override a scenario key, as hapsim run --set (repeatable)");

@@ -35,11 +35,15 @@ int runRun(const RunOptions& o) {
 
 void addRunCommand(CLI::App& parent, Runner& run) {
   auto o = std::make_shared<RunOptions>();
-  auto* cmd = parent.add_subcommand("run", "One closed-loop run of a scenario script into a run folder");
-  cmd->add_option("scenario", o->scenario, "Scenario script (.lua)")->required()->check(CLI::ExistingFile);
+  auto* cmd =
+      parent.add_subcommand("run", "One closed-loop run of a scenario script into a run folder");
+  cmd->add_option("scenario", o->scenario, "Scenario script (.lua)")
+      ->required()
+      ->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out, "Run folder (default runs/<scenario name>)");
   cmd->add_option("--seed", o->seed, "Replaces the scenario's seed");
-  cmd->add_option("--set", o->sets, "Override a scenario key: --set planner.slope_max_deg=18 (repeatable)");
+  cmd->add_option("--set", o->sets,
+                  "Override a scenario key: --set planner.slope_max_deg=18 (repeatable)");
   addRenderOptions(*cmd, o->render);
   cmd->add_flag("--quiet", o->quiet, "No progress output");
   cmd->callback([o, &run] { run = [o] { return runRun(*o); }; });

@@ -2,9 +2,9 @@
 // process, a few at a time. Resumable: a run whose folder already has result.json is not redone.
 // --shard I/N runs every N-th run, so one sweep splits across machines (docs/cli.md).
 
+#include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -48,9 +48,16 @@ std::pair<int, int> parseShard(const std::string& s) {
 }
 
 // starts `hapsim run` for one run; its output goes to <out>/logs/<id>.log
-pid_t spawnRun(const std::string& exe, const scenarios::SweepRun& r, const fs::path& out, bool render) {
-  std::vector<std::string> args = {exe, "run", r.scenario, "--out", (out / "runs" / r.id).string(), "--seed",
-                                   std::to_string(r.seed), "--quiet"};
+pid_t spawnRun(const std::string& exe, const scenarios::SweepRun& r, const fs::path& out,
+               bool render) {
+  std::vector<std::string> args = {exe,
+                                   "run",
+                                   r.scenario,
+                                   "--out",
+                                   (out / "runs" / r.id).string(),
+                                   "--seed",
+                                   std::to_string(r.seed),
+                                   "--quiet"};
   if (!render) args.push_back("--no-render");
   for (const auto& o : r.overrides) args.insert(args.end(), {"--set", o.path + "=" + o.value});
   std::vector<char*> argv;
@@ -59,7 +66,8 @@ pid_t spawnRun(const std::string& exe, const scenarios::SweepRun& r, const fs::p
   const std::string log = (out / "logs" / (r.id + ".log")).string();
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                   0644);
   posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
   posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
   pid_t pid = 0;
@@ -72,10 +80,12 @@ pid_t spawnRun(const std::string& exe, const scenarios::SweepRun& r, const fs::p
 nlohmann::json summaryRow(const scenarios::SweepRun& r, const nlohmann::json& res) {
   nlohmann::json set = nlohmann::json::object();
   for (const auto& o : r.overrides) set[o.path] = o.value;
-  nlohmann::json row = {{"id", r.id}, {"group", r.group}, {"scenario", r.scenario}, {"seed", r.seed}, {"set", set}};
-  for (const char* k : {"outcome", "sim_time_s", "wall_time_s", "rtf", "path_length_m", "max_roll_deg",
-                        "max_pitch_deg", "max_abs_ltr", "subgoals", "hazards", "tree_nodes_peak",
-                        "tree_nodes_created", "planner_bytes_peak", "trajectory_hash"})
+  nlohmann::json row = {
+      {"id", r.id}, {"group", r.group}, {"scenario", r.scenario}, {"seed", r.seed}, {"set", set}};
+  for (const char* k :
+       {"outcome", "sim_time_s", "wall_time_s", "rtf", "path_length_m", "max_roll_deg",
+        "max_pitch_deg", "max_abs_ltr", "subgoals", "hazards", "tree_nodes_peak",
+        "tree_nodes_created", "planner_bytes_peak", "trajectory_hash"})
     if (res.contains(k)) row[k] = res[k];
   return row;
 }
@@ -96,9 +106,11 @@ int runSweep(const SweepOptions& o) {
     ++mine;
     if (!fs::exists(out / "runs" / spec.runs[i].id / "result.json")) todo.push_back(&spec.runs[i]);
   }
-  std::fprintf(stderr, "sweep %s: %zu runs, shard %d/%d has %d (%zu to run, %d already done), %d jobs -> %s/\n",
-               spec.name.c_str(), spec.runs.size(), shard_i, shard_n, mine, todo.size(),
-               mine - static_cast<int>(todo.size()), jobs, out.string().c_str());
+  std::fprintf(
+      stderr,
+      "sweep %s: %zu runs, shard %d/%d has %d (%zu to run, %d already done), %d jobs -> %s/\n",
+      spec.name.c_str(), spec.runs.size(), shard_i, shard_n, mine, todo.size(),
+      mine - static_cast<int>(todo.size()), jobs, out.string().c_str());
 
   std::map<pid_t, const scenarios::SweepRun*> active;
   size_t next = 0, finished = 0;
@@ -115,11 +127,13 @@ int runSweep(const SweepOptions& o) {
     active.erase(pid);
     ++finished;
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    std::string outcome = code >= 2 ? "error (exit " + std::to_string(code) + ", see logs/" + r->id + ".log)" : "?";
+    std::string outcome =
+        code >= 2 ? "error (exit " + std::to_string(code) + ", see logs/" + r->id + ".log)" : "?";
     const fs::path res = out / "runs" / r->id / "result.json";
     if (code < 2 && fs::exists(res)) outcome = nlohmann::json::parse(std::ifstream(res))["outcome"];
     if (code >= 2) ++failures;
-    std::fprintf(stderr, "[%zu/%zu] %s: %s\n", finished, todo.size(), r->id.c_str(), outcome.c_str());
+    std::fprintf(stderr, "[%zu/%zu] %s: %s\n", finished, todo.size(), r->id.c_str(),
+                 outcome.c_str());
   }
 
   // results.jsonl and the summary cover every run of the sweep whose folder is here (all shards
@@ -140,8 +154,11 @@ int runSweep(const SweepOptions& o) {
     reached += outcome == "reached";
   }
   writeFileAtomic((out / "results.jsonl").string(), lines);
-  nlohmann::json summary = {{"sweep", spec.name}, {"runs", spec.runs.size()}, {"completed", present},
-                            {"reached", reached}, {"groups", nlohmann::json::object()}};
+  nlohmann::json summary = {{"sweep", spec.name},
+                            {"runs", spec.runs.size()},
+                            {"completed", present},
+                            {"reached", reached},
+                            {"groups", nlohmann::json::object()}};
   std::printf("%-40s %5s %8s %7s %s\n", "group", "runs", "reached", "tipped", "other");
   for (const std::string& g : order) {
     int n = 0;
@@ -151,12 +168,15 @@ int runSweep(const SweepOptions& o) {
       if (k != "reached" && k != "tipped") other += k + ":" + std::to_string(c) + " ";
     }
     summary["groups"][g] = groups[g];
-    std::printf("%-40s %5d %8d %7d %s\n", g.c_str(), n, groups[g]["reached"], groups[g]["tipped"], other.c_str());
+    std::printf("%-40s %5d %8d %7d %s\n", g.c_str(), n, groups[g]["reached"], groups[g]["tipped"],
+                other.c_str());
   }
-  std::printf("reached %d of %d completed runs (%zu in the sweep)\n", reached, present, spec.runs.size());
+  std::printf("reached %d of %d completed runs (%zu in the sweep)\n", reached, present,
+              spec.runs.size());
   writeFileAtomic((out / "summary.json").string(), summary.dump(2) + "\n");
   if (failures) return kExitInternal;
-  return reached == present && present == static_cast<int>(spec.runs.size()) ? kExitOk : kExitOutcome;
+  return reached == present && present == static_cast<int>(spec.runs.size()) ? kExitOk
+                                                                             : kExitOutcome;
 }
 
 }  // namespace
@@ -167,8 +187,10 @@ void addSweepCommand(CLI::App& parent, Runner& run) {
       "sweep", "A grid of runs (scenarios x parameters x seeds) in parallel processes; resumable");
   cmd->add_option("sweep", o->file, "Sweep script (.lua)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out, "Sweep folder (default runs/sweep-<name>)");
-  cmd->add_option("--jobs", o->jobs, "Runs at a time (default: the number of cores)")->check(CLI::Range(1, 1024));
-  cmd->add_option("--shard", o->shard, "Run only shard I of N (1-based), e.g. --shard 2/4")->capture_default_str();
+  cmd->add_option("--jobs", o->jobs, "Runs at a time (default: the number of cores)")
+      ->check(CLI::Range(1, 1024));
+  cmd->add_option("--shard", o->shard, "Run only shard I of N (1-based), e.g. --shard 2/4")
+      ->capture_default_str();
   cmd->add_flag("--render", o->render, "Render final.png and report.html for each run (slower)");
   cmd->callback([o, &run] { run = [o] { return runSweep(*o); }; });
 }

@@ -6,8 +6,8 @@
 #include <memory>
 
 #include "apps/hapsim/commands.h"
-#include "scenarios/json_io.h"
 #include "engine/rigs.h"
+#include "scenarios/json_io.h"
 #include "scenarios/vehicle_schema.h"
 
 namespace hapsim::cli {
@@ -58,17 +58,20 @@ int runTilt(const TiltOptions& o) {
   }
   std::printf("vehicle %s: %s axle, %s wheels, %.1f kg, CoM height %.3f m\n", d.name.c_str(),
               d.axle == engine::Axle::kRigid ? "rigid" : "suspended",
-              d.wheel_shape == engine::WheelShape::kCylinder ? "cylinder" : "sphere", d.mass, d.com_height);
+              d.wheel_shape == engine::WheelShape::kCylinder ? "cylinder" : "sphere", d.mass,
+              d.com_height);
   std::printf("%-16s %10s %12s   %s\n", "rig", "measured", "analytic", "formula");
   std::printf("%-16s %8.2f deg %8.2f deg   atan(lever %.3f m / H %.3f m); wheel lift at %.2f deg\n",
               "lateral tip", lat.tip_deg, st.tip_deg, st.lateral_lever, d.com_height, lat.lift_deg);
-  std::printf("%-16s %8.2f deg %8.2f deg   atan(rear lever %.3f m / H %.3f m); wheel lift at %.2f deg\n",
-              "pitch-over", pitch.tip_deg, st.pitch_over_deg, st.rear_lever, d.com_height, pitch.lift_deg);
+  std::printf(
+      "%-16s %8.2f deg %8.2f deg   atan(rear lever %.3f m / H %.3f m); wheel lift at %.2f deg\n",
+      "pitch-over", pitch.tip_deg, st.pitch_over_deg, st.rear_lever, d.com_height, pitch.lift_deg);
   for (const auto& c : climb) {
     char label[32];
     std::snprintf(label, sizeof label, "climb mu=%.2f", c["mu"].get<double>());
     std::printf("%-16s %8.2f deg %8.2f deg   min(atan(mu - f_r), torque limit %.1f deg), f_r = 0\n",
-                label, c["measured_deg"].get<double>(), c["analytic_deg"].get<double>(), st.torque_climb_deg);
+                label, c["measured_deg"].get<double>(), c["analytic_deg"].get<double>(),
+                st.torque_climb_deg);
   }
   return kExitOk;
 }
@@ -78,8 +81,9 @@ int runTilt(const TiltOptions& o) {
 void addTiltCommand(CLI::App& parent, Runner& run) {
   auto o = std::make_shared<TiltOptions>();
   auto* cmd = parent.add_subcommand(
-      "tilt", "Tilt-table (lateral tip, pitch-over) and incline (max grade per μ) rigs, measured "
-              "next to the analytic rigid-body values");
+      "tilt",
+      "Tilt-table (lateral tip, pitch-over) and incline (max grade per μ) rigs, measured "
+      "next to the analytic rigid-body values");
   cmd->add_option("--vehicle", o->vehicle_file, "Vehicle definition (Lua file returning a table)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--mu", o->mus, "Tyre friction values for the incline rig")->delimiter(',');

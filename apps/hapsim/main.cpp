@@ -11,9 +11,10 @@
 
 int main(int argc, char** argv) {
   using namespace hapsim::cli;
-  CLI::App app{"hapsim: History-Aware Planner simulator for mapless navigation on uneven terrain.\n"
-               "Exit codes: 0 success, 1 a run ended in another outcome, 2 bad input, "
-               "3 internal error."};
+  CLI::App app{
+      "hapsim: History-Aware Planner simulator for mapless navigation on uneven terrain.\n"
+      "Exit codes: 0 success, 1 a run ended in another outcome, 2 bad input, "
+      "3 internal error."};
   app.require_subcommand(1);
   app.set_version_flag("--version", hapsim::versionString());
 
@@ -41,7 +42,8 @@ int main(int argc, char** argv) {
       names += (names.empty() ? "" : ", ") + sub->get_name();
     }
     if (!known) {
-      std::cerr << "hapsim: unknown command '" << argv[1] << "' (expected one of: " << names << ")\n";
+      std::cerr << "hapsim: unknown command '" << argv[1] << "' (expected one of: " << names
+                << ")\n";
       return kExitBadInput;
     }
   }

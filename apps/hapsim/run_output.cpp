@@ -15,10 +15,14 @@ constexpr double kPlainProgressEvery = 10.0;  // sim s between plain progress li
 
 const char* statusName(planner::PlanStatus s) {
   switch (s) {
-    case planner::PlanStatus::navigating: return "navigating";
-    case planner::PlanStatus::reached: return "reached";
-    case planner::PlanStatus::no_frontier: return "no_frontier";
-    case planner::PlanStatus::unreachable: return "unreachable";
+    case planner::PlanStatus::navigating:
+      return "navigating";
+    case planner::PlanStatus::reached:
+      return "reached";
+    case planner::PlanStatus::no_frontier:
+      return "no_frontier";
+    case planner::PlanStatus::unreachable:
+      return "unreachable";
   }
   return "?";
 }
@@ -48,17 +52,19 @@ int runAndWrite(scenarios::Scenario& sc, const RunOutputOptions& o) {
   explored.dx = explored.dy = rec.explored_resolution;
   explored.origin = rec.explored_origin;
   explored.value = rec.explored;
-  RunPicture picture{&sc.terrain, &sc.spec.vehicle, {sc.spec.start.x, sc.spec.start.y}, sc.spec.goals.back(),
-                     &rec.overlays, &explored};
+  RunPicture picture{&sc.terrain,          &sc.spec.vehicle, {sc.spec.start.x, sc.spec.start.y},
+                     sc.spec.goals.back(), &rec.overlays,    &explored};
   if (const int rc = renderRunFolder(o.out_dir, picture, o.render, o.quiet)) return rc;
   if (!o.quiet) {
     const auto& r = rec.result;
-    std::printf("%s: %s after %.1f s sim (%.1f s wall, %.1fx real time), %.1f m, %d subgoals, max roll %.1f deg, "
-                "max pitch %.1f deg -> %s/\n",
-                sc.spec.name.c_str(), rec.outcome.c_str(), r["sim_time_s"].get<double>(),
-                r["wall_time_s"].get<double>(), r["rtf"].get<double>(), r["path_length_m"].get<double>(),
-                r["subgoals"].get<int>(), r["max_roll_deg"].get<double>(), r["max_pitch_deg"].get<double>(),
-                o.out_dir.c_str());
+    std::printf(
+        "%s: %s after %.1f s sim (%.1f s wall, %.1fx real time), %.1f m, %d subgoals, max roll "
+        "%.1f deg, "
+        "max pitch %.1f deg -> %s/\n",
+        sc.spec.name.c_str(), rec.outcome.c_str(), r["sim_time_s"].get<double>(),
+        r["wall_time_s"].get<double>(), r["rtf"].get<double>(), r["path_length_m"].get<double>(),
+        r["subgoals"].get<int>(), r["max_roll_deg"].get<double>(), r["max_pitch_deg"].get<double>(),
+        o.out_dir.c_str());
   }
   return rec.exitCode();
 }

@@ -12,7 +12,7 @@ namespace hapsim::cli {
 struct RunOutputOptions {
   std::string out_dir;
   RenderRunOptions render;  // final.png, frames, video, report.html (render_run.h)
-  bool quiet = false;  // no progress output
+  bool quiet = false;       // no progress output
 };
 
 /// Runs `sc`, writes the run folder, prints a one-line summary; returns the exit code (0 reached,

@@ -17,7 +17,8 @@ CliResult runHapsim(const std::string& args) {
   namespace fs = std::filesystem;
   static int counter = 0;
   const fs::path dir = fs::temp_directory_path();
-  const std::string stem = "hapsim_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
+  const std::string stem =
+      "hapsim_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
   const fs::path out = dir / (stem + ".out"), err = dir / (stem + ".err");
   std::string cmd = "'";  // built by appends: gcc 12 warns falsely on "lit" + std::string&&
   cmd += HAPSIM_BINARY;

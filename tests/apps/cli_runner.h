@@ -1,5 +1,6 @@
 #pragma once
-// Runs the hapsim binary (path compiled in as HAPSIM_BINARY) with arguments; captures exit code and output.
+// Runs the hapsim binary (path compiled in as HAPSIM_BINARY) with arguments; captures exit code and
+// output.
 
 #include <string>
 

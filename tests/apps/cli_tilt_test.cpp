@@ -25,13 +25,15 @@ TEST(CliTilt, JsonHasTheMeasuredAndAnalyticAnglesAndTheResolvedVehicle) {
     EXPECT_TRUE(j.at(k).is_number()) << k;
   ASSERT_EQ(j.at("climb").size(), 1u);
   EXPECT_DOUBLE_EQ(j["climb"][0]["mu"].get<double>(), 0.5);
-  EXPECT_NEAR(j["climb"][0]["measured_deg"].get<double>(), j["climb"][0]["analytic_deg"].get<double>(), 1.0);
+  EXPECT_NEAR(j["climb"][0]["measured_deg"].get<double>(),
+              j["climb"][0]["analytic_deg"].get<double>(), 1.0);
   EXPECT_EQ(j["vehicle"]["name"], "scout2");
   EXPECT_NEAR(j["tip_deg"].get<double>(), j["tip_analytic_deg"].get<double>(), 1.0);
 }
 
 TEST(CliTilt, AVehicleFileChangesTheResult) {
-  const std::string f = writeTemp("high_com.lua", "return { preset = 'scout2', com_height = 0.32 }\n");
+  const std::string f =
+      writeTemp("high_com.lua", "return { preset = 'scout2', com_height = 0.32 }\n");
   const auto r = runHapsim("tilt --json --mu 0.5 --vehicle '" + f + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
@@ -52,7 +54,9 @@ TEST(CliTilt, AnOutOfRangeValueNamesTheFieldAndTheExpectation) {
   const std::string f = writeTemp("neg.lua", "return {\n  wheel_radius = -0.1,\n}\n");
   const auto r = runHapsim("tilt --vehicle '" + f + "'");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("neg.lua:2: vehicle.wheel_radius = -0.1: expected a number in"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("neg.lua:2: vehicle.wheel_radius = -0.1: expected a number in"),
+            std::string::npos)
+      << r.err;
 }
 
 TEST(CliTilt, ASyntaxErrorIsExitTwo) {

@@ -83,7 +83,9 @@ TEST(CliRender, ReportRebuildsAndCompares) {
   const std::string cmp = testing::TempDir() + "render_rep_cmp";
   fs::remove_all(a), fs::remove_all(b), fs::remove_all(cmp);
   ASSERT_EQ(runHapsim("demo --quiet --no-render --out '" + a + "'").exit_code, 0);
-  ASSERT_EQ(runHapsim("demo --quiet --no-render --set limits.sim_time_s=5 --out '" + b + "'").exit_code, 1);
+  ASSERT_EQ(
+      runHapsim("demo --quiet --no-render --set limits.sim_time_s=5 --out '" + b + "'").exit_code,
+      1);
   fs::remove(a + "/report.html");
   const auto r = runHapsim("report --quiet '" + a + "' '" + b + "' --out '" + cmp + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;

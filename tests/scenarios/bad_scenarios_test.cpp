@@ -35,7 +35,8 @@ TEST_P(BadScenario, IsOneClearLineAndExitTwoWithNoRunFolder) {
 
   const fs::path out = fs::path(testing::TempDir()) / ("bad_" + file.stem().string());
   fs::remove_all(out);
-  const auto r = runHapsim("run '" + file.string() + "' --out '" + out.string() + "' --no-render --quiet");
+  const auto r =
+      runHapsim("run '" + file.string() + "' --out '" + out.string() + "' --no-render --quiet");
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find(expect), std::string::npos) << "stderr: " << r.err << "expected: " << expect;
   EXPECT_NE(r.err.find(file.filename().string()), std::string::npos) << r.err;
@@ -44,7 +45,9 @@ TEST_P(BadScenario, IsOneClearLineAndExitTwoWithNoRunFolder) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, BadScenario, testing::ValuesIn(corpus()),
-                         [](const testing::TestParamInfo<fs::path>& i) { return i.param.stem().string(); });
+                         [](const testing::TestParamInfo<fs::path>& i) {
+                           return i.param.stem().string();
+                         });
 
 TEST(BadScenarioCorpus, HasAtLeastTwentyFiles) { EXPECT_GE(corpus().size(), 20u); }
 

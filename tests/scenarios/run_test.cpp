@@ -48,16 +48,18 @@ TEST(Run, WritesTheRunFolderContractAndReachesAroundAWall) {
   const fs::path out = fs::path(testing::TempDir()) / "run_wall";
   const auto r = runHapsim("run '" + file + "' --out '" + out.string() + "' --no-render --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* f : {"result.json", "trajectory.csv", "planner.csv", "events.jsonl", "scenario.lua"})
+  for (const char* f :
+       {"result.json", "trajectory.csv", "planner.csv", "events.jsonl", "scenario.lua"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   const auto j = result(out);
   EXPECT_EQ(j["outcome"], "reached");
   EXPECT_EQ(j["scenario"], "wall");
   EXPECT_EQ(j["seed"], 3);
-  for (const char* k : {"sim_time_s", "wall_time_s", "rtf", "path_length_m", "max_roll_deg", "max_pitch_deg",
-                        "max_abs_ltr", "subgoals", "tree_nodes_peak", "tree_nodes_created", "graph_vertices",
-                        "graph_edges", "hazards", "planner_bytes_peak", "planner_tick_ms_p50",
-                        "planner_tick_ms_p99", "trajectory_hash", "params"})
+  for (const char* k :
+       {"sim_time_s", "wall_time_s", "rtf", "path_length_m", "max_roll_deg", "max_pitch_deg",
+        "max_abs_ltr", "subgoals", "tree_nodes_peak", "tree_nodes_created", "graph_vertices",
+        "graph_edges", "hazards", "planner_bytes_peak", "planner_tick_ms_p50",
+        "planner_tick_ms_p99", "trajectory_hash", "params"})
     EXPECT_TRUE(j.contains(k)) << k;
   // the path had to leave the straight line to pass the wall
   EXPECT_GT(j["path_length_m"].get<double>(), 6.2);
@@ -71,17 +73,21 @@ TEST(Run, WritesTheRunFolderContractAndReachesAroundAWall) {
   EXPECT_EQ(header, "t,x,y,z,roll,pitch,yaw,v,omega,ltr");
   std::ifstream pcsv(out / "planner.csv");
   std::getline(pcsv, header);
-  EXPECT_EQ(header, "t,tree_nodes,tree_nodes_created,graph_vertices,graph_edges,hazards,planner_bytes,tick_ms");
+  EXPECT_EQ(
+      header,
+      "t,tree_nodes,tree_nodes_created,graph_vertices,graph_edges,hazards,planner_bytes,tick_ms");
 }
 
 TEST(Run, SameSeedSameTrajectoryHashInTwoProcessesAndAnotherSeedDiffers) {
   const std::string file = writeScenario("wall_det.lua", kScenario);
   auto hashOf = [&](const std::string& extra, const std::string& dir) {
     const fs::path out = fs::path(testing::TempDir()) / dir;
-    const auto r = runHapsim("run '" + file + "' --out '" + out.string() + "' --no-render --quiet " + extra);
+    const auto r =
+        runHapsim("run '" + file + "' --out '" + out.string() + "' --no-render --quiet " + extra);
     EXPECT_LE(r.exit_code, 1) << r.err;
     const auto j = result(out);
-    return std::make_pair(j["trajectory_hash"].get<std::string>(), j["log"]["random"].get<double>());
+    return std::make_pair(j["trajectory_hash"].get<std::string>(),
+                          j["log"]["random"].get<double>());
   };
   const auto a = hashOf("", "det_a"), b = hashOf("", "det_b"), c = hashOf("--seed 4", "det_c");
   EXPECT_EQ(a, b);
@@ -108,7 +114,9 @@ return {
 }
 )");
   const fs::path out2 = fs::path(testing::TempDir()) / "run_stop";
-  EXPECT_EQ(runHapsim("run '" + stopper + "' --out '" + out2.string() + "' --no-render --quiet").exit_code, 1);
+  EXPECT_EQ(runHapsim("run '" + stopper + "' --out '" + out2.string() + "' --no-render --quiet")
+                .exit_code,
+            1);
   EXPECT_EQ(result(out2)["outcome"], "stuck");
 }
 
@@ -122,7 +130,9 @@ return {
 }
 )");
   const fs::path out = fs::path(testing::TempDir()) / "run_push";
-  EXPECT_EQ(runHapsim("run '" + file + "' --out '" + out.string() + "' --no-render --quiet").exit_code, 1);
+  EXPECT_EQ(
+      runHapsim("run '" + file + "' --out '" + out.string() + "' --no-render --quiet").exit_code,
+      1);
   EXPECT_EQ(result(out)["outcome"], "tipped");
 }
 
@@ -143,7 +153,8 @@ return {
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_GT(j["rtf_loop"].get<double>(), 0.0);
   EXPECT_GT(j["rtf_physics"].get<double>(), 0.0);
-  EXPECT_NEAR(j["ratio"].get<double>(), j["rtf_loop"].get<double>() / j["rtf_physics"].get<double>(), 1e-9);
+  EXPECT_NEAR(j["ratio"].get<double>(),
+              j["rtf_loop"].get<double>() / j["rtf_physics"].get<double>(), 1e-9);
   EXPECT_EQ(j["outcome"], "reached");
 }
 

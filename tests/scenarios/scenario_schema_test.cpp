@@ -29,9 +29,10 @@ TEST(ScenarioSchema, DefaultsAndGoalsList) {
 }
 
 TEST(ScenarioSchema, OverridesReachNestedKeysAndParseValues) {
-  Scenario sc = loadScenarioString(kMinimal, "minimal.lua", ".",
-                                   {parseOverride("planner.slope_max_deg=15"), parseOverride("planner.mode=full_tree"),
-                                    parseOverride("lidar.preset=os32"), parseOverride("planner.budget.iterations=77")});
+  Scenario sc = loadScenarioString(
+      kMinimal, "minimal.lua", ".",
+      {parseOverride("planner.slope_max_deg=15"), parseOverride("planner.mode=full_tree"),
+       parseOverride("lidar.preset=os32"), parseOverride("planner.budget.iterations=77")});
   EXPECT_NEAR(sc.spec.planner.params.slope_max, std::tan(15 * M_PI / 180), 1e-12);
   EXPECT_EQ(sc.spec.planner.params.mode, planner::Mode::full_tree);
   EXPECT_EQ(sc.spec.lidar.beams, 32);
@@ -51,10 +52,12 @@ return {
               obstacles = { { kind = "cylinder", x = 5, y = 0, radius = 0.3, height = 2 } } },
   start = { x = -2, y = 0 }, goal = { x = 2, y = 1.5 },
 }
-)", "ramp.lua", ".");
+)",
+                                   "ramp.lua", ".");
   ASSERT_EQ(sc.terrain.obstacles.size(), 1u);
   // the ramp rises from x = 0 at 10 deg: the cylinder's base sits at about 5 tan 10 deg
-  EXPECT_NEAR(sc.terrain.obstacles[0].pose.translation().z(), 5 * std::tan(10 * M_PI / 180) - 0.05, 0.05);
+  EXPECT_NEAR(sc.terrain.obstacles[0].pose.translation().z(), 5 * std::tan(10 * M_PI / 180) - 0.05,
+              0.05);
 }
 
 }  // namespace

@@ -43,7 +43,8 @@ std::vector<nlohmann::json> results(const fs::path& out) {
 TEST(Sweep, RunsEveryCombinationAndResumesWithoutRedoingRuns) {
   const fs::path d = sweepDir(), out = d / "out_all";
   fs::remove_all(out);
-  const auto r = runHapsim("sweep '" + (d / "sweep.lua").string() + "' --out '" + out.string() + "' --jobs 2");
+  const auto r =
+      runHapsim("sweep '" + (d / "sweep.lua").string() + "' --out '" + out.string() + "' --jobs 2");
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   const auto rows = results(out);
   ASSERT_EQ(rows.size(), 4u);
@@ -54,7 +55,8 @@ TEST(Sweep, RunsEveryCombinationAndResumesWithoutRedoingRuns) {
   for (const auto& row : rows) EXPECT_EQ(row["outcome"], "reached") << row.dump();
   EXPECT_NE(r.out.find("reached 4 of 4"), std::string::npos) << r.out;
 
-  const auto again = runHapsim("sweep '" + (d / "sweep.lua").string() + "' --out '" + out.string() + "'");
+  const auto again =
+      runHapsim("sweep '" + (d / "sweep.lua").string() + "' --out '" + out.string() + "'");
   EXPECT_EQ(again.exit_code, 0);
   EXPECT_NE(again.err.find("0 to run, 4 already done"), std::string::npos) << again.err;
 }
@@ -62,7 +64,8 @@ TEST(Sweep, RunsEveryCombinationAndResumesWithoutRedoingRuns) {
 TEST(Sweep, TwoShardsTogetherCoverTheSweepOnce) {
   const fs::path d = sweepDir(), out = d / "out_shards";
   fs::remove_all(out);
-  const std::string base = "sweep '" + (d / "sweep.lua").string() + "' --out '" + out.string() + "' --jobs 1 ";
+  const std::string base =
+      "sweep '" + (d / "sweep.lua").string() + "' --out '" + out.string() + "' --jobs 1 ";
   EXPECT_EQ(runHapsim(base + "--shard 1/2").exit_code, 1);  // only half the sweep is there yet
   EXPECT_EQ(results(out).size(), 2u);
   EXPECT_EQ(runHapsim(base + "--shard 2/2").exit_code, 0);
@@ -72,7 +75,8 @@ TEST(Sweep, TwoShardsTogetherCoverTheSweepOnce) {
 TEST(Sweep, BadInputIsExitTwo) {
   const fs::path d = sweepDir();
   std::ofstream(d / "bad.lua") << "return { runs = { { scenario = 'nope.lua' } } }\n";
-  const auto r = runHapsim("sweep '" + (d / "bad.lua").string() + "' --out '" + (d / "out_bad").string() + "'");
+  const auto r = runHapsim("sweep '" + (d / "bad.lua").string() + "' --out '" +
+                           (d / "out_bad").string() + "'");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("nope.lua"), std::string::npos) << r.err;
   EXPECT_EQ(runHapsim("sweep '" + (d / "sweep.lua").string() + "' --shard 3/2").exit_code, 2);
