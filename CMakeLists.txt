@@ -31,6 +31,8 @@ find_package(Threads REQUIRED)
 find_package(Lua 5.4 EXACT REQUIRED)
 # Embree 3 (libembree-dev): the LiDAR's ray caster (lidar-measurements.md); imported target `embree`.
 find_package(embree 3 REQUIRED CONFIG)
+# GDAL (libgdal-dev): raster terrains, heightmap images and DEMs (docs/terrain.md); target GDAL::GDAL.
+find_package(GDAL 3 REQUIRED)
 
 add_library(hapsim_bullet INTERFACE)
 target_include_directories(hapsim_bullet SYSTEM INTERFACE ${BULLET_INCLUDE_DIRS})

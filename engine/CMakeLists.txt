@@ -1,5 +1,6 @@
 # hapsim::engine — terrain import and generation, the Bullet world, the vehicle, sensing, rigs.
-# Depends on Bullet, assimp, Eigen and the planner's MapView interface; never on Lua or GL.
+# Depends on Bullet, assimp, Eigen, GDAL (rasters) and the planner's MapView interface; never on Lua
+# or GL.
 add_library(hapsim_engine STATIC
   elevation_map.cpp
   lidar.cpp
@@ -8,6 +9,7 @@ add_library(hapsim_engine STATIC
   ray_caster.cpp
   terrain_gen.cpp
   terrain_io.cpp
+  terrain_raster.cpp
   terrain_shape.cpp
   terrain_stats.cpp
   rigs.cpp
@@ -19,4 +21,4 @@ add_library(hapsim_engine STATIC
 add_library(hapsim::engine ALIAS hapsim_engine)
 hapsim_target_defaults(hapsim_engine)
 target_link_libraries(hapsim_engine PUBLIC hapsim::planner hapsim::bullet assimp::assimp Eigen3::Eigen)
-target_link_libraries(hapsim_engine PRIVATE embree Threads::Threads)
+target_link_libraries(hapsim_engine PRIVATE embree GDAL::GDAL Threads::Threads)

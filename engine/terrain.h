@@ -39,6 +39,21 @@ struct Obstacle {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
 };
 
+/// What a raster loader found in the file (engine/terrain_raster.h); `terrain info` prints it.
+struct RasterInfo {
+  std::string driver;         // GDAL driver (GTiff, AAIGrid, PNG, BMP, ...)
+  int width = 0, height = 0;  // pixels in the file
+  std::string band_type;      // GDAL data type of the band read (Byte, UInt16, Float32, ...)
+  std::string heights;        // "values" (the band holds heights) or "dn" (height_range)
+  std::string crs;            // CRS name, "" when the file has none
+  std::string frame;          // how file coordinates became metres (one line)
+  double pixel_dx = 0, pixel_dy = 0;      // file pixel size in the local frame (m), before resample
+  Eigen::Vector2d map_centre{0, 0};       // file coordinates (CRS units) of the local origin
+  std::array<int, 4> window{0, 0, 0, 0};  // pixels read: column, row, columns, rows
+  std::optional<double> nodata;           // value taken as nodata (declared or a known sentinel)
+  long nodata_cells = 0;                  // cells in the window that were nodata and were filled
+};
+
 /// The terrain of one world.
 struct Terrain {
   std::string source;  // file it came from, or "generated:<kind>"
@@ -48,6 +63,7 @@ struct Terrain {
   double friction = 1.0;  // ground μ (combined with the wheel's μ by product, as Bullet does)
   int dropped_degenerate = 0;  // degenerate triangles the loader dropped (ground and obstacles)
   std::vector<std::string> warnings;  // one line each: what the loader dropped, ignored or fixed
+  std::optional<RasterInfo> raster;   // set when the terrain came from a raster file
 };
 
 }  // namespace hapsim::engine

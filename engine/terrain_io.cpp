@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "engine/input_error.h"
+#include "engine/terrain_raster.h"
 
 namespace hapsim::engine {
 namespace {
@@ -256,14 +257,22 @@ bool formatIsYUp(const std::string& ext) {
 
 Terrain loadTerrain(const std::string& path, const TerrainLoadOptions& opt) {
   namespace fs = std::filesystem;
+  if (isRasterPath(path)) return loadRasterTerrain(path, opt);
   std::error_code ec;
   if (!fs::exists(path, ec)) fail(path, "no such file; expected a terrain mesh file");
   if (!fs::is_regular_file(path, ec))
     fail(path, "not a regular file; expected a terrain mesh file");
   const std::string ext = lower(fs::path(path).extension().string());
-  if (std::find(std::begin(kExtensions), std::end(kExtensions), ext) == std::end(kExtensions))
+  if (std::find(std::begin(kExtensions), std::end(kExtensions), ext) == std::end(kExtensions)) {
+    std::string all;
+    for (const char* e : kExtensions) all += std::string(" ") + e;
+    for (const char* e : kRasterExtensions) all += std::string(" ") + e;
+    fail(path, "unsupported extension '" + ext + "'; expected one of" + all);
+  }
+  if (opt.raster.any())
     fail(path,
-         "unsupported extension '" + ext + "'; expected one of .obj .ply .stl .dae .gltf .glb");
+         "size, height_range, region and resample apply to raster terrains (.png .tif .asc ...); "
+         "expected none for a mesh file");
   if (!(std::isfinite(opt.scale) && opt.scale > 0))
     fail(path, "scale " + fmt(opt.scale) + "; expected a finite number > 0");
   if (!opt.offset.allFinite()) fail(path, "offset is not finite; expected finite x, y, z (m)");

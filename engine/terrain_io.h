@@ -1,6 +1,7 @@
 #pragma once
 // Terrain files: load any mesh assimp reads (OBJ, PLY, STL, COLLADA, glTF/GLB) into hapsim's frame
-// (Z up, metres), and write a Terrain back through assimp's exporter.
+// (Z up, metres), and write a Terrain back through assimp's exporter. Raster files (heightmap
+// images, DEMs) go to engine/terrain_raster.h by extension.
 //
 // Rules (docs/terrain.md has the long version):
 // - Axes: COLLADA follows its <up_axis> (assimp turns it into Y up), glTF is Y up; OBJ, PLY and
@@ -14,6 +15,7 @@
 //   expected. Degenerate triangles are dropped and counted, not an error, unless nothing is left.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <optional>
 #include <string>
 
@@ -28,11 +30,26 @@ enum class UpAxis {
   kZ,     // raw coordinates are Z up (COLLADA's own <up_axis> is then ignored)
 };
 
+/// Options for raster terrains only (PNG, BMP, GeoTIFF, ESRI ASCII, ...; engine/terrain_raster.h).
+struct RasterLoadOptions {
+  /// x, y distance from the first to the last sample (m), as Gazebo's <size>; required for a
+  /// raster without georeferencing, overrides the file's pixel size otherwise.
+  std::optional<Eigen::Vector2d> size;
+  /// heights (m) of pixel value 0 and of full scale (255, 65535) for unsigned 8/16-bit images.
+  std::optional<Eigen::Vector2d> height_range;
+  /// crop (min x, min y)-(max x, max y) in the raster's own frame (m), before scale and offset.
+  std::optional<Eigen::AlignedBox2d> region;
+  /// resample to this sample spacing (m), in the raster's own frame.
+  std::optional<double> resample;
+  bool any() const { return size || height_range || region || resample; }
+};
+
 /// Explicit overrides for loading; the defaults follow the file.
 struct TerrainLoadOptions {
   double scale = 1.0;                     // multiplies coordinates after the file's own unit (> 0)
   UpAxis up_axis = UpAxis::kAuto;         // up axis of the raw file coordinates
   Eigen::Vector3d offset{0.0, 0.0, 0.0};  // added last, in hapsim's frame (m)
+  RasterLoadOptions raster;               // rasters only; an error for a mesh file
 };
 
 /// A near-vertical ground triangle has a slope above this (deg).
@@ -45,7 +62,8 @@ inline constexpr double kMaxTerrainExtentM = 100000.0;
 /// (its height is under ~1e-7 of its longest edge), or when it repeats a vertex.
 inline constexpr double kDegenerateRatio = 1e-7;
 
-/// Loads a terrain file; throws hapsim::InputError on bad input (one line naming `path`).
+/// Loads a terrain file (a mesh, or a raster by its extension: see isRasterPath()); throws
+/// hapsim::InputError on bad input (one line naming `path`).
 Terrain loadTerrain(const std::string& path, const TerrainLoadOptions& opt = {});
 
 /// Writes a terrain through assimp's exporter; the format follows the extension: .ply (binary),

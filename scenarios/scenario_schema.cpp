@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "engine/input_error.h"
+#include "engine/terrain_raster.h"
 #include "engine/terrain_shape.h"
 #include "engine/terrain_stats.h"
 #include "scenarios/scenario.h"
@@ -73,6 +74,44 @@ void readObstacle(TableReader& t, ObstacleSpec& o, const fs::path& dir) {
   if (o.kind == "mesh" && o.file.empty()) t.fail("file", "a mesh file for kind = \"mesh\"");
 }
 
+// raster-only keys (size, height_range, region, resample); an error on a mesh or generator
+void readRasterKeys(TableReader& t, TerrainSpec& s) {
+  engine::RasterLoadOptions& r = s.load.raster;
+  withTable(t, "size", [&](TableReader& o) {
+    Eigen::Vector2d v(NAN, NAN);
+    if (!o.number("x", v.x(), 1e-6, kBig, "m")) o.fail("x", "a length (m): size = {x, y}");
+    if (!o.number("y", v.y(), 1e-6, kBig, "m")) o.fail("y", "a length (m): size = {x, y}");
+    r.size = v;
+  });
+  withTable(t, "height_range", [&](TableReader& o) {
+    Eigen::Vector2d v(NAN, NAN);
+    if (!o.number("min", v.x(), -kBig, kBig, "m"))
+      o.fail("min", "a height (m): height_range = {min, max}");
+    if (!o.number("max", v.y(), -kBig, kBig, "m"))
+      o.fail("max", "a height (m): height_range = {min, max}");
+    if (!(v.x() < v.y())) o.fail("max", "a height above min (" + std::to_string(v.x()) + " m)");
+    r.height_range = v;
+  });
+  withTable(t, "region", [&](TableReader& o) {
+    Eigen::Vector2d lo(NAN, NAN), hi(NAN, NAN);
+    const char* what = "a coordinate (m): region = {x_min, y_min, x_max, y_max}";
+    if (!o.number("x_min", lo.x(), -kBig, kBig, "m")) o.fail("x_min", what);
+    if (!o.number("y_min", lo.y(), -kBig, kBig, "m")) o.fail("y_min", what);
+    if (!o.number("x_max", hi.x(), -kBig, kBig, "m")) o.fail("x_max", what);
+    if (!o.number("y_max", hi.y(), -kBig, kBig, "m")) o.fail("y_max", what);
+    if (!(lo.x() < hi.x())) o.fail("x_max", "a coordinate above x_min");
+    if (!(lo.y() < hi.y())) o.fail("y_max", "a coordinate above y_min");
+    r.region = Eigen::AlignedBox2d(lo, hi);
+  });
+  double spacing = 0;
+  if (t.number("resample", spacing, 1e-4, 1e4, "m")) r.resample = spacing;
+  if (!r.any()) return;
+  for (const char* key : {"size", "height_range", "region", "resample"})
+    if (t.has(key) && (s.file.empty() || !engine::isRasterPath(s.file)))
+      t.fail(key, "no " + std::string(key) +
+                      ": it applies to raster terrain files only (.png .bmp .tif .asc ...)");
+}
+
 void readTerrain(TableReader& t, TerrainSpec& s, const fs::path& dir) {
   if (t.string("file", s.file)) s.file = (dir / s.file).lexically_normal().string();
   t.number("scale", s.load.scale, 1e-9, 1e9);
@@ -86,6 +125,7 @@ void readTerrain(TableReader& t, TerrainSpec& s, const fs::path& dir) {
     o.number("y", s.load.offset.y(), -kBig, kBig, "m");
     o.number("z", s.load.offset.z(), -kBig, kBig, "m");
   });
+  readRasterKeys(t, s);
   t.number("friction", s.friction, 0, 5);
   withTable(t, "generate", [&](TableReader& g) {
     s.generate.emplace();
@@ -326,6 +366,14 @@ Scenario loadScenario(const std::string& path, const std::vector<Override>& over
   checkPoses(sc.spec, sc.terrain);
   return sc;
 }
+
+void readTerrainTable(TableReader& t, TerrainSpec& s, const std::string& dir) {
+  readTerrain(t, s, fs::path(dir));
+}
+
+void readLidarTable(TableReader& t, engine::LidarDef& d) { readLidar(t, d); }
+
+void readMapTable(TableReader& t, engine::ElevationMapDef& d) { readMap(t, d); }
 
 Scenario loadScenarioString(const std::string& code, const std::string& name,
                             const std::string& dir, const std::vector<Override>& overrides,

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -21,6 +22,12 @@ struct InfoOptions {
   double scale = 1.0;
   std::string up_axis = "auto";
   std::string offset;  // "x,y,z"
+  // rasters
+  std::string size;          // "x,y"
+  std::string height_range;  // "min,max"
+  std::string region;        // "x_min,y_min,x_max,y_max"
+  double resample = 0;       // (m), used when given
+  bool resample_given = false;
 };
 
 struct GenOptions {
@@ -40,6 +47,63 @@ Eigen::Vector3d parseOffset(const std::string& s) {
       !v.allFinite())
     throw InputError("--offset '" + s + "'; expected x,y,z in metres, e.g. 0,0,-1.5");
   return v;
+}
+
+// "a,b,..." with exactly n finite numbers
+std::vector<double> parseList(const std::string& s, size_t n, const std::string& flag,
+                              const std::string& expected) {
+  std::vector<double> v;
+  std::istringstream in(s);
+  double x = 0;
+  while (in >> x) {
+    v.push_back(x);
+    char c = 0;
+    if (!(in >> c)) break;
+    if (c != ',') {
+      v.clear();
+      break;
+    }
+  }
+  bool ok = v.size() == n && in.eof() && !s.empty() && s.back() != ',';
+  for (double d : v) ok = ok && std::isfinite(d);
+  if (!ok) throw InputError(flag + " '" + s + "'; expected " + expected);
+  return v;
+}
+
+engine::RasterLoadOptions parseRaster(const InfoOptions& o) {
+  engine::RasterLoadOptions r;
+  if (!o.size.empty()) {
+    const auto v = parseList(o.size, 2, "--size", "x,y in metres, e.g. 50,50");
+    r.size = Eigen::Vector2d(v[0], v[1]);
+  }
+  if (!o.height_range.empty()) {
+    const auto v = parseList(o.height_range, 2, "--height-range", "min,max in metres, e.g. 0,4.8");
+    r.height_range = Eigen::Vector2d(v[0], v[1]);
+  }
+  if (!o.region.empty()) {
+    const auto v =
+        parseList(o.region, 4, "--region", "x_min,y_min,x_max,y_max in metres, e.g. -10,-10,10,10");
+    r.region = Eigen::AlignedBox2d(Eigen::Vector2d(v[0], v[1]), Eigen::Vector2d(v[2], v[3]));
+  }
+  if (o.resample_given) r.resample = o.resample;
+  return r;
+}
+
+nlohmann::json rasterJson(const engine::RasterInfo& r) {
+  nlohmann::json j = {{"driver", r.driver},
+                      {"pixels", {r.width, r.height}},
+                      {"band_type", r.band_type},
+                      {"heights", r.heights},
+                      {"crs", r.crs},
+                      {"frame", r.frame},
+                      {"pixel_size_m", {r.pixel_dx, r.pixel_dy}},
+                      {"map_centre", {r.map_centre.x(), r.map_centre.y()}},
+                      {"window", {r.window[0], r.window[1], r.window[2], r.window[3]}},
+                      {"nodata_cells", r.nodata_cells}};
+  j["nodata"] = nullptr;
+  if (r.nodata && std::isfinite(*r.nodata)) j["nodata"] = *r.nodata;
+  if (r.nodata && std::isnan(*r.nodata)) j["nodata"] = "nan";
+  return j;
 }
 
 engine::UpAxis parseUpAxis(const std::string& s) {
@@ -71,7 +135,8 @@ nlohmann::json statsJson(const engine::Terrain& t, const engine::TerrainStats& s
           {"grid_ny", s.grid_ny},
           {"grid_dx", s.grid_dx},
           {"grid_dy", s.grid_dy},
-          {"warnings", t.warnings}};
+          {"warnings", t.warnings},
+          {"raster", t.raster ? rasterJson(*t.raster) : nlohmann::json(nullptr)}};
 }
 
 void printText(const engine::Terrain& t, const engine::TerrainStats& s) {
@@ -90,6 +155,17 @@ void printText(const engine::Terrain& t, const engine::TerrainStats& s) {
     std::printf("grid        no (triangle mesh)\n");
   std::printf("obstacles   %d (%ld triangles)\n", s.obstacles, s.obstacle_triangles);
   std::printf("dropped     %d degenerate triangles\n", s.dropped_degenerate);
+  if (t.raster) {
+    const engine::RasterInfo& r = *t.raster;
+    std::printf("raster      %s, %d x %d pixels, %s (%s), window %d,%d %dx%d\n", r.driver.c_str(),
+                r.width, r.height, r.band_type.c_str(),
+                r.heights == "dn" ? "pixel values onto height_range" : "heights", r.window[0],
+                r.window[1], r.window[2], r.window[3]);
+    std::printf("frame       %s\n", r.frame.c_str());
+    if (r.nodata_cells > 0)
+      std::printf("nodata      %ld cells filled (value %g)\n", r.nodata_cells,
+                  r.nodata.value_or(NAN));
+  }
   for (const auto& w : t.warnings) std::printf("warning     %s\n", w.c_str());
 }
 
@@ -98,6 +174,7 @@ int runInfo(const InfoOptions& o) {
   lo.scale = o.scale;
   lo.up_axis = parseUpAxis(o.up_axis);
   lo.offset = parseOffset(o.offset);
+  lo.raster = parseRaster(o);
   const engine::Terrain t = engine::loadTerrain(o.file, lo);
   const engine::TerrainStats s = engine::terrainStats(t);
   if (o.json)
@@ -133,13 +210,25 @@ void addTerrainCommand(CLI::App& parent, Runner& run) {
 
   auto info = std::make_shared<InfoOptions>();
   auto* ci = terrain->add_subcommand(
-      "info", "Extent, heights, triangles and slopes of a terrain file (OBJ, PLY, STL, DAE, glTF)");
+      "info",
+      "Extent, heights, triangles and slopes of a terrain file (OBJ, PLY, STL, DAE, glTF; PNG, "
+      "BMP, GeoTIFF, ESRI ASCII and other GDAL rasters)");
   ci->add_option("file", info->file, "terrain file")->required();
   ci->add_flag("--json", info->json, "print one JSON object");
   ci->add_option("--scale", info->scale, "multiply coordinates after the file's own unit");
   ci->add_option("--up-axis", info->up_axis, "up axis of the file's coordinates: auto, y or z");
   ci->add_option("--offset", info->offset, "x,y,z added last, in metres (Z up)");
-  ci->callback([&run, info] { run = [info] { return runInfo(*info); }; });
+  ci->add_option("--size", info->size,
+                 "raster: x,y in m from the first to the last sample (required for images)");
+  ci->add_option("--height-range,--z-range", info->height_range,
+                 "raster: min,max in m for pixel values 0 and full scale (8/16-bit images)");
+  ci->add_option("--region", info->region,
+                 "raster: crop x_min,y_min,x_max,y_max in m, in the raster's centred frame");
+  auto* resample = ci->add_option("--resample", info->resample, "raster: sample spacing in m");
+  ci->callback([&run, info, resample] {
+    info->resample_given = resample->count() > 0;
+    run = [info] { return runInfo(*info); };
+  });
 
   auto gen = std::make_shared<GenOptions>();
   auto* cg = terrain->add_subcommand("gen", "Generate a seeded procedural terrain file");

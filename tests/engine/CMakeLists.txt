@@ -6,13 +6,16 @@ hapsim_add_test(engine_tests
 )
 target_link_libraries(engine_tests PRIVATE hapsim::engine)
 
-# Terrain: loaders, generator, Bullet shapes (own executable, so it builds apart from the vehicle's).
+# Terrain: loaders (meshes, rasters), generator, Bullet shapes (own executable, so it builds apart
+# from the vehicle's).
 hapsim_add_test(terrain_tests
   terrain_gen_test.cpp
   terrain_io_test.cpp
+  terrain_raster_test.cpp
   terrain_shape_test.cpp
 )
-target_link_libraries(terrain_tests PRIVATE hapsim::engine)
+# GDAL writes the test rasters (tests/engine/raster_test_util.h).
+target_link_libraries(terrain_tests PRIVATE hapsim::engine GDAL::GDAL)
 
 # Sensing: the LiDAR and the elevation map.
 hapsim_add_test(sensing_tests
