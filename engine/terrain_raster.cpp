@@ -25,8 +25,12 @@ constexpr double kDegToRad = M_PI / 180.0;
 constexpr double kEdgeSlack = 1e-6;
 // values at or beyond this magnitude are never heights (float max sentinels, overflow)
 constexpr double kHugeValue = 1e30;
-// nodata values files use without declaring them (SRTM voids, USGS, ESRI's -9999)
+// nodata values files use without declaring them (SRTM voids, USGS, ESRI's -9999): never a height
+// on any body we drive on, so nodata whether declared or not
 constexpr double kUndeclaredSentinels[] = {-32768.0, -32767.0, -9999.0};
+// a file without a CRS whose pixels are smaller than this (in its units) and whose corners lie
+// within +-180, +-90 is taken to be in degrees that lost their CRS, and refused
+constexpr double kDegreeLikePixel = 0.01;
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
   throw InputError(path + ": " + what);
@@ -232,6 +236,18 @@ Frame makeFrame(GDALDataset& ds, const std::string& path, const RasterLoadOption
   // gt is set: planBand refused a raster with neither size nor georeferencing
   double kx = 1, ky = 1;  // metres per file unit along x, y
   if (!srs) {
+    // degrees with the CRS lost (an .asc without its .prj) would become a terrain of millimetres
+    const double x0 = (*gt)[0], x1 = (*gt)[0] + (*gt)[1] * w;
+    const double y0 = (*gt)[3], y1 = (*gt)[3] + (*gt)[5] * h;
+    const double px = std::max(std::abs((*gt)[1]), std::abs((*gt)[5]));
+    if (px < kDegreeLikePixel && std::max(std::abs(x0), std::abs(x1)) <= 180 &&
+        std::max(std::abs(y0), std::abs(y1)) <= 90)
+      fail(path, "no CRS, pixel size " + fmt(std::abs((*gt)[1])) + " x " + fmt(std::abs((*gt)[5])) +
+                     " and corners within lon/lat range (x " +
+                     range(std::min(x0, x1), std::max(x0, x1)) + ", y " +
+                     range(std::min(y0, y1), std::max(y0, y1)) +
+                     "): degrees without their CRS?; expected a CRS (a .prj beside it, or "
+                     "gdal_edit -a_srs EPSG:4326) or size = {x, y}");
     f.text = "no CRS: pixel size taken as metres";
     warnings.push_back("the file has no CRS; its pixel size is taken as metres");
   } else if (srs->IsGeographic()) {
@@ -339,8 +355,7 @@ bool isNodata(double v, const BandPlan& p, NodataTally& tally) {
   }
   if (!bad && !p.dn) {
     bad = !std::isfinite(v) || std::abs(v) >= kHugeValue;
-    if (!bad && !p.declared_nodata)
-      for (double s : kUndeclaredSentinels) bad = bad || v == s;
+    for (double s : kUndeclaredSentinels) bad = bad || v == s;
   }
   if (bad) {
     ++tally.cells;
@@ -626,8 +641,9 @@ Terrain loadRasterTerrain(const std::string& path, const TerrainLoadOptions& opt
                            [](const auto& a, const auto& b) { return a.second < b.second; });
       info.nodata = most->first;
       what = "value " + fmt(most->first) +
-             (plan.declared_nodata ? std::string(", not a height")
-                                   : std::string(", a nodata sentinel the file does not declare"));
+             (plan.declared_nodata
+                  ? ", a nodata sentinel besides the declared " + fmt(*plan.declared_nodata)
+                  : std::string(", a nodata sentinel the file does not declare"));
     } else {
       info.nodata = NAN;
       what = "NaN";

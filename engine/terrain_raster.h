@@ -14,8 +14,9 @@
 //   neither is refused.
 // - Heights: unsigned 8/16-bit images with `height_range` map pixel value 0 and full scale onto
 //   it; otherwise the band holds heights (band scale/offset and unit applied).
-// - Nodata (the declared value, NaN, or an undeclared sentinel such as -32768) is filled by a
-//   membrane interpolation from the valid cells around it, never used as a height.
+// - Nodata (the declared value, NaN/Inf, or a sentinel such as -32768, declared or not) is filled
+//   by a membrane interpolation from the valid cells around it, never used as a height; a raster
+//   that is mostly nodata is refused.
 // - Bad input throws hapsim::InputError with one line naming the file, the value and what was
 //   expected.
 

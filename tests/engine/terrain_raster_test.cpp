@@ -305,6 +305,32 @@ TEST(RasterDem, NodataIsNeverAHeightDeclaredOrNot) {
   EXPECT_EQ(u.raster->nodata_cells, 2);
 }
 
+TEST(RasterDem, SentinelsBesidesTheDeclaredNodataAreNodataToo) {
+  RasterSpec s;
+  s.width = 4;
+  s.height = 4;
+  s.type = GDT_Int16;
+  s.nodata = -32767;
+  s.values = bandOf(4, 4, [](int c, int r) { return c == 1 && r == 1 ? -32768 : 10 * (c + 1); });
+  s.geotransform = utm(10, 10);
+  const std::string f = scratch("two_sentinels.tif");
+  writeRaster(f, s);
+  const Terrain t = loadTerrain(f);
+  EXPECT_GE(terrainStats(t).z_min, 10.0);
+  EXPECT_TRUE(hasWarning(t, "value -32768, a nodata sentinel besides the declared -32767"));
+}
+
+TEST(RasterDem, DegreesThatLostTheirCrsAreRefused) {
+  // an SRTM-like 1 arc-second ASCII grid without its .prj
+  std::string text = "ncols 3\nnrows 3\nxllcorner 7\nyllcorner 45\ncellsize 0.000277777778\n";
+  for (int r = 0; r < 3; ++r) text += "100 101 102\n";
+  const std::string f = hapsim::test::writeScratch("srtm.asc", text);
+  expectError(f, "degrees without their CRS?; expected a CRS (a .prj beside it");
+  TerrainLoadOptions o;  // the way out the message names
+  o.raster.size = Eigen::Vector2d(60, 60);
+  EXPECT_DOUBLE_EQ(loadTerrain(f, o).grid->dx, 30.0);
+}
+
 TEST(RasterDem, MostlyOrAllNodataIsRefused) {
   RasterSpec s;
   s.width = 4;
