@@ -14,7 +14,9 @@ add_executable(hapsim
   hapsim/run_output.cpp
   hapsim/cmd_terrain.cpp
   hapsim/cmd_tilt.cpp
+  hapsim/cmd_validate.cpp
   hapsim/main.cpp
+  hapsim/process.cpp
 )
 hapsim_target_defaults(hapsim)
 target_compile_definitions(hapsim PRIVATE HAPSIM_DEFAULT_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"

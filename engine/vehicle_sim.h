@@ -23,6 +23,11 @@ class VehicleSim {
   VehicleSim(const Terrain& terrain, const VehicleDef& vehicle, const StartPose& start,
              const WorldDef& world = {}, const TerrainCollisionOptions& collision = {},
              const MonitorDef& monitor = {});
+  /// The same with the vehicle's base frame at `base` (e.g. restingPose()): it starts a spawn
+  /// drop above that pose.
+  VehicleSim(const Terrain& terrain, const VehicleDef& vehicle, const Eigen::Isometry3d& base,
+             const WorldDef& world = {}, const TerrainCollisionOptions& collision = {},
+             const MonitorDef& monitor = {});
 
   /// One physics step.
   void step();
@@ -49,5 +54,13 @@ class VehicleSim {
 /// highest ground point under its wheels. Throws InputError when (x, y) is off the terrain.
 Eigen::Isometry3d placeOnGround(const Terrain& terrain, const VehicleDef& vehicle,
                                 const StartPose& start);
+
+/// Base pose for a vehicle at rest on sloped ground at `start`: tilted to the least-squares plane
+/// through the ground heights at its wheel contact points and centre, heading `yaw` in that
+/// plane, raised until no contact point is below the ground. A vehicle dropped level on a steep
+/// slope (placeOnGround) falls onto it; this one settles from a few millimetres. Throws
+/// InputError when (x, y) is off the terrain.
+Eigen::Isometry3d restingPose(const Terrain& terrain, const VehicleDef& vehicle,
+                              const StartPose& start);
 
 }  // namespace hapsim::engine

@@ -15,6 +15,7 @@ add_library(hapsim_render STATIC
   report.cpp
   renderer.cpp
   run_folder.cpp
+  validation_report.cpp
 )
 add_library(hapsim::render ALIAS hapsim_render)
 hapsim_target_defaults(hapsim_render)

@@ -17,6 +17,7 @@
 #include <stdexcept>
 
 #include "render/output.h"
+#include "render/plot.h"
 #include "render/run_folder.h"
 
 extern char** environ;
@@ -61,7 +62,9 @@ constexpr double kLtrHeadroom = 1.3;  // LTR axis spans ±1.3 so the ±1 lines a
 constexpr const char* kSeriesColors[] = {"#1f77b4", "#d62728", "#2ca02c",
                                          "#9467bd", "#ff7f0e", "#17becf"};
 
-std::string num(double v, int digits = 6) {
+}  // namespace
+
+std::string num(double v, int digits) {
   if (!std::isfinite(v)) return "NaN";
   char b[48];
   std::snprintf(b, sizeof b, "%.*g", digits, v);
@@ -78,6 +81,8 @@ void writeText(const std::string& path, const std::string& content) {
   fs::rename(tmp, path);
 }
 
+namespace {
+
 std::string readTail(const std::string& path, size_t max_chars) {
   std::ifstream in(path);
   std::stringstream ss;
@@ -88,7 +93,8 @@ std::string readTail(const std::string& path, size_t max_chars) {
   return s;
 }
 
-/// A gnuplot data block: "$name << EOD" ... "EOD".
+}  // namespace
+
 std::string dataBlock(const std::string& name, const std::vector<std::vector<double>>& cols) {
   std::string s = "$" + name + " << EOD\n";
   const size_t n = cols.empty() ? 0 : cols[0].size();
@@ -108,13 +114,6 @@ std::string gnuplotQuote(const std::string& s) {
   return out + "'";
 }
 
-/// Result of drawing one plot: the SVG file name (relative to the report) or why there is none.
-struct Plot {
-  std::string file;     ///< e.g. "plots/stability.svg"; empty when not drawn
-  std::string message;  ///< why it is missing
-};
-
-/// Runs gnuplot on `body` (after a common preamble) writing `dir`/`rel_svg`.
 Plot runGnuplot(const std::string& dir, const std::string& rel_svg, const std::string& body) {
   const std::string gnuplot = findProgram("gnuplot");
   if (gnuplot.empty()) return {"", kGnuplotMissing};
@@ -162,6 +161,8 @@ std::string plotHtml(const Plot& p, const std::string& alt) {
   return "<img class=\"plot\" src=\"" + htmlEscape(p.file) + "\" alt=\"" + htmlEscape(alt) +
          "\">\n";
 }
+
+namespace {
 
 // plot elements for a limit at ±y: a dashed line each side, one key entry
 std::string limitLines(double y, const std::string& axes, const std::string& color,
@@ -269,11 +270,15 @@ img.final{max-width:100%;border:1px solid #999}img.plot{max-width:100%}
 figcaption{font-size:12px}pre{font-size:12px;background:#f7f7f7;padding:8px;overflow-x:auto}
 )";
 
+}  // namespace
+
 std::string page(const std::string& title, const std::string& body) {
   return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" +
          htmlEscape(title) + "</title>\n<style>\n" + kCss + "</style>\n</head>\n<body>\n" + body +
          "</body>\n</html>\n";
 }
+
+namespace {
 
 std::string outcomeClass(const std::string& o) { return o == "reached" ? "reached" : "other"; }
 

@@ -9,8 +9,10 @@ add_library(hapsim_scenarios STATIC
   scenario_schema.cpp
   runner.cpp
   scenario_terrain.cpp
+  sensing.cpp
   sweep.cpp
   table_reader.cpp
+  validate.cpp
   vehicle_schema.cpp
 )
 add_library(hapsim::scenarios ALIAS hapsim_scenarios)

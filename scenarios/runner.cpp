@@ -14,28 +14,19 @@
 #include "engine/hash.h"
 #include "engine/input_error.h"
 #include "engine/lidar.h"
-#include "engine/map_fill.h"
 #include "engine/ray_caster.h"
 #include "engine/terrain_stats.h"
 #include "planner/follower.h"
 #include "scenarios/atomic_file.h"
 #include "scenarios/json_io.h"
 #include "scenarios/lua_sim_api.h"
+#include "scenarios/sensing.h"
 
 namespace hapsim::scenarios {
 
 namespace {
 
 constexpr double kRadToDeg = 180.0 / M_PI;
-// radius around the robot in which the planner's view interpolates the LiDAR's blind zone (m)
-constexpr double kBlindZoneRadius = 2.5;
-// the planner sees the map with LiDAR ring gaps up to this many cells filled (engine/map_fill.h)
-constexpr int kMaxFillGapCells = 5;
-// the planner's view is fenced this far inside the terrain's edge (m): about half the vehicle's
-// length, so with the footprint strip the centre line keeps ~1 m from the rim
-constexpr double kFenceInset = 0.5;
-// the fence is a wall this high above the terrain's highest point (m)
-constexpr double kFenceWallHeight = 2.0;
 // the vehicle is dropped onto the terrain and settles, brakes on, for this long before sensing,
 // planning and callbacks start (s); it is part of the run's sim time
 constexpr double kSettleS = 0.5;
@@ -85,10 +76,6 @@ double percentile(std::vector<double> v, double q) {
   return v[std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size())))];
 }
 
-// the elevation map may hold points out to its window's half diagonal: the LiDAR need not cast
-// further (DESIGN §3: clip rays to what the map can hold)
-double mapRange(const engine::ElevationMapDef& m) { return 0.5 * std::hypot(m.width, m.height); }
-
 nlohmann::json paramsJson(const ScenarioSpec& s) {
   nlohmann::json goals = nlohmann::json::array();
   for (const auto& g : s.goals) goals.push_back({{"x", g.x()}, {"y", g.y()}});
@@ -123,17 +110,13 @@ class Loop {
         sim_(sc.terrain, spec_.vehicle, spec_.start, engine::WorldDef{},
              engine::TerrainCollisionOptions{}, spec_.limits.monitor),
         caster_(sc.terrain, kRayThreads),
-        lidar_(spec_.lidar),
-        map_(spec_.map, {spec_.start.x, spec_.start.y}, exploredBox(sc.terrain)),
+        sensing_(spec_.lidar, spec_.map, spec_.vehicle, terrainFence(sc.terrain),
+                 {spec_.start.x, spec_.start.y}, exploredBox(sc.terrain)),
         hap_(spec_.planner.params),
         follower_(spec_.planner.follower),
         rng_(spec_.seed) {
     control_.sim = &sim_;
     control_.goal = spec_.goals.front();
-    const engine::TerrainStats st = engine::terrainStats(sc.terrain);
-    fence_ = Eigen::AlignedBox2d(st.min_xy + Eigen::Vector2d::Constant(kFenceInset),
-                                 st.max_xy - Eigen::Vector2d::Constant(kFenceInset));
-    fence_z_ = static_cast<float>(st.z_max + kFenceWallHeight);
     record_.planner_csv =
         "t,tree_nodes,tree_nodes_created,graph_vertices,graph_edges,hazards,planner_bytes,tick_"
         "ms\n";
@@ -162,7 +145,7 @@ class Loop {
   void event(const std::string& type, const nlohmann::json& fields);
   void callback(int ref, int extra_args);
   RunView view() const {
-    return {spec_, sc_.terrain,        sim_,          map_,    hap_,
+    return {spec_, sc_.terrain,        sim_,          sensing_.map(), hap_,
             plan_, record_.trajectory, control_.goal, outcome_};
   }
 
@@ -172,18 +155,13 @@ class Loop {
   LoopRates rates_;
   engine::VehicleSim sim_;
   engine::RayCaster caster_;
-  engine::Lidar lidar_;
-  engine::LidarScan scan_;
-  std::vector<Eigen::Vector3f> patch_;  // proprioceptive ground points (scratch)
-  engine::ElevationMap map_;
-  planner::GridMap planner_map_{1, 1, 1.0, {0, 0}};  // map_ with gaps filled: what the planner sees
+  Sensing sensing_;                                  // LiDAR -> elevation map -> the planner's view
+  planner::GridMap planner_map_{1, 1, 1.0, {0, 0}};  // the map as the planner sees it
   planner::GridMap back_map_{1, 1, 1.0, {0, 0}};     // the next view, built while physics runs
   planner::Plan next_plan_;                          // the next plan, likewise
   double next_ms_ = 0, next_t_ = 0;                  // its tick's wall time (ms) and sim time (s)
   std::thread worker_;                               // sensing + planning for one tick
   std::exception_ptr worker_error_;
-  Eigen::AlignedBox2d fence_;  // the operating area (m, world)
-  float fence_z_ = 0;          // height of the wall outside it (m)
   planner::Hap hap_;
   planner::Follower follower_;
   planner::Rng rng_;
@@ -202,29 +180,9 @@ class Loop {
 };
 
 void Loop::sense(const Eigen::Isometry3d& base, planner::GridMap& out) {
-  lidar_.scan(caster_, lidar_.sensorPose(base), scan_, &rng_, mapRange(spec_.map));
-  map_.move(base.translation().head<2>());
-  map_.integrate(scan_.points);
-  // proprioception: the robot stands on the ground under its footprint, which the LiDAR cannot
-  // see (its blind zone reaches ~1.7 m out: 0.45 m mount, -15 deg lowest beam)
-  patch_.clear();
-  const double res = spec_.map.resolution, hl = 0.5 * spec_.vehicle.length,
-               hw = 0.5 * spec_.vehicle.width;
-  for (double x = -hl; x <= hl + 1e-9; x += res)
-    for (double y = -hw; y <= hw + 1e-9; y += res) {
-      const Eigen::Vector3d p = base * Eigen::Vector3d(x, y, 0);
-      const Eigen::Vector2i c = map_.cellOf(p.head<2>());
-      if (!map_.known(c.x(), c.y())) patch_.push_back(p.cast<float>());
-    }
-  map_.integrate(patch_);
-  // the planner's view: ring gaps closed, and the blind zone interpolated from the footprint out
-  engine::fillGaps(map_, kMaxFillGapCells, out);
-  engine::fillBlindZone(out, base.translation().head<2>(), base.translation().z(),
-                        kBlindZoneRadius);
-  // the operating area: the terrain's extent, as a mission's fence (engine/map_fill.h)
-  engine::fenceOutside(out, fence_, fence_z_);
-  next_known_ = map_.knownCells();
-  next_explored_ = map_.exploredFraction();
+  sensing_.sense(caster_, base, &rng_, out);
+  next_known_ = sensing_.map().knownCells();
+  next_explored_ = sensing_.map().exploredFraction();
 }
 
 void Loop::tick(const planner::GridMap& view, const planner::Pose2& pose,
@@ -417,11 +375,12 @@ RunRecord Loop::run() {
   const planner::PlanStats& st = hap_.stats();
   record_.outcome = outcome_;
   planner::drawPlanner(hap_, plan_, record_.overlays, &planner_map_);
-  record_.explored = map_.explored();
-  record_.explored_cols = map_.exploredCols();
-  record_.explored_rows = map_.exploredRows();
+  const engine::ElevationMap& map = sensing_.map();
+  record_.explored = map.explored();
+  record_.explored_cols = map.exploredCols();
+  record_.explored_rows = map.exploredRows();
   record_.explored_resolution = spec_.map.resolution;
-  record_.explored_origin = map_.exploredOrigin();
+  record_.explored_origin = map.exploredOrigin();
   record_.result = {
       {"scenario", spec_.name},
       {"seed", spec_.seed},
@@ -443,7 +402,7 @@ RunRecord Loop::run() {
       {"planner_bytes_peak", peak_bytes_},
       {"planner_tick_ms_p50", percentile(tick_ms_, 0.5)},
       {"planner_tick_ms_p99", percentile(tick_ms_, 0.99)},
-      {"explored_fraction", map_.exploredFraction()},
+      {"explored_fraction", map.exploredFraction()},
       {"goals_reached", goal_index_},
       {"trajectory_hash", traj_hash_.hex()},
       {"final_state_hash",

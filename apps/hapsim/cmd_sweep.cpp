@@ -2,10 +2,7 @@
 // process, a few at a time. Resumable: a run whose folder already has result.json is not redone.
 // --shard I/N runs every N-th run, so one sweep splits across machines (docs/cli.md).
 
-#include <fcntl.h>
-#include <spawn.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <cstdio>
 #include <cstring>
@@ -18,11 +15,10 @@
 #include <thread>
 
 #include "apps/hapsim/commands.h"
+#include "apps/hapsim/process.h"
 #include "engine/input_error.h"
 #include "scenarios/atomic_file.h"
 #include "scenarios/sweep.h"
-
-extern char** environ;
 
 namespace hapsim::cli {
 
@@ -60,21 +56,7 @@ pid_t spawnRun(const std::string& exe, const scenarios::SweepRun& r, const fs::p
                                    "--quiet"};
   if (!render) args.push_back("--no-render");
   for (const auto& o : r.overrides) args.insert(args.end(), {"--set", o.path + "=" + o.value});
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const std::string log = (out / "logs" / (r.id + ".log")).string();
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                   0644);
-  posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
-  posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) throw std::runtime_error("cannot start " + exe + ": " + std::strerror(rc));
-  return pid;
+  return spawnLogged(args, (out / "logs" / (r.id + ".log")).string());
 }
 
 nlohmann::json summaryRow(const scenarios::SweepRun& r, const nlohmann::json& res) {
@@ -96,7 +78,7 @@ int runSweep(const SweepOptions& o) {
   const fs::path out = o.out.empty() ? fs::path("runs") / ("sweep-" + spec.name) : fs::path(o.out);
   fs::create_directories(out / "runs");
   fs::create_directories(out / "logs");
-  const std::string exe = fs::read_symlink("/proc/self/exe").string();
+  const std::string exe = selfExe();
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
 
   std::vector<const scenarios::SweepRun*> todo;
@@ -126,7 +108,7 @@ int runSweep(const SweepOptions& o) {
     const scenarios::SweepRun* r = active[pid];
     active.erase(pid);
     ++finished;
-    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    const int code = exitCodeOf(status);
     std::string outcome =
         code >= 2 ? "error (exit " + std::to_string(code) + ", see logs/" + r->id + ".log)" : "?";
     const fs::path res = out / "runs" / r->id / "result.json";

@@ -20,6 +20,7 @@ void addDemoCommand(CLI::App& parent, Runner& run);
 void addReportCommand(CLI::App& parent, Runner& run);
 void addRunCommand(CLI::App& parent, Runner& run);
 void addSweepCommand(CLI::App& parent, Runner& run);
+void addValidateCommand(CLI::App& parent, Runner& run);
 // `hapsim bench <what>`: each adds itself under the bench command.
 void addBenchPhysicsCommand(CLI::App& bench, Runner& run);
 void addBenchLoopCommand(CLI::App& bench, Runner& run);

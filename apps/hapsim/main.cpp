@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   Runner run;
   addRunCommand(app, run);
   addSweepCommand(app, run);
+  addValidateCommand(app, run);
   addDemoCommand(app, run);
   addReportCommand(app, run);
   addTiltCommand(app, run);

@@ -1,0 +1,68 @@
+#include "scenarios/sensing.h"
+
+#include <cmath>
+
+#include "engine/map_fill.h"
+#include "engine/terrain_stats.h"
+
+namespace hapsim::scenarios {
+
+namespace {
+
+// radius around the robot in which the planner's view interpolates the LiDAR's blind zone (m)
+constexpr double kBlindZoneRadius = 2.5;
+// the planner sees the map with LiDAR ring gaps up to this many cells filled (engine/map_fill.h)
+constexpr int kMaxFillGapCells = 5;
+// the planner's view is fenced this far inside the terrain's edge (m): about half the vehicle's
+// length, so with the footprint strip the centre line keeps ~1 m from the rim
+constexpr double kFenceInset = 0.5;
+// the fence is a wall this high above the terrain's highest point (m)
+constexpr double kFenceWallHeight = 2.0;
+
+// the elevation map may hold points out to its window's half diagonal: the LiDAR need not cast
+// further (DESIGN §3: clip rays to what the map can hold)
+double mapRange(const engine::ElevationMapDef& m) { return 0.5 * std::hypot(m.width, m.height); }
+
+}  // namespace
+
+Fence terrainFence(const engine::Terrain& terrain) {
+  const engine::TerrainStats st = engine::terrainStats(terrain);
+  return {Eigen::AlignedBox2d(st.min_xy + Eigen::Vector2d::Constant(kFenceInset),
+                              st.max_xy - Eigen::Vector2d::Constant(kFenceInset)),
+          static_cast<float>(st.z_max + kFenceWallHeight)};
+}
+
+Sensing::Sensing(const engine::LidarDef& lidar, const engine::ElevationMapDef& map,
+                 const engine::VehicleDef& vehicle, const Fence& fence,
+                 const Eigen::Vector2d& center, const Eigen::AlignedBox2d& explored_box)
+    : map_def_(map),
+      vehicle_(vehicle),
+      lidar_(lidar),
+      map_(map, center, explored_box),
+      fence_(fence) {}
+
+void Sensing::sense(const engine::RayCaster& caster, const Eigen::Isometry3d& base,
+                    planner::Rng* rng, planner::GridMap& out) {
+  lidar_.scan(caster, lidar_.sensorPose(base), scan_, rng, mapRange(map_def_));
+  map_.move(base.translation().head<2>());
+  map_.integrate(scan_.points);
+  // proprioception: the robot stands on the ground under its footprint, which the LiDAR cannot
+  // see (its blind zone reaches ~1.7 m out: 0.45 m mount, -15 deg lowest beam)
+  patch_.clear();
+  const double res = map_def_.resolution, hl = 0.5 * vehicle_.length, hw = 0.5 * vehicle_.width;
+  for (double x = -hl; x <= hl + 1e-9; x += res)
+    for (double y = -hw; y <= hw + 1e-9; y += res) {
+      const Eigen::Vector3d p = base * Eigen::Vector3d(x, y, 0);
+      const Eigen::Vector2i c = map_.cellOf(p.head<2>());
+      if (!map_.known(c.x(), c.y())) patch_.push_back(p.cast<float>());
+    }
+  map_.integrate(patch_);
+  // the planner's view: ring gaps closed, and the blind zone interpolated from the footprint out
+  engine::fillGaps(map_, kMaxFillGapCells, out);
+  engine::fillBlindZone(out, base.translation().head<2>(), base.translation().z(),
+                        kBlindZoneRadius);
+  // the operating area: the terrain's extent, as a mission's fence (engine/map_fill.h)
+  engine::fenceOutside(out, fence_.area, fence_.wall_z);
+}
+
+}  // namespace hapsim::scenarios

@@ -1,0 +1,58 @@
+#pragma once
+// Sensing: how the closed loop turns one LiDAR scan into the planner's view of the terrain
+// (docs/sensing.md). The runner and `hapsim validate` both build the view through this class, so
+// the edges validation judges are judged on the map the planner would have had.
+//
+//   scan (clipped to the map's half diagonal) -> ElevationMap (moved with the robot)
+//   + the ground under the robot's footprint (proprioception: the LiDAR's blind zone)
+//   -> the planner's view: ring gaps filled, blind zone interpolated, fenced to the terrain
+
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "engine/elevation_map.h"
+#include "engine/lidar.h"
+#include "engine/ray_caster.h"
+#include "engine/terrain.h"
+#include "engine/vehicle_def.h"
+#include "planner/grid_map.h"
+#include "planner/rng.h"
+
+namespace hapsim::scenarios {
+
+/// The operating area the planner's view is fenced to: outside it the view is a wall.
+struct Fence {
+  Eigen::AlignedBox2d area;  // world xy (m)
+  float wall_z = 0;          // height of the wall (m)
+};
+
+/// The fence of a terrain: its extent inset by about half a vehicle length, the wall well above
+/// its highest point.
+Fence terrainFence(const engine::Terrain& terrain);
+
+class Sensing {
+ public:
+  /// An empty elevation map centred on `center` (world xy, m); `explored_box` as ElevationMap's
+  /// (an empty box: no explored mask).
+  Sensing(const engine::LidarDef& lidar, const engine::ElevationMapDef& map,
+          const engine::VehicleDef& vehicle, const Fence& fence, const Eigen::Vector2d& center,
+          const Eigen::AlignedBox2d& explored_box = Eigen::AlignedBox2d());
+
+  /// One scan from the vehicle's base pose `base` (world) through `caster`, fused into the
+  /// elevation map; then the planner's view into `out`. Noise and dropout draw from `rng`.
+  void sense(const engine::RayCaster& caster, const Eigen::Isometry3d& base, planner::Rng* rng,
+             planner::GridMap& out);
+
+  const engine::ElevationMap& map() const { return map_; }
+
+ private:
+  engine::ElevationMapDef map_def_;
+  engine::VehicleDef vehicle_;
+  engine::Lidar lidar_;
+  engine::LidarScan scan_;
+  std::vector<Eigen::Vector3f> patch_;  // proprioceptive ground points (scratch)
+  engine::ElevationMap map_;
+  Fence fence_;
+};
+
+}  // namespace hapsim::scenarios

@@ -1,0 +1,202 @@
+// hapsim validate: the statistics, the script schema, and tiny validations through the real
+// binary (a too-high α must show false accepts; the same seed must give the same files, whatever
+// the process split, and a resumed run the same answer).
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "engine/input_error.h"
+#include "scenarios/validate.h"
+#include "tests/apps/cli_runner.h"
+
+namespace fs = std::filesystem;
+using hapsim::test::runHapsim;
+using nlohmann::json;
+namespace sc = hapsim::scenarios;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// a flat plate (every edge traversable) and a 50° plate (no edge is: the vehicle slides off,
+// μ = 1 gives 45°, and cannot climb it), edges of 0.5 m driven at one speed
+constexpr const char* kTinyScript = R"(return {
+  name = "tiny", seed = 7,
+  terrains = {
+    { name = "flat", generate = { kind = "flat", size = 10 } },
+    { name = "plate50", generate = { kind = "tilt_table", size = 10, angle_deg = 50 } },
+  },
+  edges = { count = 10, headings = 2, speeds = { 0.5 }, slope_bins_deg = { 0, 5, 60 },
+            roughness_bins = { 0, 1 }, margin = 1.5 },
+  sense = { from = 2, to = 1, step = 0.5 },
+  grid = { slope_max_deg = { 15, 60 }, slope_sum_max = { 2.4, 100 } },
+  max_false_accept = 0.7,
+}
+)";
+
+fs::path writeScript(const std::string& name, const std::string& text) {
+  const fs::path d = fs::path(testing::TempDir()) / "validate_case";
+  fs::create_directories(d);
+  std::ofstream(d / name) << text;
+  return d / name;
+}
+
+const json& cell(const json& v, double alpha_deg, double beta) {
+  for (const json& c : v["grid"]["cells"])
+    if (std::abs(c["slope_max_deg"].get<double>() - alpha_deg) < 1e-9 &&
+        c["slope_sum_max"].get<double>() == beta)
+      return c;
+  throw std::runtime_error("no such cell");
+}
+
+TEST(ClopperPearson, MatchesTabulatedValues) {
+  // k = 0: the upper bound is 1 - (alpha/2)^(1/n); n = 10 at 95% gives 0.3085
+  auto [lo0, hi0] = sc::clopperPearson(0, 10, 0.95);
+  EXPECT_EQ(lo0, 0.0);
+  EXPECT_NEAR(hi0, 0.30850, 1e-4);
+  // 5 of 10: [0.1871, 0.8129] (the usual tables)
+  auto [lo5, hi5] = sc::clopperPearson(5, 10, 0.95);
+  EXPECT_NEAR(lo5, 0.18709, 1e-4);
+  EXPECT_NEAR(hi5, 0.81291, 1e-4);
+  // 1 of 20: [0.00127, 0.2487]
+  auto [lo1, hi1] = sc::clopperPearson(1, 20, 0.95);
+  EXPECT_NEAR(lo1, 0.001265, 1e-5);
+  EXPECT_NEAR(hi1, 0.24873, 1e-4);
+  // the rule of three: no failure in 299 edges bounds the rate by 1% at 95% (one-sided)
+  EXPECT_LT(sc::clopperPearsonUpper(0, 299, 0.95), 0.01);
+  EXPECT_GT(sc::clopperPearsonUpper(0, 298, 0.95), 0.01);
+  // one-sided 95% upper for 2 of 50: 0.1206
+  EXPECT_NEAR(sc::clopperPearsonUpper(2, 50, 0.95), 0.12061, 1e-4);
+}
+
+TEST(ValidateSchema, UnknownKeysAndWrongTypesNameTheLine) {
+  const std::string base = "return {\n  terrains = { { generate = { kind = \"flat\" } } },\n";
+  try {
+    sc::loadValidateSpecString(base + "  edges = { cout = 3 },\n}\n", "v.lua", ".");
+    FAIL() << "no error";
+  } catch (const hapsim::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("v.lua:3: unknown key 'validate.edges.cout'"),
+              std::string::npos)
+        << e.what();
+  }
+  try {
+    sc::loadValidateSpecString(base + "  grid = { slope_max_deg = { 30, 20 } },\n}\n", "v.lua",
+                               ".");
+    FAIL() << "no error";
+  } catch (const hapsim::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("v.lua:3: validate.grid.slope_max_deg"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("strictly ascending"), std::string::npos) << e.what();
+  }
+  try {
+    sc::loadValidateSpecString(base + "  edges = { speeds = 1 },\n}\n", "v.lua", ".");
+    FAIL() << "no error";
+  } catch (const hapsim::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("v.lua:3: validate.edges.speeds = 1: expected a table"),
+              std::string::npos)
+        << e.what();
+  }
+  try {
+    sc::loadValidateSpecString("return { terrains = { { file = \"nope.ply\" } } }\n", "v.lua", ".");
+    FAIL() << "no error";
+  } catch (const hapsim::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not found"), std::string::npos) << e.what();
+  }
+  // the defaults: edges one planner step long
+  const sc::ValidateSpec s =
+      sc::loadValidateSpecString(base + "  planner = { step = 0.6 },\n}\n", "v.lua", ".");
+  EXPECT_DOUBLE_EQ(s.length, 0.6);
+  EXPECT_EQ(s.vehicles.size(), 1u);
+  EXPECT_NEAR(s.slipMax(s.vehicles[0]), 0.5 - 0.699 / 2, 1e-12);
+}
+
+TEST(ValidateCli, BadScriptIsOneLineAndExitTwo) {
+  const fs::path f = writeScript("bad.lua", "return {\n  terrains = {},\n}\n");
+  const fs::path out = fs::path(testing::TempDir()) / "validate_bad_out";
+  fs::remove_all(out);
+  const auto r = runHapsim("validate '" + f.string() + "' --out '" + out.string() + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("bad.lua:2: validate.terrains"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(ValidateCli, TooHighSlopeMaxAcceptsEdgesTheVehicleCannotDrive) {
+  const fs::path f = writeScript("tiny.lua", kTinyScript);
+  const fs::path out = fs::path(testing::TempDir()) / "validate_tiny_a";
+  fs::remove_all(out);
+  const auto r = runHapsim("validate '" + f.string() + "' --out '" + out.string() + "' --jobs 2");
+  ASSERT_LE(r.exit_code, 1) << r.err << r.out;
+  const json j = json::parse(slurp(out / "validation.json"));
+  const json& v = j["vehicles"][0];
+  EXPECT_EQ(j["edges"], 10);
+  // both strata are filled: flat edges and plate edges
+  EXPECT_GT(j["terrains"][0]["edges"].get<int>(), 0);
+  EXPECT_GT(j["terrains"][1]["edges"].get<int>(), 0);
+  // α = 15°: the plate's 50° edges are rejected; what is accepted is driven without a failure
+  const json& low = cell(v, 15, 100)["sensed"];
+  EXPECT_GT(low["accepted"].get<int>(), 0);
+  EXPECT_EQ(low["failures"].get<int>(), 0);
+  // α = 60° accepts the plate too, and those edges fail physically: false accepts, on the sensed
+  // map and on the true terrain alike
+  const json& high = cell(v, 60, 100);
+  EXPECT_GT(high["sensed"]["failures"].get<int>(), 0);
+  EXPECT_GT(high["sensed"]["false_accept"]["rate"].get<double>(), 0.0);
+  EXPECT_GT(high["true"]["failures"].get<int>(), 0);
+  EXPECT_GT(high["sensed"]["false_accept"]["ci"][0].get<double>(), 0.0);
+  // so the recommendation stays at 15°, and says how many edges back it
+  const json& rec = j["recommended"];
+  ASSERT_TRUE(rec["found"].get<bool>()) << rec.dump();
+  EXPECT_NEAR(rec["slope_max_deg"].get<double>(), 15, 1e-9);
+  EXPECT_EQ(rec["failures"], 0);
+  EXPECT_EQ(rec["accepted_edges"], low["accepted"]);
+  EXPECT_TRUE(rec["below_limits"].get<bool>());
+  EXPECT_GT(j["rigs"]["tip_deg"].get<double>(), 40.0);
+  EXPECT_TRUE(fs::exists(out / "edges.csv"));
+  EXPECT_TRUE(fs::exists(out / "validation.html"));
+}
+
+TEST(ValidateCli, SameSeedSameFilesWhateverTheSplitAndAfterAResume) {
+  // the rigs are the same program whatever the split; off here to keep the test short
+  std::string script = kTinyScript;
+  script.replace(script.find("max_false_accept"), 0, "rigs = false,\n  ");
+  const fs::path f = writeScript("tiny_norigs.lua", script);
+  const fs::path a = fs::path(testing::TempDir()) / "validate_tiny_b1";
+  const fs::path b = fs::path(testing::TempDir()) / "validate_tiny_b2";
+  fs::remove_all(a);
+  fs::remove_all(b);
+  const auto ra = runHapsim("validate '" + f.string() + "' --out '" + a.string() + "' --jobs 1");
+  const auto rb = runHapsim("validate '" + f.string() + "' --out '" + b.string() + "' --jobs 2");
+  ASSERT_LE(ra.exit_code, 1) << ra.err;
+  ASSERT_LE(rb.exit_code, 1) << rb.err;
+  const std::string ja = slurp(a / "validation.json");
+  EXPECT_FALSE(ja.empty());
+  EXPECT_EQ(ja, slurp(b / "validation.json"));
+  EXPECT_EQ(slurp(a / "edges.csv"), slurp(b / "edges.csv"));
+
+  // resume: a lost chunk is redone, the rest kept, and the answer is the same
+  fs::remove(a / "parts" / "chunk-00000.json");
+  const auto rc = runHapsim("validate '" + f.string() + "' --out '" + a.string() + "' --jobs 2");
+  ASSERT_LE(rc.exit_code, 1) << rc.err;
+  EXPECT_NE(rc.err.find("1 to run"), std::string::npos) << rc.err;
+  EXPECT_EQ(ja, slurp(a / "validation.json"));
+
+  // another seed in the same folder is refused, not mixed in
+  std::string other = script;
+  other.replace(other.find("seed = 7"), 8, "seed = 8");
+  const fs::path g = writeScript("tiny_seed8.lua", other);
+  const auto rd = runHapsim("validate '" + g.string() + "' --out '" + a.string() + "'");
+  EXPECT_EQ(rd.exit_code, 2) << rd.err;
+  EXPECT_NE(rd.err.find("another script or seed"), std::string::npos) << rd.err;
+}
+
+}  // namespace
