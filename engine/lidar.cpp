@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <thread>
 
 #include "engine/input_error.h"
 
@@ -133,7 +135,39 @@ void Lidar::scan(const RayCaster& caster, const Eigen::Isometry3d& sensor_pose, 
 
 void Lidar::castObstacles(const RayCaster& caster, const Eigen::Isometry3d& sensor_pose,
                           float reach) const {
-  // Each obstacle is tried only with the rays that can meet it. A ray that meets an obstacle
+  // Obstacles are dealt to the caster's threads by index (i % threads). Thread 0 works on hits_
+  // in place, every other thread on its own copy of the ground hits; the copies are merged by
+  // the nearest hit, ties to the lower obstacle, which is what one thread taking the obstacles in
+  // order gives. So the answers do not depend on the thread count.
+  const auto& boxes = caster.obstacleBoxes();
+  const int threads = std::min<int>(caster.threads(), static_cast<int>(boxes.size()));
+  if (threads <= 1) {
+    for (size_t i = 0; i < boxes.size(); ++i)
+      castObstacle(caster, static_cast<int>(i), sensor_pose, reach, hits_, candidates_);
+    return;
+  }
+  std::vector<std::vector<RayHit>> copies(static_cast<size_t>(threads - 1), hits_);
+  const auto work = [&](int t, std::vector<RayHit>& hits) {
+    std::vector<int> candidates;
+    for (size_t i = static_cast<size_t>(t); i < boxes.size(); i += static_cast<size_t>(threads))
+      castObstacle(caster, static_cast<int>(i), sensor_pose, reach, hits, candidates);
+  };
+  std::vector<std::thread> workers;
+  for (int t = 1; t < threads; ++t) workers.emplace_back(work, t, std::ref(copies[t - 1]));
+  work(0, hits_);
+  for (std::thread& w : workers) w.join();
+  for (const std::vector<RayHit>& copy : copies)
+    for (size_t r = 0; r < hits_.size(); ++r) {
+      const RayHit& h = copy[r];
+      if (h.range < hits_[r].range || (h.range == hits_[r].range && h.target < hits_[r].target))
+        hits_[r] = h;
+    }
+}
+
+void Lidar::castObstacle(const RayCaster& caster, int index, const Eigen::Isometry3d& sensor_pose,
+                         float reach, std::vector<RayHit>& hits,
+                         std::vector<int>& candidates) const {
+  // Obstacle `index` is tried only with the rays that can meet it. A ray that meets an obstacle
   // meets its bounding box; in the sensor frame, the box corners' xy projection spans azimuths
   // [phi + lo, phi + hi] and lies no nearer than rho (the distance to the corners' 2D box). A hit
   // at range t has horizontal distance t cos(e) >= rho, so t >= rho: rays whose ground hit is
@@ -143,54 +177,51 @@ void Lidar::castObstacles(const RayCaster& caster, const Eigen::Isometry3d& sens
   // conservative (the boxes carry a 1 cm margin), so the answers are castFan()'s.
   const int steps = def_.azimuth_steps;
   const double step = 2.0 * kPi / steps;
-  const Eigen::Isometry3d world_to_sensor = sensor_pose.inverse();
   const Eigen::Vector3d origin = sensor_pose.translation();
-  const Eigen::Vector3f origin_f = origin.cast<float>();
-  const auto& boxes = caster.obstacleBoxes();
-  for (size_t i = 0; i < boxes.size(); ++i) {
-    if (boxes[i].exteriorDistance(origin) > reach) continue;
-    Eigen::AlignedBox3d local;
-    Eigen::Vector2d corner[8];
-    for (int k = 0; k < 8; ++k) {
-      const Eigen::Vector3d c =
-          world_to_sensor * boxes[i].corner(static_cast<Eigen::AlignedBox3d::CornerType>(k));
-      local.extend(c);
-      corner[k] = c.head<2>();
-    }
-    const Eigen::AlignedBox2d flat(local.min().head<2>(), local.max().head<2>());
-    const double rho = flat.exteriorDistance(Eigen::Vector2d::Zero());
-    int a0 = 0, a1 = steps - 1;  // every azimuth unless the box is clearly to one side
-    if (rho > 0) {
-      const Eigen::Vector2d mid = flat.center();
-      const double phi = std::atan2(mid.y(), mid.x());
-      double lo = 0, hi = 0;
-      for (const Eigen::Vector2d& c : corner) {
-        const double d = std::remainder(std::atan2(c.y(), c.x()) - phi, 2.0 * kPi);
-        lo = std::min(lo, d), hi = std::max(hi, d);
-      }
-      // the boxes' 1 cm margin dwarfs the rounding of a ray's azimuth (~1e-7 rad)
-      if (hi - lo < kPi / 2) {
-        a0 = static_cast<int>(std::floor((phi + lo) / step));
-        a1 = static_cast<int>(std::ceil((phi + hi) / step));
-      }
-    }
-    const float near = static_cast<float>(rho);
-    candidates_.clear();
-    for (int b = 0; b < def_.beams; ++b) {
-      const double z = rho * std::tan(elevation_deg_[b] * kDegToRad);
-      const bool above = elevation_deg_[b] > 0 && z > local.max().z() + kCullMargin;
-      const bool below = elevation_deg_[b] < 0 && z < local.min().z() - kCullMargin;
-      if (rho > 0 && (above || below)) continue;
-      for (int a = a0; a <= a1; ++a) {
-        const int r = b * steps + ((a % steps) + steps) % steps;
-        const double t_end = std::min(hits_[r].range, reach);
-        if (t_end > near && meetsBox(boxes[i], origin, world_dirs_[r].cast<double>(), t_end))
-          candidates_.push_back(r);
-      }
-    }
-    caster.castObstacle(static_cast<int>(i), origin_f, world_dirs_.data(), candidates_.data(),
-                        static_cast<int>(candidates_.size()), reach, hits_.data());
+  const Eigen::AlignedBox3d& box = caster.obstacleBoxes()[static_cast<size_t>(index)];
+  if (box.exteriorDistance(origin) > reach) return;
+  const Eigen::Isometry3d world_to_sensor = sensor_pose.inverse();
+  Eigen::AlignedBox3d local;
+  Eigen::Vector2d corner[8];
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Vector3d c =
+        world_to_sensor * box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(k));
+    local.extend(c);
+    corner[k] = c.head<2>();
   }
+  const Eigen::AlignedBox2d flat(local.min().head<2>(), local.max().head<2>());
+  const double rho = flat.exteriorDistance(Eigen::Vector2d::Zero());
+  int a0 = 0, a1 = steps - 1;  // every azimuth unless the box is clearly to one side
+  if (rho > 0) {
+    const Eigen::Vector2d mid = flat.center();
+    const double phi = std::atan2(mid.y(), mid.x());
+    double lo = 0, hi = 0;
+    for (const Eigen::Vector2d& c : corner) {
+      const double d = std::remainder(std::atan2(c.y(), c.x()) - phi, 2.0 * kPi);
+      lo = std::min(lo, d), hi = std::max(hi, d);
+    }
+    // the boxes' 1 cm margin dwarfs the rounding of a ray's azimuth (~1e-7 rad)
+    if (hi - lo < kPi / 2) {
+      a0 = static_cast<int>(std::floor((phi + lo) / step));
+      a1 = static_cast<int>(std::ceil((phi + hi) / step));
+    }
+  }
+  const float near = static_cast<float>(rho);
+  candidates.clear();
+  for (int b = 0; b < def_.beams; ++b) {
+    const double z = rho * std::tan(elevation_deg_[b] * kDegToRad);
+    const bool above = elevation_deg_[b] > 0 && z > local.max().z() + kCullMargin;
+    const bool below = elevation_deg_[b] < 0 && z < local.min().z() - kCullMargin;
+    if (rho > 0 && (above || below)) continue;
+    for (int a = a0; a <= a1; ++a) {
+      const int r = b * steps + ((a % steps) + steps) % steps;
+      const double t_end = std::min(hits[r].range, reach);
+      if (t_end > near && meetsBox(box, origin, world_dirs_[r].cast<double>(), t_end))
+        candidates.push_back(r);
+    }
+  }
+  caster.castObstacle(index, origin.cast<float>(), world_dirs_.data(), candidates.data(),
+                      static_cast<int>(candidates.size()), reach, hits.data());
 }
 
 void Lidar::scanBullet(const btCollisionWorld& world, const Eigen::Isometry3d& sensor_pose,

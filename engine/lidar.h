@@ -74,7 +74,8 @@ class Lidar {
   /// Scans from the sensor at `sensor_pose` (world). Rays end at min(range_max, max_range), so a
   /// closed loop can cast only as far as its map holds. Noise and dropout, when the def asks for
   /// them, draw from `rng` (which must then be non-null): for each return, in ray order, one
-  /// uniform for dropout (if dropout > 0), then one Gaussian for noise (if sigma > 0).
+  /// uniform for dropout (if dropout > 0), then one Gaussian for noise (if sigma > 0). Both the
+  /// ground and the obstacle pass use caster.threads() threads; the answers do not depend on it.
   void scan(const RayCaster& caster, const Eigen::Isometry3d& sensor_pose, LidarScan& out,
             planner::Rng* rng = nullptr,
             double max_range = std::numeric_limits<double>::infinity()) const;
@@ -89,8 +90,11 @@ class Lidar {
 
  private:
   void finish(LidarScan& out, planner::Rng* rng) const;
+  // the obstacle pass after the ground pass, split over caster.threads() (see lidar.cpp)
   void castObstacles(const RayCaster& caster, const Eigen::Isometry3d& sensor_pose,
                      float reach) const;
+  void castObstacle(const RayCaster& caster, int index, const Eigen::Isometry3d& sensor_pose,
+                    float reach, std::vector<RayHit>& hits, std::vector<int>& candidates) const;
 
   LidarDef def_;
   std::vector<Eigen::Vector3f> dirs_;  // sensor frame, unit

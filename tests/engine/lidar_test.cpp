@@ -96,16 +96,29 @@ TEST(Lidar, ObstacleCullMatchesUnculledCast) {
 }
 
 TEST(Lidar, ThreadsGiveTheSameScan) {
+  // the ground pass splits rays and the obstacle pass splits obstacles over the threads: every
+  // ray's range and target must be the one-thread answer
   const Terrain terrain = loadTerrain(test::assetFile("terrain/forest.glb"));
   RayCaster caster(terrain);
   const Lidar lidar;
   const Eigen::Isometry3d pose = poseAt(terrain, 2.0, -1.0, 0.5, 0);
-  LidarScan one, two;
+  LidarScan one;
   lidar.scan(caster, pose, one);
-  caster.setThreads(2);
-  lidar.scan(caster, pose, two);
-  ASSERT_EQ(one.points.size(), two.points.size());
-  for (size_t i = 0; i < one.points.size(); ++i) ASSERT_EQ(one.points[i], two.points[i]);
+  int trees = 0;
+  for (int16_t t : one.target) trees += t >= kFirstObstacleTarget;
+  ASSERT_GT(trees, 100);
+  for (int threads : {2, 3}) {
+    caster.setThreads(threads);
+    LidarScan many;
+    lidar.scan(caster, pose, many);
+    ASSERT_EQ(one.points.size(), many.points.size()) << threads << " threads";
+    for (size_t i = 0; i < one.points.size(); ++i) ASSERT_EQ(one.points[i], many.points[i]);
+    for (int r = 0; r < lidar.rays(); ++r) {
+      ASSERT_EQ(one.target[r], many.target[r]) << "ray " << r << ", " << threads << " threads";
+      ASSERT_TRUE((std::isnan(one.range[r]) && std::isnan(many.range[r])) ||
+                  one.range[r] == many.range[r]);
+    }
+  }
 }
 
 TEST(Lidar, NeverHitsTheVehicle) {
