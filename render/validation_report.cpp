@@ -64,7 +64,7 @@ Plot heatMap(const std::string& dir, const std::string& rel, const json& v) {
   body += "set xrange [-0.5:" + num(na - 0.5) + "]\nset yrange [-0.5:" + num(nb - 0.5) + "]\n";
   body +=
       "set xlabel 'α = slope_max (deg)'\nset ylabel 'β = slope_sum_max'\nunset grid\n"
-      "set cblabel 'false-accept rate (failed / accepted)'\nset cbrange [0:*]\n"
+      "set cblabel 'false-accept rate'\nset cbrange [0:*]\n"
       "set palette defined (0 '#f7fbff', 0.001 '#fee0d2', 1 '#a50f15')\nset key off\n";
   const json& rec = v["recommended"];
   if (rec.value("found", false)) {

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <limits>
 #include <set>
+#include <tuple>
 
 #include "engine/hash.h"
 #include "engine/input_error.h"
@@ -988,8 +989,10 @@ nlohmann::json summarize(const ValidateSpec& spec, const std::vector<EdgeTrial>&
       }
       cells.push_back(cell);
     }
-  // the recommendation: the largest α, then the largest β, with no observed failure, a one-sided
-  // bound within max_false_accept, and α below the rigs' limits
+  // the recommendation: among the cells with no observed failure, a one-sided bound within
+  // max_false_accept and α below the rigs' limit, the one that accepts the most edges (the least
+  // conservative safe pair: acceptance grows with α and β, so "largest" is taken in that order),
+  // ties to the larger α, then the larger β
   const double limit_deg = rigs.value("limit_deg", 90.0);
   const Cell* best = nullptr;
   bool capped = false;
@@ -999,14 +1002,32 @@ nlohmann::json summarize(const ValidateSpec& spec, const std::vector<EdgeTrial>&
       capped = true;
       continue;
     }
-    if (!best || c.alpha > best->alpha || (c.alpha == best->alpha && c.beta > best->beta))
+    if (!best ||
+        std::tie(c.accepted, c.alpha, c.beta) > std::tie(best->accepted, best->alpha, best->beta))
       best = &c;
+  }
+  // per β the largest safe α: the frontier the recommendation was picked from
+  nlohmann::json frontier = nlohmann::json::array();
+  for (size_t j = 0; j < nb; ++j) {
+    const Cell* top = nullptr;
+    for (size_t i = 0; i < spec.slope_max.size(); ++i) {
+      // failures only grow with α; a bound too loose at small α may tighten further on
+      const Cell& c = sensed[i * nb + j];
+      if (c.failures != 0 || std::atan(c.alpha) * kRadToDeg >= limit_deg) break;
+      if (c.upper <= spec.max_false_accept) top = &c;
+    }
+    frontier.push_back(
+        {{"slope_sum_max", spec.slope_sum_max[j]},
+         {"slope_max_deg",
+          top ? nlohmann::json(std::atan(top->alpha) * kRadToDeg) : nlohmann::json(nullptr)},
+         {"accepted_edges", top ? nlohmann::json(top->accepted) : nlohmann::json(nullptr)}});
   }
   nlohmann::json rec = {{"found", best != nullptr},
                         {"confidence", spec.confidence},
                         {"max_false_accept", spec.max_false_accept},
                         {"limit_deg", limit_deg},
-                        {"capped_by_rigs", capped}};
+                        {"capped_by_rigs", capped},
+                        {"frontier", frontier}};
   if (best) {
     rec["slope_max"] = best->alpha;
     rec["slope_max_deg"] = std::atan(best->alpha) * kRadToDeg;

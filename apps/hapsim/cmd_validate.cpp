@@ -372,10 +372,11 @@ int runValidate(const ValidateOptions& o) {
          "rejected / traversable: an edge traversed at every speed that the "
          "check rejected"},
         {"recommended",
-         "the largest slope_max, then the largest slope_sum_max, of the grid whose accepted edges "
-         "(sensed map) include no failure, whose one-sided Clopper-Pearson upper bound at "
-         "`confidence` is at most max_false_accept, and whose slope_max lies below the rigs' "
-         "limit_deg"}}},
+         "among the grid cells whose accepted edges (sensed map) include no failure, whose "
+         "one-sided Clopper-Pearson upper bound at `confidence` is at most max_false_accept and "
+         "whose slope_max lies below the rigs' limit_deg: the one accepting the most edges, ties "
+         "to the larger slope_max, then the larger slope_sum_max; `frontier` lists the largest "
+         "such slope_max per slope_sum_max"}}},
       {"grid", vehicles[0]["grid"]},
       {"recommended", vehicles[0]["recommended"]},
       {"rigs", vehicles[0]["rigs"]},

@@ -69,6 +69,27 @@ TEST(VehicleSim, SameInputsGiveTheSameFinalStateHash) {
   EXPECT_NE(other.stateHash(), a);
 }
 
+TEST(VehicleSim, ARestingPoseOnASideSlopeSettlesInPlace) {
+  TerrainGenOptions o;
+  o.kind = "tilt_table";
+  o.angle_deg = 25;
+  const Terrain plate = generateTerrain(o);
+  const Eigen::Isometry3d base = restingPose(plate, defaultScout2(), {0.0, 0.0, 0.0});
+  // tilted with the plate (a side slope for a vehicle facing +x), heading kept
+  const double tilt = std::acos(base.linear().col(2).z()) * 180 / M_PI;
+  EXPECT_NEAR(tilt, 25.0, 0.01);
+  EXPECT_NEAR(base.linear().col(0).z(), 0.0, 1e-9);
+  EXPECT_NEAR(base.translation().z(), groundHeight(plate, 0.0, 0.0), 1e-6);
+  VehicleSim sim(plate, defaultScout2(), base);
+  sim.vehicle().brake();
+  sim.run(1.0);
+  EXPECT_EQ(sim.monitor().outcome(), Outcome::kNone);
+  // braked on μ = 1 at 25°: it lands from the spawn drop and stays (no fall onto the slope)
+  EXPECT_LT((sim.monitor().last().position - base.translation()).norm(), 0.03);
+  EXPECT_NEAR(std::fabs(sim.monitor().last().roll) * 180 / M_PI, 25.0, 1.5);
+  EXPECT_THROW(restingPose(plate, defaultScout2(), {100.0, 0.0, 0.0}), InputError);
+}
+
 TEST(VehicleSim, DrivingOffTheEdgeIsFellOff) {
   VehicleSim sim(hills(), defaultScout2(), {14.0, 0.0, 0.0});
   for (int i = 0; i < 240 * 20 && sim.monitor().outcome() == Outcome::kNone; ++i) {
