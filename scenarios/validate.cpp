@@ -272,8 +272,6 @@ ValidateSpec readSpec(LuaState& lua, const fs::path& dir) {
   }
   t.finish();
   lua_pop(L, 1);
-  // every sensing pose and the edge must fit inside the margin: a margin that leaves no room is
-  // an error here, not an empty sample later
   return s;
 }
 

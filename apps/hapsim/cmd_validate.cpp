@@ -37,8 +37,9 @@ using nlohmann::json;
 
 namespace {
 
-// edges per chunk: the unit of resume (a chunk of the default script takes ~10 s)
-constexpr int kChunkEdges = 16;
+// edges per chunk: the unit of resume and of the split between workers (~2 s of the default
+// script each; small, so even a tiny validation spreads over several workers)
+constexpr int kChunkEdges = 4;
 // the parent reports progress at most this often (s)
 constexpr double kProgressEveryS = 15.0;
 // the parent polls its workers this often
