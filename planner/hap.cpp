@@ -12,6 +12,9 @@ namespace {
 constexpr float kCostEpsilon = 1e-4f;
 // samples closer than this to their nearest node cannot be steered (m)
 constexpr double kMinSteer = 1e-6;
+// an edge whose footprint strip comes within this many map cells of the operating area's edge
+// may read the fence wall (bilinear samples reach one cell over)
+constexpr double kAreaMarginCells = 1.5;
 // the shortcut looks at most this many waypoints ahead (keeps it O(n) per tick)
 constexpr std::size_t kMaxShortcutSpan = 16;
 // corner cutting moves a corner at most this far along each adjacent segment (m)
@@ -228,7 +231,7 @@ bool Hap::tryExtend(const MapView& map, const Eigen::Vector2d& s, Plan& plan) {
 
   EdgeCheck ec;
   if (!edgeOk(map, pn, q, n == tree_.root(), &ec)) {
-    if (ec.terrainFailure()) markFailure(n, q, plan);
+    if (ec.terrainFailure() && !nearAreaEdge(map, pn, q)) markFailure(n, q, plan);
     return false;
   }
 
@@ -257,6 +260,17 @@ bool Hap::tryExtend(const MapView& map, const Eigen::Vector2d& s, Plan& plan) {
   q_rand_.push_back(tree_.ref(v));
   ++stats_.nodes_added;
   return true;
+}
+
+bool Hap::nearAreaEdge(const MapView& map, const Eigen::Vector2d& a,
+                       const Eigen::Vector2d& b) const {
+  if (!has_area_) return false;
+  // the strip's samples lie within footprint_half_width of the segment; bilinear reads reach
+  // one cell further
+  const double m = params_.footprint_half_width + kAreaMarginCells * map.resolution();
+  const Eigen::Vector2d mv = Eigen::Vector2d::Constant(m);
+  const Box2 inner{area_.lo + mv, area_.hi - mv};
+  return !inner.contains(a) || !inner.contains(b);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -116,6 +116,17 @@ class Hap {
   Plan tick(const MapView& map, const Pose2& pose, const Eigen::Vector2d& goal,
             const Budget& budget, Rng& rng);
 
+  /// The operating area (a mission's fence, m), when the map is fenced with a wall outside it
+  /// (the runner's view). An edge whose footprint strip reaches within 1.5 map cells of the
+  /// area's edge is still judged on the map, but its failure counts toward no sector: the wall
+  /// is not terrain, and counting it saturated the nodes along the fence into hazard bubbles
+  /// over drivable ground (a start near the fence came out ringed). Default: none. Kept by
+  /// reset().
+  void setOperatingArea(const Box2& area) {
+    area_ = area;
+    has_area_ = true;
+  }
+
   /// Replaces the subgoal cost model (default: from params.cost_model).
   void setCostModel(std::unique_ptr<CostModel> model) { cost_ = std::move(model); }
   /// Forgets the tree, graph, hazards and decisions (a new run).
@@ -145,6 +156,7 @@ class Hap {
   void grow(const MapView& map, const Eigen::Vector2d& goal, const Budget& budget, Rng& rng,
             Plan& plan);
   bool tryExtend(const MapView& map, const Eigen::Vector2d& sample, Plan& plan);
+  bool nearAreaEdge(const MapView& map, const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
   void markFailure(NodeId n, const Eigen::Vector2d& toward, Plan& plan);
   void saturate(NodeId n, Plan& plan);
   void rewireRandom(const MapView& map, int budget);
@@ -188,6 +200,8 @@ class Hap {
   std::size_t q_rand_head_ = 0, q_root_head_ = 0;
   std::uint16_t sweep_ = 0;
   Box2 window_;
+  Box2 area_;  // operating area (setOperatingArea); has_area_ false: none
+  bool has_area_ = false;
   bool pruned_this_tick_ = false;
 
   Subgoal subgoal_;

@@ -1,12 +1,15 @@
 #include "render/output.h"
 
 #include <spawn.h>
+#include <sys/resource.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -15,17 +18,20 @@ extern char** environ;
 
 namespace hapsim::render {
 namespace {
-constexpr double kTimeEpsilon = 1e-9;  // s: a frame exactly on its due time counts as due
-}
+// nice value of the frame thread (0 normal .. 19 lowest): low enough that a busy run keeps its
+// cores, not so low that frames starve behind other programs
+constexpr int kFrameThreadNice = 10;
+}  // namespace
 
-FrameWriter::FrameWriter(const std::string& dir, double every_s) : dir_(dir), every_s_(every_s) {
-  if (!(every_s > 0))
-    throw std::invalid_argument("frames: every_s must be > 0, got " + std::to_string(every_s));
+FrameRenderer::FrameRenderer(const std::string& dir, Scene base, const RenderOptions& options)
+    : dir_(dir), base_(std::move(base)), options_(options) {
+  // frames of an earlier run would end up in its video
+  std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   worker_ = std::thread([this] { work(); });
 }
 
-FrameWriter::~FrameWriter() {
+FrameRenderer::~FrameRenderer() {
   {
     std::lock_guard<std::mutex> lock(mu_);
     stop_ = true;
@@ -34,43 +40,63 @@ FrameWriter::~FrameWriter() {
   worker_.join();
 }
 
-bool FrameWriter::due(double t) const { return t + kTimeEpsilon >= next_t_; }
-
-void FrameWriter::add(double t, Image image) {
+void FrameRenderer::add(FrameState state) {
   char name[32];
   std::snprintf(name, sizeof name, "/%06d.png", count_++);
-  while (next_t_ <= t + kTimeEpsilon) next_t_ += every_s_;
   std::unique_lock<std::mutex> lock(mu_);
-  cv_.wait(lock, [this] { return queue_.size() < kMaxQueued || !error_.empty(); });
-  if (!error_.empty()) throw std::runtime_error(error_);
-  queue_.emplace_back(dir_ + name, std::move(image));
+  cv_.wait(lock, [this] { return queue_.size() < kMaxQueued || error_; });
+  if (error_) return;
+  queue_.emplace_back(dir_ + name, std::move(state));
   cv_.notify_all();
 }
 
-void FrameWriter::finish() {
+void FrameRenderer::finish() {
   std::unique_lock<std::mutex> lock(mu_);
-  cv_.wait(lock, [this] { return (queue_.empty() && !busy_) || !error_.empty(); });
-  if (!error_.empty()) throw std::runtime_error(error_);
+  cv_.wait(lock, [this] { return (queue_.empty() && !busy_) || error_; });
+  if (error_) std::rethrow_exception(error_);
 }
 
-void FrameWriter::work() {
-  std::unique_lock<std::mutex> lock(mu_);
+void FrameRenderer::work() {
+  // frames give way to the run they picture: the run's threads (physics, sensing and planning)
+  // come first, frames take the CPU time they leave. Mesa's rasterizer threads, started with the
+  // context below, inherit this thread's nice value.
+  setpriority(PRIO_PROCESS, static_cast<id_t>(::syscall(SYS_gettid)), kFrameThreadNice);
+  // the context is made at once, on this thread, so its ~0.3 s overlap the start of the run
+  std::unique_ptr<Renderer> renderer;
+  std::unique_lock<std::mutex> lock(mu_, std::defer_lock);
+  try {
+    renderer = std::make_unique<Renderer>();
+  } catch (...) {
+    lock.lock();
+    error_ = std::current_exception();
+    queue_.clear();
+    cv_.notify_all();
+    return;
+  }
+  lock.lock();
+  Scene& s = base_;
   for (;;) {
     cv_.wait(lock, [this] { return stop_ || !queue_.empty(); });
     if (queue_.empty()) return;  // stop requested and nothing left
-    auto item = std::move(queue_.front());
+    auto [path, state] = std::move(queue_.front());
     queue_.pop_front();
     busy_ = true;
     lock.unlock();
-    std::string err;
+    std::exception_ptr err;
     try {
-      writePng(item.first, item.second);
-    } catch (const std::exception& e) {
-      err = e.what();
+      s.trajectory = std::move(state.trajectory);
+      s.vehicle = state.vehicle;
+      s.overlays = std::move(state.overlays);
+      s.explored = std::move(state.explored);
+      s.header.time_s = state.t;
+      s.header.outcome = state.outcome;
+      writePng(path, renderer->render(s, options_));
+    } catch (...) {
+      err = std::current_exception();
     }
     lock.lock();
     busy_ = false;
-    if (!err.empty() && error_.empty()) error_ = err;
+    if (err && !error_) error_ = err, queue_.clear();
     cv_.notify_all();
   }
 }

@@ -1,49 +1,68 @@
 #pragma once
-// Picture outputs of a run: numbered frames written off the caller's thread, and a video made
-// from them by the ffmpeg program.
+// Picture outputs of a run: numbered frames drawn and written off the caller's thread, and a
+// video made from them by the ffmpeg program.
 
 #include <condition_variable>
 #include <deque>
+#include <exception>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "render/image.h"
+#include "render/renderer.h"
+#include "render/scene.h"
 
 namespace hapsim::render {
 
-/// Writes frames/NNNNNN.png (000000, 000001, …) every `every_s` of sim time. PNG encoding (the
-/// costly part: ~30 ms per 1024² frame) runs on one background thread so the simulation goes on;
-/// at most `kMaxQueued` frames wait, after which add() blocks.
-class FrameWriter {
- public:
-  static constexpr size_t kMaxQueued = 2;
-  /// `dir` is created; `every_s` > 0 (s).
-  FrameWriter(const std::string& dir, double every_s);
-  ~FrameWriter();  ///< finishes writing
-  FrameWriter(const FrameWriter&) = delete;
-  FrameWriter& operator=(const FrameWriter&) = delete;
+/// What changes from one frame of a run to the next; the rest of the picture is the
+/// FrameRenderer's base scene.
+struct FrameState {
+  double t = 0;                             ///< sim time shown in the header (s)
+  std::vector<TrajectoryPoint> trajectory;  ///< the path driven so far
+  std::optional<Footprint> vehicle;
+  planner::DrawList overlays;  ///< the planner's state at `t` (tree, graph, hazards, path, …)
+  MaskRaster explored;         ///< the explored mask at `t`
+  std::string outcome;         ///< "" while the run goes on
+};
 
-  /// True when a frame is due at sim time `t` (the first at t = 0, then every every_s).
-  bool due(double t) const;
-  /// Queues the frame for sim time `t` and advances the next due time past `t`.
-  void add(double t, Image image);
-  /// Waits until every queued frame is on disk; rethrows the first write error.
+/// Draws and writes frames/NNNNNN.png (000000, 000001, …), one per add(), entirely on one
+/// background thread with its own Renderer (EGL context) at a lower priority: the caller only
+/// hands over the state, and the run goes on while frames render and compress (~20 ms of CPU
+/// for a 1024² frame). At most `kMaxQueued` states wait, after which add() blocks.
+class FrameRenderer {
+ public:
+  static constexpr size_t kMaxQueued = 8;
+  /// Empties and creates `dir`; `base` is drawn under every frame's state (terrain, obstacles,
+  /// start, goal, header.scenario); `options` says the size and layers.
+  FrameRenderer(const std::string& dir, Scene base, const RenderOptions& options);
+  ~FrameRenderer();  ///< finishes writing; errors are dropped (call finish() to see them)
+  FrameRenderer(const FrameRenderer&) = delete;
+  FrameRenderer& operator=(const FrameRenderer&) = delete;
+
+  /// Queues the next frame. Never throws: after a failure (no EGL, a full disk) frames are
+  /// dropped and finish() reports it.
+  void add(FrameState state);
+  /// Waits until every queued frame is on disk; rethrows the first error (RenderError when there
+  /// is no headless EGL, std::runtime_error when a file cannot be written).
   void finish();
+  /// Frames queued so far.
   int count() const { return count_; }
   const std::string& dir() const { return dir_; }
 
  private:
   void work();
   std::string dir_;
-  double every_s_;
-  double next_t_ = 0;
+  Scene base_;
+  RenderOptions options_;
   int count_ = 0;
   std::mutex mu_;
   std::condition_variable cv_;
-  std::deque<std::pair<std::string, Image>> queue_;
+  std::deque<std::pair<std::string, FrameState>> queue_;
   bool busy_ = false, stop_ = false;
-  std::string error_;
+  std::exception_ptr error_;
   std::thread worker_;
 };
 

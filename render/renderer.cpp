@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <map>
 #include <stdexcept>
@@ -246,8 +247,9 @@ uniform vec2 u_size;
 out vec4 v_color;
 out vec2 v_uv;
 void main() {
-  // picture pixels (y down) to clip space (y up)
-  gl_Position = vec4(a_pos.x / u_size.x * 2.0 - 1.0, 1.0 - a_pos.y / u_size.y * 2.0, 0.0, 1.0);
+  // picture pixels (y down) to clip space with y down too: the framebuffer holds the picture
+  // upside down, so its first row (GL's bottom) is the picture's top and reads back in order
+  gl_Position = vec4(a_pos.x / u_size.x * 2.0 - 1.0, a_pos.y / u_size.y * 2.0 - 1.0, 0.0, 1.0);
   v_color = a_color;
   v_uv = a_uv;
 }
@@ -300,12 +302,24 @@ uint8_t toByte(double v) {
   return static_cast<uint8_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255));
 }
 
-// FNV-1a over raw bytes: tells whether a cached texture still matches its raster
+// FNV-1a over 8-byte words (then the tail bytes): tells whether a cached texture or base layer
+// still matches its input; word-wise so a 2048² raster hashes in a few ms, not tens
 uint64_t hashBytes(const void* data, size_t n, uint64_t h = 1469598103934665603ull) {
+  constexpr uint64_t kPrime = 1099511628211ull;
   const auto* p = static_cast<const uint8_t*>(data);
-  for (size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ull;
+  size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    uint64_t w;
+    std::memcpy(&w, p + i, 8);
+    h = (h ^ w) * kPrime;
+  }
+  for (; i < n; ++i) h = (h ^ p[i]) * kPrime;
   return h;
 }
+
+// what a run's pictures are drawn in: everything, the parts that stay the same from frame to
+// frame (background, terrain, obstacles), or the rest
+enum class Part { kAll, kBase, kOverBase };
 
 // Hillshaded, elevation-coloured RGBA texels, one per raster sample (alpha 0 where z is NaN).
 std::vector<uint8_t> terrainTexels(const HeightRaster& r, const Vec2& z_range) {
@@ -431,10 +445,13 @@ struct Renderer::Impl {
   uint64_t terrain_key = 0;
   GLuint explored_tex = 0;
   uint64_t explored_key = 0;
+  // the base layer of frames (Part::kBase) drawn once and copied under each frame while its key
+  // (terrain, obstacles, layout, layers) stays the same
+  GLuint fbo_base = 0, rb_base = 0;
+  uint64_t base_key = 0;
   std::unique_ptr<Font> font;
   std::map<int, GLuint> atlas_tex;
   Batch batch;
-  std::vector<uint8_t> readback;
 
   explicit Impl(const std::string& cache_dir) : ctx(cache_dir) {
     const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader);
@@ -485,7 +502,9 @@ struct Renderer::Impl {
   void deleteFramebuffers() {
     if (fbo_ms) glDeleteFramebuffers(1, &fbo_ms), glDeleteRenderbuffers(1, &rb_ms);
     if (fbo) glDeleteFramebuffers(1, &fbo), glDeleteRenderbuffers(1, &rb);
-    fbo_ms = rb_ms = fbo = rb = 0;
+    if (fbo_base) glDeleteFramebuffers(1, &fbo_base), glDeleteRenderbuffers(1, &rb_base);
+    fbo_ms = rb_ms = fbo = rb = fbo_base = rb_base = 0;
+    base_key = 0;
   }
 
   void ensureFramebuffer(int w, int h, int samples) {
@@ -509,14 +528,20 @@ struct Renderer::Impl {
                           " incomplete");
     };
     make(fbo, rb, 0);
-    if (samples > 0) make(fbo_ms, rb_ms, samples);
+    if (samples > 0)
+      make(fbo_ms, rb_ms, samples);
+    else
+      make(fbo_base, rb_base, 0);
     fb_w = w, fb_h = h, fb_samples = samples;
   }
 
-  GLuint terrainTexture(const HeightRaster& r, const Vec2& z_range) {
+  static uint64_t terrainKey(const HeightRaster& r, const Vec2& z_range) {
     uint64_t key = hashBytes(r.z.data(), r.z.size() * sizeof(float));
     const double meta[] = {double(r.nx), double(r.ny), r.dx, r.dy, z_range.x(), z_range.y()};
-    key = hashBytes(meta, sizeof meta, key);
+    return hashBytes(meta, sizeof meta, key);
+  }
+
+  GLuint terrainTexture(const HeightRaster& r, const Vec2& z_range, uint64_t key) {
     if (terrain_tex && key == terrain_key) return terrain_tex;
     if (terrain_tex) glDeleteTextures(1, &terrain_tex);
     const std::vector<uint8_t> texels = terrainTexels(r, z_range);
@@ -604,13 +629,16 @@ struct Renderer::Impl {
     }
   }
 
-  void build(const Scene& s, const Layout& L, const LayerSet& layers);
+  void build(const Scene& s, const Layout& L, const LayerSet& layers, uint64_t terrain_hash,
+             Part what);
 };
 
 // Fills the batch with everything the scene shows, in layer order.
-void Renderer::Impl::build(const Scene& s, const Layout& L, const LayerSet& layers) {
+void Renderer::Impl::build(const Scene& s, const Layout& L, const LayerSet& layers,
+                           uint64_t terrain_hash, Part what) {
   Batch& b = batch;
   b.clear();
+  const bool base = what != Part::kOverBase, over = what != Part::kBase;
   const double k = L.px_scale;
   auto px = [&](double x) { return std::max(1.0, x * k); };  // a size in px at 1024, scaled
   auto P = [&](const Eigen::Vector3d& p) { return L.toPixel(p.x(), p.y()); };
@@ -619,22 +647,23 @@ void Renderer::Impl::build(const Scene& s, const Layout& L, const LayerSet& laye
   };
 
   // map area clip: drawn with scissor below; here only layer content
-  if (layers.has("terrain") && !s.terrain.empty()) {
+  if (base && layers.has("terrain") && !s.terrain.empty()) {
     const HeightRaster& r = s.terrain;
-    const GLuint tex = terrainTexture(r, L.z_range);
+    const GLuint tex = terrainTexture(r, L.z_range, terrain_hash);
     // texel centres sit on the samples
     const Vec2 lo = L.toPixel(r.origin.x() - 0.5 * r.dx, r.origin.y() - 0.5 * r.dy);
     const Vec2 hi =
         L.toPixel(r.origin.x() + (r.nx - 0.5) * r.dx, r.origin.y() + (r.ny - 0.5) * r.dy);
     b.texturedRect(Mode::kTextureRgba, tex, lo, hi, {0, 0}, {1, 1}, kWhite);
   }
-  if (layers.has("obstacles"))
+  if (base && layers.has("obstacles"))
     for (const ObstacleMark& o : s.obstacles) {
       const Vec2 c = L.toPixel(o.xy.x(), o.xy.y());
       const double r = std::max(1.5, o.radius * L.px_per_m);
       b.disc(c, r, kObstacleFill);
       b.ring(c, r, px(1.0), kObstacleEdge);
     }
+  if (!over) return;
   if (layers.has("explored") && !s.explored.empty()) {
     const MaskRaster& m = s.explored;
     const Vec2 lo = L.toPixel(m.origin.x(), m.origin.y());
@@ -736,6 +765,16 @@ void Renderer::Impl::build(const Scene& s, const Layout& L, const LayerSet& laye
     b.polyline(star, std::vector<Color>(10, kInk), px(kOutlineWidth), true);
   }
 
+  // the map's content stops at its edge (the planner's window, say, reaches past the terrain)
+  {
+    const double W = L.width, H = L.height;
+    const Eigen::Vector4d& m = L.map_px;
+    b.rect({0, 0}, {W, m[1]}, kBackground);
+    b.rect({0, m[3]}, {W, H}, kBackground);
+    b.rect({0, m[1]}, {m[0], m[3]}, kBackground);
+    b.rect({m[2], m[1]}, {W, m[3]}, kBackground);
+  }
+
   // legend panel: two colour bars side by side (ground, path) with shared ticks; a scale bar
   const double u = L.unit, small = std::max(double(kMinFontPx), 0.8 * u);
   if (layers.has("legend")) {
@@ -815,42 +854,68 @@ Image Renderer::render(const Scene& scene, const RenderOptions& o) {
   m.ctx.makeCurrent();
   m.ensureFramebuffer(o.width, o.height, o.msaa_samples);
   const Layout L = Layout::compute(scene, o.width, o.height);
-  m.build(scene, L, o.layers);
+  const uint64_t terrain_hash = Impl::terrainKey(scene.terrain, L.z_range);
 
-  glBindFramebuffer(GL_FRAMEBUFFER, m.fbo_ms ? m.fbo_ms : m.fbo);
   glViewport(0, 0, o.width, o.height);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   glClearColor(kBackground.r, kBackground.g, kBackground.b, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT);
-  m.draw(o.width, o.height);
-  if (m.fbo_ms) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, m.fbo_ms);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m.fbo);
+  auto copy = [&](GLuint from, GLuint to) {
+    // same size and format, no scaling: Mesa copies the memory
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, from);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to);
     glBlitFramebuffer(0, 0, o.width, o.height, 0, 0, o.width, o.height, GL_COLOR_BUFFER_BIT,
                       GL_NEAREST);
+  };
+  if (m.fbo_base) {
+    // frames (no multisampling): the base layer is drawn once per terrain, layout and layer set
+    uint64_t key = hashBytes(scene.obstacles.data(), scene.obstacles.size() * sizeof(ObstacleMark),
+                             terrain_hash);
+    const double layout[] = {L.view[0],
+                             L.view[1],
+                             L.view[2],
+                             L.view[3],
+                             L.map_px[0],
+                             L.map_px[1],
+                             L.px_per_m,
+                             double(o.width),
+                             double(o.height),
+                             double(o.layers.has("terrain")),
+                             double(o.layers.has("obstacles"))};
+    key = hashBytes(layout, sizeof layout, key) | 1;  // never 0, the "none" key
+    if (key != m.base_key) {
+      glBindFramebuffer(GL_FRAMEBUFFER, m.fbo_base);
+      glClear(GL_COLOR_BUFFER_BIT);
+      m.build(scene, L, o.layers, terrain_hash, Part::kBase);
+      m.draw(o.width, o.height);
+      m.base_key = key;
+    }
+    copy(m.fbo_base, m.fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, m.fbo);
+    m.build(scene, L, o.layers, terrain_hash, Part::kOverBase);
+    m.draw(o.width, o.height);
+  } else {
+    glBindFramebuffer(GL_FRAMEBUFFER, m.fbo_ms);
+    glClear(GL_COLOR_BUFFER_BIT);
+    m.build(scene, L, o.layers, terrain_hash, Part::kAll);
+    m.draw(o.width, o.height);
+    copy(m.fbo_ms, m.fbo);  // resolves the samples
   }
+  // the picture is drawn upside down (row 0 at the top, see kVertexShader), so GL's bottom-up rows
+  // read back straight into the image's top-down ones
   glBindFramebuffer(GL_READ_FRAMEBUFFER, m.fbo);
-  m.readback.resize(4u * static_cast<size_t>(o.width) * o.height);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, o.width, o.height, GL_RGBA, GL_UNSIGNED_BYTE, m.readback.data());
-  if (const GLenum err = glGetError(); err != GL_NO_ERROR) {
-    char b[64];
-    std::snprintf(b, sizeof b, "render: OpenGL error 0x%x", err);
-    throw RenderError(b);
-  }
-  // GL rows start at the bottom; images at the top
   Image img;
   img.width = o.width;
   img.height = o.height;
   img.rgb.resize(3u * static_cast<size_t>(o.width) * o.height);
-  for (int y = 0; y < o.height; ++y) {
-    const uint8_t* src = m.readback.data() + 4u * static_cast<size_t>(o.height - 1 - y) * o.width;
-    uint8_t* dst = img.rgb.data() + 3u * static_cast<size_t>(y) * o.width;
-    for (int x = 0; x < o.width; ++x)
-      dst[3 * x] = src[4 * x], dst[3 * x + 1] = src[4 * x + 1], dst[3 * x + 2] = src[4 * x + 2];
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, o.width, o.height, GL_RGB, GL_UNSIGNED_BYTE, img.rgb.data());
+  if (const GLenum err = glGetError(); err != GL_NO_ERROR) {
+    char b[64];
+    std::snprintf(b, sizeof b, "render: OpenGL error 0x%x", err);
+    throw RenderError(b);
   }
   return img;
 }

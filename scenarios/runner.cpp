@@ -117,6 +117,8 @@ class Loop {
         rng_(spec_.seed) {
     control_.sim = &sim_;
     control_.goal = spec_.goals.front();
+    const Fence fence = terrainFence(sc.terrain);  // failures on its wall mark no hazards
+    hap_.setOperatingArea({fence.area.min(), fence.area.max()});
     record_.planner_csv =
         "t,tree_nodes,tree_nodes_created,graph_vertices,graph_edges,hazards,planner_bytes,tick_"
         "ms\n";
@@ -277,7 +279,7 @@ RunRecord Loop::run() {
   const long plan_every = stepsPer(rates_.planner_period, dt);
   const long log_every = stepsPer(rates_.log_period, dt);
   const long tick_every = stepsPer(spec_.tick_every_s, dt);
-  const long frame_every = obs_.frame_every_s > 0 ? stepsPer(obs_.frame_every_s, dt) : 0;
+  double next_frame_t = 0;  // sim time of the next frame observer call (s)
   const long progress_every = obs_.progress_every_s > 0 ? stepsPer(obs_.progress_every_s, dt) : 0;
   const long max_steps = std::lround(spec_.limits.sim_time_s / dt);
   double next_follow = 0;
@@ -293,10 +295,19 @@ RunRecord Loop::run() {
   // the next tick, whose plan they become (a fixed one-period latency, so runs stay bit-identical
   // whatever the thread timing). With a LiDAR rate other than the planner's, both run in line.
   const bool pipelined = sense_every == plan_every;
+  // frame observers see the map and the planner only while no worker runs: in pipelined mode
+  // right after joining it, so a frame shows the plan being followed from then on. Read-only:
+  // frames never change the run.
+  auto frameIfDue = [&](double t) {
+    if (!obs_.frame || !(obs_.frame_every_s > 0) || t + 1e-9 < next_frame_t) return;
+    obs_.frame(view(), false);
+    while (next_frame_t <= t + 1e-9) next_frame_t += obs_.frame_every_s;
+  };
   for (long step = 0; outcome_.empty(); ++step) {
     const double t = sim_.time();
     if (pipelined && step % plan_every == 0) {
       joinWorker();
+      frameIfDue(t);
       const Eigen::Isometry3d base = sim_.vehicle().basePose();
       const planner::Pose2 pose = pose2();
       const Eigen::Vector2d goal = control_.goal;
@@ -331,10 +342,7 @@ RunRecord Loop::run() {
       lua_pushnumber(sc_.lua->L(), t);
       callback(sc_.on_tick, 1);
     }
-    // observers look at the map and planner only between ticks, when no worker is running
-    const bool quiet_now = !pipelined || !worker_.joinable();
-    if (quiet_now && frame_every && step % frame_every == 0 && obs_.frame)
-      obs_.frame(view(), false);
+    if (!pipelined) frameIfDue(t);
     if (progress_every && step % progress_every == 0 && obs_.progress) obs_.progress(view());
 
     sim_.step();

@@ -50,7 +50,9 @@ struct RunView {
 
 /// Hooks into a run; all optional.
 struct RunObserver {
-  /// Called every `frame_every_s` of sim time (0 = never) and once at the end.
+  /// Called every `frame_every_s` of sim time (0 = never; at the first planner tick at or after
+  /// each due time, when no sensing or planning runs, so the view's map, hap and plan agree) and
+  /// once at the end (`final`). Must only read the view: the run's outcome never depends on it.
   double frame_every_s = 0;
   std::function<void(const RunView&, bool final)> frame;
   /// Called every progress_every_s of sim time.

@@ -1,19 +1,25 @@
-// hapsim bench render: what pictures cost, side by side with the physics they picture.
+// hapsim bench render: what pictures cost, side by side with the runs they picture.
 //   frame_ms      ms per 1024² frame (hills terrain, trajectory, a planner-sized overlay), PNG
-//   included render_share  share of a run's wall time spent rendering when a frame is drawn every
-//   simulated
-//                 second: (wall with frames - wall without) / wall with frames, on the demo's
-//                 physics (the default vehicle on the hills terrain). Target <= 0.10.
+//                 included, on one thread
+//   render_share  share of a real run's wall time spent on pictures when a frame is drawn every
+//                 simulated second: (wall with frames - wall without) / wall with frames, on the
+//                 demo scenario with live frames as `hapsim demo --frames-every 1` draws them.
+//                 Target <= 0.10.
 
 #include <unistd.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <set>
+#include <thread>
+#include <tuple>
 
 #include "apps/hapsim/assets.h"
 #include "apps/hapsim/commands.h"
@@ -22,6 +28,8 @@
 #include "engine/vehicle_sim.h"
 #include "render/output.h"
 #include "render/renderer.h"
+#include "scenarios/runner.h"
+#include "scenarios/scenario.h"
 
 namespace hapsim::cli {
 namespace {
@@ -30,23 +38,36 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 struct BenchRenderOptions {
-  int size = 1024;        // px
-  int frames = 10;        // timed frames (median)
-  double sim_s = 30;      // simulated seconds of the share measurement
-  double every_s = 1.0;   // a frame every this many simulated seconds
-  int msaa = kFrameMsaa;  // multisampling of the frames (final.png uses kFinalMsaa)
+  int size = 1024;                    // px
+  int frames = 10;                    // timed frames (median)
+  double sim_s = 30;                  // simulated seconds of the bare-physics share measurement
+  std::string scenario = "demo.lua";  // the real run of the share measurement
+  int repeats = 3;                    // runs of each case (median)
+  double every_s = 1.0;               // a frame every this many simulated seconds
+  int msaa = kFrameMsaa;              // multisampling of the frames (final.png uses kFinalMsaa)
   std::string layers = "all";
   bool json = false;
 };
 
 constexpr int kWarmupFrames = 2;
 constexpr int kFinalFrames = 5;
-constexpr int kShareRepeats = 3;
 constexpr double kTargetShare = 0.10;
 // the synthetic planner overlay: about what a HAP tree holds in a 12 m window
 constexpr int kTreeNodes = 1500, kHazards = 40, kCandidates = 30;
 constexpr int kSpiralNeighbour = 21;
 
+// CPU time of the whole process, all threads (Mesa's rasterizer threads included) (ms): unlike
+// wall time it hardly moves with other load on the machine
+double processCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return 1e3 * ts.tv_sec + 1e-6 * ts.tv_nsec;
+}
+// the machine's 1-minute load average: other programs' demand, beside this bench's
+double loadAverage() {
+  double l[1] = {NAN};
+  return getloadavg(l, 1) == 1 ? l[0] : NAN;
+}
 double ms(Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -114,11 +135,12 @@ int runBench(const BenchRenderOptions& o) {
   }
   scene.vehicle = render::Footprint{{13, 13}, M_PI / 4, vehicle.length, vehicle.width};
   scene.overlays = plannerOverlay({0, 0});
-  std::vector<double> render_ms, png_ms, frame_ms;
+  std::vector<double> render_ms, png_ms, frame_ms, frame_cpu_ms;
   const auto t_first = Clock::now();
   render::Image first = renderer.render(scene, ro);
   const double first_frame_ms = ms(Clock::now() - t_first);
   for (int i = 0; i < kWarmupFrames + o.frames; ++i) {
+    const double cpu0 = processCpuMs();
     const auto t0 = Clock::now();
     render::Image img = renderer.render(scene, ro);
     const auto t1 = Clock::now();
@@ -128,6 +150,7 @@ int runBench(const BenchRenderOptions& o) {
     render_ms.push_back(ms(t1 - t0));
     png_ms.push_back(ms(t2 - t1));
     frame_ms.push_back(ms(t2 - t0));
+    frame_cpu_ms.push_back(processCpuMs() - cpu0);
   }
   const double png_kb = fs::file_size(tmp + "/frame.png") / 1024.0;
   // the final picture's quality (multisampled), for comparison
@@ -142,59 +165,115 @@ int runBench(const BenchRenderOptions& o) {
     }
   }
 
-  // 2. share of a run: the same physics without and with a frame every every_s of sim time
-  auto run = [&](int mode) {  // 0 physics only, 1 frames written off-thread (as runs do), 2 all on
-                              // this thread
-    engine::VehicleSim sim(terrain, vehicle, {start.x(), start.y(), M_PI / 4});
-    render::Scene s = scene;
-    s.trajectory.clear();
-    s.overlays = plannerOverlay(start);
-    std::unique_ptr<render::FrameWriter> frames;
-    if (mode == 1) frames = std::make_unique<render::FrameWriter>(tmp + "/frames", o.every_s);
-    double next = 0;
+  // 2. share of a real run: the demo scenario (scenarios/demo.lua, sensing + planning on the
+  // second thread) without frames, with live frames as `hapsim demo --frames-every 1` draws them
+  // (captured at each frame time, drawn and written on a background thread), and with the same
+  // frames drawn and written in line on the simulation thread. Wall time runs from the first
+  // step to the last frame on disk; the three runs must give the same trajectory hash.
+  RenderRunOptions live_options;
+  live_options.layers = o.layers;
+  live_options.size = o.size;
+  live_options.frames_every = o.every_s;
+  std::set<std::string> hashes;
+  auto demoRun = [&](int mode) {  // 0 no frames, 1 live frames off-thread, 2 frames in line
+    scenarios::Scenario sc = scenarios::loadScenario(scenarioPath(o.scenario));
+    const RunPicture picture{
+        &sc.terrain, &sc.spec.vehicle, {sc.spec.start.x, sc.spec.start.y}, sc.spec.goals.back()};
+    scenarios::RunObserver obs;
+    std::unique_ptr<render::FrameRenderer> frames;
     int count = 0;
+    const std::string dir = tmp + "/run";
+    if (mode == 1) frames = attachFrames(obs, dir, picture, sc.spec.name, live_options);
+    render::Scene base = baseScene(picture, sc.spec.name);
+    if (mode == 2) {
+      obs.frame_every_s = o.every_s;
+      obs.frame = [&](const scenarios::RunView& v, bool) {
+        render::FrameState f = captureFrame(v);
+        base.trajectory = std::move(f.trajectory);
+        base.vehicle = f.vehicle;
+        base.overlays = std::move(f.overlays);
+        base.explored = std::move(f.explored);
+        base.header.time_s = f.t;
+        base.header.outcome = f.outcome;
+        render::writePng(tmp + "/in_line.png", renderer.render(base, ro));
+        ++count;
+      };
+    }
+    const double cpu0 = processCpuMs();
+    const auto t0 = Clock::now();
+    const scenarios::RunRecord rec = scenarios::runScenario(sc, obs);
+    if (frames) frames->finish(), count = frames->count();
+    const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+    const double cpu_s = (processCpuMs() - cpu0) / 1000;
+    hashes.insert(rec.result["trajectory_hash"].get<std::string>());
+    return std::make_tuple(wall, count, rec.result["sim_time_s"].get<double>(), cpu_s);
+  };
+  // the three cases interleaved, the median of o.repeats each: other load on the machine drifts
+  std::vector<double> run_walls[3], run_cpu[3], run_cores[3];
+  int run_frames = 0;
+  double run_sim_s = 0;
+  for (int rep = 0; rep < o.repeats; ++rep)
+    for (int mode = 0; mode < 3; ++mode) {
+      const auto [wall, count, sim_s, cpu_s] = demoRun(mode);
+      run_walls[mode].push_back(wall);
+      run_cpu[mode].push_back(cpu_s);
+      run_cores[mode].push_back(cpu_s / wall);
+      if (mode == 1) run_frames = count, run_sim_s = sim_s;
+    }
+  const double wall_run = median(run_walls[0]), wall_live = median(run_walls[1]),
+               wall_in_line = median(run_walls[2]);
+  const double share = std::max(0.0, (wall_live - wall_run) / wall_live);
+  const double share_in_line = std::max(0.0, (wall_in_line - wall_run) / wall_in_line);
+  // the same in CPU time (all threads): what the frames cost when no core is idle, and hardly
+  // moved by other load on the machine, unlike the wall times
+  const double cpu_run = median(run_cpu[0]), cpu_live = median(run_cpu[1]);
+  const double cpu_share = std::max(0.0, (cpu_live - cpu_run) / cpu_live);
+
+  // 3. the same on bare physics (the default vehicle on the hills, sim_s, no sensing or planning,
+  // so no core is left over): the worst case, and the measure used before the real run's
+  const auto physicsRun = [&](bool with_frames) {
+    engine::VehicleSim sim(terrain, vehicle, {start.x(), start.y(), M_PI / 4});
+    std::unique_ptr<render::FrameRenderer> frames;
+    render::Scene base = scene;
+    base.trajectory.clear();
+    base.overlays.clear();
+    if (with_frames) frames = std::make_unique<render::FrameRenderer>(tmp + "/frames", base, ro);
+    const planner::DrawList overlay = plannerOverlay(start);
+    std::vector<render::TrajectoryPoint> traj;
+    double next = 0;
     const auto t0 = Clock::now();
     while (sim.time() < o.sim_s) {
       sim.vehicle().setCommand(drive(sim.time()));
       sim.step();
+      if (!frames) continue;
       const auto& m = sim.monitor().last();
-      if (mode == 0) continue;
-      if (s.trajectory.empty() || m.t - s.trajectory.back().t >= 0.1)
-        s.trajectory.push_back({m.t, m.position});
+      if (traj.empty() || m.t - traj.back().t >= 0.1) traj.push_back({m.t, m.position});
       if (m.t + 1e-9 < next) continue;
       next += o.every_s;
-      s.vehicle = render::Footprint{m.position.head<2>(), m.yaw, vehicle.length, vehicle.width};
-      s.header.time_s = m.t;
-      render::Image img = renderer.render(s, ro);
-      if (mode == 1)
-        frames->add(m.t, std::move(img));
-      else
-        render::writePng(tmp + "/serial.png", img);
-      ++count;
+      render::FrameState f;
+      f.t = m.t;
+      f.trajectory = traj;
+      f.vehicle = render::Footprint{m.position.head<2>(), m.yaw, vehicle.length, vehicle.width};
+      f.overlays = overlay;
+      frames->add(std::move(f));
     }
     if (frames) frames->finish();
-    return std::make_pair(std::chrono::duration<double>(Clock::now() - t0).count(), count);
+    return std::chrono::duration<double>(Clock::now() - t0).count();
   };
-  // the three cases interleaved, median of kShareRepeats each: other load on the machine drifts
-  std::vector<double> walls[3];
-  int n_frames = 0;
-  for (int rep = 0; rep < kShareRepeats; ++rep)
-    for (int mode = 0; mode < 3; ++mode) {
-      const auto [wall, count] = run(mode);
-      walls[mode].push_back(wall);
-      if (mode == 1) n_frames = count;
-    }
-  const double wall_physics = median(walls[0]), wall_frames = median(walls[1]),
-               wall_serial = median(walls[2]);
+  std::vector<double> phys_walls[2];
+  for (int rep = 0; rep < o.repeats; ++rep)
+    for (int with = 0; with < 2; ++with) phys_walls[with].push_back(physicsRun(with == 1));
+  const double wall_physics = median(phys_walls[0]), wall_physics_frames = median(phys_walls[1]);
+  const double share_physics =
+      std::max(0.0, (wall_physics_frames - wall_physics) / wall_physics_frames);
   fs::remove_all(tmp);
-  const double share = std::max(0.0, (wall_frames - wall_physics) / wall_frames);
-  const double share_serial = std::max(0.0, (wall_serial - wall_physics) / wall_serial);
 
   const nlohmann::json out = {
       {"renderer", renderer.description()},
       {"size_px", o.size},
       {"msaa_samples", o.msaa},
       {"frame_ms", median(frame_ms)},
+      {"frame_cpu_ms", median(frame_cpu_ms)},
       {"render_ms", median(render_ms)},
       {"png_ms", median(png_ms)},
       {"png_kb", png_kb},
@@ -211,14 +290,31 @@ int runBench(const BenchRenderOptions& o) {
       {"render_share", share},
       {"render_share_target", kTargetShare},
       {"render_share_ok", share <= kTargetShare},
-      {"render_share_png_on_sim_thread", share_serial},
+      {"render_share_in_line", share_in_line},
+      {"render_cpu_share", cpu_share},
+      {"render_share_physics_only", share_physics},
       {"share_run",
-       {{"sim_s", o.sim_s},
+       {{"scenario", o.scenario},
+        {"sim_s", run_sim_s},
         {"frame_every_s", o.every_s},
-        {"frames", n_frames},
+        {"frames", run_frames},
+        {"repeats", o.repeats},
+        {"same_trajectory_hash", hashes.size() == 1},
+        {"wall_no_frames_s", wall_run},
+        {"wall_live_frames_s", wall_live},
+        {"wall_frames_in_line_s", wall_in_line},
+        {"wall_ms_per_sim_s", 1000 * wall_run / run_sim_s},
+        // CPU time over wall time: how many of the machine's cores each case kept busy
+        {"cpu_no_frames_s", cpu_run},
+        {"cpu_live_frames_s", cpu_live},
+        {"cores_used_no_frames", median(run_cores[0])},
+        {"cores_used_live_frames", median(run_cores[1])},
+        {"cores", std::thread::hardware_concurrency()},
+        {"load_average_1min", loadAverage()}}},
+      {"share_physics_only",
+       {{"sim_s", o.sim_s},
         {"wall_physics_s", wall_physics},
-        {"wall_with_frames_s", wall_frames},
-        {"wall_frames_on_sim_thread_s", wall_serial},
+        {"wall_with_frames_s", wall_physics_frames},
         {"physics_ms_per_sim_s", 1000 * wall_physics / o.sim_s}}},
   };
   if (o.json) {
@@ -228,12 +324,22 @@ int runBench(const BenchRenderOptions& o) {
     std::printf("frame         %.1f ms per %dx%d frame (render %.1f ms + PNG %.1f ms, %.0f KB)\n",
                 median(frame_ms), o.size, o.size, median(render_ms), median(png_ms), png_kb);
     std::printf("final.png     %.1f ms with %dx MSAA\n", median(final_ms), kFinalMsaa);
-    std::printf("physics       %.1f ms wall per sim second\n", 1000 * wall_physics / o.sim_s);
+    std::printf("demo run      %.1f ms wall per sim second (%s, %.1f sim s, %d frames)\n",
+                1000 * wall_run / run_sim_s, o.scenario.c_str(), run_sim_s, run_frames);
     std::printf(
-        "render_share  %.3f with a frame every %.1f sim s, PNG off the sim thread (target <= "
-        "%.2f)\n",
+        "render_share  %.3f with a frame every %.1f sim s drawn live off the sim thread (target "
+        "<= %.2f)\n",
         share, o.every_s, kTargetShare);
-    std::printf("              %.3f with PNG on the sim thread\n", share_serial);
+    std::printf("              %.3f with the frames drawn and written on the sim thread\n",
+                share_in_line);
+    std::printf("              %.3f of the run's CPU time (all threads) with live frames\n",
+                cpu_share);
+    std::printf("              %.3f on bare physics (%.1f ms wall per sim second)\n", share_physics,
+                1000 * wall_physics / o.sim_s);
+  }
+  if (hashes.size() > 1) {
+    std::cerr << "bench render: the runs with and without frames differ (trajectory hash)\n";
+    return kExitInternal;
   }
   return kExitOk;
 }
@@ -250,8 +356,14 @@ void addBenchRenderCommand(CLI::App& bench, Runner& run) {
   cmd->add_option("--frames", o->frames, "Timed frames (median)")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
-  cmd->add_option("--sim-s", o->sim_s, "Simulated seconds of the share run")
+  cmd->add_option("--sim-s", o->sim_s, "Simulated seconds of the bare-physics share run")
       ->check(CLI::Range(1.0, 600.0))
+      ->capture_default_str();
+  cmd->add_option("--scenario", o->scenario, "Scenario of the share run (in scenarios/)")
+      ->capture_default_str();
+  cmd->add_option("--repeats", o->repeats,
+                  "Runs of each case in the share measurement (median); 0: frame cost only")
+      ->check(CLI::Range(0, 20))
       ->capture_default_str();
   cmd->add_option("--every", o->every_s, "Sim seconds between frames in the share run")
       ->check(CLI::Range(0.01, 60.0))

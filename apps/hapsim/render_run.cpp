@@ -189,6 +189,63 @@ std::vector<render::ObstacleMark> obstacleMarks(const engine::Terrain& t) {
   return out;
 }
 
+double frameEvery(const RenderRunOptions& o) {
+  return o.frames_every > 0 ? o.frames_every : (o.video ? kDefaultVideoFrameEvery : 0);
+}
+
+render::Scene baseScene(const RunPicture& pic, const std::string& scenario) {
+  render::Scene scene;
+  if (pic.terrain) {
+    scene.terrain = terrainRaster(*pic.terrain);
+    scene.obstacles = obstacleMarks(*pic.terrain);
+  }
+  scene.start = Eigen::Vector3d(pic.start.x(), pic.start.y(), 0);
+  scene.goal = Eigen::Vector3d(pic.goal.x(), pic.goal.y(), 0);
+  scene.header.scenario = scenario;
+  return scene;
+}
+
+render::FrameState captureFrame(const scenarios::RunView& v) {
+  render::FrameState f;
+  const engine::VehicleSample& now = v.sim.monitor().last();
+  f.t = now.t;
+  f.trajectory.reserve(v.trajectory.size() + 1);
+  for (const scenarios::TrajectorySample& r : v.trajectory)
+    f.trajectory.push_back({r.t, {r.x, r.y, r.z}});
+  f.trajectory.push_back({now.t, now.position});
+  f.vehicle = render::Footprint{now.position.head<2>(), now.yaw, v.spec.vehicle.length,
+                                v.spec.vehicle.width};
+  planner::drawPlanner(v.hap, v.plan, f.overlays, &v.map);
+  f.explored.nx = v.map.exploredCols();
+  f.explored.ny = v.map.exploredRows();
+  f.explored.dx = f.explored.dy = v.map.resolution();
+  f.explored.origin = v.map.exploredOrigin();
+  f.explored.value = v.map.explored();
+  f.outcome = v.outcome;
+  return f;
+}
+
+std::unique_ptr<render::FrameRenderer> attachFrames(scenarios::RunObserver& obs,
+                                                    const std::string& dir, const RunPicture& pic,
+                                                    const std::string& scenario,
+                                                    const RenderRunOptions& o) {
+  const double every = frameEvery(o);
+  if (o.no_render || !(every > 0)) return nullptr;
+  render::RenderOptions ro;
+  ro.width = ro.height = o.size;
+  ro.msaa_samples = kFrameMsaa;
+  try {
+    ro.layers = render::LayerSet::parse(o.layers);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("--") + e.what());
+  }
+  auto frames =
+      std::make_unique<render::FrameRenderer>(dir + "/frames", baseScene(pic, scenario), ro);
+  obs.frame_every_s = every;
+  obs.frame = [f = frames.get()](const scenarios::RunView& v, bool) { f->add(captureFrame(v)); };
+  return frames;
+}
+
 int renderRunFolder(const std::string& dir, const RunPicture& pic, const RenderRunOptions& o,
                     bool quiet) {
   render::LayerSet layers;
@@ -200,48 +257,34 @@ int renderRunFolder(const std::string& dir, const RunPicture& pic, const RenderR
   const render::RunFolder run = render::loadRunFolder(dir);
   const render::ReportLimits limits =
       pic.vehicle ? reportLimits(*pic.vehicle) : render::ReportLimits{};
+  // pictures of an earlier run in this folder would no longer match it
+  if (!pic.frames) fs::remove_all(dir + "/frames");
+  if (o.no_render || !o.video) fs::remove(dir + "/video.mp4");
   if (o.no_render) {
-    // an old picture would no longer match this run
     fs::remove(dir + "/final.png");
     render::writeRunReport(dir, limits, "No picture: the run was made with --no-render.");
     return kExitOk;
   }
-  render::Scene scene;
-  if (pic.terrain) {
-    scene.terrain = terrainRaster(*pic.terrain);
-    scene.obstacles = obstacleMarks(*pic.terrain);
-  }
-  scene.start = Eigen::Vector3d(pic.start.x(), pic.start.y(), 0);
-  scene.goal = Eigen::Vector3d(pic.goal.x(), pic.goal.y(), 0);
-  scene.header.scenario = run.scenario();
+  render::Scene scene = baseScene(pic, run.scenario());
   render::RenderOptions ro;
   ro.width = ro.height = o.size;
   ro.layers = layers;
   int exit_code = kExitOk;
   std::string note;
   try {
-    render::Renderer renderer;
     const render::Table empty;
     const render::Table& traj = run.trajectory ? *run.trajectory : empty;
-    const double every =
-        o.frames_every > 0 ? o.frames_every : (o.video ? kDefaultVideoFrameEvery : 0);
-    if (every > 0 && !traj.rows.empty()) {
-      render::FrameWriter frames(dir + "/frames", every);
-      const int ct = traj.find("t");
-      for (size_t i = 0; i < traj.rows.size(); ++i) {
-        if (!frames.due(traj.rows[i][ct])) continue;
-        setTrajectory(scene, traj, i, pic);
-        ro.msaa_samples = kFrameMsaa;
-        frames.add(traj.rows[i][ct], renderer.render(scene, ro));
-      }
-      frames.finish();
-      if (!quiet) std::printf("render: %d frames in %s/frames\n", frames.count(), dir.c_str());
+    if (pic.frames) {
+      pic.frames->finish();
+      if (!quiet)
+        std::printf("render: %d frames in %s\n", pic.frames->count(), pic.frames->dir().c_str());
       if (o.video) {
         const render::VideoResult v =
-            render::encodeVideo(dir + "/frames", dir + "/video.mp4", o.video_fps);
+            render::encodeVideo(pic.frames->dir(), dir + "/video.mp4", o.video_fps);
         if (!quiet || !v.ok) std::fprintf(v.ok ? stdout : stderr, "%s\n", v.message.c_str());
       }
     }
+    render::Renderer renderer;
     // the final picture: the whole trajectory, the outcome
     if (!traj.rows.empty()) setTrajectory(scene, traj, traj.rows.size() - 1, pic);
     if (pic.overlays) scene.overlays = *pic.overlays;
@@ -254,6 +297,7 @@ int renderRunFolder(const std::string& dir, const RunPicture& pic, const RenderR
     std::cerr << e.what() << "\n";
     note = std::string("No picture: ") + e.what();
     fs::remove(dir + "/final.png");
+    fs::remove_all(dir + "/frames");
     exit_code = kExitInternal;
   }
   render::writeRunReport(dir, limits, note);

@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -12,8 +13,10 @@
 
 #include "engine/terrain.h"
 #include "engine/vehicle_def.h"
+#include "render/output.h"
 #include "render/report.h"
 #include "render/scene.h"
+#include "scenarios/runner.h"
 
 namespace hapsim::cli {
 
@@ -54,7 +57,29 @@ struct RunPicture {
   const planner::DrawList* overlays = nullptr;
   /// The explored mask at the end of the run, drawn on final.png.
   const render::MaskRaster* explored = nullptr;
+  /// Frames drawn while the run went on (attachFrames); renderRunFolder finishes them and makes
+  /// video.mp4. Null: the run folder gets no frames (old ones are removed).
+  render::FrameRenderer* frames = nullptr;
 };
+
+/// Sim seconds between frames that `o` asks for: --frames-every, else 1 s with --video; 0: none.
+double frameEvery(const RenderRunOptions& o);
+
+/// What stays the same in every picture of a run: terrain, obstacles, start, goal, the name.
+render::Scene baseScene(const RunPicture& picture, const std::string& scenario);
+
+/// The frame for the moment `view` shows: the planner's DrawList (tree, graph, hazards,
+/// candidates, subgoal, path), the trajectory so far, the vehicle footprint, the explored mask.
+render::FrameState captureFrame(const scenarios::RunView& view);
+
+/// Live frames: when `o` asks for frames and pictures, starts a FrameRenderer on `dir`/frames
+/// and sets `observer` to hand it captureFrame() every frameEvery(o) of sim time and at the end.
+/// Returns null (and leaves `observer` alone) otherwise.
+std::unique_ptr<render::FrameRenderer> attachFrames(scenarios::RunObserver& observer,
+                                                    const std::string& dir,
+                                                    const RunPicture& picture,
+                                                    const std::string& scenario,
+                                                    const RenderRunOptions& o);
 
 /// Tip limits for a run's report: the monitor's rule-1 limits and the statics of `vehicle`.
 render::ReportLimits reportLimits(const engine::VehicleDef& vehicle);
@@ -62,9 +87,10 @@ render::ReportLimits reportLimits(const engine::VehicleDef& vehicle);
 render::ReportLimits reportLimits(const nlohmann::json& result);
 
 /// Writes `dir`/final.png (terrain, trajectory coloured by elevation, vehicle footprint, goal
-/// star, header), frames/ and video.mp4 when asked, then `dir`/report.html. Reads result.json and
-/// trajectory.csv from `dir` (write them first). Returns an exit code: 0, or kExitInternal when
-/// EGL is unavailable (one line on stderr; the report is still written and says why).
+/// star, header), finishes the run's frames/ and makes video.mp4 when asked, then
+/// `dir`/report.html. Reads result.json and trajectory.csv from `dir` (write them first). Returns
+/// an exit code: 0, or kExitInternal when EGL is unavailable (one line on stderr; the report is
+/// still written and says why).
 int renderRunFolder(const std::string& dir, const RunPicture& picture, const RenderRunOptions& o,
                     bool quiet);
 

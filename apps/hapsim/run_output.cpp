@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <memory>
 
 #include "scenarios/runner.h"
 
@@ -29,7 +30,25 @@ const char* statusName(planner::PlanStatus s) {
 
 }  // namespace
 
-int runAndWrite(scenarios::Scenario& sc, const RunOutputOptions& o) {
+// The scenario's `render` table where the command line left a flag at its default.
+RenderRunOptions withScenarioRender(RenderRunOptions o, const scenarios::RenderSpec& r) {
+  const RenderRunOptions defaults;
+  if (!(o.frames_every > 0)) o.frames_every = r.every_s;
+  o.video = o.video || r.video;
+  if (o.layers == defaults.layers && !r.layers.empty()) {
+    o.layers.clear();
+    for (const std::string& l : r.layers) {
+      if (!o.layers.empty()) o.layers += ",";
+      o.layers += l;
+    }
+  }
+  if (o.size == defaults.size && r.width == r.height) o.size = r.width;
+  return o;
+}
+
+int runAndWrite(scenarios::Scenario& sc, const RunOutputOptions& opts) {
+  RunOutputOptions o = opts;
+  o.render = withScenarioRender(opts.render, sc.spec.render);
   scenarios::RunObserver obs;
   const bool tty = isatty(STDERR_FILENO);
   if (!o.quiet) {
@@ -43,6 +62,11 @@ int runAndWrite(scenarios::Scenario& sc, const RunOutputOptions& o) {
       std::fflush(stderr);
     };
   }
+  RunPicture picture{
+      &sc.terrain, &sc.spec.vehicle, {sc.spec.start.x, sc.spec.start.y}, sc.spec.goals.back()};
+  // frames are drawn during the run, from the planner's live state
+  const std::unique_ptr<render::FrameRenderer> frames =
+      attachFrames(obs, o.out_dir, picture, sc.spec.name, o.render);
   const scenarios::RunRecord rec = scenarios::runScenario(sc, obs);
   if (!o.quiet && tty) std::fprintf(stderr, "\n");
   scenarios::writeRunFolder(rec, sc.spec, o.out_dir);
@@ -52,8 +76,9 @@ int runAndWrite(scenarios::Scenario& sc, const RunOutputOptions& o) {
   explored.dx = explored.dy = rec.explored_resolution;
   explored.origin = rec.explored_origin;
   explored.value = rec.explored;
-  RunPicture picture{&sc.terrain,          &sc.spec.vehicle, {sc.spec.start.x, sc.spec.start.y},
-                     sc.spec.goals.back(), &rec.overlays,    &explored};
+  picture.overlays = &rec.overlays;
+  picture.explored = &explored;
+  picture.frames = frames.get();
   if (const int rc = renderRunFolder(o.out_dir, picture, o.render, o.quiet)) return rc;
   if (!o.quiet) {
     const auto& r = rec.result;

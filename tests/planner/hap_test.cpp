@@ -189,6 +189,23 @@ TEST(Hap, NodesNextToAWallSaturateIntoPersistentBubbles) {
   EXPECT_GE(hap.hazards().size(), n);
 }
 
+TEST(Hap, AFenceWallOutsideTheOperatingAreaMarksNoHazards) {
+  // the same wall, now the fence of an operating area that ends at x = 12: edges onto it still
+  // fail, but no node saturates on it (the control above marks > 3 bubbles with this seed)
+  const GridMap map = wallMap();
+  Hap hap(smallWindow());
+  hap.setOperatingArea({{0.5, 0.5}, {12.0, 19.5}});
+  Rng rng(2);
+  for (int i = 0; i < 60; ++i) hap.tick(map, {{10.0, 10.0}, 0.0}, {20.0, 10.0}, Budget{}, rng);
+  EXPECT_EQ(hap.hazards().size(), 0u);
+  EXPECT_GT(hap.tree().size(), 50u);
+  EXPECT_EQ(hap.checkInvariants(), "");
+  for (NodeId v = 0; v < hap.tree().idBound(); ++v)
+    if (hap.tree().alive(v)) {
+      EXPECT_LT(hap.tree().pos(v).x(), 12.0);  // the wall still stops the tree
+    }
+}
+
 TEST(Hap, SoftHazardsPenaliseInsteadOfForbidding) {
   const GridMap map = wallMap();
   HapParams p = smallWindow();

@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -59,6 +60,53 @@ TEST(CliRender, DemoWritesFinalPngAndReport) {
   EXPECT_NE(html.find("<section id=\"stability\">"), std::string::npos);
   EXPECT_TRUE(fs::exists(out + "/trajectory.csv"));
   EXPECT_TRUE(fs::exists(out + "/result.json"));
+}
+
+std::string jsonString(const std::string& json, const std::string& key) {
+  const std::string k = "\"" + key + "\": \"";
+  const size_t at = json.find(k);
+  if (at == std::string::npos) return "";
+  const size_t from = at + k.size();
+  return json.substr(from, json.find('"', from) - from);
+}
+
+// pixels of `img` that are not the background: what the drawn layers cover
+int drawnPixels(const hapsim::render::Image& img) {
+  int n = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const auto p = img.pixel(x, y);
+      n += std::abs(p[0] - 237) + std::abs(p[1] - 237) + std::abs(p[2] - 235) > 12;
+    }
+  return n;
+}
+
+TEST(CliRender, FramesShowThePlannerAsItWasAndLeaveTheRunAsItIs) {
+  // only the tree is drawn: a frame made after the run from trajectory.csv would be blank
+  const std::string out = testing::TempDir() + "render_live",
+                    plain = testing::TempDir() + "render_live_plain";
+  fs::remove_all(out), fs::remove_all(plain);
+  const std::string run = "demo --quiet --set limits.sim_time_s=6 --out '";
+  auto r = runHapsim(run + out + "' --frames-every 2 --image-size 128 --layers tree");
+  ASSERT_EQ(r.exit_code, 1) << r.err;  // a timeout
+  // t = 0.5 (settled), 2, 4 and the end
+  for (const char* f : {"000000", "000001", "000002", "000003"})
+    EXPECT_TRUE(fs::exists(out + "/frames/" + f + ".png")) << f;
+  EXPECT_FALSE(fs::exists(out + "/frames/000004.png"));
+  const auto f1 = hapsim::render::readPng(out + "/frames/000001.png");
+  const auto f2 = hapsim::render::readPng(out + "/frames/000002.png");
+  EXPECT_EQ(f1.width, 128);
+  EXPECT_GT(drawnPixels(f1), 50) << "no tree in the frame at t = 2 s";
+  EXPECT_GT(drawnPixels(f2), 50) << "no tree in the frame at t = 4 s";
+  EXPECT_NE(f1.rgb, f2.rgb) << "the tree did not change between frames";
+  // drawing frames does not change the run
+  r = runHapsim(run + plain + "' --no-render");
+  ASSERT_EQ(r.exit_code, 1) << r.err;
+  const std::string a = jsonString(slurp(out + "/result.json"), "trajectory_hash"),
+                    b = jsonString(slurp(plain + "/result.json"), "trajectory_hash");
+  EXPECT_FALSE(a.empty());
+  EXPECT_EQ(a, b);
+  EXPECT_FALSE(fs::exists(plain + "/frames"));
 }
 
 TEST(CliRender, NoRenderWorksWithoutEglAndRenderingSaysWhy) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 
 #include "render/colormap.h"
@@ -173,25 +174,63 @@ TEST(Png, WritesAndDecodesAtTheAskedSize) {
   EXPECT_THROW(readPng(::testing::TempDir() + "/no_such.png"), std::runtime_error);
 }
 
-TEST(Output, FramesEveryPeriodAndAVideoFromThem) {
+// a terrain under the frames, so their base layer (drawn once, copied under each frame) matters
+HeightRaster slopeRaster() {
+  HeightRaster r;
+  r.nx = r.ny = 41;
+  r.dx = r.dy = 0.5;
+  r.origin = {-10, -10};
+  for (int iy = 0; iy < r.ny; ++iy)
+    for (int ix = 0; ix < r.nx; ++ix) r.z.push_back(0.1f * ix + 0.05f * iy);
+  return r;
+}
+
+TEST(Output, FramesShowEachStateOverTheBaseAndMakeAVideo) {
   const std::string dir = ::testing::TempDir() + "/render_frames_test";
   fs::remove_all(dir);
-  Scene s = knownScene();
+  fs::create_directories(dir + "/frames");
+  { std::ofstream(dir + "/frames/000009.png") << "a frame of an earlier run"; }
+  Scene base;
+  base.terrain = slopeRaster();
+  base.obstacles.push_back({{-6, 6}, 1.0});
+  base.header.scenario = "frames";
   RenderOptions o = options();
   o.width = o.height = 64;
+  // frame i: a hazard bubble at x = -5 + 5 i and the vehicle beside it
+  auto state = [](int i) {
+    FrameState f;
+    f.t = 0.5 * i;
+    f.trajectory = {{0, {-8, -8, 0}}, {f.t, {-8.0 + i, -6, 0}}};
+    f.vehicle = Footprint{{-8.0 + i, -6}, 0.0, 1.0, 0.6};
+    f.overlays.discs.push_back({{-5.0 + 5 * i, 0, 0}, 1.5, kRed, true, "hazards"});
+    return f;
+  };
   {
-    FrameWriter frames(dir + "/frames", 0.5);
-    for (int step = 0; step <= 20; ++step) {
-      const double t = step * 0.1;
-      if (frames.due(t)) frames.add(t, renderer().render(s, o));
-    }
+    FrameRenderer frames(dir + "/frames", base, o);
+    for (int i = 0; i < 3; ++i) frames.add(state(i));
     frames.finish();
-    EXPECT_EQ(frames.count(), 5);  // t = 0, 0.5, 1.0, 1.5, 2.0
+    EXPECT_EQ(frames.count(), 3);
   }
-  EXPECT_TRUE(fs::exists(dir + "/frames/000000.png"));
-  EXPECT_TRUE(fs::exists(dir + "/frames/000004.png"));
-  EXPECT_FALSE(fs::exists(dir + "/frames/000005.png"));
-  EXPECT_EQ(readPng(dir + "/frames/000004.png").width, 64);
+  EXPECT_FALSE(fs::exists(dir + "/frames/000009.png")) << "an old frame was left";
+  EXPECT_FALSE(fs::exists(dir + "/frames/000003.png"));
+  // each frame is exactly the full picture of base + its state: nothing of an earlier frame
+  // stays in the reused base layer
+  for (int i = 0; i < 3; ++i) {
+    Scene full = base;
+    FrameState f = state(i);
+    full.trajectory = f.trajectory;
+    full.vehicle = f.vehicle;
+    full.overlays = f.overlays;
+    full.header.time_s = f.t;
+    char name[32];
+    std::snprintf(name, sizeof name, "/frames/%06d.png", i);
+    const Image got = readPng(dir + name);
+    ASSERT_EQ(got.width, 64);
+    EXPECT_EQ(got.rgb, renderer().render(full, o).rgb) << "frame " << i;
+  }
+  const Layout L = Layout::compute(base, 64, 64);
+  EXPECT_TRUE(near(at(readPng(dir + "/frames/000002.png"), L, 5.9, 0), rgb(kRed)));
+  EXPECT_FALSE(near(at(readPng(dir + "/frames/000000.png"), L, 5.9, 0), rgb(kRed)));
   const VideoResult v = encodeVideo(dir + "/frames", dir + "/video.mp4", 5);
   if (findProgram("ffmpeg").empty()) {
     EXPECT_FALSE(v.ok);
