@@ -15,6 +15,7 @@
 
 #include "engine/input_error.h"
 #include "engine/terrain_raster.h"
+#include "engine/text.h"
 
 namespace hapsim::engine {
 namespace {
@@ -31,19 +32,6 @@ using Mat4 = Eigen::Matrix4d;
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
   throw InputError(path + ": " + what);
-}
-
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
-// assimp's messages can span lines; ours must not
-std::string oneLine(std::string s) {
-  for (char& c : s)
-    if (c == '\n' || c == '\r' || c == '\t') c = ' ';
-  while (!s.empty() && s.back() == ' ') s.pop_back();
-  return s;
 }
 
 std::string fmt(double v) {

@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "engine/input_error.h"
+#include "engine/text.h"
 
 namespace hapsim::engine {
 namespace {
@@ -34,18 +35,6 @@ constexpr double kDegreeLikePixel = 0.01;
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
   throw InputError(path + ": " + what);
-}
-
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
-std::string oneLine(std::string s) {
-  for (char& c : s)
-    if (c == '\n' || c == '\r' || c == '\t') c = ' ';
-  while (!s.empty() && s.back() == ' ') s.pop_back();
-  return s;
 }
 
 std::string fmt(double v, int precision = 6) {

@@ -113,6 +113,16 @@ Scenario loadScenarioString(const std::string& code, const std::string& name,
                             const std::string& dir, const std::vector<Override>& overrides = {},
                             std::optional<uint64_t> seed = std::nullopt);
 
+class TableReader;
+
+/// The scenario schema's readers, for other scripts that name terrains and sensors the same way
+/// (`hapsim validate`): a `terrain` table (relative paths from `dir`); and the `lidar` (a preset
+/// name or a table) and `map` keys of `t`, each checked, errors naming `prefix`.lidar / .map.
+/// Unknown keys are left for the caller's TableReader::finish().
+void readTerrainTable(TableReader& t, TerrainSpec& s, const std::string& dir);
+void readSensing(TableReader& t, const std::string& prefix, engine::LidarDef& lidar,
+                 engine::ElevationMapDef& map);
+
 /// Builds the terrain a spec names: loads or generates it and adds the scenario's obstacles.
 /// Throws InputError naming the script.
 engine::Terrain buildTerrain(const ScenarioSpec& spec);

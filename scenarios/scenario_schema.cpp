@@ -317,16 +317,7 @@ Scenario readScenario(std::unique_ptr<LuaState> lua, const fs::path& dir,
     s.vehicle = readVehicle(r);
     lua_pop(L, 1);
   }
-  if (t.type("lidar") == LUA_TSTRING) {
-    std::string preset;
-    t.choice("lidar", preset, {"vlp16", "os32"});
-    s.lidar = preset == "os32" ? engine::os32() : engine::vlp16();
-  } else {
-    withTable(t, "lidar", [&](TableReader& r) { readLidar(r, s.lidar); });
-  }
-  engine::validate(s.lidar, t.where("lidar") + "scenario.lidar");
-  withTable(t, "map", [&](TableReader& r) { readMap(r, s.map); });
-  engine::validate(s.map, t.where("map") + "scenario.map");
+  readSensing(t, "scenario", s.lidar, s.map);
   if (t.pushTable("planner")) {
     TableReader r(*lua, -1, "scenario.planner");
     s.planner = readPlanner(r);
@@ -371,9 +362,19 @@ void readTerrainTable(TableReader& t, TerrainSpec& s, const std::string& dir) {
   readTerrain(t, s, fs::path(dir));
 }
 
-void readLidarTable(TableReader& t, engine::LidarDef& d) { readLidar(t, d); }
-
-void readMapTable(TableReader& t, engine::ElevationMapDef& d) { readMap(t, d); }
+void readSensing(TableReader& t, const std::string& prefix, engine::LidarDef& lidar,
+                 engine::ElevationMapDef& map) {
+  if (t.type("lidar") == LUA_TSTRING) {
+    std::string preset;
+    t.choice("lidar", preset, {"vlp16", "os32"});
+    lidar = preset == "os32" ? engine::os32() : engine::vlp16();
+  } else {
+    withTable(t, "lidar", [&](TableReader& r) { readLidar(r, lidar); });
+  }
+  engine::validate(lidar, t.where("lidar") + prefix + ".lidar");
+  withTable(t, "map", [&](TableReader& r) { readMap(r, map); });
+  engine::validate(map, t.where("map") + prefix + ".map");
+}
 
 Scenario loadScenarioString(const std::string& code, const std::string& name,
                             const std::string& dir, const std::vector<Override>& overrides,

@@ -189,16 +189,7 @@ ValidateSpec readSpec(LuaState& lua, const fs::path& dir) {
   long long v = 0;
   if (t.integer("seed", v, 0, (1LL << 53))) s.seed = static_cast<uint64_t>(v);
   readVehicles(t, lua, s);
-  if (t.type("lidar") == LUA_TSTRING) {
-    std::string preset;
-    t.choice("lidar", preset, {"vlp16", "os32"});
-    s.lidar = preset == "os32" ? engine::os32() : engine::vlp16();
-  } else {
-    withTable(t, "lidar", [&](TableReader& r) { readLidarTable(r, s.lidar); });
-  }
-  engine::validate(s.lidar, t.where("lidar") + "validate.lidar");
-  withTable(t, "map", [&](TableReader& r) { readMapTable(r, s.map); });
-  engine::validate(s.map, t.where("map") + "validate.map");
+  readSensing(t, "validate", s.lidar, s.map);
   if (t.pushTable("planner")) {
     TableReader r(lua, -1, "validate.planner");
     s.planner = readPlanner(r);
