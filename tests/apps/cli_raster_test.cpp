@@ -14,23 +14,10 @@
 using hapsim::test::bandOf;
 using hapsim::test::RasterSpec;
 using hapsim::test::runHapsim;
+using hapsim::test::scratch;
 using hapsim::test::writeRaster;
 
 namespace {
-
-std::string scratch(const std::string& name) {
-  struct Dir {
-    std::filesystem::path path = std::filesystem::temp_directory_path() /
-                                 ("hapsim_cli_raster_" + std::to_string(::getpid()));
-    Dir() { std::filesystem::create_directories(path); }
-    ~Dir() {
-      std::error_code ec;
-      std::filesystem::remove_all(path, ec);
-    }
-  };
-  static const Dir dir;
-  return (dir.path / name).string();
-}
 
 int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 

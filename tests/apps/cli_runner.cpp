@@ -13,6 +13,20 @@ namespace hapsim::test {
 
 std::string sourceDir() { return HAPSIM_SOURCE_DIR; }
 
+std::string scratch(const std::string& name) {
+  struct Dir {
+    std::filesystem::path path =
+        std::filesystem::temp_directory_path() / ("hapsim_cli_" + std::to_string(::getpid()));
+    Dir() { std::filesystem::create_directories(path); }
+    ~Dir() {
+      std::error_code ec;
+      std::filesystem::remove_all(path, ec);
+    }
+  };
+  static const Dir dir;
+  return (dir.path / name).string();
+}
+
 CliResult runHapsim(const std::string& args) {
   namespace fs = std::filesystem;
   static int counter = 0;

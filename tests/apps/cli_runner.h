@@ -18,4 +18,8 @@ CliResult runHapsim(const std::string& args);
 /// Path of the source tree (compiled in as HAPSIM_SOURCE_DIR).
 std::string sourceDir();
 
+/// `name` in this process's scratch folder (created on first use, removed when the process
+/// exits).
+std::string scratch(const std::string& name);
+
 }  // namespace hapsim::test

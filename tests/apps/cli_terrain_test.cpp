@@ -11,24 +11,10 @@
 #include "tests/apps/cli_runner.h"
 
 using hapsim::test::runHapsim;
+using hapsim::test::scratch;
 using hapsim::test::sourceDir;
 
 namespace {
-
-// a file name in this process's scratch folder (removed when the process exits)
-std::string scratch(const std::string& name) {
-  struct Dir {
-    std::filesystem::path path = std::filesystem::temp_directory_path() /
-                                 ("hapsim_cli_terrain_" + std::to_string(::getpid()));
-    Dir() { std::filesystem::create_directories(path); }
-    ~Dir() {
-      std::error_code ec;
-      std::filesystem::remove_all(path, ec);
-    }
-  };
-  static const Dir dir;
-  return (dir.path / name).string();
-}
 
 std::string bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
