@@ -213,10 +213,16 @@ void RayCaster::castGround(const Eigen::Vector3f& origin, const Eigen::Vector3f*
 
 void RayCaster::castSplit(const Eigen::Vector3f& origin, const Eigen::Vector3f* dirs, int n,
                           float max_range, RayHit* hits, bool obstacles) const {
-  const auto cast = [&](int begin, int end) {
+  // thread t takes packets t, t + threads, t + 2 threads, ...: neighbouring packets cost about
+  // the same (a contiguous split would give one thread the beams that look down, which meet the
+  // ground soon, and the other the ones that look up). Every packet, and so every answer, is the
+  // same whatever the thread count.
+  const int packets = (n + kPacket - 1) / kPacket;
+  const auto cast = [&](int first) {
     const FlushDenormals ftz;
-    for (int i0 = begin; i0 < end; i0 += kPacket) {
-      const int m = std::min(kPacket, end - i0);
+    for (int k = first; k < packets; k += threads_) {
+      const int i0 = k * kPacket;
+      const int m = std::min(kPacket, n - i0);
       Packet p(origin, dirs, nullptr, i0, m, max_range, nullptr);
       // the ground's hit shortens tfar, so the obstacle pass only looks in front of it
       p.intersect(impl_->ground);
@@ -224,17 +230,9 @@ void RayCaster::castSplit(const Eigen::Vector3f& origin, const Eigen::Vector3f* 
       p.store(nullptr, i0, m, hits, true);
     }
   };
-  // chunks start on packet boundaries, so every packet (and so every answer) is the same
-  // whatever the thread count
-  const int packets = (n + kPacket - 1) / kPacket;
-  const int per_thread = (packets + threads_ - 1) / threads_;
   std::vector<std::thread> workers;
-  for (int t = 1; t < threads_; ++t) {
-    const int begin = std::min(n, t * per_thread * kPacket);
-    const int end = std::min(n, (t + 1) * per_thread * kPacket);
-    if (begin < end) workers.emplace_back(cast, begin, end);
-  }
-  cast(0, std::min(n, per_thread * kPacket));
+  for (int t = 1; t < std::min(threads_, packets); ++t) workers.emplace_back(cast, t);
+  cast(0);
   for (std::thread& w : workers) w.join();
 }
 
