@@ -23,6 +23,15 @@ namespace {
 constexpr int kFrameThreadNice = 10;
 }  // namespace
 
+void applyFrame(Scene& scene, FrameState&& state) {
+  scene.trajectory = std::move(state.trajectory);
+  scene.vehicle = state.vehicle;
+  scene.overlays = std::move(state.overlays);
+  scene.explored = std::move(state.explored);
+  scene.header.time_s = state.t;
+  scene.header.outcome = std::move(state.outcome);
+}
+
 FrameRenderer::FrameRenderer(const std::string& dir, Scene base, const RenderOptions& options)
     : dir_(dir), base_(std::move(base)), options_(options) {
   // frames of an earlier run would end up in its video
@@ -84,12 +93,7 @@ void FrameRenderer::work() {
     lock.unlock();
     std::exception_ptr err;
     try {
-      s.trajectory = std::move(state.trajectory);
-      s.vehicle = state.vehicle;
-      s.overlays = std::move(state.overlays);
-      s.explored = std::move(state.explored);
-      s.header.time_s = state.t;
-      s.header.outcome = state.outcome;
+      applyFrame(s, std::move(state));
       writePng(path, renderer->render(s, options_));
     } catch (...) {
       err = std::current_exception();

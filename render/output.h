@@ -28,6 +28,10 @@ struct FrameState {
   std::string outcome;         ///< "" while the run goes on
 };
 
+/// Puts a frame's state into `scene` (trajectory, vehicle, overlays, explored mask, header time
+/// and outcome), leaving the rest (terrain, goals, layers) as it is.
+void applyFrame(Scene& scene, FrameState&& state);
+
 /// Draws and writes frames/NNNNNN.png (000000, 000001, …), one per add(), entirely on one
 /// background thread with its own Renderer (EGL context) at a lower priority: the caller only
 /// hands over the state, and the run goes on while frames render and compress (~20 ms of CPU

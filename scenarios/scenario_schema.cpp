@@ -25,17 +25,6 @@ constexpr double kBig = 1e6;  // sanity bound for coordinates (m)
 
 // --- small readers for sub-tables -----------------------------------------------------------
 
-// calls f(reader) on the table at `key` if present, then pops it
-template <class F>
-bool withTable(TableReader& t, const char* key, F&& f) {
-  if (!t.pushTable(key)) return false;
-  TableReader child(t.lua(), -1, t.childPath(key));
-  f(child);
-  child.finish();
-  lua_pop(t.L(), 1);
-  return true;
-}
-
 Eigen::Vector2d readXY(TableReader& t) {
   Eigen::Vector2d p(NAN, NAN);
   if (!t.number("x", p.x(), -kBig, kBig, "m")) t.fail("x", "a number (m): x is required");

@@ -190,4 +190,6 @@ void TableReader::finish() const {
   }
 }
 
+void TableReader::popTable() const { lua_pop(L_, 1); }
+
 }  // namespace hapsim::scenarios

@@ -42,6 +42,8 @@ class TableReader {
   /// Read it with TableReader(lua(), -1, childPath(key)), then lua_pop it. False if absent.
   bool pushTable(const char* key);
   std::string childPath(const char* key) const { return path_ + "." + key; }
+  /// Pops the table pushTable() pushed.
+  void popTable() const;
   const LuaState& lua() const { return *lua_; }
 
   /// Throws for the first key no accessor asked for.
@@ -65,5 +67,17 @@ class TableReader {
   std::string path_;
   std::vector<std::string> accepted_;
 };
+
+/// Calls f(reader) on the table at `key` when present (checking its keys with finish()), then
+/// pops it. False if absent.
+template <class F>
+bool withTable(TableReader& t, const char* key, F&& f) {
+  if (!t.pushTable(key)) return false;
+  TableReader child(t.lua(), -1, t.childPath(key));
+  f(child);
+  child.finish();
+  t.popTable();
+  return true;
+}
 
 }  // namespace hapsim::scenarios

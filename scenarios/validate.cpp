@@ -165,16 +165,6 @@ void readTerrains(TableReader& t, const LuaState& lua, ValidateSpec& s, const fs
   lua_pop(L, 1);
 }
 
-template <class F>
-bool withTable(TableReader& t, const char* key, F&& f) {
-  if (!t.pushTable(key)) return false;
-  TableReader child(t.lua(), -1, t.childPath(key));
-  f(child);
-  child.finish();
-  lua_pop(t.L(), 1);
-  return true;
-}
-
 ValidateSpec readSpec(LuaState& lua, const fs::path& dir) {
   lua_State* L = lua.L();
   if (!lua_istable(L, -1))

@@ -188,13 +188,7 @@ int runBench(const BenchRenderOptions& o) {
     if (mode == 2) {
       obs.frame_every_s = o.every_s;
       obs.frame = [&](const scenarios::RunView& v, bool) {
-        render::FrameState f = captureFrame(v);
-        base.trajectory = std::move(f.trajectory);
-        base.vehicle = f.vehicle;
-        base.overlays = std::move(f.overlays);
-        base.explored = std::move(f.explored);
-        base.header.time_s = f.t;
-        base.header.outcome = f.outcome;
+        render::applyFrame(base, captureFrame(v));
         render::writePng(tmp + "/in_line.png", renderer.render(base, ro));
         ++count;
       };
