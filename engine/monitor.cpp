@@ -164,8 +164,13 @@ void Monitor::decide(const Vehicle& vehicle) {
     double cmd = 0;
     for (const auto& h : history_) cmd += h.cmd;
     cmd /= static_cast<double>(history_.size());
-    const double moved =
-        std::hypot(s.position.x() - history_.front().x, s.position.y() - history_.front().y);
+    // the farthest the vehicle got from where the window starts: a turn on the spot followed by
+    // driving back past the start point is motion, rocking in place is not
+    const Track& from = history_.front();
+    double moved = std::hypot(s.position.x() - from.x, s.position.y() - from.y);
+    if (cmd > def_.stuck_min_command && moved < def_.stuck_distance_m)
+      for (const Track& h : history_)
+        moved = std::max(moved, std::hypot(h.x - from.x, h.y - from.y));
     if (cmd > def_.stuck_min_command && moved < def_.stuck_distance_m) {
       std::ostringstream r;
       r.precision(3);

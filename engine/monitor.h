@@ -11,8 +11,10 @@
 //      world up) on a face whose normal is more than 60 deg from the chassis up axis. Belly
 //      contacts (high-centred) and bumper hits against walls are not tips.
 // Stuck: over the last stuck_window_s the commanded speed averaged above stuck_min_command but the
-// vehicle moved less than stuck_distance_m. Fell off: the CoM left the terrain's xy bounds or fell
-// more than fall_margin_m below its lowest point. Physics error: NaN state or runaway velocity.
+// vehicle never got stuck_distance_m away from where it was at the window's start (the farthest
+// point counts, so a turn on the spot and a drive back past the start is not stuck). Fell off: the
+// CoM left the terrain's xy bounds or fell more than fall_margin_m below its lowest point. Physics
+// error: NaN state or runaway velocity.
 
 #include <array>
 #include <deque>

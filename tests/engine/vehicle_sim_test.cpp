@@ -121,5 +121,31 @@ TEST(VehicleSim, CommandingIntoAWallIsStuck) {
   EXPECT_EQ(sim.monitor().outcome(), Outcome::kStuck) << sim.monitor().reason();
 }
 
+TEST(VehicleSim, DrivingAwayAndBackIsNotStuck) {
+  // out 1 m and back to the start within one stuck window: the net displacement over the window
+  // is ~0, but the vehicle did move (as after a turn on the spot and a drive back)
+  TerrainGenOptions gen;
+  gen.kind = "flat";
+  gen.size = 20.0;
+  const Terrain flat = generateTerrain(gen);
+  MonitorDef mon;
+  ASSERT_LE(mon.stuck_window_s, 10.0);
+  VehicleSim sim(flat, defaultScout2(), {0, 0, 0}, WorldDef{}, TerrainCollisionOptions{}, mon);
+  const Eigen::Vector2d start = sim.vehicle().basePose().translation().head<2>();
+  double farthest = 0;
+  for (int i = 0; i < 240 * 12 && sim.monitor().outcome() == Outcome::kNone; ++i) {
+    const Eigen::Vector2d xy = sim.vehicle().basePose().translation().head<2>();
+    const double out = (xy - start).x();
+    farthest = std::max(farthest, out);
+    // forward until 1 m out, then back toward the start and hold there (still commanding)
+    const bool returning = farthest >= 1.0;
+    sim.vehicle().setCommand({returning ? (out > 0.02 ? -0.3 : 0.0) : 0.3, 0.0});
+    sim.step();
+  }
+  EXPECT_GE(farthest, 1.0);
+  EXPECT_LT((sim.vehicle().basePose().translation().head<2>() - start).norm(), 0.15);
+  EXPECT_EQ(sim.monitor().outcome(), Outcome::kNone) << sim.monitor().reason();
+}
+
 }  // namespace
 }  // namespace hapsim::engine
