@@ -7,7 +7,9 @@ return {
   start = { x = -18.8, y = -18.8, yaw = 0.785 },
   goal = { x = 18.8, y = 18.8 },
   goal_tolerance = 0.5,
-  vehicle = "scout2",
+  -- the Scout 2.0's suspension: with rigid axles the chassis stands on three wheels on twisted
+  -- ground and cannot turn on the spot on the hill slopes (docs/planner.md, closed loop)
+  vehicle = { preset = "scout2", axle = "suspended" },
   lidar = "vlp16",
   planner = { mode = "hap", slope_max_deg = 20 },
   limits = { sim_time_s = 300 },

@@ -7,8 +7,10 @@ return {
   start = { x = -14.5, y = -0.5, yaw = 0.0 },
   goal = { x = 13.5, y = 6.5 },
   goal_tolerance = 0.5,
-  vehicle = "scout2",
+  -- the Scout 2.0's suspension: with rigid axles the chassis stands on three wheels on twisted
+  -- ground and cannot turn on the spot on the hill slopes (docs/planner.md, closed loop)
+  vehicle = { preset = "scout2", axle = "suspended" },
   lidar = "vlp16",
-  planner = { mode = "hap", slope_max_deg = 20 },
+  planner = { mode = "hap", slope_max_deg = 22.5 },
   limits = { sim_time_s = 300 },
 }
