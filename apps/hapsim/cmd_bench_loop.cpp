@@ -34,13 +34,15 @@ int runBenchLoop(const BenchLoopOptions& o) {
   const double loop_sim = rec.result["sim_time_s"].get<double>();
   const double loop_wall = rec.result["wall_time_s"].get<double>();
 
-  // physics alone: replay the loop's measured (v, omega) samples as commands
+  // physics alone: replay the loop's measured (v, omega) samples as commands. Open loop the
+  // replay drifts off the driven path; it stops at the first monitor outcome, because a vehicle
+  // that has left the terrain (or lies tipped) steps far faster than one driving on it
   engine::VehicleSim sim(sc.terrain, sc.spec.vehicle, sc.spec.start, engine::WorldDef{},
                          engine::TerrainCollisionOptions{}, sc.spec.limits.monitor);
   const auto& traj = rec.trajectory;
   const auto t0 = std::chrono::steady_clock::now();
   size_t k = 0;
-  while (sim.time() < loop_sim) {
+  while (sim.time() < loop_sim && sim.monitor().outcome() == engine::Outcome::kNone) {
     while (k + 1 < traj.size() && traj[k + 1].t <= sim.time()) ++k;
     if (!traj.empty()) sim.vehicle().setCommand({traj[k].v, traj[k].omega});
     sim.step();
@@ -54,6 +56,8 @@ int runBenchLoop(const BenchLoopOptions& o) {
                             {"sim_time_s", loop_sim},
                             {"loop_wall_s", loop_wall},
                             {"physics_wall_s", phys_wall},
+                            {"physics_sim_s", sim.time()},
+                            {"physics_outcome", engine::toString(sim.monitor().outcome())},
                             {"rtf_loop", rtf_loop},
                             {"rtf_physics", rtf_physics},
                             {"ratio", rtf_loop / rtf_physics},
