@@ -2,7 +2,7 @@
 return {
   name = "demo",
   -- The closed loop is seed-sensitive (docs/planner.md); here seeds 1-6 all reach the goal (at
-  -- 77.2, 85.4, 58.5, 58.7, 62.4 and 55.7 s). `hapsim run scenarios/demo.lua --seed N` tries others.
+  -- 80.1, 45.1, 42.5, 42.4, 40.8 and 71.9 s). `hapsim run scenarios/demo.lua --seed N` tries others.
   seed = 1,
   terrain = { file = "../assets/terrain/hills.ply" },
   start = { x = -13.0, y = 13.0, yaw = 0.0 },
@@ -10,6 +10,7 @@ return {
   goal_tolerance = 0.5,
   vehicle = { preset = "scout2", axle = "suspended" },  -- as hills.lua, which says why
   lidar = "vlp16",
-  planner = { mode = "hap", slope_max_deg = 22.5 },
+  -- alpha and beta as validated for this vehicle (scenarios/validate_suspended.lua)
+  planner = { mode = "hap", slope_max_deg = 35, slope_sum_max = 3.2 },
   limits = { sim_time_s = 90 },
 }

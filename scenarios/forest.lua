@@ -11,6 +11,7 @@ return {
   -- ground and cannot turn on the spot on the hill slopes (docs/planner.md, closed loop)
   vehicle = { preset = "scout2", axle = "suspended" },
   lidar = "vlp16",
-  planner = { mode = "hap", slope_max_deg = 20 },
+  -- alpha and beta as validated for this vehicle (scenarios/validate_suspended.lua)
+  planner = { mode = "hap", slope_max_deg = 35, slope_sum_max = 3.2 },
   limits = { sim_time_s = 300 },
 }
