@@ -44,15 +44,12 @@ void drawTree(const Hap& hap, DrawList& out, const MapView* map) {
   LineList edges{{}, palette::kTree, 1.0f, "tree"};
   for (NodeId v = 0; v < t.idBound(); ++v) {
     if (!t.alive(v) || t.node(v).parent == kNoNode) continue;
-    const TreeNode& n = t.node(v);
-    const TreeNode& p = t.node(n.parent);
-    edges.points.push_back(onMap(p.p, map));
-    edges.points.push_back(onMap(n.p, map));
+    edges.points.push_back(onMap(t.posf(t.node(v).parent), map));
+    edges.points.push_back(onMap(t.posf(v), map));
   }
   out.lines.push_back(std::move(edges));
   if (!t.empty()) {
-    const TreeNode& r = t.node(t.root());
-    out.points.push_back({{onMap(r.p, map)}, palette::kRoot, kRootPx, "tree"});
+    out.points.push_back({{onMap(t.posf(t.root()), map)}, palette::kRoot, kRootPx, "tree"});
   }
 }
 
@@ -79,8 +76,7 @@ void drawCandidates(const Hap& hap, DrawList& out, const MapView* map) {
   PointSet local{{}, palette::kCandidate, kCandidatePx, "candidates"};
   for (const Candidate& c : hap.candidates()) {
     if (!hap.tree().alive(c.node)) continue;
-    const TreeNode& n = hap.tree().node(c.node.id);
-    local.points.push_back(onMap(n.p, map));
+    local.points.push_back(onMap(hap.tree().posf(c.node.id), map));
   }
   PointSet global{{}, palette::kGlobalCandidate, kCandidatePx, "candidates"};
   const HistoryGraph& g = hap.graph();

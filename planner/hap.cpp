@@ -338,7 +338,7 @@ bool Hap::tryRewire(const MapView& map, NodeId x, NodeId v) {
   if (v == x || v == root || !tree_.alive(v)) return false;
   const TreeNode& nv = tree_.node(v);
   if (nv.parent == x || tree_.node(x).parent == v) return false;
-  const float c = tree_.costVia(x, nv.p, nv.penalty);
+  const float c = tree_.costVia(x, tree_.posf(v), nv.penalty);
   if (c + kCostEpsilon >= nv.cost) return false;
   EdgeCheck ec;
   if (!edgeOk(map, tree_.pos(x), tree_.pos(v), x == root, &ec)) return false;

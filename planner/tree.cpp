@@ -41,7 +41,6 @@ NodeId Tree::allocate() {
 NodeId Tree::addRoot(const Eigen::Vector2f& p) {
   assert(root_ == kNoNode);
   const NodeId v = allocate();
-  nodes_[v].p = p;
   root_ = v;
   index_.insert(v, p);
   return v;
@@ -70,7 +69,6 @@ NodeId Tree::addChild(NodeId parent, const Eigen::Vector2f& p, float edge_grad, 
   assert(alive(parent));
   const NodeId v = allocate();
   TreeNode& n = nodes_[v];
-  n.p = p;
   n.edge_grad = edge_grad;
   n.penalty = penalty;
   n.cost = costVia(parent, p, penalty);
@@ -87,7 +85,7 @@ void Tree::updateSubtreeCosts(NodeId v) {
     const NodeId u = scratch_.back();
     scratch_.pop_back();
     TreeNode& n = nodes_[u];
-    n.cost = n.parent == kNoNode ? 0.0f : costVia(n.parent, n.p, n.penalty);
+    n.cost = n.parent == kNoNode ? 0.0f : costVia(n.parent, posf(u), n.penalty);
     for (NodeId c = n.first_child; c != kNoNode; c = nodes_[c].next_sibling) scratch_.push_back(c);
   }
 }
@@ -195,7 +193,7 @@ std::string Tree::checkInvariants() const {
     forEachChild(n.parent, [&](NodeId c) { listed = listed || c == v; });
     if (!listed) return "node " + std::to_string(v) + " missing from its parent's children";
     const TreeNode& p = nodes_[n.parent];
-    const float want = p.cost + (n.p - p.p).norm() * n.penalty;
+    const float want = p.cost + (posf(v) - posf(n.parent)).norm() * n.penalty;
     if (std::fabs(n.cost - want) > 1e-4f * (1.0f + want))
       return "node " + std::to_string(v) + " cost " + std::to_string(n.cost) +
              " != " + std::to_string(want);

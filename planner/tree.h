@@ -23,11 +23,11 @@ struct NodeRef {
   std::uint16_t gen = 0;
 };
 
-/// One tree node (40 bytes). Costs are kept consistent: cost = parent.cost + |p - parent.p| *
-/// penalty for every node but the root (0). Γ (the summed gradability) is summed along the branch
+/// One tree node (32 bytes; its position lives once, in the tree's spatial index: Tree::posf()).
+/// Costs are kept consistent: cost = parent.cost + |p - parent.p| * penalty for every node but
+/// the root (0). Γ (the summed gradability) is summed along the branch
 /// when a candidate is judged, and heights are read from the map when needed, so neither is stored.
 struct TreeNode {
-  Eigen::Vector2f p = Eigen::Vector2f::Zero();  ///< position (m, world xy)
   float cost = 0.0f;       ///< T: penalty-weighted branch length from the root (m)
   float edge_grad = 0.0f;  ///< mean gradability of the edge to the parent (ratio)
   float penalty = 1.0f;    ///< soft-hazard factor on the edge to the parent (1 = none)
@@ -39,6 +39,8 @@ struct TreeNode {
   std::uint8_t sectors = 0;  ///< Eq. 5 saturated vector V: bit k = a failed connection in sector k
   std::uint8_t flags = 0;    ///< kAlive | kCandidate | kDisqualified
 };
+
+static_assert(sizeof(TreeNode) == 32, "TreeNode grew: update its comment and docs/planner.md");
 
 class Tree {
  public:
@@ -73,7 +75,9 @@ class Tree {
   NodeRef ref(NodeId v) const { return {v, nodes_[v].gen}; }
   const TreeNode& node(NodeId v) const { return nodes_[v]; }
   TreeNode& mutableNode(NodeId v) { return nodes_[v]; }
-  Eigen::Vector2d pos(NodeId v) const { return nodes_[v].p.cast<double>(); }
+  Eigen::Vector2d pos(NodeId v) const { return posf(v).cast<double>(); }
+  /// Position of v (m, world xy), as stored: the index keeps it, so no node holds a copy.
+  const Eigen::Vector2f& posf(NodeId v) const { return index_.position(v); }
   bool isLeaf(NodeId v) const { return nodes_[v].first_child == kNoNode; }
   /// Slots in use (alive nodes).
   std::size_t size() const { return live_; }
@@ -94,7 +98,7 @@ class Tree {
   }
   /// Cost v would have under parent u (m).
   float costVia(NodeId u, const Eigen::Vector2f& p, float penalty) const {
-    return nodes_[u].cost + (p - nodes_[u].p).norm() * penalty;
+    return nodes_[u].cost + (p - posf(u)).norm() * penalty;
   }
 
   /// Heap bytes held by the tree (node slots, free list, index, scratch).
