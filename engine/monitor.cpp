@@ -174,8 +174,8 @@ void Monitor::decide(const Vehicle& vehicle) {
     if (cmd > def_.stuck_min_command && moved < def_.stuck_distance_m) {
       std::ostringstream r;
       r.precision(3);
-      r << "moved " << moved << " m in " << def_.stuck_window_s << " s while commanded " << cmd
-        << " m/s";
+      r << "got no farther than " << moved << " m in " << def_.stuck_window_s
+        << " s while commanded " << cmd << " m/s";
       setOutcome(Outcome::kStuck, r.str());
     }
   }

@@ -25,8 +25,8 @@ struct NodeRef {
 
 /// One tree node (32 bytes; its position lives once, in the tree's spatial index: Tree::posf()).
 /// Costs are kept consistent: cost = parent.cost + |p - parent.p| * penalty for every node but
-/// the root (0). Γ (the summed gradability) is summed along the branch
-/// when a candidate is judged, and heights are read from the map when needed, so neither is stored.
+/// the root (0). Γ (the summed gradability) is summed along the branch when a candidate is judged,
+/// and heights are read from the map when needed, so neither is stored.
 struct TreeNode {
   float cost = 0.0f;       ///< T: penalty-weighted branch length from the root (m)
   float edge_grad = 0.0f;  ///< mean gradability of the edge to the parent (ratio)
