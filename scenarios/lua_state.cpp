@@ -2,6 +2,9 @@
 
 #include <lua.hpp>
 
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -41,6 +44,43 @@ void* alloc(void*, void* ptr, size_t, size_t nsize) {
   return realloc(ptr, nsize);
 }
 
+// registry key of the table of required modules: name -> value (false while it is loading)
+constexpr const char* kModules = "hapsim.modules";
+
+bool readText(const std::string& path, std::string& out) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) return false;
+  std::stringstream text;
+  text << f.rdbuf();
+  out = text.str();
+  return true;
+}
+
+bool isModuleName(const char* name) {
+  const std::string s = name;
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+  });
+}
+
+// pushes "where: message" (the position of the Lua code that called the C function)
+void pushError(lua_State* L, const std::string& message) {
+  luaL_where(L, 1);
+  lua_pushstring(L, message.c_str());
+  lua_concat(L, 2);
+}
+
+// load(chunk, name, mode, env) with the mode forced to text; upvalue 1 is the base library's load
+int loadTextOnly(lua_State* L) {
+  if (lua_gettop(L) < 3) lua_settop(L, 3);
+  lua_pushliteral(L, "t");
+  lua_replace(L, 3);
+  lua_pushvalue(L, lua_upvalueindex(1));
+  lua_insert(L, 1);
+  lua_call(L, lua_gettop(L) - 1, LUA_MULTRET);
+  return lua_gettop(L);
+}
+
 // keep only the first line of a traceback: "file:line: message"
 std::string firstLine(const std::string& s) { return s.substr(0, s.find('\n')); }
 
@@ -59,6 +99,14 @@ LuaState::LuaState(uint64_t seed, long instruction_budget)
     lua_pushnil(L_);
     lua_setglobal(L_, name);
   }
+  lua_getglobal(L_, "load");
+  lua_pushcclosure(L_, loadTextOnly, 1);
+  lua_setglobal(L_, "load");
+  lua_newtable(L_);
+  lua_setfield(L_, LUA_REGISTRYINDEX, kModules);
+  lua_pushlightuserdata(L_, this);
+  lua_pushcclosure(L_, &LuaState::require, 1);
+  lua_setglobal(L_, "require");
   seedRandom(seed);
   lua_sethook(L_, budgetHook, LUA_MASKCOUNT, kHookInterval);
 }
@@ -80,20 +128,91 @@ LuaState::~LuaState() {
 }
 
 void LuaState::runFile(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError(path + ": cannot open file (expected a readable Lua script)");
-  std::stringstream text;
-  text << f.rdbuf();
-  run(text.str(), path);
+  std::string text;
+  if (!readText(path, text))
+    throw InputError(path + ": cannot open file (expected a readable Lua script)");
+  run(text, path, std::filesystem::path(path).parent_path().string());
 }
 
-void LuaState::runString(const std::string& code, const std::string& chunk_name) {
-  run(code, chunk_name);
+void LuaState::runString(const std::string& code, const std::string& chunk_name,
+                         const std::string& dir) {
+  run(code, chunk_name, dir);
 }
 
-void LuaState::run(const std::string& code, const std::string& chunk_name) {
+namespace {
+
+// The body of require(name) with the name checked: leaves the module's value on the stack and
+// returns true, or leaves an error message and returns false. No Lua error escapes it, so the
+// C++ objects here are always destroyed (lua_error's longjmp would skip their destructors).
+bool loadModule(lua_State* L, const char* name, const std::string& lib_dir,
+                std::vector<LuaModule>& modules) {
+  lua_getfield(L, LUA_REGISTRYINDEX, kModules);
+  const int loaded = lua_gettop(L);
+  lua_getfield(L, loaded, name);
+  if (lua_toboolean(L, -1)) return true;  // loaded before: the cached value
+  const bool loading = !lua_isnil(L, -1);
+  lua_pop(L, 1);
+  const std::string quoted = std::string("require(\"") + name + "\")";
+  if (loading) {
+    pushError(L, quoted + ": circular require (the module is still loading)");
+    return false;
+  }
+  const std::string chunk =
+      (std::filesystem::path(lib_dir) / (std::string(name) + ".lua")).string();
+  std::string text;
+  if (!readText(chunk, text)) {
+    pushError(L,
+              quoted + ": cannot open " + chunk + " (expected a module in lib/ beside the script)");
+    return false;
+  }
+  modules.push_back({name, chunk, text});  // recorded first: its errors carry its name
+  if (luaL_loadbufferx(L, text.data(), text.size(), ("=" + chunk).c_str(), "t") != LUA_OK) {
+    const std::string msg = lua_tostring(L, -1) ? lua_tostring(L, -1) : "cannot load";
+    lua_pop(L, 1);
+    lua_pushstring(L, (msg.rfind(chunk, 0) == 0 ? msg : chunk + ": " + msg).c_str());
+    return false;
+  }
+  lua_pushboolean(L, 0);  // mark it loading
+  lua_setfield(L, loaded, name);
+  if (lua_pcall(L, 0, 1, 0) != LUA_OK) {
+    lua_pushnil(L);
+    lua_setfield(L, loaded, name);
+    return false;  // the message names the module's file and line
+  }
+  if (lua_isnil(L, -1)) {
+    lua_pop(L, 1);
+    lua_pushboolean(L, 1);  // a module that returns nothing is `true`, as in standard Lua
+  }
+  lua_pushvalue(L, -1);
+  lua_setfield(L, loaded, name);
+  return true;
+}
+
+}  // namespace
+
+int LuaState::require(lua_State* L) {
+  auto* self = static_cast<LuaState*>(lua_touserdata(L, lua_upvalueindex(1)));
+  const char* name = luaL_checkstring(L, 1);
+  if (!isModuleName(name)) {
+    return luaL_error(L,
+                      "require(\"%s\"): expected a module name of letters, digits and _ (it loads "
+                      "lib/<name>.lua beside the script)",
+                      name);
+  }
+  if (!loadModule(L, name, self->lib_dir_, self->modules_)) return lua_error(L);
+  return 1;
+}
+
+bool LuaState::hasPosition(const std::string& msg) const {
+  if (msg.rfind(chunk_name_ + ":", 0) == 0) return true;
+  return std::any_of(modules_.begin(), modules_.end(),
+                     [&](const LuaModule& m) { return msg.rfind(m.chunk + ":", 0) == 0; });
+}
+
+void LuaState::run(const std::string& code, const std::string& chunk_name, const std::string& dir) {
   chunk_name_ = chunk_name;
   source_ = code;
+  lib_dir_ = (std::filesystem::path(dir) / "lib").string();
   // "=name" makes Lua print the name as given in messages
   if (luaL_loadbuffer(L_, code.data(), code.size(), ("=" + chunk_name).c_str()) != LUA_OK) {
     std::string msg = lua_tostring(L_, -1);
@@ -117,7 +236,7 @@ void LuaState::call(int nargs, int results) {
     lua_pop(L_, 1);
     msg = firstLine(msg);
     // errors raised outside Lua code (the budget hook) carry no position: name the script
-    if (msg.rfind(chunk_name_, 0) != 0) msg = chunk_name_ + ": " + msg;
+    if (!hasPosition(msg)) msg = chunk_name_ + ": " + msg;
     throw InputError(msg);
   }
 }

@@ -449,6 +449,8 @@ void writeRunFolder(const RunRecord& record, const ScenarioSpec& spec, const std
   writeFileAtomic(dir + "/planner.csv", record.planner_csv);
   writeFileAtomic(dir + "/events.jsonl", record.events_jsonl);
   writeFileAtomic(dir + "/scenario.lua", spec.source);
+  if (!spec.modules.empty()) std::filesystem::create_directories(dir + "/lib");
+  for (const LuaModule& m : spec.modules) writeFileAtomic(dir + "/lib/" + m.name + ".lua", m.text);
   writeFileAtomic(dir + "/result.json", record.result.dump(2) + "\n");
 }
 

@@ -83,8 +83,8 @@ struct RunRecord {
 RunRecord runScenario(Scenario& scenario, const RunObserver& observer = {},
                       const LoopRates& rates = {});
 
-/// Writes result.json, trajectory.csv, planner.csv, events.jsonl and scenario.lua into `dir`
-/// (created), each through a temporary name and a rename.
+/// Writes result.json, trajectory.csv, planner.csv, events.jsonl, scenario.lua and the modules
+/// it required (lib/<name>.lua) into `dir` (created), each through a temporary name and a rename.
 void writeRunFolder(const RunRecord& record, const ScenarioSpec& spec, const std::string& dir);
 
 /// trajectory.csv text.

@@ -66,8 +66,9 @@ struct RenderSpec {
 
 struct ScenarioSpec {
   std::string name;
-  std::string file;    // the script
-  std::string source;  // the script's text (copied into the run folder)
+  std::string file;                // the script
+  std::string source;              // the script's text (copied into the run folder)
+  std::vector<LuaModule> modules;  // the lib/ modules it required (copied beside it)
   uint64_t seed = 1;
   TerrainSpec terrain;
   engine::StartPose start;

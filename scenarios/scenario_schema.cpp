@@ -259,6 +259,7 @@ Scenario readScenario(std::unique_ptr<LuaState> lua, const fs::path& dir,
   ScenarioSpec& s = sc.spec;
   s.file = lua->chunkName();
   s.source = lua->sourceText();
+  s.modules = lua->modules();
   TableReader t(*lua, -1, "scenario");
   s.name = fs::path(s.file).stem().string();
   t.string("name", s.name);
@@ -369,7 +370,7 @@ Scenario loadScenarioString(const std::string& code, const std::string& name,
                             const std::string& dir, const std::vector<Override>& overrides,
                             std::optional<uint64_t> seed) {
   auto lua = std::make_unique<LuaState>(seed.value_or(0));
-  lua->runString(code, name);
+  lua->runString(code, name, dir);
   Scenario sc = readScenario(std::move(lua), dir, overrides, seed);
   sc.terrain = buildTerrain(sc.spec);
   checkPoses(sc.spec, sc.terrain);

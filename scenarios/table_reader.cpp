@@ -47,8 +47,14 @@ TableReader::TableReader(const LuaState& lua, int index, std::string path)
 }
 
 std::string TableReader::where(const char* key) const {
-  const int line = lineOf(lua_->sourceText(), key);
-  return lua_->chunkName() + (line > 0 ? ":" + std::to_string(line) : "") + ": ";
+  int line = lineOf(lua_->sourceText(), key);
+  if (line > 0) return lua_->chunkName() + ":" + std::to_string(line) + ": ";
+  // a key the script took from a module it required
+  for (const LuaModule& m : lua_->modules()) {
+    line = lineOf(m.text, key);
+    if (line > 0) return m.chunk + ":" + std::to_string(line) + ": ";
+  }
+  return lua_->chunkName() + ": ";
 }
 
 std::string TableReader::valueText(const char* key) const {

@@ -4,7 +4,8 @@
 // Each accessor consumes one key, checks its type and range, and on a bad value throws
 // InputError("file:line: path.key = value: expected ..."). finish() rejects every key that no
 // accessor asked for ("unknown key", with the accepted keys listed), so a typo never silently
-// falls back to a default. Lines are found by looking for `key =` in the script's text.
+// falls back to a default. Lines are found by looking for `key =` in the script's text, then in
+// the modules it required.
 
 #include <initializer_list>
 #include <set>

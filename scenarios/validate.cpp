@@ -173,6 +173,7 @@ ValidateSpec readSpec(LuaState& lua, const fs::path& dir) {
   ValidateSpec s;
   s.file = lua.chunkName();
   s.source = lua.sourceText();
+  s.modules = lua.modules();
   s.name = fs::path(s.file).stem().string();
   TableReader t(lua, -1, "validate");
   t.string("name", s.name);
@@ -593,6 +594,12 @@ std::vector<double> ValidateSpec::senseDistances() const {
 std::string ValidateSpec::hash() const {
   Fnv1a h;
   h.bytes(source.data(), source.size());
+  for (const LuaModule& m : modules) {
+    h.value(m.name.size());  // lengths keep the concatenation unambiguous
+    h.bytes(m.name.data(), m.name.size());
+    h.value(m.text.size());
+    h.bytes(m.text.data(), m.text.size());
+  }
   h.value(seed);
   return h.hex();
 }
@@ -606,7 +613,7 @@ ValidateSpec loadValidateSpec(const std::string& path) {
 ValidateSpec loadValidateSpecString(const std::string& code, const std::string& name,
                                     const std::string& dir) {
   LuaState lua;
-  lua.runString(code, name);
+  lua.runString(code, name, dir);
   return readSpec(lua, dir);
 }
 

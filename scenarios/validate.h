@@ -57,6 +57,7 @@ struct ValidateSpec {
   std::string name;
   std::string file;    // the script
   std::string source;  // its text (hashed into plan.json so a resume never mixes scripts)
+  std::vector<LuaModule> modules;  // the lib/ modules it required (hashed with it)
   uint64_t seed = 1;
   std::vector<engine::VehicleDef> vehicles{engine::defaultScout2()};
   engine::LidarDef lidar = engine::vlp16();
@@ -100,7 +101,7 @@ struct ValidateSpec {
   std::vector<double> senseDistances() const;
   /// The slip bound for `vehicle` (m).
   double slipMax(const engine::VehicleDef& vehicle) const;
-  /// FNV-1a of the script text and the seed, hex.
+  /// FNV-1a of the script text, the modules it required and the seed, hex.
   std::string hash() const;
 };
 

@@ -69,6 +69,7 @@ int runAndWrite(scenarios::Scenario& sc, const RunOutputOptions& opts) {
       attachFrames(obs, o.out_dir, picture, sc.spec.name, o.render);
   const scenarios::RunRecord rec = scenarios::runScenario(sc, obs);
   if (!o.quiet && tty) std::fprintf(stderr, "\n");
+  if (sc.lua) sc.spec.modules = sc.lua->modules();  // callbacks may have required more
   scenarios::writeRunFolder(rec, sc.spec, o.out_dir);
   render::MaskRaster explored;
   explored.nx = rec.explored_cols;

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "tests/apps/cli_runner.h"
 
@@ -41,6 +42,31 @@ std::string writeScenario(const std::string& name, const std::string& text) {
 nlohmann::json result(const fs::path& dir) {
   std::ifstream f(dir / "result.json");
   return nlohmann::json::parse(f);
+}
+
+TEST(Run, CopiesTheModulesTheScenarioRequiredBesideIt) {
+  const fs::path dir = fs::path(testing::TempDir()) / "run_modules";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "lib");
+  const std::string module = "return { x = 1.5, y = 0 }\n";
+  std::ofstream(dir / "lib" / "near_goal.lua") << module;
+  std::ofstream(dir / "near.lua") << R"(
+return {
+  terrain = { generate = { kind = "flat", size = 8 } },
+  start = { x = 0, y = 0, yaw = 0 },
+  goal = require("near_goal"),
+  limits = { sim_time_s = 20 },
+}
+)";
+  const fs::path out = dir / "out";
+  const auto r = runHapsim("run '" + (dir / "near.lua").string() + "' --out '" + out.string() +
+                           "' --no-render --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(result(out)["outcome"], "reached");
+  std::ifstream copy(out / "lib" / "near_goal.lua");
+  std::stringstream text;
+  text << copy.rdbuf();
+  EXPECT_EQ(text.str(), module);
 }
 
 TEST(Run, WritesTheRunFolderContractAndReachesAroundAWall) {

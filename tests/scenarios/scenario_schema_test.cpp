@@ -3,6 +3,8 @@
 #include "scenarios/scenario.h"
 
 #include <gtest/gtest.h>
+#include <filesystem>
+#include <fstream>
 
 #include "engine/input_error.h"
 
@@ -38,6 +40,23 @@ TEST(ScenarioSchema, OverridesReachNestedKeysAndParseValues) {
   EXPECT_EQ(sc.spec.lidar.beams, 32);
   EXPECT_EQ(sc.spec.planner.budget.iterations, 77);
   EXPECT_THROW(parseOverride("novalue"), InputError);
+}
+
+TEST(ScenarioSchema, ABadValueFromAModuleNamesTheModulesLine) {
+  const std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "schema_modules";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "lib");
+  const std::string lib = (dir / "lib" / "common.lua").string();
+  std::ofstream(lib) << "return {\n  terrain = { generate = { kind = \"flat\", size = 10 } },\n"
+                        "  start = { x = 0, y = 0 },\n  goal_tolerance = -1,\n}\n";
+  try {
+    loadScenarioString("local s = require('common')\ns.goal = { x = 3, y = 0 }\nreturn s\n",
+                       "uses_common.lua", dir.string());
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(lib + ":4: scenario.goal_tolerance = -1", 0), 0u)
+        << e.what();
+  }
 }
 
 TEST(ScenarioSchema, SeedFlagWinsOverTheScript) {

@@ -119,6 +119,39 @@ TEST(ValidateSchema, UnknownKeysAndWrongTypesNameTheLine) {
   EXPECT_NEAR(s.slipMax(s.vehicles[0]), 0.5 - 0.699 / 2, 1e-12);
 }
 
+TEST(ValidateSchema, RequiredModulesAreHashedAndTheirKeysNamed) {
+  const fs::path dir = fs::path(testing::TempDir()) / "validate_modules";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "lib");
+  const auto write = [](const fs::path& p, const std::string& text) { std::ofstream(p) << text; };
+  const std::string lib = (dir / "lib" / "shared.lua").string();
+  write(dir / "v.lua", "return require('shared')\n");
+  write(lib,
+        "return {\n  terrains = { { generate = { kind = \"flat\" } } },\n  edges = { count = 3 "
+        "},\n}\n");
+  const sc::ValidateSpec a = sc::loadValidateSpec((dir / "v.lua").string());
+  ASSERT_EQ(a.modules.size(), 1u);
+  EXPECT_EQ(a.count, 3);
+  // the script's own text is unchanged, yet a resume must not take the old plan
+  write(lib,
+        "return {\n  terrains = { { generate = { kind = \"flat\" } } },\n  edges = { count = 4 "
+        "},\n}\n");
+  const sc::ValidateSpec b = sc::loadValidateSpec((dir / "v.lua").string());
+  EXPECT_EQ(a.source, b.source);
+  EXPECT_NE(a.hash(), b.hash());
+  // a bad key that came from the module is reported at the module's line
+  write(lib,
+        "return {\n  terrains = { { generate = { kind = \"flat\" } } },\n  edges = { cout = 3 "
+        "},\n}\n");
+  try {
+    sc::loadValidateSpec((dir / "v.lua").string());
+    FAIL() << "no error";
+  } catch (const hapsim::InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(lib + ":3: unknown key 'validate.edges.cout'", 0), 0u)
+        << e.what();
+  }
+}
+
 TEST(ValidateCli, BadScriptIsOneLineAndExitTwo) {
   const fs::path f = writeScript("bad.lua", "return {\n  terrains = {},\n}\n");
   const fs::path out = fs::path(testing::TempDir()) / "validate_bad_out";
