@@ -92,9 +92,13 @@ struct Vertex {
   float x, y;
   float r, g, b, a;
   float u, v;
+  float r_out = 0, r_in = 0;  // kCircle: the radii (px)
 };
 
-enum class Mode : GLint { kColor = 0, kTextureRgba = 1, kTextureAlpha = 2 };
+// kCircle: a disc or ring drawn on one quad, the fragment shader keeping the pixels between the
+// radii (with a pixel of coverage ramp at each edge). A polygon disc costs llvmpipe a dozen or
+// more triangles; a frame holds hundreds of discs (hazard bubbles, their rings, vertices).
+enum class Mode : GLint { kColor = 0, kTextureRgba = 1, kTextureAlpha = 2, kCircle = 3 };
 
 struct Command {
   Mode mode;
@@ -108,9 +112,10 @@ class Batch {
     if (cmds_.empty() || cmds_.back().mode != mode || cmds_.back().texture != texture)
       cmds_.push_back({mode, texture, verts_.size(), 0});
   }
-  void vertex(const Vec2& p, const Color& c, float u = 0, float v = 0) {
-    verts_.push_back(
-        {static_cast<float>(p.x()), static_cast<float>(p.y()), c.r, c.g, c.b, c.a, u, v});
+  void vertex(const Vec2& p, const Color& c, float u = 0, float v = 0, float r_out = 0,
+              float r_in = 0) {
+    verts_.push_back({static_cast<float>(p.x()), static_cast<float>(p.y()), c.r, c.g, c.b, c.a, u,
+                      v, r_out, r_in});
     cmds_.back().count++;
   }
   void triangle(const Vec2& a, const Vec2& b, const Vec2& c, const Color& ca, const Color& cb,
@@ -137,18 +142,20 @@ class Batch {
     segment(a, b, width, c, c);
   }
 
-  void disc(const Vec2& c, double r, const Color& col) {
-    const int n = segmentsFor(r);
-    for (int i = 0; i < n; ++i) triangle(c, around(c, r, i, n), around(c, r, i + 1, n), col);
-  }
+  void disc(const Vec2& c, double r, const Color& col) { circle(c, r, -1.0, col); }
   void ring(const Vec2& c, double r, double width, const Color& col) {
-    const int n = segmentsFor(r);
-    const double ro = r + 0.5 * width, ri = std::max(0.0, r - 0.5 * width);
-    for (int i = 0; i < n; ++i) {
-      const Vec2 a = around(c, ri, i, n), b = around(c, ro, i, n);
-      const Vec2 e = around(c, ri, i + 1, n), f = around(c, ro, i + 1, n);
-      triangle(a, b, f, col);
-      triangle(a, f, e, col);
+    const double ri = r - 0.5 * width;
+    circle(c, r + 0.5 * width, ri > 0 ? ri : -1.0, col);
+  }
+  /// The pixels between radii r_in and r_out of c (r_in < 0: the whole disc), on one quad.
+  void circle(const Vec2& c, double r_out, double r_in, const Color& col) {
+    use(Mode::kCircle, 0);
+    const double h = r_out + 1.0;  // room for the coverage ramp
+    const auto ro = static_cast<float>(r_out), ri = static_cast<float>(r_in);
+    const Vec2 corner[4] = {c + Vec2(-h, -h), c + Vec2(h, -h), c + Vec2(h, h), c + Vec2(-h, h)};
+    for (int k : {0, 1, 2, 0, 2, 3}) {
+      const Vec2 d = corner[k] - c;
+      vertex(corner[k], col, static_cast<float>(d.x()), static_cast<float>(d.y()), ro, ri);
     }
   }
   /// Polyline with per-point colours: one quad per segment, mitred at the joins so neighbouring
@@ -228,11 +235,6 @@ class Batch {
   }
 
  private:
-  static int segmentsFor(double r) { return std::clamp(static_cast<int>(r * 1.5), 12, 96); }
-  static Vec2 around(const Vec2& c, double r, int i, int n) {
-    const double a = 2 * M_PI * i / n;
-    return c + r * Vec2(std::cos(a), std::sin(a));
-  }
   std::vector<Vertex> verts_;
   std::vector<Command> cmds_;
 };
@@ -243,15 +245,18 @@ constexpr const char* kVertexShader = R"(#version 330 core
 layout(location = 0) in vec2 a_pos;
 layout(location = 1) in vec4 a_color;
 layout(location = 2) in vec2 a_uv;
+layout(location = 3) in vec2 a_radii;
 uniform vec2 u_size;
 out vec4 v_color;
 out vec2 v_uv;
+out vec2 v_radii;
 void main() {
   // picture pixels (y down) to clip space with y down too: the framebuffer holds the picture
   // upside down, so its first row (GL's bottom) is the picture's top and reads back in order
   gl_Position = vec4(a_pos.x / u_size.x * 2.0 - 1.0, a_pos.y / u_size.y * 2.0 - 1.0, 0.0, 1.0);
   v_color = a_color;
   v_uv = a_uv;
+  v_radii = a_radii;
 }
 )";
 
@@ -260,6 +265,7 @@ void main() {
 constexpr const char* kFragmentHead = R"(#version 330 core
 in vec4 v_color;
 in vec2 v_uv;
+in vec2 v_radii;
 uniform sampler2D u_tex;
 out vec4 o_color;
 )";
@@ -267,8 +273,16 @@ constexpr const char* kFragmentBody[] = {
     "void main() { o_color = v_color; }\n",
     "void main() { o_color = texture(u_tex, v_uv) * v_color; }\n",
     "void main() { o_color = vec4(v_color.rgb, v_color.a * texture(u_tex, v_uv).r); }\n",
+    // v_uv: the offset from the centre (px); coverage ramps over one pixel at each radius
+    "void main() {\n"
+    "  float d = length(v_uv);\n"
+    "  float a = clamp(v_radii.x - d + 0.5, 0.0, 1.0);\n"
+    "  if (v_radii.y >= 0.0) a *= clamp(d - v_radii.y + 0.5, 0.0, 1.0);\n"
+    "  if (a <= 0.0) discard;\n"
+    "  o_color = vec4(v_color.rgb, v_color.a * a);\n"
+    "}\n",
 };
-constexpr int kModes = 3;
+constexpr int kModes = 4;
 
 GLuint compile(GLenum kind, const char* src) {
   GLuint s = glCreateShader(kind);
@@ -480,7 +494,9 @@ struct Renderer::Impl {
                           reinterpret_cast<void*>(offsetof(Vertex, r)));
     glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex),
                           reinterpret_cast<void*>(offsetof(Vertex, u)));
-    for (GLuint i = 0; i < 3; ++i) glEnableVertexAttribArray(i);
+    glVertexAttribPointer(3, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                          reinterpret_cast<void*>(offsetof(Vertex, r_out)));
+    for (GLuint i = 0; i < 4; ++i) glEnableVertexAttribArray(i);
     const std::string font_path = Font::findDefault();
     if (!font_path.empty())
       font = std::make_unique<Font>(font_path);
