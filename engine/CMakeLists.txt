@@ -3,6 +3,7 @@
 # or GL.
 add_library(hapsim_engine STATIC
   elevation_map.cpp
+  convex_solid.cpp
   lidar.cpp
   map_fill.cpp
   monitor.cpp

@@ -107,6 +107,7 @@ Lidar::Lidar(const LidarDef& def) : def_(def) {
                                        t * (def_.vertical_max_deg - def_.vertical_min_deg)
                                  : def_.vertical_deg[b]);
   }
+  for (double e : elevation_deg_) tan_elevation_.push_back(std::tan(e * kDegToRad));
   dirs_.reserve(static_cast<size_t>(def_.beams) * def_.azimuth_steps);
   for (int b = 0; b < def_.beams; ++b) {
     for (int a = 0; a < def_.azimuth_steps; ++a) {
@@ -127,8 +128,10 @@ void Lidar::scan(const RayCaster& caster, const Eigen::Isometry3d& sensor_pose, 
   for (size_t r = 0; r < dirs_.size(); ++r) world_dirs_[r] = rot * dirs_[r];
   const Eigen::Vector3f origin = sensor_pose.translation().cast<float>();
   const float reach = static_cast<float>(std::min(def_.range_max, max_range));
-  caster.castGround(origin, world_dirs_.data(), rays(), reach, hits_.data());
+  // obstacles first: their hits (cheap, ConvexSolid) end rays before the ground's BVH walk
+  std::fill(hits_.begin(), hits_.end(), RayHit::miss());
   castObstacles(caster, sensor_pose, reach);
+  caster.castGround(origin, world_dirs_.data(), rays(), reach, hits_.data());
   out.sensor_pose = sensor_pose;
   finish(out, rng);
 }
@@ -209,7 +212,7 @@ void Lidar::castObstacle(const RayCaster& caster, int index, const Eigen::Isomet
   const float near = static_cast<float>(rho);
   candidates.clear();
   for (int b = 0; b < def_.beams; ++b) {
-    const double z = rho * std::tan(elevation_deg_[b] * kDegToRad);
+    const double z = rho * tan_elevation_[b];
     const bool above = elevation_deg_[b] > 0 && z > local.max().z() + kCullMargin;
     const bool below = elevation_deg_[b] < 0 && z < local.min().z() - kCullMargin;
     if (rho > 0 && (above || below)) continue;

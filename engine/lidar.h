@@ -99,6 +99,7 @@ class Lidar {
   LidarDef def_;
   std::vector<Eigen::Vector3f> dirs_;  // sensor frame, unit
   std::vector<double> elevation_deg_;
+  std::vector<double> tan_elevation_;  // tan of each beam's elevation (the obstacle cull)
   mutable std::vector<Eigen::Vector3f> world_dirs_;  // scratch, one per ray
   mutable std::vector<RayHit> hits_;                 // scratch
   mutable std::vector<int> candidates_;              // scratch: rays that may meet one obstacle

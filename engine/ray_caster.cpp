@@ -2,12 +2,18 @@
 
 #include <embree3/rtcore.h>
 
+#include <numeric>
+#include <optional>
+
 #include <algorithm>
+#include <array>
 #include <limits>
 #include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
+
+#include "engine/convex_solid.h"
 
 #if defined(__SSE__)
 #include <xmmintrin.h>
@@ -22,11 +28,10 @@ constexpr const char* kDeviceConfig = "threads=1";
 // MXCSR flush-to-zero and denormals-are-zero bits, which Embree asks callers to set
 constexpr unsigned kFtzDazBits = 0x8040;
 // packets of 8: one beam's adjacent azimuths are nearly parallel and walk the same BVH nodes
-// (about 15% faster than single rays here; 4 and 16 were slower than 8)
+// (about 15% faster than single rays here; 4 and 16 were slower than 8, before the coherent flag)
 static_assert(RayCaster::kPacket == 8, "the cast loops use rtcIntersect8");
 // an obstacle's bounding box is grown by this much against float rounding (m)
 constexpr double kBoxMargin = 0.01;
-constexpr float kInf = std::numeric_limits<float>::infinity();
 
 // sets FTZ/DAZ for the lifetime of the object and restores the caller's MXCSR after
 class FlushDenormals {
@@ -118,16 +123,18 @@ struct Packet {
   void intersect(RTCScene scene) {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
+    // a packet's rays leave one point nearly parallel: Embree's coherent traversal walks the BVH
+    // once for all lanes (hills scan 2.6 -> 1.5 ms; agreement with Bullet unchanged, though ranges
+    // differ from the incoherent walk in the last bits, so closed-loop trajectories change)
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     rtcIntersect8(valid, scene, &context, &rh);
   }
-  // writes lanes that hit into hits[], and misses too when `all`
-  void store(const int* rays, int first, int m, RayHit* hits, bool all) const {
+  // writes the lanes that hit into hits[] (a hit is nearer than what was there: tfar began at it)
+  void store(const int* rays, int first, int m, RayHit* hits) const {
     for (int k = 0; k < m; ++k) {
       const int r = index(rays, first, k);
       if (rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID)
         hits[r] = {rh.ray.tfar[k], static_cast<int16_t>(rh.hit.geomID[k])};
-      else if (all)
-        hits[r] = {kInf, kNoTarget};
     }
   }
 };
@@ -137,11 +144,12 @@ struct Packet {
 struct RayCaster::Impl {
   RTCDevice device = nullptr;
   RTCScene ground = nullptr;
-  RTCScene obstacles = nullptr;         // all obstacles; null when the terrain has none
-  std::vector<RTCScene> each_obstacle;  // one scene per obstacle
+  // per obstacle: its face planes when it is convex (ConvexSolid), else an Embree scene of its own
+  std::vector<std::optional<ConvexSolid>> convex;
+  std::vector<RTCScene> each_obstacle;  // null for the convex ones
   ~Impl() {
-    for (RTCScene s : each_obstacle) rtcReleaseScene(s);
-    if (obstacles) rtcReleaseScene(obstacles);
+    for (RTCScene s : each_obstacle)
+      if (s) rtcReleaseScene(s);
     if (ground) rtcReleaseScene(ground);
     if (device) rtcReleaseDevice(device);
   }
@@ -166,23 +174,28 @@ RayCaster::RayCaster(const Terrain& terrain, int threads) : impl_(std::make_uniq
             kGroundTarget);
   rtcCommitScene(impl_->ground);
   triangles_ = static_cast<int64_t>(terrain.ground.triangles.size());
-  if (!terrain.obstacles.empty()) impl_->obstacles = impl_->newScene();
   for (size_t i = 0; i < terrain.obstacles.size(); ++i) {
     const Obstacle& ob = terrain.obstacles[i];
     const auto id = static_cast<unsigned>(i + kFirstObstacleTarget);
-    addMesh(impl_->device, impl_->obstacles, ob.mesh, ob.pose, id);
-    RTCScene own = impl_->newScene();
-    addMesh(impl_->device, own, ob.mesh, ob.pose, id);
-    rtcCommitScene(own);
+    // world-frame vertices rounded to float, the positions Embree would be given
+    std::vector<Eigen::Vector3d> world;
+    for (const auto& v : ob.mesh.vertices)
+      world.push_back((ob.pose * v.cast<double>()).cast<float>().cast<double>());
+    impl_->convex.push_back(ConvexSolid::fromMesh(world, ob.mesh.triangles));
+    RTCScene own = nullptr;
+    if (!impl_->convex.back()) {
+      own = impl_->newScene();
+      addMesh(impl_->device, own, ob.mesh, ob.pose, id);
+      rtcCommitScene(own);
+    }
     impl_->each_obstacle.push_back(own);
     triangles_ += static_cast<int64_t>(ob.mesh.triangles.size());
     Eigen::AlignedBox3d box;
-    for (const auto& v : ob.mesh.vertices) box.extend(ob.pose * v.cast<double>());
+    for (const auto& v : world) box.extend(v);
     box.min().array() -= kBoxMargin;
     box.max().array() += kBoxMargin;
     boxes_.push_back(box);
   }
-  if (impl_->obstacles) rtcCommitScene(impl_->obstacles);
   if (const RTCError e = rtcGetDeviceError(impl_->device); e != RTC_ERROR_NONE)
     throw std::runtime_error("embree: scene build failed, error " + std::to_string(e));
 }
@@ -203,16 +216,18 @@ RayHit RayCaster::cast(const Eigen::Vector3f& origin, const Eigen::Vector3f& dir
 
 void RayCaster::castFan(const Eigen::Vector3f& origin, const Eigen::Vector3f* dirs, int n,
                         float max_range, RayHit* hits) const {
-  castSplit(origin, dirs, n, max_range, hits, true);
+  std::fill(hits, hits + n, RayHit::miss());
+  // every ray against every obstacle, in obstacle order (a nearer hit replaces the one before),
+  // then the ground
+  std::vector<int> all(static_cast<size_t>(n));
+  std::iota(all.begin(), all.end(), 0);
+  for (size_t i = 0; i < boxes_.size(); ++i)
+    castObstacle(static_cast<int>(i), origin, dirs, all.data(), n, max_range, hits);
+  castGround(origin, dirs, n, max_range, hits);
 }
 
 void RayCaster::castGround(const Eigen::Vector3f& origin, const Eigen::Vector3f* dirs, int n,
                            float max_range, RayHit* hits) const {
-  castSplit(origin, dirs, n, max_range, hits, false);
-}
-
-void RayCaster::castSplit(const Eigen::Vector3f& origin, const Eigen::Vector3f* dirs, int n,
-                          float max_range, RayHit* hits, bool obstacles) const {
   // thread t takes packets t, t + threads, t + 2 threads, ...: neighbouring packets cost about
   // the same (a contiguous split would give one thread the beams that look down, which meet the
   // ground soon, and the other the ones that look up). Every packet, and so every answer, is the
@@ -223,11 +238,9 @@ void RayCaster::castSplit(const Eigen::Vector3f& origin, const Eigen::Vector3f* 
     for (int k = first; k < packets; k += threads_) {
       const int i0 = k * kPacket;
       const int m = std::min(kPacket, n - i0);
-      Packet p(origin, dirs, nullptr, i0, m, max_range, nullptr);
-      // the ground's hit shortens tfar, so the obstacle pass only looks in front of it
+      Packet p(origin, dirs, nullptr, i0, m, max_range, hits);
       p.intersect(impl_->ground);
-      if (obstacles && impl_->obstacles) p.intersect(impl_->obstacles);
-      p.store(nullptr, i0, m, hits, true);
+      p.store(nullptr, i0, m, hits);
     }
   };
   std::vector<std::thread> workers;
@@ -238,13 +251,25 @@ void RayCaster::castSplit(const Eigen::Vector3f& origin, const Eigen::Vector3f* 
 
 void RayCaster::castObstacle(int index, const Eigen::Vector3f& origin, const Eigen::Vector3f* dirs,
                              const int* rays, int count, float max_range, RayHit* hits) const {
+  const auto& convex = impl_->convex.at(static_cast<size_t>(index));
+  if (convex) {
+    std::array<float, ConvexSolid::kMaxPlanes> offsets;
+    convex->offsets(origin.cast<double>(), offsets.data());
+    const auto target = static_cast<int16_t>(index + kFirstObstacleTarget);
+    for (int i = 0; i < count; ++i) {
+      const int r = rays[i];
+      const float t = convex->firstHit(offsets.data(), dirs[r], std::min(hits[r].range, max_range));
+      if (t < hits[r].range) hits[r] = {t, target};
+    }
+    return;
+  }
   const FlushDenormals ftz;
   RTCScene scene = impl_->each_obstacle.at(static_cast<size_t>(index));
   for (int i0 = 0; i0 < count; i0 += kPacket) {
     const int m = std::min(kPacket, count - i0);
     Packet p(origin, dirs, rays, i0, m, max_range, hits);
     p.intersect(scene);
-    p.store(rays, i0, m, hits, false);
+    p.store(rays, i0, m, hits);
   }
 }
 

@@ -4,16 +4,18 @@
 // Built once per terrain on Embree 3 with RTC_SCENE_FLAG_ROBUST: the default triangle test lets
 // rays that run exactly along shared edges slip through (lidar-measurements.md, pitfall 3). It
 // holds world-frame copies of the ground and of every obstacle at its pose, nothing else: a
-// vehicle is never in it, so a sensor on the vehicle cannot see itself. The ground and the
-// obstacles are separate scenes (the ground's hit shortens the ray before obstacles are tried;
-// tall trunks in the ground's BVH would stretch its flat boxes), and each obstacle also has a
-// scene of its own, so a caller that knows which rays can meet which obstacle tests only those.
-// Embree's own threads are off, so the build and the answers are the same on every run; the
-// cast functions may be called from several threads at once.
+// vehicle is never in it, so a sensor on the vehicle cannot see itself. The ground is one scene,
+// traced in coherent packets of 8; each obstacle is apart from it (tall trunks in the ground's
+// BVH would stretch its flat boxes) and tried only with the rays a caller says can meet it: a
+// convex obstacle (a trunk, a rock, a box) through its face planes (ConvexSolid), any other
+// through an Embree scene of its own. Obstacles go first, so their hits end rays before the
+// ground's BVH walk. Embree's own threads are off, so the build and the answers are the same on
+// every run; the cast functions may be called from several threads at once.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -30,6 +32,8 @@ inline constexpr int16_t kFirstObstacleTarget = 1;
 struct RayHit {
   float range = 0;
   int16_t target = kNoTarget;
+  /// No hit yet: +inf, no target.
+  static RayHit miss() { return {std::numeric_limits<float>::infinity(), kNoTarget}; }
 };
 
 class RayCaster {
@@ -51,13 +55,16 @@ class RayCaster {
   void castFan(const Eigen::Vector3f& origin, const Eigen::Vector3f* dirs, int n, float max_range,
                RayHit* hits) const;
 
-  /// The ground only: castFan() without obstacles.
+  /// The ground only, for rays 0..n: a ground hit nearer than hits[r] (and than max_range)
+  /// replaces it; fill hits with misses (RayHit::miss()) to start. Run after the obstacles,
+  /// whose hits end the rays early and so shorten the walk through the ground's BVH.
   void castGround(const Eigen::Vector3f& origin, const Eigen::Vector3f* dirs, int n,
                   float max_range, RayHit* hits) const;
   /// Obstacle `index` only, for the rays listed in rays[0..count) (indices into dirs and hits):
-  /// a hit nearer than hits[r] (and than max_range) replaces it. castGround() followed by this
-  /// for every obstacle a ray may meet gives castFan()'s answers; a caller that knows which rays
-  /// can meet which obstacle (the Lidar does, from obstacleBoxes()) skips the rest.
+  /// a hit nearer than hits[r] (and than max_range) replaces it. This for every obstacle a ray
+  /// may meet, then castGround(), gives castFan()'s answers; a caller that knows which rays can
+  /// meet which obstacle (the Lidar does, from obstacleBoxes()) skips the rest. Convex obstacles
+  /// are tested against their face planes (ConvexSolid), the others with Embree.
   void castObstacle(int index, const Eigen::Vector3f& origin, const Eigen::Vector3f* dirs,
                     const int* rays, int count, float max_range, RayHit* hits) const;
 
@@ -78,9 +85,6 @@ class RayCaster {
   std::vector<Eigen::AlignedBox3d> boxes_;
   int64_t triangles_ = 0;
   int threads_ = 1;
-
-  void castSplit(const Eigen::Vector3f& origin, const Eigen::Vector3f* dirs, int n, float max_range,
-                 RayHit* hits, bool obstacles) const;
 };
 
 }  // namespace hapsim::engine

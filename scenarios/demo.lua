@@ -2,7 +2,7 @@
 return {
   name = "demo",
   -- The closed loop is seed-sensitive (docs/planner.md); here seeds 1-6 all reach the goal (at
-  -- 80.1, 45.1, 42.5, 42.4, 40.8 and 71.9 s). `hapsim run scenarios/demo.lua --seed N` tries others.
+  -- 83.6, 42.4, 42.5, 44.2, 41.8 and 66.5 s). `hapsim run scenarios/demo.lua --seed N` tries others.
   seed = 1,
   terrain = { file = "../assets/terrain/hills.ply" },
   start = { x = -13.0, y = 13.0, yaw = 0.0 },

@@ -19,6 +19,7 @@ target_link_libraries(terrain_tests PRIVATE hapsim::engine GDAL::GDAL)
 
 # Sensing: the LiDAR and the elevation map.
 hapsim_add_test(sensing_tests
+  convex_solid_test.cpp
   elevation_map_test.cpp
   lidar_test.cpp
 )

@@ -26,14 +26,19 @@ Eigen::Isometry3d poseAt(const Terrain& t, double x, double y, double yaw, doubl
          Eigen::Isometry3d::Identity();
 }
 
+// the reference world: the terrain as a BVH mesh, Bullet's exact ray path
+void setMeshTerrain(World& world, const Terrain& terrain) {
+  TerrainCollisionOptions col;
+  col.force_mesh = true;
+  world.setTerrain(terrain, col);
+}
+
 // our scan vs the same rays through btCollisionWorld::rayTest on a BVH-mesh world
 void expectAgreesWithBullet(const std::string& asset) {
   const Terrain terrain = loadTerrain(test::assetFile(asset));
   const RayCaster caster(terrain);
   World world;
-  TerrainCollisionOptions col;
-  col.force_mesh = true;
-  world.setTerrain(terrain, col);
+  setMeshTerrain(world, terrain);
   const Lidar lidar;
   const double where[][3] = {{0.37, 0.51, 0.3}, {-6.03, 4.02, 2.0}, {5.02, -7.01, 4.1}};
   for (const auto& w : where) {
@@ -52,6 +57,61 @@ void expectAgreesWithBullet(const std::string& asset) {
 
 TEST(Lidar, AgreesWithBulletOnHills) { expectAgreesWithBullet("terrain/hills.ply"); }
 TEST(Lidar, AgreesWithBulletOnForest) { expectAgreesWithBullet("terrain/forest.glb"); }
+
+// an L-shaped block (not convex: its notch is empty) standing on the ground at (x, y)
+Obstacle lBlock(double x, double y) {
+  Obstacle ob;
+  ob.name = "l_block";
+  const float outline[6][2] = {{0, 0}, {2, 0}, {2, 0.8f}, {0.8f, 0.8f}, {0.8f, 2}, {0, 2}};
+  for (const auto& p : outline) {
+    ob.mesh.vertices.emplace_back(p[0], p[1], -0.1f);
+    ob.mesh.vertices.emplace_back(p[0], p[1], 1.5f);
+  }
+  for (uint32_t i = 0; i < 6; ++i) {
+    const uint32_t a0 = 2 * i, a1 = a0 + 1, b0 = 2 * ((i + 1) % 6), b1 = b0 + 1;
+    ob.mesh.triangles.push_back({a0, b0, b1});
+    ob.mesh.triangles.push_back({a0, b1, a1});
+  }
+  // the caps: the L as four triangles around its inner corner (vertex 3)
+  for (const auto& t : {std::array<uint32_t, 3>{0, 1, 2}, {0, 2, 3}, {0, 3, 5}, {3, 4, 5}}) {
+    ob.mesh.triangles.push_back({2 * t[0], 2 * t[2], 2 * t[1]});
+    ob.mesh.triangles.push_back({2 * t[0] + 1, 2 * t[1] + 1, 2 * t[2] + 1});
+  }
+  ob.pose = Eigen::Translation3d(x, y, 0.0) * Eigen::Isometry3d::Identity();
+  return ob;
+}
+
+TEST(Lidar, ConvexAndNonConvexObstaclesAgreeWithBullet) {
+  // the prism goes through its face planes (ConvexSolid), the L through Embree; a ray into the
+  // L's notch must pass it, as it would not if the L were taken for its convex hull
+  Terrain terrain = test::flatTerrain(20);
+  terrain.obstacles.push_back(test::prism(-2.0, 1.5, 0.3, -0.1, 2.0, 10));
+  terrain.obstacles.push_back(lBlock(1.0, 1.0));
+  const RayCaster caster(terrain);
+  World world;
+  setMeshTerrain(world, terrain);
+  const Lidar lidar;
+  int prism = 0, block = 0;
+  for (const Eigen::Vector2d& at : {Eigen::Vector2d(0, 0), Eigen::Vector2d(5, 5)}) {
+    const Eigen::Isometry3d pose = poseAt(terrain, at.x(), at.y(), 0.0, 0.0);
+    LidarScan ours, ref;
+    lidar.scan(caster, pose, ours);
+    lidar.scanBullet(world.bullet(), pose, ref);
+    const ScanAgreement a = compareScans(ours, ref, kAgreeTolerance);
+    EXPECT_GE(a.fraction(), kAgreeFraction) << "only ours " << a.only_a << ", only Bullet "
+                                            << a.only_b << ", max diff " << a.max_abs_diff << " m";
+    for (int16_t t : ours.target)
+      prism += t == kFirstObstacleTarget, block += t == kFirstObstacleTarget + 1;
+  }
+  EXPECT_GT(prism, 50);
+  EXPECT_GT(block, 50);
+  // from (5, 5) a level ray toward (1.8, 2.2) crosses the L's hull at 3.69 m and meets its inner
+  // wall x = 1.8 at |(-3.2, -2.8)| = 4.25 m
+  const Eigen::Vector3f origin = poseAt(terrain, 5.0, 5.0, 0.0, 0.0).translation().cast<float>();
+  const RayHit notch = caster.cast(origin, Eigen::Vector3f(-3.2f, -2.8f, 0).normalized(), 50.0f);
+  EXPECT_EQ(notch.target, kFirstObstacleTarget + 1);
+  EXPECT_NEAR(notch.range, std::hypot(3.2, 2.8), 1e-3);
+}
 
 TEST(Lidar, ForestScanHitsTrees) {
   const Terrain terrain = loadTerrain(test::assetFile("terrain/forest.glb"));
