@@ -48,6 +48,8 @@ int runTilt(const TiltOptions& o) {
       {"com_height_m", d.com_height},
       {"torque_climb_deg", st.torque_climb_deg},
       {"rolling_resistance", 0.0},
+      // the formulas hold the chassis rigid on its wheels; a suspended one leans on its springs
+      {"analytic_model", "rigid body on rigid axles"},
       {"climb", climb},
       {"vehicle", scenarios::toJson(d)},
   };
@@ -66,6 +68,11 @@ int runTilt(const TiltOptions& o) {
   std::printf(
       "%-16s %8.2f deg %8.2f deg   atan(rear lever %.3f m / H %.3f m); wheel lift at %.2f deg\n",
       "pitch-over", pitch.tip_deg, st.pitch_over_deg, st.rear_lever, d.com_height, pitch.lift_deg);
+  if (d.axle == engine::Axle::kSuspended)
+    std::printf(
+        "(the analytic column is the rigid-body statics: a suspended chassis leans on its springs "
+        "as the rig tilts, moving its CoM toward the lower wheels, so it tips and pitches over "
+        "earlier than that)\n");
   for (const auto& c : climb) {
     char label[32];
     std::snprintf(label, sizeof label, "climb mu=%.2f", c["mu"].get<double>());
