@@ -2,12 +2,11 @@
 
 #include <embree3/rtcore.h>
 
-#include <numeric>
-#include <optional>
-
 #include <algorithm>
 #include <array>
 #include <limits>
+#include <numeric>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
