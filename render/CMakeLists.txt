@@ -5,7 +5,7 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+pkg_check_modules(ISAL REQUIRED IMPORTED_TARGET libisal)
 
 add_library(hapsim_render STATIC
   colormap.cpp
@@ -23,4 +23,4 @@ add_library(hapsim::render ALIAS hapsim_render)
 hapsim_target_defaults(hapsim_render)
 target_link_libraries(hapsim_render
   PUBLIC hapsim::planner Eigen3::Eigen
-  PRIVATE OpenGL::OpenGL OpenGL::EGL PNG::PNG PkgConfig::LIBDEFLATE Freetype::Freetype nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE OpenGL::OpenGL OpenGL::EGL PNG::PNG PkgConfig::ISAL Freetype::Freetype nlohmann_json::nlohmann_json Threads::Threads)

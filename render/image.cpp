@@ -1,9 +1,12 @@
 #include "render/image.h"
 
-#include <libdeflate.h>
+#include <isa-l/crc.h>
+#include <isa-l/igzip_lib.h>
 #include <png.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -14,17 +17,14 @@
 namespace hapsim::render {
 namespace {
 
-// PNG is written by hand around libdeflate (faster than libpng's zlib at the same ratio): every
-// row with the "up" filter, deflated at level 1. For a 1024² frame that measured ~1.6x faster
-// than zlib level 1 with files ~25% smaller; the other filters and higher levels were slower
+// PNG is written by hand around ISA-L's igzip: every row with the "up" filter, deflated at
+// level 1. On 1024² demo frames that measured ~2.6x faster than libdeflate level 1 (files ~10%
+// larger) and ~4x faster than zlib level 1; the other filters were slower and larger
 // (docs/render.md, "Cost").
-constexpr int kPngDeflateLevel = 1;
+constexpr uint32_t kPngDeflateLevel = 1;
+constexpr uint32_t kPngDeflateLevelBuffer = ISAL_DEF_LVL1_DEFAULT;
 constexpr uint8_t kPngFilterUp = 2;
 constexpr uint8_t kPngSignature[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-
-struct CompressorFree {
-  void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
-};
 
 void putBigEndian(uint8_t* p, uint32_t v) {
   p[0] = static_cast<uint8_t>(v >> 24);
@@ -52,11 +52,42 @@ void pngWarn(png_structp, png_const_charp) {}
 bool writeChunk(FILE* f, const char type[4], const uint8_t* data, size_t n) {
   uint8_t length[4], crc[4];
   putBigEndian(length, static_cast<uint32_t>(n));
-  uint32_t c = libdeflate_crc32(0, type, 4);
-  if (n) c = libdeflate_crc32(c, data, n);
+  // PNG's CRC-32 is gzip's (the reflected IEEE polynomial)
+  uint32_t c = crc32_gzip_refl(0, reinterpret_cast<const unsigned char*>(type), 4);
+  if (n) c = crc32_gzip_refl(c, data, n);
   putBigEndian(crc, c);
   return std::fwrite(length, 1, 4, f) == 4 && std::fwrite(type, 1, 4, f) == 4 &&
          (n == 0 || std::fwrite(data, 1, n, f) == n) && std::fwrite(crc, 1, 4, f) == 4;
+}
+
+// `in` as one zlib stream into `out` (grown as needed); returns its size. The level buffer is kept
+// per thread: a run's frames are compressed one after another on one thread.
+size_t zlibCompress(const std::string& path, const std::vector<uint8_t>& in,
+                    std::vector<uint8_t>& out) {
+  thread_local std::vector<uint8_t> level_buf(kPngDeflateLevelBuffer);
+  if (in.size() > UINT32_MAX) throw std::runtime_error(path + ": image too large for PNG");
+  isal_zstream z;
+  isal_deflate_init(&z);
+  z.level = kPngDeflateLevel;
+  z.level_buf = level_buf.data();
+  z.level_buf_size = static_cast<uint32_t>(level_buf.size());
+  z.gzip_flag = IGZIP_ZLIB;
+  z.end_of_stream = 1;
+  z.flush = NO_FLUSH;
+  z.next_in = const_cast<uint8_t*>(in.data());  // igzip does not write its input
+  z.avail_in = static_cast<uint32_t>(in.size());
+  // a frame deflates to about 1/7 of its rows; the buffer grows if one does not
+  out.resize(std::max<size_t>(out.size(), in.size() / 4 + 1024));
+  z.next_out = out.data();
+  z.avail_out = static_cast<uint32_t>(std::min<size_t>(out.size(), UINT32_MAX));
+  for (;;) {
+    if (isal_deflate(&z) != COMP_OK) throw std::runtime_error(path + ": PNG compression failed");
+    if (z.internal_state.state == ZSTATE_END) return z.total_out;
+    const size_t used = z.total_out;
+    out.resize(2 * out.size());
+    z.next_out = out.data() + used;
+    z.avail_out = static_cast<uint32_t>(std::min<size_t>(out.size() - used, UINT32_MAX));
+  }
 }
 
 }  // namespace
@@ -67,10 +98,7 @@ void writePng(const std::string& path, const Image& image) {
     throw std::runtime_error(path + ": cannot write an empty or inconsistent image");
   // per thread, kept between calls: a run's frames are written one after another on one thread,
   // and fresh megabyte buffers cost page faults each time
-  thread_local std::unique_ptr<libdeflate_compressor, CompressorFree> compressor(
-      libdeflate_alloc_compressor(kPngDeflateLevel));
   thread_local std::vector<uint8_t> raw, idat;
-  if (!compressor) throw std::runtime_error(path + ": libdeflate out of memory");
   // the scanlines, each behind its filter byte: "up" (row 0 against a zero row is the same as
   // none, so it is copied as is)
   const size_t stride = 3u * static_cast<size_t>(image.width);
@@ -86,10 +114,7 @@ void writePng(const std::string& path, const Image& image) {
       for (size_t i = 0; i < stride; ++i) out[1 + i] = static_cast<uint8_t>(row[i] - above[i]);
     }
   }
-  idat.resize(libdeflate_zlib_compress_bound(compressor.get(), raw.size()));
-  const size_t idat_size =
-      libdeflate_zlib_compress(compressor.get(), raw.data(), raw.size(), idat.data(), idat.size());
-  if (idat_size == 0) throw std::runtime_error(path + ": PNG compression failed");
+  const size_t idat_size = zlibCompress(path, raw, idat);
 
   uint8_t ihdr[13] = {};
   putBigEndian(ihdr, static_cast<uint32_t>(image.width));

@@ -18,7 +18,7 @@ struct Image {
   }
 };
 
-/// Writes `image` as PNG (the "up" filter, libdeflate level 1: fast, see docs/render.md) to
+/// Writes `image` as PNG (the "up" filter, igzip level 1: fast, see docs/render.md) to
 /// "<path>.tmp" and renames it over `path`. Throws std::runtime_error naming the path on failure.
 void writePng(const std::string& path, const Image& image);
 

@@ -174,6 +174,26 @@ TEST(Png, WritesAndDecodesAtTheAskedSize) {
   EXPECT_THROW(readPng(::testing::TempDir() + "/no_such.png"), std::runtime_error);
 }
 
+// noise does not deflate: the compressed rows outgrow the first output buffer, which must grow
+TEST(Png, IncompressibleImageRoundTrips) {
+  const std::string path = ::testing::TempDir() + "/render_png_noise.png";
+  Image img;
+  img.width = 301;  // odd, so rows are not a multiple of any SIMD width
+  img.height = 77;
+  img.rgb.resize(3u * img.width * img.height);
+  uint32_t x = 12345;
+  for (uint8_t& v : img.rgb) {
+    x = x * 1664525u + 1013904223u;  // LCG: a fixed sequence, no RNG state
+    v = static_cast<uint8_t>(x >> 24);
+  }
+  writePng(path, img);
+  const Image back = readPng(path);
+  EXPECT_EQ(back.width, img.width);
+  EXPECT_EQ(back.height, img.height);
+  EXPECT_EQ(back.rgb, img.rgb);
+  EXPECT_GT(fs::file_size(path), img.rgb.size()) << "noise should not compress";
+}
+
 // a terrain under the frames, so their base layer (drawn once, copied under each frame) matters
 HeightRaster slopeRaster() {
   HeightRaster r;
