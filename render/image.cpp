@@ -4,6 +4,10 @@
 #include <isa-l/igzip_lib.h>
 #include <png.h>
 
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
 #include <algorithm>
 #include <cerrno>
 #include <cstdint>
@@ -60,6 +64,22 @@ bool writeChunk(FILE* f, const char type[4], const uint8_t* data, size_t n) {
          (n == 0 || std::fwrite(data, 1, n, f) == n) && std::fwrite(crc, 1, 4, f) == 4;
 }
 
+// ISA-L's hand-written AVX2/AVX-512 routines (deflate and CRC-32) return with the upper halves of
+// the vector registers in use. Until a vzeroupper, SSE code on the same thread runs slow: Bullet's
+// vector maths measured 1.6x slower after one call, and a run that wrote its frames on the
+// simulation thread took twice as long. Every writePng clears the state on its way out.
+#if defined(__x86_64__)
+__attribute__((target("avx"))) void zeroUpperAvx() { _mm256_zeroupper(); }
+#endif
+struct ClearUpperVectorState {
+  ~ClearUpperVectorState() {
+#if defined(__x86_64__)
+    static const bool has_avx = __builtin_cpu_supports("avx");
+    if (has_avx) zeroUpperAvx();
+#endif
+  }
+};
+
 // `in` as one zlib stream into `out` (grown as needed); returns its size. The level buffer is kept
 // per thread: a run's frames are compressed one after another on one thread.
 size_t zlibCompress(const std::string& path, const std::vector<uint8_t>& in,
@@ -96,6 +116,7 @@ void writePng(const std::string& path, const Image& image) {
   if (image.width <= 0 || image.height <= 0 ||
       image.rgb.size() != 3u * static_cast<size_t>(image.width) * image.height)
     throw std::runtime_error(path + ": cannot write an empty or inconsistent image");
+  const ClearUpperVectorState on_return;
   // per thread, kept between calls: a run's frames are written one after another on one thread,
   // and fresh megabyte buffers cost page faults each time
   thread_local std::vector<uint8_t> raw, idat;

@@ -331,9 +331,13 @@ uint64_t hashBytes(const void* data, size_t n, uint64_t h = 1469598103934665603u
   return h;
 }
 
-// what a run's pictures are drawn in: everything, the parts that stay the same from frame to
-// frame (background, terrain, obstacles), or the rest
-enum class Part { kAll, kBase, kOverBase };
+// what a run's pictures are drawn in: everything, or for frames three parts, each over the one
+// before: what stays the same from frame to frame (background, terrain, obstacles), the explored
+// mask (which only grows, so it is mended where it changed), and the rest
+enum class Part { kAll, kBase, kExplored, kOverlays };
+
+// Side of the square tiles (px) in which a frame's explored layer is mended.
+constexpr int kExploredTilePx = 32;
 
 // Hillshaded, elevation-coloured RGBA texels, one per raster sample (alpha 0 where z is NaN).
 std::vector<uint8_t> terrainTexels(const HeightRaster& r, const Vec2& z_range) {
@@ -459,10 +463,17 @@ struct Renderer::Impl {
   uint64_t terrain_key = 0;
   GLuint explored_tex = 0;
   uint64_t explored_key = 0;
+  int explored_w = 0, explored_h = 0;
+  std::vector<uint8_t> explored_texels;
   // the base layer of frames (Part::kBase) drawn once and copied under each frame while its key
   // (terrain, obstacles, layout, layers) stays the same
   GLuint fbo_base = 0, rb_base = 0;
   uint64_t base_key = 0;
+  // the base with the explored mask over it (Part::kExplored): drawn for explored_layer_key (the
+  // base key and the mask's placement) and the mask explored_drawn, mended tile by tile
+  GLuint fbo_explored = 0, rb_explored = 0;
+  uint64_t explored_layer_key = 0;
+  std::vector<uint8_t> explored_drawn;
   std::unique_ptr<Font> font;
   std::map<int, GLuint> atlas_tex;
   Batch batch;
@@ -519,8 +530,10 @@ struct Renderer::Impl {
     if (fbo_ms) glDeleteFramebuffers(1, &fbo_ms), glDeleteRenderbuffers(1, &rb_ms);
     if (fbo) glDeleteFramebuffers(1, &fbo), glDeleteRenderbuffers(1, &rb);
     if (fbo_base) glDeleteFramebuffers(1, &fbo_base), glDeleteRenderbuffers(1, &rb_base);
-    fbo_ms = rb_ms = fbo = rb = fbo_base = rb_base = 0;
-    base_key = 0;
+    if (fbo_explored)
+      glDeleteFramebuffers(1, &fbo_explored), glDeleteRenderbuffers(1, &rb_explored);
+    fbo_ms = rb_ms = fbo = rb = fbo_base = rb_base = fbo_explored = rb_explored = 0;
+    base_key = explored_layer_key = 0;
   }
 
   void ensureFramebuffer(int w, int h, int samples) {
@@ -544,10 +557,12 @@ struct Renderer::Impl {
                           " incomplete");
     };
     make(fbo, rb, 0);
-    if (samples > 0)
+    if (samples > 0) {
       make(fbo_ms, rb_ms, samples);
-    else
+    } else {
       make(fbo_base, rb_base, 0);
+      make(fbo_explored, rb_explored, 0);
+    }
     fb_w = w, fb_h = h, fb_samples = samples;
   }
 
@@ -566,20 +581,24 @@ struct Renderer::Impl {
     return terrain_tex;
   }
 
+  // one byte per cell, 255 where unknown (drawn in Mode::kTextureAlpha in kUnknown): a run's mask
+  // changes every frame, so its texture is updated in place while its size stays the same
   GLuint exploredTexture(const MaskRaster& m) {
     const uint64_t key =
         hashBytes(m.value.data(), m.value.size(), hashBytes(&m.nx, sizeof m.nx) ^ uint64_t(m.ny));
     if (explored_tex && key == explored_key) return explored_tex;
-    std::vector<uint8_t> texels(4u * m.value.size());
-    for (size_t i = 0; i < m.value.size(); ++i) {
-      const bool unknown = m.value[i] == 0;
-      texels[4 * i + 0] = toByte(kUnknown.r);
-      texels[4 * i + 1] = toByte(kUnknown.g);
-      texels[4 * i + 2] = toByte(kUnknown.b);
-      texels[4 * i + 3] = unknown ? toByte(kUnknown.a) : 0;
+    explored_texels.resize(m.value.size());
+    for (size_t i = 0; i < m.value.size(); ++i) explored_texels[i] = m.value[i] == 0 ? 255 : 0;
+    if (explored_tex && m.nx == explored_w && m.ny == explored_h) {
+      glBindTexture(GL_TEXTURE_2D, explored_tex);
+      glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+      glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, m.nx, m.ny, GL_RED, GL_UNSIGNED_BYTE,
+                      explored_texels.data());
+    } else {
+      if (explored_tex) glDeleteTextures(1, &explored_tex);
+      explored_tex = makeTexture(m.nx, m.ny, GL_R8, GL_RED, explored_texels.data(), GL_NEAREST);
+      explored_w = m.nx, explored_h = m.ny;
     }
-    if (explored_tex) glDeleteTextures(1, &explored_tex);
-    explored_tex = makeTexture(m.nx, m.ny, GL_RGBA8, GL_RGBA, texels.data(), GL_NEAREST);
     explored_key = key;
     return explored_tex;
   }
@@ -647,14 +666,88 @@ struct Renderer::Impl {
 
   void build(const Scene& s, const Layout& L, const LayerSet& layers, uint64_t terrain_hash,
              Part what);
+  void updateExploredLayer(const Scene& s, const Layout& L, const RenderOptions& o,
+                           uint64_t terrain_hash);
 };
+
+// Brings fbo_explored to fbo_base with s.explored drawn over it. When only cells that were unknown
+// became explored since the last call, only the tiles they touch are drawn again: the base copied
+// back into each and the mask drawn over it with the scissor on the tile. A pixel's colour depends
+// on its base pixel and its mask texel alone, so the mended layer equals one drawn whole.
+void Renderer::Impl::updateExploredLayer(const Scene& s, const Layout& L, const RenderOptions& o,
+                                         uint64_t terrain_hash) {
+  const MaskRaster& m = s.explored;
+  const double placement[] = {m.origin.x(), m.origin.y(), m.dx, m.dy, double(m.nx), double(m.ny)};
+  const uint64_t key = hashBytes(placement, sizeof placement, base_key) | 1;
+  bool whole = key != explored_layer_key || explored_drawn.size() != m.value.size();
+  // tiles holding a cell that became explored (a cell that went back to unknown: all of them)
+  const int tx = (o.width + kExploredTilePx - 1) / kExploredTilePx,
+            ty = (o.height + kExploredTilePx - 1) / kExploredTilePx;
+  std::vector<uint8_t> dirty(whole ? 0 : static_cast<size_t>(tx) * ty, 0);
+  bool any = false;
+  for (int iy = 0; iy < m.ny && !whole; ++iy)
+    for (int ix = 0; ix < m.nx; ++ix) {
+      const size_t i = static_cast<size_t>(iy) * m.nx + ix;
+      const bool was = explored_drawn[i] != 0, is = m.value[i] != 0;
+      if (was == is) continue;
+      if (was) {
+        whole = true;
+        break;
+      }
+      // the cell's pixels, a pixel wider each way (pixel centres on its edges)
+      const Vec2 a = L.toPixel(m.origin.x() + ix * m.dx, m.origin.y() + iy * m.dy);
+      const Vec2 b = L.toPixel(m.origin.x() + (ix + 1) * m.dx, m.origin.y() + (iy + 1) * m.dy);
+      const int x0 = std::clamp(int(std::floor(std::min(a.x(), b.x()))) - 1, 0, o.width - 1),
+                x1 = std::clamp(int(std::ceil(std::max(a.x(), b.x()))) + 1, 0, o.width - 1),
+                y0 = std::clamp(int(std::floor(std::min(a.y(), b.y()))) - 1, 0, o.height - 1),
+                y1 = std::clamp(int(std::ceil(std::max(a.y(), b.y()))) + 1, 0, o.height - 1);
+      for (int y = y0 / kExploredTilePx; y <= y1 / kExploredTilePx; ++y)
+        for (int x = x0 / kExploredTilePx; x <= x1 / kExploredTilePx; ++x)
+          dirty[static_cast<size_t>(y) * tx + x] = 1;
+      any = true;
+    }
+  explored_drawn = m.value;
+  explored_layer_key = key;
+  if (!whole && !any) return;
+
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_base);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fbo_explored);
+  build(s, L, o.layers, terrain_hash, Part::kExplored);
+  if (whole) {
+    glBlitFramebuffer(0, 0, o.width, o.height, 0, 0, o.width, o.height, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+    draw(o.width, o.height);
+    return;
+  }
+  // each row of tiles in runs of dirty ones
+  glEnable(GL_SCISSOR_TEST);
+  for (int y = 0; y < ty; ++y)
+    for (int x = 0; x < tx;) {
+      if (!dirty[static_cast<size_t>(y) * tx + x]) {
+        ++x;
+        continue;
+      }
+      int end = x;
+      while (end < tx && dirty[static_cast<size_t>(y) * tx + end]) ++end;
+      const int px0 = x * kExploredTilePx, py0 = y * kExploredTilePx;
+      const int px1 = std::min(o.width, end * kExploredTilePx),
+                py1 = std::min(o.height, (y + 1) * kExploredTilePx);
+      glScissor(px0, py0, px1 - px0, py1 - py0);
+      glBlitFramebuffer(px0, py0, px1, py1, px0, py0, px1, py1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+      draw(o.width, o.height);
+      x = end;
+    }
+  glDisable(GL_SCISSOR_TEST);
+}
 
 // Fills the batch with everything the scene shows, in layer order.
 void Renderer::Impl::build(const Scene& s, const Layout& L, const LayerSet& layers,
                            uint64_t terrain_hash, Part what) {
   Batch& b = batch;
   b.clear();
-  const bool base = what != Part::kOverBase, over = what != Part::kBase;
+  const bool base = what == Part::kAll || what == Part::kBase,
+             explored = what == Part::kAll || what == Part::kExplored,
+             over = what == Part::kAll || what == Part::kOverlays;
   const double k = L.px_scale;
   auto px = [&](double x) { return std::max(1.0, x * k); };  // a size in px at 1024, scaled
   auto P = [&](const Eigen::Vector3d& p) { return L.toPixel(p.x(), p.y()); };
@@ -679,13 +772,13 @@ void Renderer::Impl::build(const Scene& s, const Layout& L, const LayerSet& laye
       b.disc(c, r, kObstacleFill);
       b.ring(c, r, px(1.0), kObstacleEdge);
     }
-  if (!over) return;
-  if (layers.has("explored") && !s.explored.empty()) {
+  if (explored && layers.has("explored") && !s.explored.empty()) {
     const MaskRaster& m = s.explored;
     const Vec2 lo = L.toPixel(m.origin.x(), m.origin.y());
     const Vec2 hi = L.toPixel(m.origin.x() + m.nx * m.dx, m.origin.y() + m.ny * m.dy);
-    b.texturedRect(Mode::kTextureRgba, exploredTexture(m), lo, hi, {0, 0}, {1, 1}, kWhite);
+    b.texturedRect(Mode::kTextureAlpha, exploredTexture(m), lo, hi, {0, 0}, {1, 1}, kUnknown);
   }
+  if (!over) return;
 
   // planner overlays: known layers in order, then any others the set names
   std::vector<std::string> order;
@@ -908,9 +1001,14 @@ Image Renderer::render(const Scene& scene, const RenderOptions& o) {
       m.draw(o.width, o.height);
       m.base_key = key;
     }
-    copy(m.fbo_base, m.fbo);
+    GLuint under = m.fbo_base;
+    if (o.layers.has("explored") && !scene.explored.empty()) {
+      m.updateExploredLayer(scene, L, o, terrain_hash);
+      under = m.fbo_explored;
+    }
+    copy(under, m.fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, m.fbo);
-    m.build(scene, L, o.layers, terrain_hash, Part::kOverBase);
+    m.build(scene, L, o.layers, terrain_hash, Part::kOverlays);
     m.draw(o.width, o.height);
   } else {
     glBindFramebuffer(GL_FRAMEBUFFER, m.fbo_ms);

@@ -2,11 +2,16 @@
 
 #include <gtest/gtest.h>
 
+#if defined(__x86_64__)
+#include <cpuid.h>
+#endif
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 
 #include "render/colormap.h"
 #include "render/image.h"
@@ -174,6 +179,34 @@ TEST(Png, WritesAndDecodesAtTheAskedSize) {
   EXPECT_THROW(readPng(::testing::TempDir() + "/no_such.png"), std::runtime_error);
 }
 
+#if defined(__x86_64__)
+// XINUSE bit 2 (read by XGETBV with ECX = 1): the upper halves of the YMM registers hold state.
+// Nullopt where the CPU cannot say.
+std::optional<bool> upperVectorStateInUse() {
+  unsigned a = 0, b = 0, c = 0, d = 0;
+  if (!__get_cpuid_count(0xD, 1, &a, &b, &c, &d) || !(a & 4)) return std::nullopt;
+  uint32_t lo = 0, hi = 0;
+  asm volatile("xgetbv" : "=a"(lo), "=d"(hi) : "c"(1));
+  return (lo & 4) != 0;
+}
+#endif
+
+// The encoder's AVX routines leave the upper vector state in use, which slows the SSE code of
+// whatever runs next on the thread (Bullet's); writePng must clear it before it returns.
+TEST(Png, LeavesTheUpperVectorStateClear) {
+#if defined(__x86_64__)
+  if (!upperVectorStateInUse()) GTEST_SKIP() << "the CPU does not report XINUSE";
+  Image img;
+  img.width = img.height = 64;
+  img.rgb.assign(3u * 64 * 64, 0);
+  for (size_t i = 0; i < img.rgb.size(); ++i) img.rgb[i] = static_cast<uint8_t>(i * 7 / 5);
+  writePng(::testing::TempDir() + "/render_png_upper.png", img);
+  EXPECT_FALSE(*upperVectorStateInUse());
+#else
+  GTEST_SKIP() << "x86-64 only";
+#endif
+}
+
 // noise does not deflate: the compressed rows outgrow the first output buffer, which must grow
 TEST(Png, IncompressibleImageRoundTrips) {
   const std::string path = ::testing::TempDir() + "/render_png_noise.png";
@@ -203,6 +236,52 @@ HeightRaster slopeRaster() {
   for (int iy = 0; iy < r.ny; ++iy)
     for (int ix = 0; ix < r.nx; ++ix) r.z.push_back(0.1f * ix + 0.05f * iy);
   return r;
+}
+
+// Frames keep the explored layer between calls and mend only the tiles whose cells became
+// explored: every frame must equal the same scene drawn whole.
+TEST(Renderer, MendedExploredLayerEqualsOneDrawnWhole) {
+  Scene s;
+  s.terrain = slopeRaster();
+  MaskRaster mask;
+  mask.nx = 37;  // cells that straddle the 32 px tiles at odd places
+  mask.ny = 29;
+  mask.dx = mask.dy = 0.45;
+  mask.origin = {-9.3, -7.1};
+  // frame k: cells within a growing radius of a moving point; frame 4 forgets one cell
+  auto maskAt = [&](int k) {
+    MaskRaster m = mask;
+    m.value.assign(static_cast<size_t>(m.nx) * m.ny, 0);
+    for (int j = 0; j <= k; ++j)
+      for (int iy = 0; iy < m.ny; ++iy)
+        for (int ix = 0; ix < m.nx; ++ix) {
+          const double x = m.origin.x() + (ix + 0.5) * m.dx, y = m.origin.y() + (iy + 0.5) * m.dy;
+          if (std::hypot(x - (-6.0 + 3 * j), y - (-4.0 + 2 * j)) < 1.0 + 0.7 * j)
+            m.value[static_cast<size_t>(iy) * m.nx + ix] = 1;
+        }
+    if (k == 4) m.value[static_cast<size_t>(10) * m.nx + 12] = 0;
+    return m;
+  };
+  const RenderOptions o = options();
+  constexpr int kFrames = 6;
+  std::vector<Image> mended;
+  for (int k = 0; k < kFrames; ++k) {
+    s.explored = maskAt(k);
+    mended.push_back(renderer().render(s, o));
+  }
+  for (int k = 0; k < kFrames; ++k) {
+    // another placement first, so the layer is drawn whole
+    s.explored = maskAt(k);
+    s.explored.nx -= 1;
+    s.explored.value.resize(static_cast<size_t>(s.explored.nx) * s.explored.ny);
+    renderer().render(s, o);
+    s.explored = maskAt(k);
+    EXPECT_EQ(mended[k].rgb, renderer().render(s, o).rgb) << "frame " << k;
+  }
+  // the mask is drawn: a cell explored only from frame 1 on is darker in frame 0
+  const Layout L = Layout::compute(s, kSize, kSize);
+  const auto before = at(mended[0], L, -3.0, -2.0), after = at(mended[1], L, -3.0, -2.0);
+  EXPECT_LT(int(before[0]) + before[1] + before[2], int(after[0]) + after[1] + after[2] - 60);
 }
 
 TEST(Output, FramesShowEachStateOverTheBaseAndMakeAVideo) {
