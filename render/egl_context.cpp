@@ -52,16 +52,6 @@ bool hasExtension(const char* list, const char* name) {
   return false;
 }
 
-// Mesa compiles shaders into a disk cache; without a writable one frames can be ~3x slower
-// (physics-ground-truth C§2), so give it one unless the user chose.
-void ensureShaderCache(const std::string& cache_dir) {
-  if (std::getenv("MESA_SHADER_CACHE_DIR") || std::getenv("MESA_SHADER_CACHE_DISABLE")) return;
-  const std::string dir = cache_dir.empty() ? kDefaultCacheDir : cache_dir;
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (!ec) setenv("MESA_SHADER_CACHE_DIR", dir.c_str(), 0);
-}
-
 // Returns an initialized display, or EGL_NO_DISPLAY with `why` filled.
 EGLDisplay openDisplay(std::string& path, std::string& why) {
   const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
@@ -117,8 +107,23 @@ EGLDisplay openDisplay(std::string& path, std::string& why) {
 
 }  // namespace
 
+void setMesaDefaults(const std::string& cache_dir) {
+  // Mesa compiles shaders into a disk cache; without a writable one frames can be ~3x slower
+  // (physics-ground-truth C§2)
+  if (!std::getenv("MESA_SHADER_CACHE_DIR") && !std::getenv("MESA_SHADER_CACHE_DISABLE")) {
+    const std::string dir = cache_dir.empty() ? kDefaultCacheDir : cache_dir;
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (!ec) setenv("MESA_SHADER_CACHE_DIR", dir.c_str(), 0);
+  }
+  // llvmpipe's rasterizer threads cost more in hand-offs than they save on these pictures: a
+  // 1024² demo frame took 3.5 ms of CPU on the drawing thread alone against 5.0 ms with a thread
+  // per core, and less wall time too (docs/render.md, "Cost")
+  setenv("LP_NUM_THREADS", "0", 0);
+}
+
 EglContext::EglContext(const std::string& cache_dir) {
-  ensureShaderCache(cache_dir);
+  setMesaDefaults(cache_dir);
   std::string path, why;
   EGLDisplay d = openDisplay(path, why);
   if (d == EGL_NO_DISPLAY)

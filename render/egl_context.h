@@ -14,10 +14,16 @@ class RenderError : public std::runtime_error {
   explicit RenderError(const std::string& message) : std::runtime_error(message) {}
 };
 
+/// Sets the Mesa options hapsim's pictures rely on, each only where the environment does not
+/// already: a writable shader cache (MESA_SHADER_CACHE_DIR: `cache_dir`, else
+/// /tmp/hapsim-mesa-cache) and llvmpipe rasterizing on the drawing thread (LP_NUM_THREADS=0).
+/// EglContext calls it; a program that starts threads calls it first, as setenv is not safe
+/// beside threads that read the environment.
+void setMesaDefaults(const std::string& cache_dir = "");
+
 /// Owns an EGL display + GL 3.3 core context, current on the creating thread.
 /// Path: EGL_PLATFORM_SURFACELESS_MESA; fallback: EGL device enumeration, preferring Mesa's
-/// software device. Before the first context it points Mesa's shader cache at a writable folder
-/// (MESA_SHADER_CACHE_DIR, when unset: `cache_dir`, else /tmp/hapsim-mesa-cache).
+/// software device. Calls setMesaDefaults(cache_dir) first.
 class EglContext {
  public:
   explicit EglContext(const std::string& cache_dir = "");

@@ -28,6 +28,7 @@ namespace {
 constexpr uint32_t kPngDeflateLevel = 1;
 constexpr uint32_t kPngDeflateLevelBuffer = ISAL_DEF_LVL1_DEFAULT;
 constexpr uint8_t kPngFilterUp = 2;
+constexpr int kPngBandRows = PngWriter::kBandRows;
 constexpr uint8_t kPngSignature[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
 
 void putBigEndian(uint8_t* p, uint32_t v) {
@@ -80,62 +81,143 @@ struct ClearUpperVectorState {
   }
 };
 
-// `in` as one zlib stream into `out` (grown as needed); returns its size. The level buffer is kept
-// per thread: a run's frames are compressed one after another on one thread.
-size_t zlibCompress(const std::string& path, const std::vector<uint8_t>& in,
-                    std::vector<uint8_t>& out) {
-  thread_local std::vector<uint8_t> level_buf(kPngDeflateLevelBuffer);
-  if (in.size() > UINT32_MAX) throw std::runtime_error(path + ": image too large for PNG");
+// Adler-32 of a byte string A followed by B, from A's and B's and B's length (zlib's
+// adler32_combine): s1 = A1 + B1 - 1 and s2 = A2 + B2 + n (A1 - 1), modulo 65521.
+uint32_t adlerCombine(uint32_t a, uint32_t b, uint64_t b_length) {
+  constexpr uint64_t kMod = 65521;
+  const uint64_t n = b_length % kMod;
+  const uint64_t a1 = a & 0xffff, a2 = a >> 16, b1 = b & 0xffff, b2 = b >> 16;
+  const uint64_t s1 = (a1 + b1 + kMod - 1) % kMod;
+  const uint64_t s2 = (a2 + b2 + n * a1 + kMod - n) % kMod;
+  return static_cast<uint32_t>(s1 | s2 << 16);
+}
+
+// zlib header: deflate with a 32 KB window, no dictionary, check bits (0x7801 % 31 == 0)
+constexpr uint8_t kZlibHeader[] = {0x78, 0x01};
+// the end of the deflate stream: an empty final stored block
+constexpr uint8_t kFinalEmptyBlock[] = {0x01, 0x00, 0x00, 0xff, 0xff};
+// what a full flush ends a band with: an empty stored block
+constexpr uint8_t kSyncMarker[] = {0x00, 0x00, 0xff, 0xff};
+
+}  // namespace
+
+struct PngWriter::State {
+  struct Band {
+    std::vector<uint8_t> deflated;  // raw deflate blocks, byte-aligned, ending in kSyncMarker
+    size_t deflated_size = 0;
+    uint32_t adler = 1;   // Adler-32 of the band's filtered rows
+    size_t raw_size = 0;  // bytes of those rows
+  };
+  int width = 0, height = 0;
+  std::vector<uint8_t> previous;  // the last image's pixels
+  std::vector<Band> bands;
+  std::vector<uint8_t> raw;  // one band's filtered rows
+  std::vector<uint8_t> level_buf = std::vector<uint8_t>(kPngDeflateLevelBuffer);
+  int compressed = 0;
+
+  void deflateBand(const std::string& path, Band& band);
+};
+
+// The filtered rows in `raw` as deflate blocks that start with no history and end byte-aligned
+// (a full flush), so bands can be joined in any mix of old and new.
+void PngWriter::State::deflateBand(const std::string& path, Band& band) {
   isal_zstream z;
   isal_deflate_init(&z);
   z.level = kPngDeflateLevel;
   z.level_buf = level_buf.data();
   z.level_buf_size = static_cast<uint32_t>(level_buf.size());
-  z.gzip_flag = IGZIP_ZLIB;
-  z.end_of_stream = 1;
-  z.flush = NO_FLUSH;
-  z.next_in = const_cast<uint8_t*>(in.data());  // igzip does not write its input
-  z.avail_in = static_cast<uint32_t>(in.size());
-  // a frame deflates to about 1/7 of its rows; the buffer grows if one does not
-  out.resize(std::max<size_t>(out.size(), in.size() / 4 + 1024));
-  z.next_out = out.data();
-  z.avail_out = static_cast<uint32_t>(std::min<size_t>(out.size(), UINT32_MAX));
+  z.gzip_flag = IGZIP_DEFLATE;
+  z.end_of_stream = 0;
+  z.flush = FULL_FLUSH;
+  z.next_in = raw.data();
+  z.avail_in = static_cast<uint32_t>(raw.size());
+  // rows deflate to about 1/7; the buffer grows when they do not
+  band.deflated.resize(std::max(band.deflated.size(), raw.size() / 4 + 1024));
+  z.next_out = band.deflated.data();
+  z.avail_out = static_cast<uint32_t>(band.deflated.size());
   for (;;) {
     if (isal_deflate(&z) != COMP_OK) throw std::runtime_error(path + ": PNG compression failed");
-    if (z.internal_state.state == ZSTATE_END) return z.total_out;
+    if (z.avail_in == 0 && z.avail_out > 0) break;
     const size_t used = z.total_out;
-    out.resize(2 * out.size());
-    z.next_out = out.data() + used;
-    z.avail_out = static_cast<uint32_t>(std::min<size_t>(out.size() - used, UINT32_MAX));
+    band.deflated.resize(2 * band.deflated.size());
+    z.next_out = band.deflated.data() + used;
+    z.avail_out = static_cast<uint32_t>(band.deflated.size() - used);
   }
+  band.deflated_size = z.total_out;
+  if (band.deflated_size < sizeof kSyncMarker ||
+      std::memcmp(band.deflated.data() + band.deflated_size - sizeof kSyncMarker, kSyncMarker,
+                  sizeof kSyncMarker) != 0)
+    throw std::runtime_error(path + ": PNG compression did not end a band on a full flush");
+  band.adler = isal_adler32(1, raw.data(), raw.size());
+  band.raw_size = raw.size();
 }
 
-}  // namespace
+PngWriter::PngWriter() : s_(std::make_unique<State>()) {}
+PngWriter::~PngWriter() = default;
+void PngWriter::reset() { s_->previous.clear(); }
+int PngWriter::bandsCompressed() const { return s_->compressed; }
+int PngWriter::bands() const { return static_cast<int>(s_->bands.size()); }
 
-void writePng(const std::string& path, const Image& image) {
+void PngWriter::write(const std::string& path, const Image& image) {
   if (image.width <= 0 || image.height <= 0 ||
       image.rgb.size() != 3u * static_cast<size_t>(image.width) * image.height)
     throw std::runtime_error(path + ": cannot write an empty or inconsistent image");
+  if (image.rgb.size() / image.height + 1 > UINT32_MAX / kPngBandRows)
+    throw std::runtime_error(path + ": image too wide for PNG");
   const ClearUpperVectorState on_return;
-  // per thread, kept between calls: a run's frames are written one after another on one thread,
-  // and fresh megabyte buffers cost page faults each time
-  thread_local std::vector<uint8_t> raw, idat;
-  // the scanlines, each behind its filter byte: "up" (row 0 against a zero row is the same as
-  // none, so it is copied as is)
+  State& st = *s_;
   const size_t stride = 3u * static_cast<size_t>(image.width);
-  raw.resize((stride + 1) * image.height);
-  for (int y = 0; y < image.height; ++y) {
-    uint8_t* out = raw.data() + (stride + 1) * y;
-    const uint8_t* row = image.rgb.data() + stride * y;
-    out[0] = kPngFilterUp;
-    if (y == 0) {
-      std::memcpy(out + 1, row, stride);
-    } else {
-      const uint8_t* above = row - stride;
-      for (size_t i = 0; i < stride; ++i) out[1 + i] = static_cast<uint8_t>(row[i] - above[i]);
+  const int band_count = (image.height + kPngBandRows - 1) / kPngBandRows;
+  const bool same_size = st.width == image.width && st.height == image.height &&
+                         st.previous.size() == image.rgb.size();
+  st.bands.resize(band_count);  // every band is compressed below unless same_size
+  st.width = image.width, st.height = image.height;
+  st.compressed = 0;
+  for (int b = 0; b < band_count; ++b) {
+    const int y0 = b * kPngBandRows, y1 = std::min(image.height, y0 + kPngBandRows);
+    // the "up" filter reads the row above the band too
+    const size_t from = stride * std::max(0, y0 - 1), to = stride * y1;
+    if (same_size &&
+        std::memcmp(st.previous.data() + from, image.rgb.data() + from, to - from) == 0)
+      continue;
+    // the band's scanlines, each behind its filter byte: "up" (row 0 against a zero row is the
+    // same as none, so it is copied as is)
+    st.raw.resize((stride + 1) * (y1 - y0));
+    for (int y = y0; y < y1; ++y) {
+      uint8_t* out = st.raw.data() + (stride + 1) * (y - y0);
+      const uint8_t* row = image.rgb.data() + stride * y;
+      out[0] = kPngFilterUp;
+      if (y == 0) {
+        std::memcpy(out + 1, row, stride);
+      } else {
+        const uint8_t* above = row - stride;
+        for (size_t i = 0; i < stride; ++i) out[1 + i] = static_cast<uint8_t>(row[i] - above[i]);
+      }
     }
+    st.deflateBand(path, st.bands[b]);
+    ++st.compressed;
   }
-  const size_t idat_size = zlibCompress(path, raw, idat);
+  st.previous = image.rgb;
+
+  // IDAT: the zlib header, the bands, the final block, the Adler-32 of all rows
+  uint32_t adler = 1;
+  size_t idat_size = sizeof kZlibHeader + sizeof kFinalEmptyBlock + 4;
+  for (const State::Band& band : st.bands) {
+    adler = adlerCombine(adler, band.adler, band.raw_size);
+    idat_size += band.deflated_size;
+  }
+  if (idat_size > 0x7fffffffu) throw std::runtime_error(path + ": image too large for PNG");
+  uint8_t trailer[4];
+  putBigEndian(trailer, adler);
+  uint32_t crc = crc32_gzip_refl(0, reinterpret_cast<const unsigned char*>("IDAT"), 4);
+  crc = crc32_gzip_refl(crc, kZlibHeader, sizeof kZlibHeader);
+  for (const State::Band& band : st.bands)
+    crc = crc32_gzip_refl(crc, band.deflated.data(), band.deflated_size);
+  crc = crc32_gzip_refl(crc, kFinalEmptyBlock, sizeof kFinalEmptyBlock);
+  crc = crc32_gzip_refl(crc, trailer, sizeof trailer);
+  uint8_t idat_length[4], idat_crc[4];
+  putBigEndian(idat_length, static_cast<uint32_t>(idat_size));
+  putBigEndian(idat_crc, crc);
 
   uint8_t ihdr[13] = {};
   putBigEndian(ihdr, static_cast<uint32_t>(image.width));
@@ -145,11 +227,14 @@ void writePng(const std::string& path, const Image& image) {
   const std::string tmp = path + ".tmp";
   FilePtr f(std::fopen(tmp.c_str(), "wb"));
   if (!f) throw std::runtime_error(tmp + ": cannot open for writing: " + std::strerror(errno));
-  const bool ok =
-      std::fwrite(kPngSignature, 1, sizeof kPngSignature, f.get()) == sizeof kPngSignature &&
-      writeChunk(f.get(), "IHDR", ihdr, sizeof ihdr) &&
-      writeChunk(f.get(), "IDAT", idat.data(), idat_size) &&
-      writeChunk(f.get(), "IEND", nullptr, 0) && std::fflush(f.get()) == 0 && !std::ferror(f.get());
+  auto put = [&f](const void* data, size_t n) { return std::fwrite(data, 1, n, f.get()) == n; };
+  bool ok = put(kPngSignature, sizeof kPngSignature) &&
+            writeChunk(f.get(), "IHDR", ihdr, sizeof ihdr) && put(idat_length, 4) &&
+            put("IDAT", 4) && put(kZlibHeader, sizeof kZlibHeader);
+  for (const State::Band& band : st.bands) ok = ok && put(band.deflated.data(), band.deflated_size);
+  ok = ok && put(kFinalEmptyBlock, sizeof kFinalEmptyBlock) && put(trailer, 4) &&
+       put(idat_crc, 4) && writeChunk(f.get(), "IEND", nullptr, 0) && std::fflush(f.get()) == 0 &&
+       !std::ferror(f.get());
   if (!ok) {
     const std::string why = std::strerror(errno);
     f.reset();
@@ -158,6 +243,13 @@ void writePng(const std::string& path, const Image& image) {
   }
   f.reset();
   std::filesystem::rename(tmp, path);
+}
+
+void writePng(const std::string& path, const Image& image) {
+  // per thread, kept between calls: a run's frames are written one after another on one thread,
+  // so unchanged bands are not compressed again, and fresh megabyte buffers cost page faults
+  thread_local PngWriter writer;
+  writer.write(path, image);
 }
 
 Image readPng(const std::string& path) {

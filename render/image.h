@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -18,8 +19,33 @@ struct Image {
   }
 };
 
-/// Writes `image` as PNG (the "up" filter, igzip level 1: fast, see docs/render.md) to
+/// Writes images as PNG (the "up" filter, igzip level 1: fast, see docs/render.md) to
 /// "<path>.tmp" and renames it over `path`. Throws std::runtime_error naming the path on failure.
+///
+/// Each band of kBandRows rows is deflated on its own (no history across bands, byte-aligned),
+/// and the file joins the bands. A band whose pixels, and the row above it, are those of the
+/// previous image written keeps its compressed bytes: a run's frames change about a third of
+/// their rows from one to the next. A file holds the same bytes whatever was written before.
+class PngWriter {
+ public:
+  static constexpr int kBandRows = 64;
+  PngWriter();
+  ~PngWriter();
+  PngWriter(const PngWriter&) = delete;
+  PngWriter& operator=(const PngWriter&) = delete;
+  void write(const std::string& path, const Image& image);
+  /// Forgets the previous image: the next write() compresses every band.
+  void reset();
+  /// Bands of the last image, and how many of them write() compressed (the rest were kept).
+  int bands() const;
+  int bandsCompressed() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> s_;
+};
+
+/// PngWriter::write with a writer kept per thread.
 void writePng(const std::string& path, const Image& image);
 
 /// Reads a PNG (any bit depth/colour type libpng can expand) as 8-bit RGB. Throws

@@ -84,6 +84,7 @@ void FrameRenderer::work() {
   }
   lock.lock();
   Scene& s = base_;
+  PngWriter png;
   for (;;) {
     cv_.wait(lock, [this] { return stop_ || !queue_.empty(); });
     if (queue_.empty()) return;  // stop requested and nothing left
@@ -94,12 +95,13 @@ void FrameRenderer::work() {
     std::exception_ptr err;
     try {
       applyFrame(s, std::move(state));
-      writePng(path, renderer->render(s, options_));
+      png.write(path, renderer->render(s, options_));
     } catch (...) {
       err = std::current_exception();
     }
     lock.lock();
     busy_ = false;
+    bands_ += png.bands(), bands_compressed_ += png.bandsCompressed();
     if (err && !error_) error_ = err, queue_.clear();
     cv_.notify_all();
   }

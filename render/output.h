@@ -34,8 +34,8 @@ void applyFrame(Scene& scene, FrameState&& state);
 
 /// Draws and writes frames/NNNNNN.png (000000, 000001, …), one per add(), entirely on one
 /// background thread with its own Renderer (EGL context) at a lower priority: the caller only
-/// hands over the state, and the run goes on while frames render and compress (~20 ms of CPU
-/// for a 1024² frame). At most `kMaxQueued` states wait, after which add() blocks.
+/// hands over the state, and the run goes on while frames render and compress (~8 ms of CPU for
+/// a 1024² demo frame). At most `kMaxQueued` states wait, after which add() blocks.
 class FrameRenderer {
  public:
   static constexpr size_t kMaxQueued = 8;
@@ -54,6 +54,11 @@ class FrameRenderer {
   void finish();
   /// Frames queued so far.
   int count() const { return count_; }
+  /// Of the PNG bands of the frames written so far, the share compressed (the rest were the same
+  /// as in the frame before, see PngWriter). Call after finish().
+  double bandsCompressedShare() const {
+    return bands_ > 0 ? static_cast<double>(bands_compressed_) / bands_ : 0.0;
+  }
   const std::string& dir() const { return dir_; }
 
  private:
@@ -62,6 +67,7 @@ class FrameRenderer {
   Scene base_;
   RenderOptions options_;
   int count_ = 0;
+  long bands_ = 0, bands_compressed_ = 0;  // written under mu_
   std::mutex mu_;
   std::condition_variable cv_;
   std::deque<std::pair<std::string, FrameState>> queue_;

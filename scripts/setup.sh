@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config git
   libbullet-dev libassimp-dev libeigen3-dev
   liblua5.4-dev lua5.4
-  libegl-dev libgl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri libpng-dev libisal-dev
+  libegl-dev libgl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri libpng-dev zlib1g-dev libisal-dev
   libfreetype-dev fonts-dejavu-core ffmpeg gnuplot-nox
   libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev

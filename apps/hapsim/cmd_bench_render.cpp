@@ -42,7 +42,7 @@ struct BenchRenderOptions {
   int frames = 10;                    // timed frames (median)
   double sim_s = 30;                  // simulated seconds of the bare-physics share measurement
   std::string scenario = "demo.lua";  // the real run of the share measurement
-  int repeats = 3;                    // runs of each case (median)
+  int repeats = 5;                    // runs of each case (median)
   double every_s = 1.0;               // a frame every this many simulated seconds
   int msaa = kFrameMsaa;              // multisampling of the frames (final.png uses kFinalMsaa)
   std::string layers = "all";
@@ -135,6 +135,9 @@ int runBench(const BenchRenderOptions& o) {
   }
   scene.vehicle = render::Footprint{{13, 13}, M_PI / 4, vehicle.length, vehicle.width};
   scene.overlays = plannerOverlay({0, 0});
+  // every timed frame compresses all its PNG bands (a writer reset each time), although the
+  // scene does not change: a run's frames keep the bands that did not change (png_bands_...)
+  render::PngWriter png;
   std::vector<double> render_ms, png_ms, frame_ms, frame_cpu_ms;
   const auto t_first = Clock::now();
   render::Image first = renderer.render(scene, ro);
@@ -144,7 +147,8 @@ int runBench(const BenchRenderOptions& o) {
     const auto t0 = Clock::now();
     render::Image img = renderer.render(scene, ro);
     const auto t1 = Clock::now();
-    render::writePng(tmp + "/frame.png", img);
+    png.reset();
+    png.write(tmp + "/frame.png", img);
     const auto t2 = Clock::now();
     if (i < kWarmupFrames) continue;
     render_ms.push_back(ms(t1 - t0));
@@ -160,7 +164,8 @@ int runBench(const BenchRenderOptions& o) {
     fo.msaa_samples = kFinalMsaa;
     for (int i = 0; i < kWarmupFrames + std::min(o.frames, kFinalFrames); ++i) {
       const auto t0 = Clock::now();
-      render::writePng(tmp + "/final.png", renderer.render(scene, fo));
+      png.reset();
+      png.write(tmp + "/final.png", renderer.render(scene, fo));
       if (i >= kWarmupFrames) final_ms.push_back(ms(Clock::now() - t0));
     }
   }
@@ -175,6 +180,7 @@ int runBench(const BenchRenderOptions& o) {
   live_options.size = o.size;
   live_options.frames_every = o.every_s;
   std::set<std::string> hashes;
+  double bands_share = 0;         // of the live frames' PNG bands, the share compressed
   auto demoRun = [&](int mode) {  // 0 no frames, 1 live frames off-thread, 2 frames in line
     scenarios::Scenario sc = scenarios::loadScenario(scenarioPath(o.scenario));
     const RunPicture picture{
@@ -196,7 +202,8 @@ int runBench(const BenchRenderOptions& o) {
     const double cpu0 = processCpuMs();
     const auto t0 = Clock::now();
     const scenarios::RunRecord rec = scenarios::runScenario(sc, obs);
-    if (frames) frames->finish(), count = frames->count();
+    if (frames)
+      frames->finish(), count = frames->count(), bands_share = frames->bandsCompressedShare();
     const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
     const double cpu_s = (processCpuMs() - cpu0) / 1000;
     hashes.insert(rec.result["trajectory_hash"].get<std::string>());
@@ -292,6 +299,7 @@ int runBench(const BenchRenderOptions& o) {
         {"sim_s", run_sim_s},
         {"frame_every_s", o.every_s},
         {"frames", run_frames},
+        {"png_bands_compressed_share", bands_share},
         {"repeats", o.repeats},
         {"same_trajectory_hash", hashes.size() == 1},
         {"wall_no_frames_s", wall_run},

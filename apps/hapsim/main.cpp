@@ -8,9 +8,12 @@
 #include "apps/hapsim/commands.h"
 #include "engine/input_error.h"
 #include "engine/version.h"
+#include "render/egl_context.h"
 
 int main(int argc, char** argv) {
   using namespace hapsim::cli;
+  // before any thread: frames make their EGL context on a thread of their own
+  hapsim::render::setMesaDefaults();
   CLI::App app{
       "hapsim: History-Aware Planner simulator for mapless navigation on uneven terrain.\n"
       "Exit codes: 0 success, 1 a run ended in another outcome, 2 bad input, "

@@ -4,7 +4,8 @@ hapsim_add_test(render_tests
   renderer_test.cpp
   report_test.cpp
 )
-target_link_libraries(render_tests PRIVATE hapsim::render hapsim::planner_testing)
+find_package(ZLIB REQUIRED)  # the PNG tests inflate IDAT data with zlib itself
+target_link_libraries(render_tests PRIVATE hapsim::render hapsim::planner_testing ZLIB::ZLIB)
 
 # The render side of the CLI (the real hapsim binary).
 hapsim_add_test(render_cli_tests

@@ -1,6 +1,7 @@
 // Renders known scenes headless (Mesa llvmpipe, no DISPLAY) and checks pixels at known places.
 
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #if defined(__x86_64__)
 #include <cpuid.h>
@@ -10,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <memory>
 #include <optional>
 
@@ -207,6 +209,80 @@ TEST(Png, LeavesTheUpperVectorStateClear) {
 #endif
 }
 
+// The file's chunks, each CRC checked, and its IDAT data inflated by zlib (which checks the
+// Adler-32): the bytes a PNG decoder sees, without libpng's leniency.
+std::vector<uint8_t> inflatedRows(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  const std::vector<uint8_t> file((std::istreambuf_iterator<char>(in)),
+                                  std::istreambuf_iterator<char>());
+  std::vector<uint8_t> idat;
+  auto be32 = [&](size_t i) {
+    return uint32_t(file[i]) << 24 | uint32_t(file[i + 1]) << 16 | uint32_t(file[i + 2]) << 8 |
+           file[i + 3];
+  };
+  for (size_t i = 8; i + 12 <= file.size();) {
+    const uint32_t n = be32(i);
+    const uint8_t* type = file.data() + i + 4;
+    EXPECT_EQ(crc32(crc32(0, nullptr, 0), type, 4 + n), be32(i + 8 + n))
+        << "CRC of chunk " << std::string(type, type + 4);
+    if (std::string(type, type + 4) == "IDAT") idat.insert(idat.end(), type + 4, type + 4 + n);
+    i += 12 + n;
+  }
+  std::vector<uint8_t> rows(64u << 20);
+  uLongf size = rows.size();
+  EXPECT_EQ(uncompress(rows.data(), &size, idat.data(), idat.size()), Z_OK);
+  rows.resize(size);
+  return rows;
+}
+
+// A writer keeps the compressed bands whose rows did not change, yet the file is byte for byte
+// what a fresh writer makes of the same image.
+TEST(Png, KeptBandsGiveTheSameFileAsAFreshWriter) {
+  const std::string dir = ::testing::TempDir();
+  constexpr int kRows = PngWriter::kBandRows;
+  Image a;
+  a.width = 70;
+  a.height = 4 * kRows + 9;  // a short last band
+  a.rgb.resize(3u * a.width * a.height);
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x)
+      for (int c = 0; c < 3; ++c)
+        a.rgb[3 * (size_t(y) * a.width + x) + c] = static_cast<uint8_t>(x * (c + 1) + y * y / 7);
+  PngWriter kept;
+  kept.write(dir + "/png_kept_a.png", a);
+  EXPECT_EQ(kept.bands(), 5);
+  EXPECT_EQ(kept.bandsCompressed(), 5);
+  kept.write(dir + "/png_kept_a2.png", a);
+  EXPECT_EQ(kept.bandsCompressed(), 0);
+  // one pixel in the middle of band 1; the last row of band 2, which band 3's first row is
+  // filtered against
+  Image b = a;
+  b.rgb[3 * (size_t(kRows + kRows / 2) * b.width + 5)] ^= 0xff;
+  b.rgb[3 * (size_t(3 * kRows - 1) * b.width + 9) + 1] ^= 0x55;
+  kept.write(dir + "/png_kept_b.png", b);
+  EXPECT_EQ(kept.bandsCompressed(), 3);
+  PngWriter fresh;
+  fresh.write(dir + "/png_fresh_b.png", b);
+  auto bytes = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  EXPECT_EQ(bytes(dir + "/png_kept_b.png"), bytes(dir + "/png_fresh_b.png"));
+  EXPECT_EQ(bytes(dir + "/png_kept_a.png"), bytes(dir + "/png_kept_a2.png"));
+  EXPECT_EQ(readPng(dir + "/png_kept_b.png").rgb, b.rgb);
+  // zlib agrees: the rows inflate, each behind its "up" filter byte
+  const std::vector<uint8_t> rows = inflatedRows(dir + "/png_kept_b.png");
+  ASSERT_EQ(rows.size(), (3u * b.width + 1) * b.height);
+  for (int y = 0; y < b.height; ++y) EXPECT_EQ(rows[(3u * b.width + 1) * y], 2) << "row " << y;
+  // a different size starts over
+  Image c = b;
+  c.height -= 1;
+  c.rgb.resize(3u * c.width * c.height);
+  kept.write(dir + "/png_kept_c.png", c);
+  EXPECT_EQ(kept.bandsCompressed(), 5);
+  EXPECT_EQ(readPng(dir + "/png_kept_c.png").rgb, c.rgb);
+}
+
 // noise does not deflate: the compressed rows outgrow the first output buffer, which must grow
 TEST(Png, IncompressibleImageRoundTrips) {
   const std::string path = ::testing::TempDir() + "/render_png_noise.png";
@@ -225,6 +301,7 @@ TEST(Png, IncompressibleImageRoundTrips) {
   EXPECT_EQ(back.height, img.height);
   EXPECT_EQ(back.rgb, img.rgb);
   EXPECT_GT(fs::file_size(path), img.rgb.size()) << "noise should not compress";
+  EXPECT_EQ(inflatedRows(path).size(), (3u * img.width + 1) * img.height);
 }
 
 // a terrain under the frames, so their base layer (drawn once, copied under each frame) matters
