@@ -22,9 +22,9 @@ namespace hapsim::render {
 namespace {
 
 // PNG is written by hand around ISA-L's igzip: every row with the "up" filter, deflated at
-// level 1. On 1024² demo frames that measured ~2.6x faster than libdeflate level 1 (files ~10%
-// larger) and ~4x faster than zlib level 1; the other filters were slower and larger
-// (docs/render.md, "Cost").
+// level 1 in bands of rows (PngWriter). On 1024² demo frames that measured ~2.6x faster than
+// libdeflate level 1 (files ~10% larger) and ~4x faster than zlib level 1; the other filters were
+// slower and larger (docs/render.md, "Cost").
 constexpr uint32_t kPngDeflateLevel = 1;
 constexpr uint32_t kPngDeflateLevelBuffer = ISAL_DEF_LVL1_DEFAULT;
 constexpr uint8_t kPngFilterUp = 2;
@@ -170,16 +170,24 @@ void PngWriter::write(const std::string& path, const Image& image) {
   const int band_count = (image.height + kPngBandRows - 1) / kPngBandRows;
   const bool same_size = st.width == image.width && st.height == image.height &&
                          st.previous.size() == image.rgb.size();
-  st.bands.resize(band_count);  // every band is compressed below unless same_size
+  // the bands to compress: all but those whose rows, and the row above (the "up" filter reads
+  // it), are the previous image's
+  std::vector<uint8_t> changed(band_count, 1);
+  if (same_size)
+    for (int b = 0; b < band_count; ++b) {
+      const int y0 = b * kPngBandRows, y1 = std::min(image.height, y0 + kPngBandRows);
+      const size_t from = stride * std::max(0, y0 - 1), to = stride * y1;
+      changed[b] = std::memcmp(st.previous.data() + from, image.rgb.data() + from, to - from) != 0;
+    }
+  // until every band is this image's, nothing is kept: a write that fails half-way leaves a
+  // writer that compresses all bands next time
+  st.previous.clear();
+  st.bands.resize(band_count);
   st.width = image.width, st.height = image.height;
   st.compressed = 0;
   for (int b = 0; b < band_count; ++b) {
+    if (!changed[b]) continue;
     const int y0 = b * kPngBandRows, y1 = std::min(image.height, y0 + kPngBandRows);
-    // the "up" filter reads the row above the band too
-    const size_t from = stride * std::max(0, y0 - 1), to = stride * y1;
-    if (same_size &&
-        std::memcmp(st.previous.data() + from, image.rgb.data() + from, to - from) == 0)
-      continue;
     // the band's scanlines, each behind its filter byte: "up" (row 0 against a zero row is the
     // same as none, so it is copied as is)
     st.raw.resize((stride + 1) * (y1 - y0));

@@ -85,6 +85,7 @@ void FrameRenderer::work() {
   lock.lock();
   Scene& s = base_;
   PngWriter png;
+  Image picture;
   for (;;) {
     cv_.wait(lock, [this] { return stop_ || !queue_.empty(); });
     if (queue_.empty()) return;  // stop requested and nothing left
@@ -95,7 +96,8 @@ void FrameRenderer::work() {
     std::exception_ptr err;
     try {
       applyFrame(s, std::move(state));
-      png.write(path, renderer->render(s, options_));
+      renderer->render(s, options_, picture);
+      png.write(path, picture);
     } catch (...) {
       err = std::current_exception();
     }

@@ -954,6 +954,12 @@ const std::string& Renderer::description() const { return impl_->ctx.description
 bool Renderer::hasFont() const { return impl_->font != nullptr; }
 
 Image Renderer::render(const Scene& scene, const RenderOptions& o) {
+  Image img;
+  render(scene, o, img);
+  return img;
+}
+
+void Renderer::render(const Scene& scene, const RenderOptions& o, Image& img) {
   constexpr int kMaxSide = 8192;
   if (o.width < 16 || o.height < 16 || o.width > kMaxSide || o.height > kMaxSide)
     throw std::invalid_argument("render: picture size " + std::to_string(o.width) + "x" +
@@ -1020,7 +1026,6 @@ Image Renderer::render(const Scene& scene, const RenderOptions& o) {
   // the picture is drawn upside down (row 0 at the top, see kVertexShader), so GL's bottom-up rows
   // read back straight into the image's top-down ones
   glBindFramebuffer(GL_READ_FRAMEBUFFER, m.fbo);
-  Image img;
   img.width = o.width;
   img.height = o.height;
   img.rgb.resize(3u * static_cast<size_t>(o.width) * o.height);
@@ -1031,7 +1036,6 @@ Image Renderer::render(const Scene& scene, const RenderOptions& o) {
     std::snprintf(b, sizeof b, "render: OpenGL error 0x%x", err);
     throw RenderError(b);
   }
-  return img;
 }
 
 }  // namespace hapsim::render

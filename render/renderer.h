@@ -54,6 +54,9 @@ class Renderer {
 
   /// Draws `scene` and returns the picture. Throws std::invalid_argument on a bad size.
   Image render(const Scene& scene, const RenderOptions& options = {});
+  /// The same into `out`, whose pixel buffer is reused: a run's frames skip a fresh megabyte
+  /// allocation (page faults, zeroing) each.
+  void render(const Scene& scene, const RenderOptions& options, Image& out);
   /// The GL renderer, version and EGL path, e.g. "llvmpipe (LLVM 15.0.6, 256 bits), 4.5 (Core
   /// Profile) Mesa 22.3.6, via surfaceless".
   const std::string& description() const;
