@@ -1,6 +1,7 @@
 // hapsim bench render: what pictures cost, side by side with the runs they picture.
 //   frame_ms      ms per 1024² frame (hills terrain, trajectory, a planner-sized overlay), PNG
-//                 included, on one thread
+//                 included (every band compressed), on one thread
+//   demo_frames   the same for the demo's own frames, drawn one after another after a run
 //   render_share  share of a real run's wall time spent on pictures when a frame is drawn every
 //                 simulated second: (wall with frames - wall without) / wall with frames, on the
 //                 demo scenario with live frames as `hapsim demo --frames-every 1` draws them.
@@ -225,6 +226,40 @@ int runBench(const BenchRenderOptions& o) {
                wall_in_line = median(run_walls[2]);
   const double share = std::max(0.0, (wall_live - wall_run) / wall_live);
   const double share_in_line = std::max(0.0, (wall_in_line - wall_run) / wall_in_line);
+  // the demo's own frames, captured in one more run and then drawn and written one after another
+  // on this thread with nothing else running: their cost without the run's threads beside them
+  // (the frame_ms above is a synthetic frame with every PNG band compressed)
+  std::vector<double> demo_ms, demo_cpu_ms, demo_render_ms, demo_png_ms;
+  double demo_bands = 0, demo_bands_compressed = 0;
+  if (o.repeats > 0) {
+    scenarios::Scenario sc = scenarios::loadScenario(scenarioPath(o.scenario));
+    const RunPicture picture{
+        &sc.terrain, &sc.spec.vehicle, {sc.spec.start.x, sc.spec.start.y}, sc.spec.goals.back()};
+    std::vector<render::FrameState> states;
+    scenarios::RunObserver obs;
+    obs.frame_every_s = o.every_s;
+    obs.frame = [&](const scenarios::RunView& v, bool) { states.push_back(captureFrame(v)); };
+    scenarios::runScenario(sc, obs);
+    render::Scene base = baseScene(picture, sc.spec.name);
+    render::PngWriter writer;
+    render::Image img;
+    for (size_t i = 0; i < states.size(); ++i) {
+      const double cpu0 = processCpuMs();
+      const auto t0 = Clock::now();
+      render::applyFrame(base, std::move(states[i]));
+      renderer.render(base, ro, img);
+      const auto t1 = Clock::now();
+      writer.write(tmp + "/demo_frame.png", img);
+      const auto t2 = Clock::now();
+      if (i == 0) continue;  // draws the base layer
+      demo_ms.push_back(ms(t2 - t0));
+      demo_render_ms.push_back(ms(t1 - t0));
+      demo_png_ms.push_back(ms(t2 - t1));
+      demo_cpu_ms.push_back(processCpuMs() - cpu0);
+      demo_bands += writer.bands(), demo_bands_compressed += writer.bandsCompressed();
+    }
+  }
+
   // the same in CPU time (all threads): what the frames cost when no core is idle, and hardly
   // moved by other load on the machine, unlike the wall times
   const double cpu_run = median(run_cpu[0]), cpu_live = median(run_cpu[1]);
@@ -313,6 +348,13 @@ int runBench(const BenchRenderOptions& o) {
         {"cores_used_live_frames", median(run_cores[1])},
         {"cores", std::thread::hardware_concurrency()},
         {"load_average_1min", loadAverage()}}},
+      {"demo_frames",
+       {{"frames", demo_ms.size()},
+        {"frame_ms", median(demo_ms)},
+        {"frame_cpu_ms", median(demo_cpu_ms)},
+        {"render_ms", median(demo_render_ms)},
+        {"png_ms", median(demo_png_ms)},
+        {"png_bands_compressed_share", demo_bands > 0 ? demo_bands_compressed / demo_bands : 0.0}}},
       {"share_physics_only",
        {{"sim_s", o.sim_s},
         {"wall_physics_s", wall_physics},
@@ -326,6 +368,10 @@ int runBench(const BenchRenderOptions& o) {
     std::printf("frame         %.1f ms per %dx%d frame (render %.1f ms + PNG %.1f ms, %.0f KB)\n",
                 median(frame_ms), o.size, o.size, median(render_ms), median(png_ms), png_kb);
     std::printf("final.png     %.1f ms with %dx MSAA\n", median(final_ms), kFinalMsaa);
+    std::printf(
+        "demo frames   %.1f ms each (render %.1f ms + PNG %.1f ms), %zu of them drawn "
+        "after the run\n",
+        median(demo_ms), median(demo_render_ms), median(demo_png_ms), demo_ms.size());
     std::printf("demo run      %.1f ms wall per sim second (%s, %.1f sim s, %d frames)\n",
                 1000 * wall_run / run_sim_s, o.scenario.c_str(), run_sim_s, run_frames);
     std::printf(

@@ -13,4 +13,4 @@ hapsim_add_test(render_cli_tests
   ${PROJECT_SOURCE_DIR}/tests/apps/cli_runner.cpp
 )
 add_dependencies(render_cli_tests hapsim)
-target_link_libraries(render_cli_tests PRIVATE hapsim::render)
+target_link_libraries(render_cli_tests PRIVATE hapsim::render nlohmann_json::nlohmann_json)

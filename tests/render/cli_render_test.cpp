@@ -12,6 +12,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "render/image.h"
 #include "tests/apps/cli_runner.h"
 
@@ -152,6 +154,19 @@ TEST(CliRender, BadInputIsExitTwoWithOneLine) {
   r = runHapsim("report '" + out + "_empty'");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("result.json"), std::string::npos) << r.err;
+}
+
+// the frame-cost part of `bench render` (no runs): one JSON object with the frame's numbers
+TEST(CliRender, BenchRenderPrintsTheFrameCost) {
+  const auto r = runHapsim("bench render --json --repeats 0 --frames 2 --size 128");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["size_px"].get<int>(), 128);
+  EXPECT_GT(j["frame_ms"].get<double>(), 0.0);
+  EXPECT_GT(j["png_ms"].get<double>(), 0.0);
+  EXPECT_GT(j["png_kb"].get<double>(), 1.0);
+  EXPECT_FALSE(j["renderer"].get<std::string>().empty());
+  EXPECT_EQ(j["render_share_target"].get<double>(), 0.10);
 }
 
 }  // namespace
