@@ -184,8 +184,7 @@ int runBench(const BenchRenderOptions& o) {
   double bands_share = 0;         // of the live frames' PNG bands, the share compressed
   auto demoRun = [&](int mode) {  // 0 no frames, 1 live frames off-thread, 2 frames in line
     scenarios::Scenario sc = scenarios::loadScenario(scenarioPath(o.scenario));
-    const RunPicture picture{
-        &sc.terrain, &sc.spec.vehicle, {sc.spec.start.x, sc.spec.start.y}, sc.spec.goals.back()};
+    const RunPicture picture = runPicture(sc);
     scenarios::RunObserver obs;
     std::unique_ptr<render::FrameRenderer> frames;
     int count = 0;
@@ -233,8 +232,7 @@ int runBench(const BenchRenderOptions& o) {
   double demo_bands = 0, demo_bands_compressed = 0;
   if (o.repeats > 0) {
     scenarios::Scenario sc = scenarios::loadScenario(scenarioPath(o.scenario));
-    const RunPicture picture{
-        &sc.terrain, &sc.spec.vehicle, {sc.spec.start.x, sc.spec.start.y}, sc.spec.goals.back()};
+    const RunPicture picture = runPicture(sc);
     std::vector<render::FrameState> states;
     scenarios::RunObserver obs;
     obs.frame_every_s = o.every_s;

@@ -189,6 +189,10 @@ std::vector<render::ObstacleMark> obstacleMarks(const engine::Terrain& t) {
   return out;
 }
 
+RunPicture runPicture(const scenarios::Scenario& sc) {
+  return {&sc.terrain, &sc.spec.vehicle, {sc.spec.start.x, sc.spec.start.y}, sc.spec.goals.back()};
+}
+
 double frameEvery(const RenderRunOptions& o) {
   return o.frames_every > 0 ? o.frames_every : (o.video ? kDefaultVideoFrameEvery : 0);
 }

@@ -17,6 +17,7 @@
 #include "render/report.h"
 #include "render/scene.h"
 #include "scenarios/runner.h"
+#include "scenarios/scenario.h"
 
 namespace hapsim::cli {
 
@@ -61,6 +62,10 @@ struct RunPicture {
   /// video.mp4. Null: the run folder gets no frames (old ones are removed).
   render::FrameRenderer* frames = nullptr;
 };
+
+/// The picture of a loaded scenario's run: its terrain, vehicle, start and last goal (pointers into
+/// `sc`, which must outlive it).
+RunPicture runPicture(const scenarios::Scenario& sc);
 
 /// Sim seconds between frames that `o` asks for: --frames-every, else 1 s with --video; 0: none.
 double frameEvery(const RenderRunOptions& o);

@@ -62,8 +62,7 @@ int runAndWrite(scenarios::Scenario& sc, const RunOutputOptions& opts) {
       std::fflush(stderr);
     };
   }
-  RunPicture picture{
-      &sc.terrain, &sc.spec.vehicle, {sc.spec.start.x, sc.spec.start.y}, sc.spec.goals.back()};
+  RunPicture picture = runPicture(sc);
   // frames are drawn during the run, from the planner's live state
   const std::unique_ptr<render::FrameRenderer> frames =
       attachFrames(obs, o.out_dir, picture, sc.spec.name, o.render);
