@@ -15,6 +15,7 @@
 #include <cstring>
 #include <filesystem>
 #include <memory>
+#include <span>
 #include <stdexcept>
 #include <vector>
 
@@ -53,16 +54,20 @@ using FilePtr = std::unique_ptr<FILE, FileCloser>;
 }
 void pngWarn(png_structp, png_const_charp) {}
 
-// one chunk: length, type, data, CRC-32 of type and data
-bool writeChunk(FILE* f, const char type[4], const uint8_t* data, size_t n) {
+// one chunk: length, type, data (the pieces one after another), CRC-32 of type and data
+bool writeChunk(FILE* f, const char type[4], const std::vector<std::span<const uint8_t>>& data) {
+  size_t n = 0;
+  for (const auto& piece : data) n += piece.size();
   uint8_t length[4], crc[4];
   putBigEndian(length, static_cast<uint32_t>(n));
   // PNG's CRC-32 is gzip's (the reflected IEEE polynomial)
   uint32_t c = crc32_gzip_refl(0, reinterpret_cast<const unsigned char*>(type), 4);
-  if (n) c = crc32_gzip_refl(c, data, n);
+  for (const auto& piece : data) c = crc32_gzip_refl(c, piece.data(), piece.size());
   putBigEndian(crc, c);
-  return std::fwrite(length, 1, 4, f) == 4 && std::fwrite(type, 1, 4, f) == 4 &&
-         (n == 0 || std::fwrite(data, 1, n, f) == n) && std::fwrite(crc, 1, 4, f) == 4;
+  bool ok = std::fwrite(length, 1, 4, f) == 4 && std::fwrite(type, 1, 4, f) == 4;
+  for (const auto& piece : data)
+    ok = ok && std::fwrite(piece.data(), 1, piece.size(), f) == piece.size();
+  return ok && std::fwrite(crc, 1, 4, f) == 4;
 }
 
 // ISA-L's hand-written AVX2/AVX-512 routines (deflate and CRC-32) return with the upper halves of
@@ -209,23 +214,17 @@ void PngWriter::write(const std::string& path, const Image& image) {
 
   // IDAT: the zlib header, the bands, the final block, the Adler-32 of all rows
   uint32_t adler = 1;
-  size_t idat_size = sizeof kZlibHeader + sizeof kFinalEmptyBlock + 4;
-  for (const State::Band& band : st.bands) {
-    adler = adlerCombine(adler, band.adler, band.raw_size);
-    idat_size += band.deflated_size;
-  }
-  if (idat_size > 0x7fffffffu) throw std::runtime_error(path + ": image too large for PNG");
+  for (const State::Band& band : st.bands) adler = adlerCombine(adler, band.adler, band.raw_size);
   uint8_t trailer[4];
   putBigEndian(trailer, adler);
-  uint32_t crc = crc32_gzip_refl(0, reinterpret_cast<const unsigned char*>("IDAT"), 4);
-  crc = crc32_gzip_refl(crc, kZlibHeader, sizeof kZlibHeader);
+  std::vector<std::span<const uint8_t>> idat = {kZlibHeader};
   for (const State::Band& band : st.bands)
-    crc = crc32_gzip_refl(crc, band.deflated.data(), band.deflated_size);
-  crc = crc32_gzip_refl(crc, kFinalEmptyBlock, sizeof kFinalEmptyBlock);
-  crc = crc32_gzip_refl(crc, trailer, sizeof trailer);
-  uint8_t idat_length[4], idat_crc[4];
-  putBigEndian(idat_length, static_cast<uint32_t>(idat_size));
-  putBigEndian(idat_crc, crc);
+    idat.emplace_back(band.deflated.data(), band.deflated_size);
+  idat.emplace_back(kFinalEmptyBlock);
+  idat.emplace_back(trailer);
+  size_t idat_size = 0;
+  for (const auto& piece : idat) idat_size += piece.size();
+  if (idat_size > 0x7fffffffu) throw std::runtime_error(path + ": image too large for PNG");
 
   uint8_t ihdr[13] = {};
   putBigEndian(ihdr, static_cast<uint32_t>(image.width));
@@ -235,14 +234,10 @@ void PngWriter::write(const std::string& path, const Image& image) {
   const std::string tmp = path + ".tmp";
   FilePtr f(std::fopen(tmp.c_str(), "wb"));
   if (!f) throw std::runtime_error(tmp + ": cannot open for writing: " + std::strerror(errno));
-  auto put = [&f](const void* data, size_t n) { return std::fwrite(data, 1, n, f.get()) == n; };
-  bool ok = put(kPngSignature, sizeof kPngSignature) &&
-            writeChunk(f.get(), "IHDR", ihdr, sizeof ihdr) && put(idat_length, 4) &&
-            put("IDAT", 4) && put(kZlibHeader, sizeof kZlibHeader);
-  for (const State::Band& band : st.bands) ok = ok && put(band.deflated.data(), band.deflated_size);
-  ok = ok && put(kFinalEmptyBlock, sizeof kFinalEmptyBlock) && put(trailer, 4) &&
-       put(idat_crc, 4) && writeChunk(f.get(), "IEND", nullptr, 0) && std::fflush(f.get()) == 0 &&
-       !std::ferror(f.get());
+  const bool ok =
+      std::fwrite(kPngSignature, 1, sizeof kPngSignature, f.get()) == sizeof kPngSignature &&
+      writeChunk(f.get(), "IHDR", {ihdr}) && writeChunk(f.get(), "IDAT", idat) &&
+      writeChunk(f.get(), "IEND", {}) && std::fflush(f.get()) == 0 && !std::ferror(f.get());
   if (!ok) {
     const std::string why = std::strerror(errno);
     f.reset();
