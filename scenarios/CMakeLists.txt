@@ -12,6 +12,7 @@ add_library(hapsim_scenarios STATIC
   sensing.cpp
   sweep.cpp
   table_reader.cpp
+  tick_worker.cpp
   validate.cpp
   vehicle_schema.cpp
 )

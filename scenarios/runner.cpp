@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
-#include <thread>
 #include <utility>
 
 #include "engine/hash.h"
@@ -21,6 +20,7 @@
 #include "scenarios/json_io.h"
 #include "scenarios/lua_sim_api.h"
 #include "scenarios/sensing.h"
+#include "scenarios/tick_worker.h"
 
 namespace hapsim::scenarios {
 
@@ -162,8 +162,6 @@ class Loop {
   planner::GridMap back_map_{1, 1, 1.0, {0, 0}};     // the next view, built while physics runs
   planner::Plan next_plan_;                          // the next plan, likewise
   double next_ms_ = 0, next_t_ = 0;                  // its tick's wall time (ms) and sim time (s)
-  std::thread worker_;                               // sensing + planning for one tick
-  std::exception_ptr worker_error_;
   planner::Hap hap_;
   planner::Follower follower_;
   planner::Rng rng_;
@@ -179,6 +177,9 @@ class Loop {
   int next_known_ = 0;
   double next_explored_ = 0;
   int subgoals_ = 0;
+  // sensing + planning for one tick, beside physics; last, so that a run ended by an error waits
+  // for the tick in flight before the state it uses goes
+  TickWorker worker_;
 };
 
 void Loop::sense(const Eigen::Isometry3d& base, planner::GridMap& out) {
@@ -218,9 +219,8 @@ void Loop::adopt() {
 }
 
 void Loop::joinWorker() {
-  if (!worker_.joinable()) return;
-  worker_.join();
-  if (worker_error_) std::rethrow_exception(std::exchange(worker_error_, nullptr));
+  if (!worker_.posted()) return;
+  worker_.wait();
   std::swap(planner_map_, back_map_);
   adopt();
 }
@@ -312,13 +312,9 @@ RunRecord Loop::run() {
       const planner::Pose2 pose = pose2();
       const Eigen::Vector2d goal = control_.goal;
       next_t_ = t;
-      worker_ = std::thread([this, base, pose, goal] {
-        try {
-          sense(base, back_map_);
-          tick(back_map_, pose, goal);
-        } catch (...) {
-          worker_error_ = std::current_exception();
-        }
+      worker_.post([this, base, pose, goal] {
+        sense(base, back_map_);
+        tick(back_map_, pose, goal);
       });
     } else if (!pipelined) {
       if (step % sense_every == 0) sense(sim_.vehicle().basePose(), planner_map_);

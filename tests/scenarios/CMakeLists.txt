@@ -6,6 +6,7 @@ hapsim_add_test(scenarios_tests
   run_test.cpp
   scenario_schema_test.cpp
   sweep_test.cpp
+  tick_worker_test.cpp
   validate_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/apps/cli_runner.cpp
 )
