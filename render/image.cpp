@@ -104,7 +104,49 @@ constexpr uint8_t kFinalEmptyBlock[] = {0x01, 0x00, 0x00, 0xff, 0xff};
 // what a full flush ends a band with: an empty stored block
 constexpr uint8_t kSyncMarker[] = {0x00, 0x00, 0xff, 0xff};
 
+void dropAlphaScalar(const uint8_t* rgba, size_t pixels, uint8_t* rgb) {
+  for (size_t i = 0; i < pixels; ++i, rgba += 4, rgb += 3) {
+    rgb[0] = rgba[0];
+    rgb[1] = rgba[1];
+    rgb[2] = rgba[2];
+  }
+}
+
+#if defined(__x86_64__)
+// four pixels' 12 colour bytes at the bottom of a register, zeros above
+__attribute__((target("ssse3"))) inline __m128i colourBytes(const uint8_t* rgba) {
+  const __m128i keep = _mm_setr_epi8(0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1);
+  return _mm_shuffle_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(rgba)), keep);
+}
+
+// 16 pixels a step: four loads of 12 colour bytes each make three 16-byte stores
+__attribute__((target("ssse3"))) void dropAlphaSsse3(const uint8_t* rgba, size_t pixels,
+                                                     uint8_t* rgb) {
+  size_t i = 0;
+  for (; i + 16 <= pixels; i += 16) {
+    const uint8_t* in = rgba + 4 * i;
+    uint8_t* out = rgb + 3 * i;
+    const __m128i a = colourBytes(in), b = colourBytes(in + 16), c = colourBytes(in + 32),
+                  d = colourBytes(in + 48);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out), _mm_or_si128(a, _mm_slli_si128(b, 12)));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + 16),
+                     _mm_or_si128(_mm_srli_si128(b, 4), _mm_slli_si128(c, 8)));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + 32),
+                     _mm_or_si128(_mm_srli_si128(c, 8), _mm_slli_si128(d, 4)));
+  }
+  dropAlphaScalar(rgba + 4 * i, pixels - i, rgb + 3 * i);
+}
+#endif
+
 }  // namespace
+
+void dropAlpha(const uint8_t* rgba, size_t pixels, uint8_t* rgb) {
+#if defined(__x86_64__)
+  static const bool has_ssse3 = __builtin_cpu_supports("ssse3");
+  if (has_ssse3) return dropAlphaSsse3(rgba, pixels, rgb);
+#endif
+  dropAlphaScalar(rgba, pixels, rgb);
+}
 
 struct PngWriter::State {
   struct Band {

@@ -474,6 +474,7 @@ struct Renderer::Impl {
   GLuint fbo_explored = 0, rb_explored = 0;
   uint64_t explored_layer_key = 0;
   std::vector<uint8_t> explored_drawn;
+  std::vector<uint8_t> readback;  // the picture as RGBA, before dropAlpha
   std::unique_ptr<Font> font;
   std::map<int, GLuint> atlas_tex;
   Batch batch;
@@ -1028,9 +1029,14 @@ void Renderer::render(const Scene& scene, const RenderOptions& o, Image& img) {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, m.fbo);
   img.width = o.width;
   img.height = o.height;
-  img.rgb.resize(3u * static_cast<size_t>(o.width) * o.height);
+  const size_t pixels = static_cast<size_t>(o.width) * o.height;
+  img.rgb.resize(3 * pixels);
+  // RGBA reads back as a copy of the framebuffer; Mesa repacks GL_RGB pixel by pixel (1.0 against
+  // 0.4 ms + 0.1 for dropAlpha on a 1024² frame)
+  m.readback.resize(4 * pixels);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, o.width, o.height, GL_RGB, GL_UNSIGNED_BYTE, img.rgb.data());
+  glReadPixels(0, 0, o.width, o.height, GL_RGBA, GL_UNSIGNED_BYTE, m.readback.data());
+  dropAlpha(m.readback.data(), pixels, img.rgb.data());
   if (const GLenum err = glGetError(); err != GL_NO_ERROR) {
     char b[64];
     std::snprintf(b, sizeof b, "render: OpenGL error 0x%x", err);

@@ -304,6 +304,20 @@ TEST(Png, IncompressibleImageRoundTrips) {
   EXPECT_EQ(inflatedRows(path).size(), (3u * img.width + 1) * img.height);
 }
 
+// the read-back's RGBA -> RGB: every pixel count around the 16-pixel SIMD step, at an odd offset
+TEST(Image, DropAlphaKeepsEachPixelsColourInOrder) {
+  std::vector<uint8_t> rgba(4 * 70 + 1);
+  for (size_t i = 0; i < rgba.size(); ++i) rgba[i] = static_cast<uint8_t>(i * 37 + 11);
+  for (size_t n : {0, 1, 15, 16, 17, 31, 32, 33, 70}) {
+    const uint8_t* in = rgba.data() + 1;  // unaligned
+    std::vector<uint8_t> rgb(3 * n + 1, 0xee);
+    dropAlpha(in, n, rgb.data());
+    for (size_t p = 0; p < n; ++p)
+      for (int c = 0; c < 3; ++c) ASSERT_EQ(rgb[3 * p + c], in[4 * p + c]) << n << " px, " << p;
+    EXPECT_EQ(rgb[3 * n], 0xee) << "wrote past " << n << " pixels";
+  }
+}
+
 // a terrain under the frames, so their base layer (drawn once, copied under each frame) matters
 HeightRaster slopeRaster() {
   HeightRaster r;
