@@ -34,6 +34,8 @@ void applyFrame(Scene& scene, FrameState&& state) {
 
 FrameRenderer::FrameRenderer(const std::string& dir, Scene base, const RenderOptions& options)
     : dir_(dir), base_(std::move(base)), options_(options) {
+  // the terrain stays, so its elevation range is found once here, not in every frame's layout
+  if (!base_.z_range) base_.z_range = terrainElevationRange(base_.terrain);
   // frames of an earlier run would end up in its video
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);

@@ -381,6 +381,15 @@ Vec2 Layout::toPixel(double x, double y) const {
   return {map_px[0] + (x - view[0]) * px_per_m, map_px[3] - (y - view[1]) * px_per_m};
 }
 
+std::optional<Eigen::Vector2d> terrainElevationRange(const HeightRaster& terrain) {
+  double zlo = INFINITY, zhi = -INFINITY;
+  for (float z : terrain.z)
+    if (std::isfinite(z)) zlo = std::min(zlo, double(z)), zhi = std::max(zhi, double(z));
+  if (!(zlo <= zhi)) return std::nullopt;
+  if (zhi - zlo < 1e-6) zlo -= 0.5, zhi += 0.5;
+  return Vec2(zlo, zhi);
+}
+
 Layout Layout::compute(const Scene& s, int width, int height) {
   Layout L;
   L.width = width;
@@ -391,14 +400,17 @@ Layout Layout::compute(const Scene& s, int width, int height) {
   L.legend_w = std::round(kLegendUnits * L.unit);
 
   // elevation range: given, else the terrain's, else the trajectory's
-  double zlo = INFINITY, zhi = -INFINITY;
-  for (float z : s.terrain.z)
-    if (std::isfinite(z)) zlo = std::min(zlo, double(z)), zhi = std::max(zhi, double(z));
-  if (!(zlo <= zhi))
+  if (s.z_range) {
+    L.z_range = *s.z_range;
+  } else if (const std::optional<Vec2> terrain = terrainElevationRange(s.terrain)) {
+    L.z_range = *terrain;
+  } else {
+    double zlo = INFINITY, zhi = -INFINITY;
     for (const auto& p : s.trajectory) zlo = std::min(zlo, p.p.z()), zhi = std::max(zhi, p.p.z());
-  if (!(zlo <= zhi)) zlo = 0, zhi = 1;
-  if (zhi - zlo < 1e-6) zlo -= 0.5, zhi += 0.5;
-  L.z_range = s.z_range ? *s.z_range : Vec2(zlo, zhi);
+    if (!(zlo <= zhi)) zlo = 0, zhi = 1;
+    if (zhi - zlo < 1e-6) zlo -= 0.5, zhi += 0.5;
+    L.z_range = Vec2(zlo, zhi);
+  }
 
   // world rectangle: given, else the terrain extent, else everything drawn plus padding
   Eigen::Vector4d v;
@@ -720,8 +732,8 @@ void Renderer::Impl::updateExploredLayer(const Scene& s, const Layout& L, const 
     draw(o.width, o.height);
     return;
   }
-  // each row of tiles in runs of dirty ones
-  glEnable(GL_SCISSOR_TEST);
+  // each row of tiles in runs of dirty ones (x0, y0, x1, y1 in px)
+  std::vector<std::array<int, 4>> runs;
   for (int y = 0; y < ty; ++y)
     for (int x = 0; x < tx;) {
       if (!dirty[static_cast<size_t>(y) * tx + x]) {
@@ -730,14 +742,20 @@ void Renderer::Impl::updateExploredLayer(const Scene& s, const Layout& L, const 
       }
       int end = x;
       while (end < tx && dirty[static_cast<size_t>(y) * tx + end]) ++end;
-      const int px0 = x * kExploredTilePx, py0 = y * kExploredTilePx;
-      const int px1 = std::min(o.width, end * kExploredTilePx),
-                py1 = std::min(o.height, (y + 1) * kExploredTilePx);
-      glScissor(px0, py0, px1 - px0, py1 - py0);
-      glBlitFramebuffer(px0, py0, px1, py1, px0, py0, px1, py1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-      draw(o.width, o.height);
+      runs.push_back({x * kExploredTilePx, y * kExploredTilePx,
+                      std::min(o.width, end * kExploredTilePx),
+                      std::min(o.height, (y + 1) * kExploredTilePx)});
       x = end;
     }
+  // every copy first, then every draw: a copy after a draw would make llvmpipe rasterize what
+  // was drawn so far, once per run, where this way it rasterizes once
+  for (const auto& [x0, y0, x1, y1] : runs)
+    glBlitFramebuffer(x0, y0, x1, y1, x0, y0, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glEnable(GL_SCISSOR_TEST);
+  for (const auto& [x0, y0, x1, y1] : runs) {
+    glScissor(x0, y0, x1 - x0, y1 - y0);
+    draw(o.width, o.height);
+  }
   glDisable(GL_SCISSOR_TEST);
 }
 

@@ -23,6 +23,10 @@ struct RenderOptions {
   int msaa_samples = 4;             ///< multisampling for smooth edges; 0 = none
 };
 
+/// The terrain's finite elevation min..max (m), widened to 1 m when flat; none when the raster
+/// has no finite sample. A Scene without a z_range is coloured over this.
+std::optional<Eigen::Vector2d> terrainElevationRange(const HeightRaster& terrain);
+
 /// Where things land in the picture. Pure arithmetic (no GL): tests and callers use it to find
 /// the pixel of a world point.
 struct Layout {
