@@ -228,6 +228,7 @@ void PngWriter::write(const std::string& path, const Image& image) {
     }
   // until every band is this image's, nothing is kept: a write that fails half-way leaves a
   // writer that compresses all bands next time
+  std::vector<uint8_t> previous = std::move(st.previous);
   st.previous.clear();
   st.bands.resize(band_count);
   st.width = image.width, st.height = image.height;
@@ -252,7 +253,18 @@ void PngWriter::write(const std::string& path, const Image& image) {
     st.deflateBand(path, st.bands[b]);
     ++st.compressed;
   }
-  st.previous = image.rgb;
+  // the image becomes the one to compare against: only the compressed bands' rows differ
+  if (same_size) {
+    for (int b = 0; b < band_count; ++b)
+      if (changed[b]) {
+        const size_t from = stride * b * kPngBandRows;
+        const size_t to = std::min(image.rgb.size(), from + stride * kPngBandRows);
+        std::memcpy(previous.data() + from, image.rgb.data() + from, to - from);
+      }
+    st.previous = std::move(previous);
+  } else {
+    st.previous = image.rgb;
+  }
 
   // IDAT: the zlib header, the bands, the final block, the Adler-32 of all rows
   uint32_t adler = 1;

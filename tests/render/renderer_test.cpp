@@ -274,6 +274,10 @@ TEST(Png, KeptBandsGiveTheSameFileAsAFreshWriter) {
   const std::vector<uint8_t> rows = inflatedRows(dir + "/png_kept_b.png");
   ASSERT_EQ(rows.size(), (3u * b.width + 1) * b.height);
   for (int y = 0; y < b.height; ++y) EXPECT_EQ(rows[(3u * b.width + 1) * y], 2) << "row " << y;
+  // back to a: the writer compares against b now (a stale copy of a would keep b's bands)
+  kept.write(dir + "/png_kept_a3.png", a);
+  EXPECT_EQ(kept.bandsCompressed(), 3);
+  EXPECT_EQ(bytes(dir + "/png_kept_a3.png"), bytes(dir + "/png_kept_a.png"));
   // a different size starts over
   Image c = b;
   c.height -= 1;
