@@ -331,10 +331,20 @@ uint64_t hashBytes(const void* data, size_t n, uint64_t h = 1469598103934665603u
   return h;
 }
 
-// what a run's pictures are drawn in: everything, or for frames three parts, each over the one
-// before: what stays the same from frame to frame (background, terrain, obstacles), the explored
-// mask (which only grows, so it is mended where it changed), and the rest
-enum class Part { kAll, kBase, kExplored, kOverlays };
+// what a run's pictures are drawn in: everything, or for frames four parts, each over the one
+// before: what stays the same from frame to frame (background, terrain, obstacles, the margins
+// around the map with the legend and the header band), the explored mask (which only grows, so it
+// is mended where it changed), the overlays (clipped to the map, see mapClip) and the header's
+// time and outcome
+enum class Part { kAll, kBase, kExplored, kOverlays, kHeaderTime };
+
+// The map area in whole pixels (x0, y0, x1, y1): what the margins leave, and the scissor that
+// clips a frame's explored layer and overlays to it.
+std::array<int, 4> mapClip(const Layout& L) {
+  const Eigen::Vector4d& m = L.map_px;
+  return {static_cast<int>(std::lround(m[0])), static_cast<int>(std::lround(m[1])),
+          static_cast<int>(std::lround(m[2])), static_cast<int>(std::lround(m[3]))};
+}
 
 // Side of the square tiles (px) in which a frame's explored layer is mended.
 constexpr int kExploredTilePx = 32;
@@ -681,6 +691,19 @@ struct Renderer::Impl {
              Part what);
   void updateExploredLayer(const Scene& s, const Layout& L, const RenderOptions& o,
                            uint64_t terrain_hash);
+  // turns the scissor on, to the map area (mapClip)
+  static void scissorToMap(const Layout& L) {
+    const std::array<int, 4> c = mapClip(L);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(c[0], c[1], std::max(0, c[2] - c[0]), std::max(0, c[3] - c[1]));
+  }
+  // the parts build() puts together
+  void overlays(const Scene& s, const Layout& L, const LayerSet& layers);
+  void fixedChrome(const Scene& s, const Layout& L, const LayerSet& layers);
+  void scaleBar(const Layout& L, const LayerSet& layers);
+  void headerText(const Scene& s, const Layout& L, const LayerSet& layers);
+  static double headerFontPx(const Layout& L);
+  static Vec2 headerPen(const Layout& L);
 };
 
 // Brings fbo_explored to fbo_base with s.explored drawn over it. When only cells that were unknown
@@ -729,7 +752,9 @@ void Renderer::Impl::updateExploredLayer(const Scene& s, const Layout& L, const 
   if (whole) {
     glBlitFramebuffer(0, 0, o.width, o.height, 0, 0, o.width, o.height, GL_COLOR_BUFFER_BIT,
                       GL_NEAREST);
+    scissorToMap(L);
     draw(o.width, o.height);
+    glDisable(GL_SCISSOR_TEST);
     return;
   }
   // each row of tiles in runs of dirty ones (x0, y0, x1, y1 in px)
@@ -751,9 +776,14 @@ void Renderer::Impl::updateExploredLayer(const Scene& s, const Layout& L, const 
   // was drawn so far, once per run, where this way it rasterizes once
   for (const auto& [x0, y0, x1, y1] : runs)
     glBlitFramebuffer(x0, y0, x1, y1, x0, y0, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  // the mask stops at the map's edge, as in a whole picture (the margins are drawn over it)
+  const std::array<int, 4> clip = mapClip(L);
   glEnable(GL_SCISSOR_TEST);
   for (const auto& [x0, y0, x1, y1] : runs) {
-    glScissor(x0, y0, x1 - x0, y1 - y0);
+    const int cx0 = std::max(x0, clip[0]), cy0 = std::max(y0, clip[1]);
+    const int cx1 = std::min(x1, clip[2]), cy1 = std::min(y1, clip[3]);
+    if (cx1 <= cx0 || cy1 <= cy0) continue;
+    glScissor(cx0, cy0, cx1 - cx0, cy1 - cy0);
     draw(o.width, o.height);
   }
   glDisable(GL_SCISSOR_TEST);
@@ -766,15 +796,11 @@ void Renderer::Impl::build(const Scene& s, const Layout& L, const LayerSet& laye
   b.clear();
   const bool base = what == Part::kAll || what == Part::kBase,
              explored = what == Part::kAll || what == Part::kExplored,
-             over = what == Part::kAll || what == Part::kOverlays;
+             over = what == Part::kAll || what == Part::kOverlays,
+             header_text = what == Part::kAll || what == Part::kHeaderTime;
   const double k = L.px_scale;
   auto px = [&](double x) { return std::max(1.0, x * k); };  // a size in px at 1024, scaled
-  auto P = [&](const Eigen::Vector3d& p) { return L.toPixel(p.x(), p.y()); };
-  auto zColor = [&](double z) {
-    return trajectoryColor((z - L.z_range.x()) / (L.z_range.y() - L.z_range.x()));
-  };
 
-  // map area clip: drawn with scissor below; here only layer content
   if (base && layers.has("terrain") && !s.terrain.empty()) {
     const HeightRaster& r = s.terrain;
     const GLuint tex = terrainTexture(r, L.z_range, terrain_hash);
@@ -797,7 +823,22 @@ void Renderer::Impl::build(const Scene& s, const Layout& L, const LayerSet& laye
     const Vec2 hi = L.toPixel(m.origin.x() + m.nx * m.dx, m.origin.y() + m.ny * m.dy);
     b.texturedRect(Mode::kTextureAlpha, exploredTexture(m), lo, hi, {0, 0}, {1, 1}, kUnknown);
   }
-  if (!over) return;
+  if (what == Part::kBase) fixedChrome(s, L, layers);
+  if (over) overlays(s, L, layers);
+  if (what == Part::kAll) fixedChrome(s, L, layers);
+  if (over) scaleBar(L, layers);
+  if (header_text) headerText(s, L, layers);
+}
+
+// Planner overlays, trajectory, vehicle, start and goal: what changes from frame to frame.
+void Renderer::Impl::overlays(const Scene& s, const Layout& L, const LayerSet& layers) {
+  Batch& b = batch;
+  const double k = L.px_scale;
+  auto px = [&](double x) { return std::max(1.0, x * k); };  // a size in px at 1024, scaled
+  auto P = [&](const Eigen::Vector3d& p) { return L.toPixel(p.x(), p.y()); };
+  auto zColor = [&](double z) {
+    return trajectoryColor((z - L.z_range.x()) / (L.z_range.y() - L.z_range.x()));
+  };
 
   // planner overlays: known layers in order, then any others the set names
   std::vector<std::string> order;
@@ -892,18 +933,24 @@ void Renderer::Impl::build(const Scene& s, const Layout& L, const LayerSet& laye
     for (int i = 0; i < 10; ++i) b.triangle(c, star[i], star[(i + 1) % 10], kGoalFill);
     b.polyline(star, std::vector<Color>(10, kInk), px(kOutlineWidth), true);
   }
+}
 
-  // the map's content stops at its edge (the planner's window, say, reaches past the terrain)
+// What stays the same from frame to frame around the map: the margins (the map's content stops at
+// its edge: the planner's window, say, reaches past the terrain), the legend's colour bars and the
+// header band with the scenario's name.
+void Renderer::Impl::fixedChrome(const Scene& s, const Layout& L, const LayerSet& layers) {
+  Batch& b = batch;
   {
     const double W = L.width, H = L.height;
-    const Eigen::Vector4d& m = L.map_px;
-    b.rect({0, 0}, {W, m[1]}, kBackground);
-    b.rect({0, m[3]}, {W, H}, kBackground);
-    b.rect({0, m[1]}, {m[0], m[3]}, kBackground);
-    b.rect({m[2], m[1]}, {W, m[3]}, kBackground);
+    const std::array<int, 4> c = mapClip(L);
+    const double x0 = c[0], y0 = c[1], x1 = c[2], y1 = c[3];
+    b.rect({0, 0}, {W, y0}, kBackground);
+    b.rect({0, y1}, {W, H}, kBackground);
+    b.rect({0, y0}, {x0, y1}, kBackground);
+    b.rect({x1, y0}, {W, y1}, kBackground);
   }
 
-  // legend panel: two colour bars side by side (ground, path) with shared ticks; a scale bar
+  // legend panel: two colour bars side by side (ground, path) with shared ticks
   const double u = L.unit, small = std::max(double(kMinFontPx), 0.8 * u);
   if (layers.has("legend")) {
     const double x0 = L.width - L.legend_w + 0.6 * u, top = L.header_h + 2.2 * u;
@@ -929,40 +976,59 @@ void Renderer::Impl::build(const Scene& s, const Layout& L, const LayerSet& laye
     }
     text("ground", {x0, top + bar_h + 1.2 * u}, small * 0.85, kInk);
     text("path", {x0, top + bar_h + 2.2 * u}, small * 0.85, kInk);
-
-    // scale bar: a nice length near a fifth of the map width, bottom-left of the map
-    const double map_w_m = (L.map_px[2] - L.map_px[0]) / L.px_per_m;
-    const double len_m = niceStep(map_w_m / 5, 1);
-    const double len_px = len_m * L.px_per_m;
-    const Vec2 o(L.map_px[0] + u, L.map_px[3] - u);
-    const std::string label = formatNumber(len_m, len_m) + " m";
-    const double box_w = std::max(len_px, textWidth(label, small)) + u;
-    b.rect(o + Vec2(-0.5 * u, -1.9 * u), o + Vec2(box_w - 0.5 * u, 0.5 * u), kScaleBox);
-    b.rect(o + Vec2(0, -0.35 * u), o + Vec2(0.5 * len_px, 0), kInk);
-    b.rect(o + Vec2(0.5 * len_px, -0.35 * u), o + Vec2(len_px, 0), kWhite);
-    b.polyline({o + Vec2(0, -0.35 * u), o + Vec2(len_px, -0.35 * u), o + Vec2(len_px, 0), o},
-               std::vector<Color>(4, kInk), 1.0, true);
-    text(label, o + Vec2(0, -0.6 * u), small, kInk);
   }
 
   if (layers.has("header")) {
     b.rect({0, 0}, {double(L.width), L.header_h}, kHeaderBand);
-    const double big = std::max(double(kMinFontPx), 1.05 * u);
-    Vec2 pen(0.6 * u, 0.5 * L.header_h + 0.35 * big);
-    const Header& h = s.header;
-    auto part = [&](const std::string& str, const Color& c) {
-      if (str.empty()) return;
-      pen.x() += text(str, pen, big, c) + 1.2 * u;
-    };
-    part(h.scenario, kHeaderText);
-    if (h.time_s >= 0) {
-      char t[48];
-      std::snprintf(t, sizeof t, "t = %.1f s", h.time_s);
-      part(t, kHeaderDim);
-    }
-    part(h.outcome, h.outcome == "reached" ? kOutcomeGood : kOutcomeBad);
-    part(h.extra, kHeaderDim);
+    if (!s.header.scenario.empty())
+      text(s.header.scenario, headerPen(L), headerFontPx(L), kHeaderText);
   }
+}
+
+double Renderer::Impl::headerFontPx(const Layout& L) {
+  return std::max(double(kMinFontPx), 1.05 * L.unit);
+}
+Vec2 Renderer::Impl::headerPen(const Layout& L) {
+  return Vec2(0.6 * L.unit, 0.5 * L.header_h + 0.35 * headerFontPx(L));
+}
+
+// The scale bar: a nice length near a fifth of the map width, bottom-left of the map.
+void Renderer::Impl::scaleBar(const Layout& L, const LayerSet& layers) {
+  if (!layers.has("legend")) return;
+  Batch& b = batch;
+  const double u = L.unit, small = std::max(double(kMinFontPx), 0.8 * u);
+  const double map_w_m = (L.map_px[2] - L.map_px[0]) / L.px_per_m;
+  const double len_m = niceStep(map_w_m / 5, 1);
+  const double len_px = len_m * L.px_per_m;
+  const Vec2 o(L.map_px[0] + u, L.map_px[3] - u);
+  const std::string label = formatNumber(len_m, len_m) + " m";
+  const double box_w = std::max(len_px, textWidth(label, small)) + u;
+  b.rect(o + Vec2(-0.5 * u, -1.9 * u), o + Vec2(box_w - 0.5 * u, 0.5 * u), kScaleBox);
+  b.rect(o + Vec2(0, -0.35 * u), o + Vec2(0.5 * len_px, 0), kInk);
+  b.rect(o + Vec2(0.5 * len_px, -0.35 * u), o + Vec2(len_px, 0), kWhite);
+  b.polyline({o + Vec2(0, -0.35 * u), o + Vec2(len_px, -0.35 * u), o + Vec2(len_px, 0), o},
+             std::vector<Color>(4, kInk), 1.0, true);
+  text(label, o + Vec2(0, -0.6 * u), small, kInk);
+}
+
+// The header's time, outcome and extra text, after the scenario's name.
+void Renderer::Impl::headerText(const Scene& s, const Layout& L, const LayerSet& layers) {
+  if (!layers.has("header")) return;
+  const double big = headerFontPx(L), u = L.unit;
+  Vec2 pen = headerPen(L);
+  const Header& h = s.header;
+  auto part = [&](const std::string& str, const Color& c, bool draw) {
+    if (str.empty()) return;
+    pen.x() += (draw ? text(str, pen, big, c) : textWidth(str, big)) + 1.2 * u;
+  };
+  part(h.scenario, kHeaderText, false);  // drawn with the fixed chrome
+  if (h.time_s >= 0) {
+    char t[48];
+    std::snprintf(t, sizeof t, "t = %.1f s", h.time_s);
+    part(t, kHeaderDim, true);
+  }
+  part(h.outcome, h.outcome == "reached" ? kOutcomeGood : kOutcomeBad, true);
+  part(h.extra, kHeaderDim, true);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1017,8 +1083,11 @@ void Renderer::render(const Scene& scene, const RenderOptions& o, Image& img) {
                              double(o.width),
                              double(o.height),
                              double(o.layers.has("terrain")),
-                             double(o.layers.has("obstacles"))};
-    key = hashBytes(layout, sizeof layout, key) | 1;  // never 0, the "none" key
+                             double(o.layers.has("obstacles")),
+                             double(o.layers.has("legend")),
+                             double(o.layers.has("header"))};
+    key = hashBytes(layout, sizeof layout, key);
+    key = hashBytes(scene.header.scenario.data(), scene.header.scenario.size(), key) | 1;  // not 0
     if (key != m.base_key) {
       glBindFramebuffer(GL_FRAMEBUFFER, m.fbo_base);
       glClear(GL_COLOR_BUFFER_BIT);
@@ -1034,6 +1103,10 @@ void Renderer::render(const Scene& scene, const RenderOptions& o, Image& img) {
     copy(under, m.fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, m.fbo);
     m.build(scene, L, o.layers, terrain_hash, Part::kOverlays);
+    m.scissorToMap(L);
+    m.draw(o.width, o.height);
+    glDisable(GL_SCISSOR_TEST);
+    m.build(scene, L, o.layers, terrain_hash, Part::kHeaderTime);
     m.draw(o.width, o.height);
   } else {
     glBindFramebuffer(GL_FRAMEBUFFER, m.fbo_ms);

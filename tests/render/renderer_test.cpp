@@ -333,6 +333,45 @@ HeightRaster slopeRaster() {
   return r;
 }
 
+// Overlays and the explored mask that reach past the map stop at its edge: the margins, the legend
+// and the header are the same pixels with or without them, in frames (drawn in parts over a cached
+// base) and in a multisampled picture (drawn whole).
+TEST(Renderer, OverlaysAndMaskStopAtTheMapsEdge) {
+  Scene plain;
+  plain.terrain = slopeRaster();  // the view is its extent, -10..10 m
+  plain.header.scenario = "edge";
+  plain.header.time_s = 1.5;
+  Scene spilled = plain;
+  // a bubble on the map's top-right corner (over the header and the legend) and a mask wider
+  // than the map
+  spilled.overlays.discs.push_back({{10, 10, 0}, 4.0, kRed, true, "hazards"});
+  spilled.overlays.polylines.push_back({{{-14, -5, 0}, {14, -5, 0}}, kGreen, 12.0f, false, "path"});
+  spilled.explored.nx = spilled.explored.ny = 4;
+  spilled.explored.dx = spilled.explored.dy = 8;
+  spilled.explored.origin = {-16, -16};
+  spilled.explored.value.assign(16, 0);
+  for (int samples : {0, 4}) {
+    RenderOptions o = options();
+    o.msaa_samples = samples;
+    const Image a = renderer().render(plain, o), b = renderer().render(spilled, o);
+    const Layout L = Layout::compute(plain, o.width, o.height);
+    int inside_changed = 0, outside_changed = 0;
+    for (int y = 0; y < o.height; ++y)
+      for (int x = 0; x < o.width; ++x) {
+        const bool changed = a.pixel(x, y) != b.pixel(x, y);
+        // a pixel's width of slack at the map's (fractional) edge
+        const bool outside = x + 1 < L.map_px[0] || x > L.map_px[2] + 1 || y + 1 < L.map_px[1] ||
+                             y > L.map_px[3] + 1;
+        const bool inside = x > L.map_px[0] + 1 && x + 1 < L.map_px[2] && y > L.map_px[1] + 1 &&
+                            y + 1 < L.map_px[3];
+        outside_changed += outside && changed;
+        inside_changed += inside && changed;
+      }
+    EXPECT_EQ(outside_changed, 0) << samples << " samples";
+    EXPECT_GT(inside_changed, 1000) << samples << " samples";
+  }
+}
+
 // Frames keep the explored layer between calls and mend only the tiles whose cells became
 // explored: every frame must equal the same scene drawn whole.
 TEST(Renderer, MendedExploredLayerEqualsOneDrawnWhole) {
