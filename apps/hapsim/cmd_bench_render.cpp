@@ -4,8 +4,8 @@
 //   demo_frames   the same for the demo's own frames, drawn one after another after a run
 //   render_share  share of a real run's wall time spent on pictures when a frame is drawn every
 //                 simulated second: (wall with frames - wall without) / wall with frames, on the
-//                 demo scenario with live frames as `hapsim demo --frames-every 1` draws them.
-//                 Target <= 0.10.
+//                 demo scenario with live frames as `hapsim demo --frames-every 1` draws them;
+//                 the median over the repeats, each a pair of runs back to back. Target <= 0.10.
 
 #include <unistd.h>
 #include <algorithm>
@@ -223,8 +223,19 @@ int runBench(const BenchRenderOptions& o) {
     }
   const double wall_run = median(run_walls[0]), wall_live = median(run_walls[1]),
                wall_in_line = median(run_walls[2]);
-  const double share = std::max(0.0, (wall_live - wall_run) / wall_live);
-  const double share_in_line = std::max(0.0, (wall_in_line - wall_run) / wall_in_line);
+  // each repeat's share from its own runs, back to back: the machine's speed drifts by ±10 %
+  // over a bench (other load, the host), as much as the share itself, and a pair sees one speed
+  auto pairShares = [&](int mode) {
+    std::vector<double> shares;
+    for (int rep = 0; rep < o.repeats; ++rep)
+      shares.push_back(
+          std::max(0.0, (run_walls[mode][rep] - run_walls[0][rep]) / run_walls[mode][rep]));
+    return shares;
+  };
+  const std::vector<double> shares = pairShares(1), shares_in_line = pairShares(2);
+  const double share = median(shares), share_in_line = median(shares_in_line);
+  // the former measure: the medians' share (pairs broken up), beside it for comparison
+  const double share_of_medians = std::max(0.0, (wall_live - wall_run) / wall_live);
   // the demo's own frames, captured in one more run and then drawn and written one after another
   // on this thread with nothing else running: their cost without the run's threads beside them
   // (the frame_ms above is a synthetic frame with every PNG band compressed)
@@ -324,6 +335,7 @@ int runBench(const BenchRenderOptions& o) {
       {"render_share", share},
       {"render_share_target", kTargetShare},
       {"render_share_ok", share <= kTargetShare},
+      {"render_share_of_medians", share_of_medians},
       {"render_share_in_line", share_in_line},
       {"render_cpu_share", cpu_share},
       {"render_share_physics_only", share_physics},
@@ -339,6 +351,11 @@ int runBench(const BenchRenderOptions& o) {
         {"wall_live_frames_s", wall_live},
         {"wall_frames_in_line_s", wall_in_line},
         {"wall_ms_per_sim_s", 1000 * wall_run / run_sim_s},
+        // every run, in order, and each pair's share: how much the machine moved
+        {"walls_no_frames_s", run_walls[0]},
+        {"walls_live_frames_s", run_walls[1]},
+        {"walls_frames_in_line_s", run_walls[2]},
+        {"render_shares", shares},
         // CPU time over wall time: how many of the machine's cores each case kept busy
         {"cpu_no_frames_s", cpu_run},
         {"cpu_live_frames_s", cpu_live},
@@ -374,8 +391,10 @@ int runBench(const BenchRenderOptions& o) {
                 1000 * wall_run / run_sim_s, o.scenario.c_str(), run_sim_s, run_frames);
     std::printf(
         "render_share  %.3f with a frame every %.1f sim s drawn live off the sim thread (target "
-        "<= %.2f)\n",
-        share, o.every_s, kTargetShare);
+        "<= %.2f; %d pairs of runs, %.3f..%.3f)\n",
+        share, o.every_s, kTargetShare, o.repeats,
+        shares.empty() ? 0.0 : *std::min_element(shares.begin(), shares.end()),
+        shares.empty() ? 0.0 : *std::max_element(shares.begin(), shares.end()));
     std::printf("              %.3f with the frames drawn and written on the sim thread\n",
                 share_in_line);
     std::printf("              %.3f of the run's CPU time (all threads) with live frames\n",
