@@ -7,6 +7,8 @@
 //                 demo scenario with live frames as `hapsim demo --frames-every 1` draws them;
 //                 the median over the repeats, each a pair of runs back to back. Target <= 0.10.
 
+#include <sched.h>
+#include <sys/syscall.h>
 #include <unistd.h>
 #include <algorithm>
 #include <chrono>
@@ -47,6 +49,7 @@ struct BenchRenderOptions {
   double every_s = 1.0;               // a frame every this many simulated seconds
   int msaa = kFrameMsaa;              // multisampling of the frames (final.png uses kFinalMsaa)
   std::string layers = "all";
+  bool pin_threads = false;  // the share runs' threads on two fixed CPUs (pinRunThreads)
   bool json = false;
 };
 
@@ -68,6 +71,37 @@ double processCpuMs() {
 double loadAverage() {
   double l[1] = {NAN};
   return getloadavg(l, 1) == 1 ? l[0] : NAN;
+}
+// The CPUs this process may run on, in order.
+std::vector<int> allowedCpus() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  std::vector<int> cpus;
+  if (sched_getaffinity(0, sizeof set, &set) != 0) return cpus;
+  for (int c = 0; c < CPU_SETSIZE; ++c)
+    if (CPU_ISSET(c, &set)) cpus.push_back(c);
+  return cpus;
+}
+bool setThreadCpus(pid_t tid, const std::vector<int>& cpus) {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  for (int c : cpus) CPU_SET(c, &set);
+  return sched_setaffinity(tid, sizeof set, &set) == 0;
+}
+// --pin-threads: the calling thread (the run's simulation) on the first allowed CPU and every
+// other thread of the process (sensing and planning, frames, Mesa's) on the second, so the share
+// measures the frames and not where the kernel put the threads: some kernels (this project's VMs)
+// now and then run two busy threads on one CPU while the other idles, which moves a run's wall
+// time by up to 30 %. False (nothing changed) with fewer than two CPUs.
+bool pinRunThreads(const std::vector<int>& cpus) {
+  if (cpus.size() < 2) return false;
+  const auto self = static_cast<pid_t>(::syscall(SYS_gettid));
+  bool ok = true;
+  for (const auto& task : fs::directory_iterator("/proc/self/task")) {
+    const auto tid = static_cast<pid_t>(std::stol(task.path().filename().string()));
+    ok = setThreadCpus(tid, {tid == self ? cpus[0] : cpus[1]}) && ok;
+  }
+  return ok;
 }
 double ms(Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
 double median(std::vector<double> v) {
@@ -182,6 +216,7 @@ int runBench(const BenchRenderOptions& o) {
   live_options.frames_every = o.every_s;
   std::set<std::string> hashes;
   double bands_share = 0;         // of the live frames' PNG bands, the share compressed
+  bool pin_failed = false;        // --pin-threads could not place a thread
   auto demoRun = [&](int mode) {  // 0 no frames, 1 live frames off-thread, 2 frames in line
     scenarios::Scenario sc = scenarios::loadScenario(scenarioPath(o.scenario));
     const RunPicture picture = runPicture(sc);
@@ -199,9 +234,18 @@ int runBench(const BenchRenderOptions& o) {
         ++count;
       };
     }
+    // pinned once every thread of the run exists: at its first step
+    const std::vector<int> cpus = allowedCpus();
+    if (o.pin_threads) {
+      obs.progress_every_s = 1e9;
+      obs.progress = [&](const scenarios::RunView&) {
+        if (!pinRunThreads(cpus)) pin_failed = true;
+      };
+    }
     const double cpu0 = processCpuMs();
     const auto t0 = Clock::now();
     const scenarios::RunRecord rec = scenarios::runScenario(sc, obs);
+    if (o.pin_threads) setThreadCpus(static_cast<pid_t>(::syscall(SYS_gettid)), cpus);
     if (frames)
       frames->finish(), count = frames->count(), bands_share = frames->bandsCompressedShare();
     const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -347,6 +391,7 @@ int runBench(const BenchRenderOptions& o) {
         {"png_bands_compressed_share", bands_share},
         {"repeats", o.repeats},
         {"same_trajectory_hash", hashes.size() == 1},
+        {"pinned_threads", o.pin_threads && !pin_failed},
         {"wall_no_frames_s", wall_run},
         {"wall_live_frames_s", wall_live},
         {"wall_frames_in_line_s", wall_in_line},
@@ -391,10 +436,11 @@ int runBench(const BenchRenderOptions& o) {
                 1000 * wall_run / run_sim_s, o.scenario.c_str(), run_sim_s, run_frames);
     std::printf(
         "render_share  %.3f with a frame every %.1f sim s drawn live off the sim thread (target "
-        "<= %.2f; %d pairs of runs, %.3f..%.3f)\n",
+        "<= %.2f; %d pairs of runs, %.3f..%.3f%s)\n",
         share, o.every_s, kTargetShare, o.repeats,
         shares.empty() ? 0.0 : *std::min_element(shares.begin(), shares.end()),
-        shares.empty() ? 0.0 : *std::max_element(shares.begin(), shares.end()));
+        shares.empty() ? 0.0 : *std::max_element(shares.begin(), shares.end()),
+        o.pin_threads && !pin_failed ? ", threads pinned" : "");
     std::printf("              %.3f with the frames drawn and written on the sim thread\n",
                 share_in_line);
     std::printf("              %.3f of the run's CPU time (all threads) with live frames\n",
@@ -438,6 +484,8 @@ void addBenchRenderCommand(CLI::App& bench, Runner& run) {
       ->capture_default_str();
   cmd->add_option("--layers", o->layers, "Layers drawn (as hapsim demo --layers)")
       ->capture_default_str();
+  cmd->add_flag("--pin-threads", o->pin_threads,
+                "Share runs: the simulation thread on one CPU, the others on a second");
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->callback([o, &run] { run = [o] { return runBench(*o); }; });
 }
