@@ -428,6 +428,10 @@ int runBench(const BenchRenderOptions& o) {
     std::printf("frame         %.1f ms per %dx%d frame (render %.1f ms + PNG %.1f ms, %.0f KB)\n",
                 median(frame_ms), o.size, o.size, median(render_ms), median(png_ms), png_kb);
     std::printf("final.png     %.1f ms with %dx MSAA\n", median(final_ms), kFinalMsaa);
+    if (o.repeats == 0) {
+      std::printf("(--repeats 0: no runs, so no demo frames and no shares)\n");
+      return kExitOk;
+    }
     std::printf(
         "demo frames   %.1f ms each (render %.1f ms + PNG %.1f ms), %zu of them drawn "
         "after the run\n",

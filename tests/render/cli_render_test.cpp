@@ -167,6 +167,8 @@ TEST(CliRender, BenchRenderPrintsTheFrameCost) {
   EXPECT_GT(j["png_kb"].get<double>(), 1.0);
   EXPECT_FALSE(j["renderer"].get<std::string>().empty());
   EXPECT_EQ(j["render_share_target"].get<double>(), 0.10);
+  EXPECT_TRUE(j["render_share"].is_null()) << "no runs, so no share (not a 0)";
+  EXPECT_TRUE(j["share_run"]["render_shares"].empty());
 }
 
 }  // namespace
