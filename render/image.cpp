@@ -252,19 +252,15 @@ void PngWriter::write(const std::string& path, const Image& image) {
     }
     st.deflateBand(path, st.bands[b]);
     ++st.compressed;
+    // the last image takes this band's rows; the kept bands' rows are the same already
+    if (same_size)
+      std::memcpy(previous.data() + stride * y0, image.rgb.data() + stride * y0,
+                  stride * (y1 - y0));
   }
-  // the image becomes the one to compare against: only the compressed bands' rows differ
-  if (same_size) {
-    for (int b = 0; b < band_count; ++b)
-      if (changed[b]) {
-        const size_t from = stride * b * kPngBandRows;
-        const size_t to = std::min(image.rgb.size(), from + stride * kPngBandRows);
-        std::memcpy(previous.data() + from, image.rgb.data() + from, to - from);
-      }
+  if (same_size)
     st.previous = std::move(previous);
-  } else {
+  else
     st.previous = image.rgb;
-  }
 
   // IDAT: the zlib header, the bands, the final block, the Adler-32 of all rows
   uint32_t adler = 1;

@@ -702,6 +702,7 @@ struct Renderer::Impl {
   void fixedChrome(const Scene& s, const Layout& L, const LayerSet& layers);
   void scaleBar(const Layout& L, const LayerSet& layers);
   void headerText(const Scene& s, const Layout& L, const LayerSet& layers);
+  static double labelFontPx(const Layout& L);  // the legend's and the scale bar's text
   static double headerFontPx(const Layout& L);
   static Vec2 headerPen(const Layout& L);
 };
@@ -951,7 +952,7 @@ void Renderer::Impl::fixedChrome(const Scene& s, const Layout& L, const LayerSet
   }
 
   // legend panel: two colour bars side by side (ground, path) with shared ticks
-  const double u = L.unit, small = std::max(double(kMinFontPx), 0.8 * u);
+  const double u = L.unit, small = labelFontPx(L);
   if (layers.has("legend")) {
     const double x0 = L.width - L.legend_w + 0.6 * u, top = L.header_h + 2.2 * u;
     const double bar_w = 0.8 * u, bar_h = std::max(4 * u, 0.4 * (L.height - L.header_h));
@@ -985,6 +986,9 @@ void Renderer::Impl::fixedChrome(const Scene& s, const Layout& L, const LayerSet
   }
 }
 
+double Renderer::Impl::labelFontPx(const Layout& L) {
+  return std::max(double(kMinFontPx), 0.8 * L.unit);
+}
 double Renderer::Impl::headerFontPx(const Layout& L) {
   return std::max(double(kMinFontPx), 1.05 * L.unit);
 }
@@ -996,7 +1000,7 @@ Vec2 Renderer::Impl::headerPen(const Layout& L) {
 void Renderer::Impl::scaleBar(const Layout& L, const LayerSet& layers) {
   if (!layers.has("legend")) return;
   Batch& b = batch;
-  const double u = L.unit, small = std::max(double(kMinFontPx), 0.8 * u);
+  const double u = L.unit, small = labelFontPx(L);
   const double map_w_m = (L.map_px[2] - L.map_px[0]) / L.px_per_m;
   const double len_m = niceStep(map_w_m / 5, 1);
   const double len_px = len_m * L.px_per_m;
