@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 #include "engine/input_error.h"
 
@@ -83,6 +84,29 @@ int loadTextOnly(lua_State* L) {
 
 // keep only the first line of a traceback: "file:line: message"
 std::string firstLine(const std::string& s) { return s.substr(0, s.find('\n')); }
+
+// What Lua's messages call a chunk named "@path": the path itself, or "..." and its tail when the
+// path is longer than Lua's LUA_IDSIZE (60 in Debian's build). Asked of Lua itself, so it holds
+// whatever that size is.
+std::string shortName(lua_State* L, const std::string& path) {
+  if (luaL_loadbuffer(L, "", 0, ("@" + path).c_str()) != LUA_OK) {
+    lua_pop(L, 1);
+    return path;
+  }
+  lua_Debug ar;
+  lua_getinfo(L, ">S", &ar);  // pops the function
+  return ar.short_src;
+}
+
+// `msg` with every "short:" of a shortened name written as "path:"
+std::string withFullName(lua_State* L, std::string msg, const std::string& path) {
+  const std::string from = shortName(L, path) + ":";
+  if (from == path + ":") return msg;
+  const std::string to = path + ":";
+  for (size_t at = msg.find(from); at != std::string::npos; at = msg.find(from, at + to.size()))
+    msg.replace(at, from.size(), to);
+  return msg;
+}
 
 }  // namespace
 
@@ -166,10 +190,11 @@ bool loadModule(lua_State* L, const char* name, const std::string& lib_dir,
     return false;
   }
   modules.push_back({name, chunk, text});  // recorded first: its errors carry its name
-  if (luaL_loadbufferx(L, text.data(), text.size(), ("=" + chunk).c_str(), "t") != LUA_OK) {
-    const std::string msg = lua_tostring(L, -1) ? lua_tostring(L, -1) : "cannot load";
+  if (luaL_loadbufferx(L, text.data(), text.size(), ("@" + chunk).c_str(), "t") != LUA_OK) {
+    const std::string msg =
+        withFullName(L, lua_tostring(L, -1) ? lua_tostring(L, -1) : "cannot load", chunk);
     lua_pop(L, 1);
-    lua_pushstring(L, (msg.rfind(chunk, 0) == 0 ? msg : chunk + ": " + msg).c_str());
+    lua_pushstring(L, (msg.rfind(chunk + ":", 0) == 0 ? msg : chunk + ": " + msg).c_str());
     return false;
   }
   lua_pushboolean(L, 0);  // mark it loading
@@ -203,6 +228,12 @@ int LuaState::require(lua_State* L) {
   return 1;
 }
 
+std::string LuaState::withFullNames(std::string msg) const {
+  msg = withFullName(L_, std::move(msg), chunk_name_);
+  for (const LuaModule& m : modules_) msg = withFullName(L_, std::move(msg), m.chunk);
+  return msg;
+}
+
 bool LuaState::hasPosition(const std::string& msg) const {
   if (msg.rfind(chunk_name_ + ":", 0) == 0) return true;
   return std::any_of(modules_.begin(), modules_.end(),
@@ -213,11 +244,12 @@ void LuaState::run(const std::string& code, const std::string& chunk_name, const
   chunk_name_ = chunk_name;
   source_ = code;
   lib_dir_ = (std::filesystem::path(dir) / "lib").string();
-  // "=name" makes Lua print the name as given in messages
-  if (luaL_loadbuffer(L_, code.data(), code.size(), ("=" + chunk_name).c_str()) != LUA_OK) {
+  // "@name": Lua calls the chunk by its name, or by "..." and the name's tail when it is long;
+  // withFullNames puts the whole name back
+  if (luaL_loadbuffer(L_, code.data(), code.size(), ("@" + chunk_name).c_str()) != LUA_OK) {
     std::string msg = lua_tostring(L_, -1);
     lua_pop(L_, 1);
-    throw InputError(firstLine(msg));
+    throw InputError(withFullNames(firstLine(msg)));
   }
   call(0, 1);
 }
@@ -234,7 +266,7 @@ void LuaState::call(int nargs, int results) {
   if (rc != LUA_OK) {
     std::string msg = lua_tostring(L_, -1) ? lua_tostring(L_, -1) : "unknown Lua error";
     lua_pop(L_, 1);
-    msg = firstLine(msg);
+    msg = withFullNames(firstLine(msg));
     // errors raised outside Lua code (the budget hook) carry no position: name the script
     if (!hasPosition(msg)) msg = chunk_name_ + ": " + msg;
     throw InputError(msg);

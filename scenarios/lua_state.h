@@ -59,6 +59,8 @@ class LuaState {
 
  private:
   void run(const std::string& code, const std::string& chunk_name, const std::string& dir);
+  /// `msg` with the script's and the modules' names in full where Lua shortened them.
+  std::string withFullNames(std::string msg) const;
   static int require(lua_State* L);
 
   lua_State* L_ = nullptr;

@@ -146,6 +146,40 @@ TEST(LuaRequire, ErrorsInsideAModuleNameTheModulesFileAndLine) {
   }
 }
 
+// Lua shortens a chunk's name past LUA_IDSIZE (60) characters; the messages still name the
+// whole path, for the script, its modules, syntax errors and errors in later calls.
+TEST(LuaErrors, NameTheWholePathHoweverLongItIs) {
+  const fs::path dir = scriptDir("a_folder_name_long_enough_to_push_every_path_past_sixty_chars");
+  const std::string main = (dir / "main.lua").string();
+  const std::string lib = (dir / "lib").string();
+  ASSERT_GT(main.size(), 60u);
+  writeText(dir / "lib" / "broken.lua", "local t = {}\nerror('boom')\n");
+  writeText(dir / "lib" / "syntax.lua", "return {\n  x = ,\n}\n");
+  const std::pair<std::string, std::string> cases[] = {
+      {"local x = 1\nerror('top')\n", main + ":2: top"},
+      {"return {\n\n  y = ,\n}\n", main + ":3: unexpected symbol near ','"},
+      {"return require('broken')\n", lib + "/broken.lua:2: boom"},
+      {"return require('syntax')\n", lib + "/syntax.lua:2: unexpected symbol near ','"},
+  };
+  for (const auto& [text, expected] : cases) {
+    writeText(dir / "main.lua", text);
+    LuaState lua;
+    EXPECT_EQ(errorOf(lua, dir / "main.lua"), expected);
+  }
+  // a function the script returned, called later (as the runner calls on_tick)
+  writeText(dir / "main.lua", "return function(t)\n  error('late at ' .. t)\nend\n");
+  LuaState lua;
+  lua.runFile(main);
+  lua_pushinteger(lua.L(), 3);
+  std::string err;
+  try {
+    lua.call(1, 0);
+  } catch (const InputError& e) {
+    err = e.what();
+  }
+  EXPECT_EQ(err, main + ":2: late at 3");
+}
+
 TEST(LuaRequire, BinaryModulesAreRefused) {
   const fs::path dir = scriptDir("binary");
   LuaState dumper;
