@@ -391,13 +391,20 @@ Vec2 Layout::toPixel(double x, double y) const {
   return {map_px[0] + (x - view[0]) * px_per_m, map_px[3] - (y - view[1]) * px_per_m};
 }
 
+namespace {
+// zlo..zhi as an elevation range: none when empty (zlo > zhi), widened to 1 m when flat
+std::optional<Vec2> elevationSpan(double zlo, double zhi) {
+  if (!(zlo <= zhi)) return std::nullopt;
+  if (zhi - zlo < 1e-6) zlo -= 0.5, zhi += 0.5;
+  return Vec2(zlo, zhi);
+}
+}  // namespace
+
 std::optional<Eigen::Vector2d> terrainElevationRange(const HeightRaster& terrain) {
   double zlo = INFINITY, zhi = -INFINITY;
   for (float z : terrain.z)
     if (std::isfinite(z)) zlo = std::min(zlo, double(z)), zhi = std::max(zhi, double(z));
-  if (!(zlo <= zhi)) return std::nullopt;
-  if (zhi - zlo < 1e-6) zlo -= 0.5, zhi += 0.5;
-  return Vec2(zlo, zhi);
+  return elevationSpan(zlo, zhi);
 }
 
 Layout Layout::compute(const Scene& s, int width, int height) {
@@ -417,9 +424,7 @@ Layout Layout::compute(const Scene& s, int width, int height) {
   } else {
     double zlo = INFINITY, zhi = -INFINITY;
     for (const auto& p : s.trajectory) zlo = std::min(zlo, p.p.z()), zhi = std::max(zhi, p.p.z());
-    if (!(zlo <= zhi)) zlo = 0, zhi = 1;
-    if (zhi - zlo < 1e-6) zlo -= 0.5, zhi += 0.5;
-    L.z_range = Vec2(zlo, zhi);
+    L.z_range = elevationSpan(zlo, zhi).value_or(Vec2(0, 1));  // 0..1 when nothing is drawn
   }
 
   // world rectangle: given, else the terrain extent, else everything drawn plus padding
@@ -691,11 +696,13 @@ struct Renderer::Impl {
              Part what);
   void updateExploredLayer(const Scene& s, const Layout& L, const RenderOptions& o,
                            uint64_t terrain_hash);
-  // turns the scissor on, to the map area (mapClip)
-  static void scissorToMap(const Layout& L) {
+  // draw() with the scissor on the map area (mapClip)
+  void drawInMap(const Layout& L) {
     const std::array<int, 4> c = mapClip(L);
     glEnable(GL_SCISSOR_TEST);
     glScissor(c[0], c[1], std::max(0, c[2] - c[0]), std::max(0, c[3] - c[1]));
+    draw(L.width, L.height);
+    glDisable(GL_SCISSOR_TEST);
   }
   // the parts build() puts together
   void overlays(const Scene& s, const Layout& L, const LayerSet& layers);
@@ -753,9 +760,7 @@ void Renderer::Impl::updateExploredLayer(const Scene& s, const Layout& L, const 
   if (whole) {
     glBlitFramebuffer(0, 0, o.width, o.height, 0, 0, o.width, o.height, GL_COLOR_BUFFER_BIT,
                       GL_NEAREST);
-    scissorToMap(L);
-    draw(o.width, o.height);
-    glDisable(GL_SCISSOR_TEST);
+    drawInMap(L);
     return;
   }
   // each row of tiles in runs of dirty ones (x0, y0, x1, y1 in px)
@@ -1107,9 +1112,7 @@ void Renderer::render(const Scene& scene, const RenderOptions& o, Image& img) {
     copy(under, m.fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, m.fbo);
     m.build(scene, L, o.layers, terrain_hash, Part::kOverlays);
-    m.scissorToMap(L);
-    m.draw(o.width, o.height);
-    glDisable(GL_SCISSOR_TEST);
+    m.drawInMap(L);
     m.build(scene, L, o.layers, terrain_hash, Part::kHeaderTime);
     m.draw(o.width, o.height);
   } else {

@@ -215,8 +215,9 @@ int runBench(const BenchRenderOptions& o) {
   live_options.size = o.size;
   live_options.frames_every = o.every_s;
   std::set<std::string> hashes;
-  double bands_share = 0;         // of the live frames' PNG bands, the share compressed
-  bool pin_failed = false;        // --pin-threads could not place a thread
+  double bands_share = 0;   // of the live frames' PNG bands, the share compressed
+  bool pin_failed = false;  // --pin-threads could not place a thread
+  const std::vector<int> cpus = allowedCpus();  // what a pinned run's threads go back to
   auto demoRun = [&](int mode) {  // 0 no frames, 1 live frames off-thread, 2 frames in line
     scenarios::Scenario sc = scenarios::loadScenario(scenarioPath(o.scenario));
     const RunPicture picture = runPicture(sc);
@@ -235,7 +236,6 @@ int runBench(const BenchRenderOptions& o) {
       };
     }
     // pinned once every thread of the run exists: at its first step
-    const std::vector<int> cpus = allowedCpus();
     if (o.pin_threads) {
       obs.progress_every_s = 1e9;
       obs.progress = [&](const scenarios::RunView&) {
