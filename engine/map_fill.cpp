@@ -1,5 +1,6 @@
 #include "engine/map_fill.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -8,13 +9,16 @@ namespace hapsim::engine {
 namespace {
 
 // Linear interpolation across the unknown runs of one line of n cells (stride apart in `h`),
-// accumulated into sum/count for runs of at most max_gap cells bounded by known cells.
-void fillLine(const float* h, int n, int stride, int max_gap, float* sum, unsigned char* count) {
+// accumulated into sum/count for runs that `fits(a, b, gap)` accepts: a and b the line indices
+// of the known cells bounding a run of `gap` unknown cells.
+template <class Fits>
+void fillLine(const float* h, int n, int stride, const Fits& fits, float* sum,
+              unsigned char* count) {
   int last_known = -1;
   for (int i = 0; i < n; ++i) {
     if (std::isnan(h[i * stride])) continue;
     const int gap = i - last_known - 1;
-    if (last_known >= 0 && gap > 0 && gap <= max_gap) {
+    if (last_known >= 0 && gap > 0 && fits(last_known, i, gap)) {
       const float a = h[last_known * stride], b = h[i * stride];
       for (int k = last_known + 1; k < i; ++k) {
         const float f = static_cast<float>(k - last_known) / static_cast<float>(i - last_known);
@@ -26,9 +30,10 @@ void fillLine(const float* h, int n, int stride, int max_gap, float* sum, unsign
   }
 }
 
-}  // namespace
-
-void fillGaps(const planner::MapView& in, int max_gap, planner::GridMap& out) {
+// fills along every row, then every column; fits(ax, ay, bx, by, gap) with the cells bounding a
+// run decides
+template <class Fits>
+void fillRowsAndColumns(const planner::MapView& in, const Fits& fits, planner::GridMap& out) {
   const int cols = in.cols(), rows = in.rows();
   if (out.cols() != cols || out.rows() != rows || out.resolution() != in.resolution())
     out = planner::GridMap(cols, rows, in.resolution(), in.origin());
@@ -39,9 +44,14 @@ void fillGaps(const planner::MapView& in, int max_gap, planner::GridMap& out) {
   std::vector<float> sum(h.size(), 0.0f);
   std::vector<unsigned char> count(h.size(), 0);
   for (int iy = 0; iy < rows; ++iy)
-    fillLine(&h[static_cast<size_t>(iy) * cols], cols, 1, max_gap,
-             &sum[static_cast<size_t>(iy) * cols], &count[static_cast<size_t>(iy) * cols]);
-  for (int ix = 0; ix < cols; ++ix) fillLine(&h[ix], rows, cols, max_gap, &sum[ix], &count[ix]);
+    fillLine(
+        &h[static_cast<size_t>(iy) * cols], cols, 1,
+        [&](int a, int b, int gap) { return fits(a, iy, b, iy, gap); },
+        &sum[static_cast<size_t>(iy) * cols], &count[static_cast<size_t>(iy) * cols]);
+  for (int ix = 0; ix < cols; ++ix)
+    fillLine(
+        &h[ix], rows, cols, [&](int a, int b, int gap) { return fits(ix, a, ix, b, gap); },
+        &sum[ix], &count[ix]);
   for (int iy = 0; iy < rows; ++iy)
     for (int ix = 0; ix < cols; ++ix) {
       const size_t i = static_cast<size_t>(iy) * cols + ix;
@@ -49,8 +59,30 @@ void fillGaps(const planner::MapView& in, int max_gap, planner::GridMap& out) {
     }
 }
 
+}  // namespace
+
+void fillGaps(const planner::MapView& in, int max_gap, planner::GridMap& out) {
+  fillRowsAndColumns(
+      in, [max_gap](int, int, int, int, int gap) { return gap <= max_gap; }, out);
+}
+
+void fillGaps(const planner::MapView& in, const GapRule& rule, planner::GridMap& out) {
+  const double res = in.resolution();
+  const Eigen::Vector2d s = rule.sensor.head<2>();
+  auto fits = [&](int ax, int ay, int bx, int by, int gap) {
+    if (gap > rule.max_gap) return false;
+    const double d = std::max(rule.min_range, std::min((in.cellCenter(ax, ay) - s).norm(),
+                                                       (in.cellCenter(bx, by) - s).norm()));
+    const double ground = std::min(in.height(ax, ay), in.height(bx, by));
+    const double h = std::max(rule.min_height, rule.sensor.z() - ground);
+    return gap * res <= rule.step_max * d / h;
+  };
+  fillRowsAndColumns(in, fits, out);
+}
+
 void fillBlindZone(planner::GridMap& map, const Eigen::Vector2d& center, double center_z,
-                   double radius) {
+                   const BlindZone& zone) {
+  const double radius = zone.radius;
   const double res = map.resolution(), step = 0.5 * res;
   const Eigen::Vector2i lo = map.cellOf(center - Eigen::Vector2d::Constant(radius));
   const Eigen::Vector2i hi = map.cellOf(center + Eigen::Vector2d::Constant(radius));
@@ -77,10 +109,11 @@ void fillBlindZone(planner::GridMap& map, const Eigen::Vector2d& center, double 
       if (d > radius || d < 1e-9) continue;
       const Eigen::Vector2d dir = (p - center) / d;
       double s_out = 0, s_in = 0;
-      const double h_out = march(dir, d, 2 * radius, s_out);
+      const double h_out = march(dir, d, zone.ring_radius, s_out);
       if (std::isnan(h_out)) continue;
       double h_in = march(dir, d, 0.0, s_in);
       if (std::isnan(h_in)) h_in = center_z, s_in = 0;
+      if (s_in > zone.own_radius) continue;  // sensed ground in between: a shadow
       const double f = (d - s_in) / (s_out - s_in);
       fills.push_back({{ix, iy}, static_cast<float>(h_in + (h_out - h_in) * f)});
     }

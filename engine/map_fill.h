@@ -19,13 +19,50 @@ namespace hapsim::engine {
 /// `max_gap` unknown cells along rows and columns.
 void fillGaps(const planner::MapView& in, int max_gap, planner::GridMap& out);
 
-/// Fills the sensor's blind zone around the robot in `map`: every unknown cell within `radius`
+/// The gaps a LiDAR at `sensor` may leave in front of a step no higher than `step_max`: the ray
+/// that grazes a rim descends at (sensor z - ground) / d per metre at range d, so a step of
+/// step_max hides a strip step_max * d / (sensor z - ground) long behind it. A run of unknown
+/// cells no longer than that may be a ring gap, or a hidden step the vehicle can take; a longer
+/// one may hide a drop it cannot, and stays unknown.
+struct GapRule {
+  Eigen::Vector3d sensor = Eigen::Vector3d::Zero();  ///< LiDAR position (world, m)
+  double step_max = 0.135;   ///< the highest step that may hide in a gap (m): ground clearance
+  double min_height = 0.45;  ///< the sensor's height above the run's ground is taken as at least
+                             ///< this (m): its mount height
+  double min_range = 1.7;    ///< ranges below this count as this (m): the blind zone's cells
+                             ///< were seen from at least the first ring's range
+  int max_gap = 40;          ///< never more cells than this
+};
+
+/// As above with the run's allowed length from `rule`: a run between known cells a and b is
+/// filled when its length is at most rule.step_max * d / h, with d the range from the sensor to
+/// the nearer of a and b (at least min_range) and h the sensor's height above the lower of them
+/// (at least min_height).
+void fillGaps(const planner::MapView& in, const GapRule& rule, planner::GridMap& out);
+
+/// Where fillBlindZone() may interpolate, as distances from the robot's centre (m).
+struct BlindZone {
+  double radius = 2.5;       ///< unknown cells up to this far out may be filled
+  double own_radius = 0.7;   ///< the inward known height must lie this close: the robot's own
+                             ///< footprint, which proprioception knows
+  double ring_radius = 2.2;  ///< the outward known height must lie this close: where the
+                             ///< LiDAR's lowest beam meets level ground, plus a ring's slack
+};
+
+/// Fills the sensor's blind zone around the robot in `map`: an unknown cell within `zone.radius`
 /// of `center` gets the radial interpolation between the first known cell inward (or, failing
-/// that, `center_z`: the ground under the robot) and the first known cell outward (searched to
-/// 2 x radius). Cells with nothing known outward stay unknown. The result is continuous with
-/// both the robot's footprint and the first LiDAR ring, so the planner sees no step at the rim.
+/// that, `center_z`: the ground under the robot) and the first known cell outward. The result is
+/// continuous with both the robot's footprint and the first LiDAR ring, so the planner sees no
+/// step at the rim of the blind zone.
+///
+/// The fill only bridges what the mount geometry hides, never a shadow: the inward known cell
+/// must be the footprint (within `zone.own_radius`) and the outward one the first ring (within
+/// `zone.ring_radius`). Sensed ground between the footprint and the cell means the cell was in
+/// view from an earlier pose and is unknown because something hid it; a first return beyond the
+/// ring means the ground in that direction falls away faster than the lowest beam (a drop-off, a
+/// pit's rim, a steep down-slope). Both stay unknown, and unknown is never driven on.
 void fillBlindZone(planner::GridMap& map, const Eigen::Vector2d& center, double center_z,
-                   double radius);
+                   const BlindZone& zone);
 
 /// Fences the planner's view to an operating area: every cell whose centre lies outside `area`
 /// gets `wall_z` (m), a known wall no edge can climb. A simulated terrain ends in a void the LiDAR

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace hapsim::planner {
 namespace {
@@ -104,6 +105,35 @@ EdgeCheck checkEdge(const MapView& map, const Eigen::Vector2d& a, const Eigen::V
         out.result = EdgeResult::too_steep;
         return out;
       }
+    }
+  }
+  return out;
+}
+
+EdgeCheck checkTurnClearance(const MapView& map, const Eigen::Vector2d& c, const HapParams& p,
+                             int spokes) {
+  EdgeCheck out;
+  const double r = p.turn_clearance_radius;
+  if (r <= 0.0) return out;
+  const int n = std::max(2, static_cast<int>(std::ceil(r / map.resolution())) + 1);
+  double h[kStackSamples + 1];
+  const int m = std::min(n, kStackSamples);
+  HapParams no_sum = p;
+  no_sum.slope_sum_max = std::numeric_limits<double>::infinity();
+  no_sum.unknown_is_infeasible = false;
+  for (int k = 0; k < spokes; ++k) {
+    const double a = 2.0 * M_PI * k / spokes;
+    const Eigen::Vector2d e = c + r * Eigen::Vector2d(std::cos(a), std::sin(a));
+    if (!map.contains(e)) {
+      out.result = EdgeResult::outside;
+      return out;
+    }
+    map.sampleSegment(c, e, m, h);
+    const EdgeCheck spoke = judgeLine(h, m, m, r, no_sum);
+    out.max_slope = std::max(out.max_slope, spoke.max_slope);
+    if (!spoke.ok()) {
+      out.result = spoke.result;
+      return out;
     }
   }
   return out;

@@ -42,6 +42,16 @@ int metaSegmentsFor(double length, const HapParams& p);
 EdgeCheck checkEdge(const MapView& map, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                     const HapParams& p, int min_segments = 0);
 
+/// The turn-on-the-spot check around a node at `c`: `spokes` lines from c out to
+/// turn_clearance_radius, each judged as an edge's centre line (every ℓ ≤ slope_max), one
+/// sample per map cell at least. β is not applied (a spoke is not driven along), and unknown
+/// samples are skipped: a node is grown where the LiDAR's rings still leave gaps, so this catches
+/// what was sensed (a step, a wall, a pit's far side); an unseen drop is the follower's turn
+/// check (Follower::command), made where the robot stands. Always ok when turn_clearance_radius
+/// is 0.
+EdgeCheck checkTurnClearance(const MapView& map, const Eigen::Vector2d& c, const HapParams& p,
+                             int spokes = 16);
+
 /// ∇ = S_o / S_a: known cells among the map-aligned cells whose centres lie within r (m) of c,
 /// cells outside the window counting as unknown. 0 = nothing known, 1 = all known.
 double knownFraction(const MapView& map, const Eigen::Vector2d& c, double r);

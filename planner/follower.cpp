@@ -43,10 +43,24 @@ double Follower::slopeAhead(const MapView& map, const Eigen::Vector2d& from,
   return std::fabs(h1 - h0) / probe;
 }
 
-Command Follower::limit(double v_target, double kappa_or_omega, double dt, bool is_curvature) {
+bool Follower::discKnown(const MapView& map, const Eigen::Vector2d& c, double radius) {
+  const double res = map.resolution();
+  if (std::isnan(map.heightAt(c))) return false;
+  for (double r = res; r < radius + 0.5 * res; r += res) {
+    const int n = std::max(8, static_cast<int>(std::ceil(2.0 * kPi * r / res)));
+    for (int k = 0; k < n; ++k) {
+      const double a = 2.0 * kPi * k / n;
+      if (std::isnan(map.heightAt(c + r * Eigen::Vector2d(std::cos(a), std::sin(a))))) return false;
+    }
+  }
+  return true;
+}
+
+Command Follower::limit(double v_target, double kappa_or_omega, double dt, bool is_curvature,
+                        bool reverse) {
   Command c;
   c.v = std::clamp(v_target, last_v_ - p_.max_decel * dt, last_v_ + p_.max_accel * dt);
-  c.v = std::clamp(c.v, 0.0, p_.max_speed);  // forward only
+  c.v = std::clamp(c.v, reverse ? -p_.reverse_speed : 0.0, p_.max_speed);  // forward, or backing up
   last_v_ = c.v;
   // on an arc the turn rate follows the speed actually commanded
   const double omega_target = is_curvature ? c.v * kappa_or_omega : kappa_or_omega;
@@ -61,6 +75,7 @@ Command Follower::command(const std::vector<Eigen::Vector3d>& path, const Pose2&
                           double speed_now, double dt, const MapView* map) {
   if (path.size() < 2) {
     rotating_ = false;
+    reversed_ = 0.0;
     return limit(0.0, 0.0, dt);
   }
 
@@ -93,7 +108,8 @@ Command Follower::command(const std::vector<Eigen::Vector3d>& path, const Pose2&
   if (std::fabs(alpha) > p_.rotate_in_place_angle) rotating_ = true;
   if (rotating_ && std::fabs(alpha) < kRotateExitFraction * p_.rotate_in_place_angle)
     rotating_ = false;
-  if (rotating_) return limit(0.0, alpha > 0 ? p_.max_yaw_rate : -p_.max_yaw_rate, dt);
+  if (rotating_) return turnInPlace(alpha, pose, dt, map);
+  reversed_ = 0.0;
 
   const double kappa = 2.0 * std::sin(alpha) / ld;  // pure-pursuit arc through the target
   double v = p_.max_speed;
@@ -108,6 +124,20 @@ Command Follower::command(const std::vector<Eigen::Vector3d>& path, const Pose2&
   }
   v = std::min(v, std::sqrt(2.0 * p_.max_decel * remaining));  // stop at the end
   return limit(v, kappa, dt, true);
+}
+
+Command Follower::turnInPlace(double alpha, const Pose2& pose, double dt, const MapView* map) {
+  // a turn sweeps the body's half diagonal: where that disc holds unknown cells (the unseen side
+  // of a rim), back up along the way the robot came until it is known, then turn
+  const Eigen::Vector2d heading(std::cos(pose.yaw), std::sin(pose.yaw));
+  const bool check = map && p_.turn_check_radius > 0.0 && reversed_ < p_.max_reverse;
+  if (check && !discKnown(*map, pose.xy, p_.turn_check_radius) &&
+      discKnown(*map, pose.xy - heading * p_.turn_check_radius, p_.turn_check_radius)) {
+    const Command c = limit(-p_.reverse_speed, 0.0, dt, false, true);
+    reversed_ += std::fabs(c.v) * dt;
+    return c;
+  }
+  return limit(0.0, alpha > 0 ? p_.max_yaw_rate : -p_.max_yaw_rate, dt);
 }
 
 }  // namespace hapsim::planner

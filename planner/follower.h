@@ -36,20 +36,29 @@ class Follower {
     last_v_ = 0.0;
     last_omega_ = 0.0;
     rotating_ = false;
+    reversed_ = 0.0;
   }
   const FollowerParams& params() const { return p_; }
 
   /// Slope ratio |Δh|/Δl ahead of `from` toward `to` over `probe` m, 0 if unknown.
   static double slopeAhead(const MapView& map, const Eigen::Vector2d& from,
                            const Eigen::Vector2d& to, double probe);
+  /// True when every map sample within `radius` of `c` (one per cell, on rings one cell apart)
+  /// is known.
+  static bool discKnown(const MapView& map, const Eigen::Vector2d& c, double radius);
 
  private:
-  Command limit(double v_target, double kappa_or_omega, double dt, bool is_curvature = false);
+  Command limit(double v_target, double kappa_or_omega, double dt, bool is_curvature = false,
+                bool reverse = false);
+  // the in-place turn, or backing up first where the turn's disc is not known (see
+  // FollowerParams::turn_check_radius)
+  Command turnInPlace(double alpha, const Pose2& pose, double dt, const MapView* map);
 
   FollowerParams p_;
   double last_v_ = 0.0;  // previous command (m/s, rad/s)
   double last_omega_ = 0.0;
   bool rotating_ = false;  // in an in-place turn (hysteresis, see command())
+  double reversed_ = 0.0;  // backed up so far before this turn (m)
 };
 
 }  // namespace hapsim::planner

@@ -234,6 +234,8 @@ bool Hap::tryExtend(const MapView& map, const Eigen::Vector2d& s, Plan& plan) {
     if (ec.terrainFailure() && !nearAreaEdge(map, pn, q)) markFailure(n, q, plan);
     return false;
   }
+  // the robot may turn on the spot at any node: what is sensed around it must allow that
+  if (!nodeClear(map, pn, q, n, plan)) return false;
 
   // RRT* choose-parent: cheapest feasible neighbour, checked in cost order
   const float pen = penaltyAt(q);
@@ -260,6 +262,14 @@ bool Hap::tryExtend(const MapView& map, const Eigen::Vector2d& s, Plan& plan) {
   q_rand_.push_back(tree_.ref(v));
   ++stats_.nodes_added;
   return true;
+}
+
+bool Hap::nodeClear(const MapView& map, const Eigen::Vector2d& from, const Eigen::Vector2d& q,
+                    NodeId parent, Plan& plan) {
+  const EdgeCheck turn = checkTurnClearance(map, q, params_);
+  if (turn.ok()) return true;
+  if (turn.terrainFailure() && !nearAreaEdge(map, from, q)) markFailure(parent, q, plan);
+  return false;
 }
 
 bool Hap::nearAreaEdge(const MapView& map, const Eigen::Vector2d& a,
@@ -789,9 +799,43 @@ void Hap::buildPath(const MapView& map, const Pose2& pose, Plan& plan) {
     }
   }
   shortcutAndSmooth(map);
+  trimPathEnd(map);
   plan.path.resize(pts_.size());
   for (std::size_t i = 0; i < pts_.size(); ++i)
     plan.path[i] = Eigen::Vector3d(pts_[i].x(), pts_[i].y(), pts_z_[i]);
+}
+
+void Hap::trimPathEnd(const MapView& map) {
+  if (params_.node_clearance_ahead <= 0.0 || pts_.size() < 2) return;
+  // the robot stops at the path's end with half its body ahead of it, in the heading of the last
+  // leg: move the end back along that leg until the strip ahead of it is known and feasible (a
+  // frontier leaf or the goal may lie right at a rim); a leg with no such point is dropped
+  const double ahead = params_.node_clearance_ahead;
+  while (pts_.size() >= 2) {
+    const Eigen::Vector2d a = pts_[pts_.size() - 2], b = pts_.back();
+    const double len = (b - a).norm();
+    if (len < kMinSteer) {
+      pts_.pop_back();
+      pts_z_.pop_back();
+      continue;
+    }
+    const Eigen::Vector2d d = (b - a) / len;
+    for (double back = 0.0; back < len; back += map.resolution()) {
+      const Eigen::Vector2d e = b - d * back;
+      if (checkEdge(map, e, e + d * ahead, params_).ok()) {
+        pts_.back() = e;
+        pts_z_.back() = map.heightAt(e);
+        return;
+      }
+    }
+    if (pts_.size() == 2) {  // not even the robot's own spot: stand still
+      pts_.pop_back();
+      pts_z_.pop_back();
+      return;
+    }
+    pts_.pop_back();
+    pts_z_.pop_back();
+  }
 }
 
 void Hap::shortcutAndSmooth(const MapView& map) {

@@ -156,6 +156,10 @@ class Hap {
   void grow(const MapView& map, const Eigen::Vector2d& goal, const Budget& budget, Rng& rng,
             Plan& plan);
   bool tryExtend(const MapView& map, const Eigen::Vector2d& sample, Plan& plan);
+  // the turn-clearance disc at a new node q reached from `from` (feasibility.h); a terrain
+  // failure counts for `parent`'s sectors
+  bool nodeClear(const MapView& map, const Eigen::Vector2d& from, const Eigen::Vector2d& q,
+                 NodeId parent, Plan& plan);
   bool nearAreaEdge(const MapView& map, const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
   void markFailure(NodeId n, const Eigen::Vector2d& toward, Plan& plan);
   void saturate(NodeId n, Plan& plan);
@@ -182,6 +186,8 @@ class Hap {
   LocalTerms localTerms(NodeId n, const Eigen::Vector2d& goal);
   void disqualify(NodeId v);
   void compactCandidates();
+  // moves the path's end back until the body fits ahead of it (HapParams::node_clearance_ahead)
+  void trimPathEnd(const MapView& map);
   void shortcutAndSmooth(const MapView& map);
   void chooseSubgoal(const MapView& map, const Pose2& pose, const Eigen::Vector2d& goal,
                      Plan& plan);

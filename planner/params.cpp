@@ -41,6 +41,8 @@ void HapParams::validate() const {
   closed("meta_segments", meta_segments, 1, 1024);
   closed("meta_segment_length", meta_segment_length, 0.0, 10.0);
   closed("footprint_half_width", footprint_half_width, 0.0, 5.0);
+  closed("node_clearance_ahead", node_clearance_ahead, 0.0, 5.0);
+  closed("turn_clearance_radius", turn_clearance_radius, 0.0, 5.0);
   closed("saturation_sectors", saturation_sectors, 1, 8);
   openLo("hazard_radius", hazard_radius, 0.0, 10.0);
   openLo("soft_hazard_radius", soft_hazard_radius, 0.0, 10.0);
@@ -76,6 +78,9 @@ void FollowerParams::validate() const {
   openLo("slope_speed_min_ratio", slope_speed_min_ratio, 0.0, 1.0);
   openLo("rotate_in_place_angle", rotate_in_place_angle, 0.0, kPi);
   openLo("stop_distance", stop_distance, 0.0, 10.0);
+  closed("turn_check_radius", turn_check_radius, 0.0, 5.0);
+  openLo("reverse_speed", reverse_speed, 0.0, 10.0);
+  closed("max_reverse", max_reverse, 0.0, 10.0);
 }
 
 const char* toString(Mode m) { return m == Mode::hap ? "hap" : "full_tree"; }

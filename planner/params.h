@@ -68,6 +68,18 @@ struct HapParams {
   /// (0.35) + 0.15 for path-following error: at 0.3 the closed loop drove into trees in the
   /// forest, at 0.4 it clipped a rock edge (34° pitch). 0 = the paper's line.
   double footprint_half_width = 0.5;
+  /// Length (m) of the strip that must be known and feasible ahead of the path's end, in the
+  /// heading of its last leg, [0, 5]; 0 = off (the paper). The robot stops there with half its
+  /// body ahead (0.465 m for the Scout): a frontier leaf or the goal may lie right at a
+  /// drop-off's rim, its edge's strip fine up to the rim, and the front half of the body would
+  /// stand over the drop. The end moves back along the last leg until the strip fits.
+  double node_clearance_ahead = 0.5;
+  /// Radius (m) of the disc around every new tree node that must be known and no steeper than α
+  /// from the node outward, [0, 5]; 0 = off (the paper). The robot may stop and turn on the spot
+  /// at any node: turning, the 0.93 x 0.70 m Scout sweeps a disc of its half diagonal, 0.58 m,
+  /// wider than the strip and reaching past an edge's end. Without it a node on a drop-off's rim
+  /// passes (its strip runs along the rim) and the front half of the body stands over the drop.
+  double turn_clearance_radius = 0.6;
   /// Edges that touch an unknown (NaN) cell are infeasible. The paper is silent; off = the code.
   bool unknown_is_infeasible = true;
 
@@ -168,6 +180,15 @@ struct FollowerParams {
   double rotate_in_place_angle = 1.0;
   /// Distance to the path end (m) counted as arrived: stop, (0, 10].
   double stop_distance = 0.1;
+  /// Before turning on the spot, the disc of this radius (m) around the robot must be known on
+  /// the map, [0, 5]; 0 = never checked. The turning body sweeps its half diagonal (0.58 m for
+  /// the Scout); an unknown cell there may be the unseen side of a drop-off.
+  double turn_check_radius = 0.6;
+  /// Where that disc is not known, the robot first backs straight up at this speed (m/s),
+  /// (0, 10], over ground it has just driven on ...
+  double reverse_speed = 0.2;
+  /// ... for at most this far per turn (m), [0, 10]; then it turns anyway.
+  double max_reverse = 1.0;
 
   void validate() const;
 };
@@ -190,6 +211,8 @@ void visitFields(P& p, V&& v) {
   v("meta_segments", p.meta_segments);
   v("meta_segment_length", p.meta_segment_length);
   v("footprint_half_width", p.footprint_half_width);
+  v("node_clearance_ahead", p.node_clearance_ahead);
+  v("turn_clearance_radius", p.turn_clearance_radius);
   v("unknown_is_infeasible", p.unknown_is_infeasible);
   v("saturation_sectors", p.saturation_sectors);
   v("sector_rule", p.sector_rule);
@@ -234,6 +257,9 @@ void visitFollowerFields(P& p, V&& v) {
   v("slope_speed_min_ratio", p.slope_speed_min_ratio);
   v("rotate_in_place_angle", p.rotate_in_place_angle);
   v("stop_distance", p.stop_distance);
+  v("turn_check_radius", p.turn_check_radius);
+  v("reverse_speed", p.reverse_speed);
+  v("max_reverse", p.max_reverse);
 }
 
 /// Parses an enum from its toString() name; false (value untouched) if the name is unknown.

@@ -41,6 +41,9 @@ void readFollower(TableReader& t, planner::FollowerParams& f) {
   t.number("slope_speed_min_ratio", f.slope_speed_min_ratio, 0, 1);
   t.number("rotate_in_place_angle", f.rotate_in_place_angle, 0, M_PI, "rad");
   t.number("stop_distance", f.stop_distance, 0, 10, "m");
+  t.number("turn_check_radius", f.turn_check_radius, 0, 5, "m");
+  t.number("reverse_speed", f.reverse_speed, 0, 10, "m/s");
+  t.number("max_reverse", f.max_reverse, 0, 10, "m");
   t.finish();
 }
 
@@ -99,6 +102,8 @@ PlannerSpec readPlanner(TableReader& t, const PlannerSpec& base) {
   if (t.integer("meta_segments", v, 1, 1024)) p.meta_segments = static_cast<int>(v);
   t.number("meta_segment_length", p.meta_segment_length, 0, 10, "m");
   t.number("footprint_half_width", p.footprint_half_width, 0, 5, "m");
+  t.number("node_clearance_ahead", p.node_clearance_ahead, 0, 5, "m");
+  t.number("turn_clearance_radius", p.turn_clearance_radius, 0, 5, "m");
   t.boolean("unknown_is_infeasible", p.unknown_is_infeasible);
   if (t.integer("saturation_sectors", v, 1, 8)) p.saturation_sectors = static_cast<int>(v);
   readEnum(t, "sector_rule", p.sector_rule,

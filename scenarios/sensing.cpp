@@ -1,5 +1,6 @@
 #include "scenarios/sensing.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/map_fill.h"
@@ -11,8 +12,8 @@ namespace {
 
 // radius around the robot in which the planner's view interpolates the LiDAR's blind zone (m)
 constexpr double kBlindZoneRadius = 2.5;
-// the planner sees the map with LiDAR ring gaps up to this many cells filled (engine/map_fill.h)
-constexpr int kMaxFillGapCells = 5;
+// the longest run of unknown cells the gap fill bridges, whatever the geometry allows (cells)
+constexpr int kMaxFillGapCells = 40;
 // the planner's view is fenced this far inside the terrain's edge (m): about half the vehicle's
 // length, so with the footprint strip the centre line keeps ~1 m from the rim
 constexpr double kFenceInset = 0.5;
@@ -22,6 +23,42 @@ constexpr double kFenceWallHeight = 2.0;
 // the elevation map may hold points out to its window's half diagonal: the LiDAR need not cast
 // further (DESIGN §3: clip rays to what the map can hold)
 double mapRange(const engine::ElevationMapDef& m) { return 0.5 * std::hypot(m.width, m.height); }
+
+// range (m, from the sensor) at which the LiDAR's lowest beam meets level ground
+double firstRingRange(const engine::LidarDef& lidar) {
+  double lowest = lidar.vertical_min_deg;
+  if (!lidar.vertical_deg.empty())
+    lowest = *std::min_element(lidar.vertical_deg.begin(), lidar.vertical_deg.end());
+  const double down = std::tan(-lowest * M_PI / 180.0);
+  const double z = lidar.mount.translation().z();
+  return down > 0.0 && z > 0.0 ? z / down : kBlindZoneRadius;
+}
+
+// which gaps may be filled (engine/map_fill.h): none that could hide a step the vehicle's
+// clearance cannot take
+engine::GapRule gapRule(const engine::LidarDef& lidar, const engine::VehicleDef& vehicle) {
+  engine::GapRule rule;
+  rule.step_max = vehicle.ground_clearance;
+  rule.min_height = std::max(lidar.mount.translation().z(), 1e-3);
+  rule.min_range = firstRingRange(lidar);
+  rule.max_gap = kMaxFillGapCells;
+  return rule;
+}
+
+// the part of the map around the robot that its LiDAR cannot see (engine/map_fill.h): the
+// footprint's circumcircle inward; outward, the first ring on level ground, pushed out by as
+// much as a step of the vehicle's clearance inside the blind zone would push it
+engine::BlindZone blindZone(const engine::LidarDef& lidar, const engine::VehicleDef& vehicle,
+                            double resolution) {
+  const double ring = firstRingRange(lidar);
+  const Eigen::Vector3d mount = lidar.mount.translation();
+  const double slack = vehicle.ground_clearance * ring / std::max(mount.z(), 1e-3);
+  engine::BlindZone zone;
+  zone.own_radius = 0.5 * std::hypot(vehicle.length, vehicle.width) + resolution;
+  zone.ring_radius = std::min(kBlindZoneRadius, ring + mount.head<2>().norm() + slack);
+  zone.radius = zone.ring_radius;
+  return zone;
+}
 
 }  // namespace
 
@@ -39,7 +76,10 @@ Sensing::Sensing(const engine::LidarDef& lidar, const engine::ElevationMapDef& m
       vehicle_(vehicle),
       lidar_(lidar),
       map_(map, center, explored_box),
-      fence_(fence) {}
+      fence_(fence),
+      blind_(blindZone(lidar, vehicle, map.resolution)),
+      gap_rule_(gapRule(lidar, vehicle)),
+      lidar_mount_(lidar.mount) {}
 
 void Sensing::sense(const engine::RayCaster& caster, const Eigen::Isometry3d& base,
                     planner::Rng* rng, planner::GridMap& out) {
@@ -58,9 +98,10 @@ void Sensing::sense(const engine::RayCaster& caster, const Eigen::Isometry3d& ba
     }
   map_.integrate(patch_);
   // the planner's view: ring gaps closed, and the blind zone interpolated from the footprint out
-  engine::fillGaps(map_, kMaxFillGapCells, out);
-  engine::fillBlindZone(out, base.translation().head<2>(), base.translation().z(),
-                        kBlindZoneRadius);
+  engine::GapRule gaps = gap_rule_;
+  gaps.sensor = (base * lidar_mount_).translation();
+  engine::fillGaps(map_, gaps, out);
+  engine::fillBlindZone(out, base.translation().head<2>(), base.translation().z(), blind_);
   // the operating area: the terrain's extent, as a mission's fence (engine/map_fill.h)
   engine::fenceOutside(out, fence_.area, fence_.wall_z);
 }

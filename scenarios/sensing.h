@@ -12,6 +12,7 @@
 
 #include "engine/elevation_map.h"
 #include "engine/lidar.h"
+#include "engine/map_fill.h"
 #include "engine/ray_caster.h"
 #include "engine/terrain.h"
 #include "engine/vehicle_def.h"
@@ -53,6 +54,9 @@ class Sensing {
   std::vector<Eigen::Vector3f> patch_;  // proprioceptive ground points (scratch)
   engine::ElevationMap map_;
   Fence fence_;
+  engine::BlindZone blind_;
+  engine::GapRule gap_rule_;
+  Eigen::Isometry3d lidar_mount_;  // in the vehicle's base frame
 };
 
 }  // namespace hapsim::scenarios

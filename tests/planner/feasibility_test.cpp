@@ -106,6 +106,32 @@ TEST(Feasibility, UnknownOutsideAndFootprint) {
   EXPECT_EQ(checkEdge(side, a, b, strip).result, EdgeResult::too_steep);
 }
 
+// A node beside a drop-off: its edges can run along the rim, but turning on the spot there would
+// swing the body over the edge. The turn-clearance disc catches a sensed step; off (radius 0) it
+// says nothing, as the paper.
+TEST(Feasibility, TurnClearanceDiscAtARim) {
+  GridMap map = test::flatGrid(50, 50, 0.1, {0.0, 0.0});
+  for (int iy = 0; iy < 50; ++iy)
+    for (int ix = 30; ix < 50; ++ix) map.set(ix, iy, -1.0f);  // a 1 m drop at x = 3.0
+  HapParams p;
+  p.turn_clearance_radius = 0.6;
+  EXPECT_TRUE(checkTurnClearance(map, {2.0, 2.5}, p).ok());
+  const EdgeCheck rim = checkTurnClearance(map, {2.6, 2.5}, p);
+  EXPECT_EQ(rim.result, EdgeResult::too_steep);
+  EXPECT_TRUE(rim.terrainFailure());
+  // the strip of an edge along the rim, 0.45 m from it, is fine: only the disc sees the drop
+  HapParams strip;
+  strip.footprint_half_width = 0.3;
+  EXPECT_TRUE(checkEdge(map, {2.55, 1.0}, {2.55, 1.5}, strip).ok());
+  EXPECT_FALSE(checkTurnClearance(map, {2.55, 1.5}, p).ok());
+  // the drop unseen: NaN beyond the rim is skipped here (the follower checks it)
+  for (int iy = 0; iy < 50; ++iy)
+    for (int ix = 30; ix < 50; ++ix) map.set(ix, iy, GridMap::kUnknown);
+  EXPECT_TRUE(checkTurnClearance(map, {2.6, 2.5}, p).ok());
+  p.turn_clearance_radius = 0.0;
+  EXPECT_TRUE(checkTurnClearance(map, {2.6, 2.5}, p).ok());
+}
+
 TEST(KnownFraction, AllKnownNoneKnownAndHalf) {
   const GridMap known = test::flatGrid(100, 100, 0.1, {0.0, 0.0});
   EXPECT_DOUBLE_EQ(knownFraction(known, {5.0, 5.0}, 1.0), 1.0);
