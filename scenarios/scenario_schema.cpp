@@ -34,18 +34,49 @@ Eigen::Vector2d readXY(TableReader& t) {
 
 void readGenerate(TableReader& t, engine::TerrainGenOptions& g) {
   std::string kind;
-  std::vector<const char*> kinds;
-  if (!t.has("kind")) t.fail("kind", "a terrain kind (hills, forest, ramp, tilt_table, flat)");
-  t.choice("kind", kind, {"hills", "forest", "ramp", "tilt_table", "flat"});
+  if (!t.has("kind"))
+    t.fail("kind",
+           "a terrain kind (hills, forest, ramp, tilt_table, flat, pits, terrace, knife_ridge, "
+           "boulders)");
+  t.choice("kind", kind,
+           {"hills", "forest", "ramp", "tilt_table", "flat", "pits", "terrace", "knife_ridge",
+            "boulders"});
   g.kind = kind;
   long long seed = 0;
   if (t.integer("seed", seed, 0, (1LL << 53))) g.seed = static_cast<uint64_t>(seed);
-  double r = 0;
-  if (t.number("resolution", r, 0.01, 10, "m")) g.resolution = r;
-  t.number("angle_deg", g.angle_deg, 0, 80, "deg");
+  // broad limits here (a wrong type or a wild value names its line); the generator's own checks
+  // (per kind, against size and each other) follow below with the same line
+  constexpr double kMax = 2000;  // m
+  double v = 0;
+  if (t.number("resolution", v, 0.01, 10, "m")) g.resolution = v;
+  if (t.number("angle_deg", v, 0, 89, "deg")) g.angle_deg = v;
   t.number("length", g.length, 0.5, 1000, "m");
   t.number("width", g.width, 0.5, 1000, "m");
-  t.number("size", g.size, 0.5, 1000, "m");
+  if (t.number("size", v, 0.5, kMax, "m")) g.size = v;
+  t.number("amplitude", g.amplitude, 0, kMax, "m");
+  long long n = 0;
+  if (t.integer("count", n, 1, 100000)) g.count = static_cast<int>(n);
+  t.number("pit_size", g.pit_size, 0, kMax, "m");
+  t.number("depth", g.depth, 0, kMax, "m");
+  t.number("ramp_deg", g.ramp_deg, 0, 89, "deg");
+  if (t.integer("steps", n, 1, 100000)) g.steps = static_cast<int>(n);
+  t.number("step_height", g.step_height, 0, kMax, "m");
+  t.number("ramp_width", g.ramp_width, 0, kMax, "m");
+  t.number("height", g.height, 0, kMax, "m");
+  t.number("crest_width", g.crest_width, 0, kMax, "m");
+  t.number("pass_width", g.pass_width, 0, kMax, "m");
+  t.number("radius_min", g.radius_min, 0, kMax, "m");
+  t.number("radius_max", g.radius_max, 0, kMax, "m");
+  t.number("height_min", g.height_min, 0, kMax, "m");
+  t.number("height_max", g.height_max, 0, kMax, "m");
+  if (const auto p = engine::checkTerrainGen(g)) {
+    if (t.has(p->field.c_str())) t.fail(p->field.c_str(), p->expected);
+    // a default that clashes with the fields given: name it, at the table's line
+    std::ostringstream os;
+    os << t.where("kind") << t.path() << "." << p->field << " = " << p->value
+       << " (the default): expected " << p->expected;
+    throw InputError(os.str());
+  }
 }
 
 void readObstacle(TableReader& t, ObstacleSpec& o, const fs::path& dir) {

@@ -32,8 +32,12 @@ struct InfoOptions {
 
 struct GenOptions {
   engine::TerrainGenOptions gen;
-  double resolution = 0;  // (m), used when given
-  bool resolution_given = false;
+  // the options whose default depends on the kind: used when given
+  double resolution = 0;  // (m)
+  double angle_deg = 0;
+  double size = 0;  // (m)
+  int count = 0;
+  bool resolution_given = false, angle_given = false, size_given = false, count_given = false;
   std::string out;
   bool json = false;
 };
@@ -186,6 +190,9 @@ int runInfo(const InfoOptions& o) {
 
 int runGen(GenOptions o) {
   if (o.resolution_given) o.gen.resolution = o.resolution;
+  if (o.angle_given) o.gen.angle_deg = o.angle_deg;
+  if (o.size_given) o.gen.size = o.size;
+  if (o.count_given) o.gen.count = o.count;
   const engine::Terrain t = engine::generateTerrain(o.gen);
   engine::writeTerrain(t, o.out);
   const engine::TerrainStats s = engine::terrainStats(t);
@@ -232,19 +239,51 @@ void addTerrainCommand(CLI::App& parent, Runner& run) {
 
   auto gen = std::make_shared<GenOptions>();
   auto* cg = terrain->add_subcommand("gen", "Generate a seeded procedural terrain file");
-  cg->add_option("kind", gen->gen.kind, "hills, forest, ramp, tilt_table or flat")->required();
+  cg->add_option("kind", gen->gen.kind,
+                 "hills, forest, ramp, tilt_table, flat, pits, terrace, knife_ridge or boulders")
+      ->required();
   cg->add_option("--out", gen->out, "file to write (.ply for ground only, .glb with obstacles)")
       ->required();
   cg->add_option("--seed", gen->gen.seed, "random seed (default 1, as the committed assets)");
   auto* res = cg->add_option("--resolution", gen->resolution,
                              "grid spacing in m (default 0.1; forest 0.125)");
-  cg->add_option("--angle", gen->gen.angle_deg, "ramp incline / tilt_table tilt in deg (20)");
+  auto* angle = cg->add_option(
+      "--angle", gen->angle_deg,
+      "ramp incline / tilt_table tilt in deg (20); knife_ridge flank angle in deg (50)");
   cg->add_option("--length", gen->gen.length, "ramp: horizontal length of the incline in m (10)");
   cg->add_option("--width", gen->gen.width, "ramp: width in m (4)");
-  cg->add_option("--size", gen->gen.size, "flat, tilt_table: side of the square in m (10)");
+  auto* size = cg->add_option(
+      "--size", gen->size,
+      "side of the square in m: flat, tilt_table (10); pits, terrace, knife_ridge, boulders (30)");
+  cg->add_option("--amplitude", gen->gen.amplitude,
+                 "pits, boulders: peak-to-peak height of the rolling top in m (0: flat)");
+  auto* count = cg->add_option("--count", gen->count,
+                               "pits: pits per side of the grid (1); boulders: boulders (60)");
+  cg->add_option("--pit-size", gen->gen.pit_size, "pits: side of each square pit in m (5)");
+  cg->add_option("--depth", gen->gen.depth, "pits: depth of the floors in m (2)");
+  cg->add_option("--ramp-deg", gen->gen.ramp_deg,
+                 "pits: incline of a 2 m wide ramp down each pit's west wall in deg (0: none)");
+  cg->add_option("--steps", gen->gen.steps, "terrace: steps up to the plateau (2)");
+  cg->add_option("--step-height", gen->gen.step_height, "terrace: rise of each step in m (0.5)");
+  cg->add_option("--ramp-width", gen->gen.ramp_width,
+                 "terrace: width in m of a smooth incline along the +y edge (0: none)");
+  cg->add_option("--height", gen->gen.height, "knife_ridge: crest height in m (3)");
+  cg->add_option("--crest-width", gen->gen.crest_width,
+                 "knife_ridge: width of a flat crest in m (0: sharp)");
+  cg->add_option("--pass-width", gen->gen.pass_width,
+                 "knife_ridge: width of a pass at y = 0 cut to the ground in m (0: none)");
+  cg->add_option("--radius-min", gen->gen.radius_min,
+                 "boulders: least footprint radius in m (0.3)");
+  cg->add_option("--radius-max", gen->gen.radius_max,
+                 "boulders: largest footprint radius in m (0.8)");
+  cg->add_option("--height-min", gen->gen.height_min, "boulders: least height in m (0.2)");
+  cg->add_option("--height-max", gen->gen.height_max, "boulders: largest height in m (0.6)");
   cg->add_flag("--json", gen->json, "print one JSON object");
-  cg->callback([&run, gen, res] {
+  cg->callback([&run, gen, res, angle, size, count] {
     gen->resolution_given = res->count() > 0;
+    gen->angle_given = angle->count() > 0;
+    gen->size_given = size->count() > 0;
+    gen->count_given = count->count() > 0;
     run = [gen] { return runGen(*gen); };
   });
 }

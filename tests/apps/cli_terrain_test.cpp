@@ -97,3 +97,34 @@ TEST(CliTerrain, GenKindsAndBadOptions) {
   EXPECT_EQ(ply.exit_code, 2);
   EXPECT_NE(ply.err.find("obstacles"), std::string::npos) << ply.err;
 }
+
+TEST(CliTerrain, GenHazardKindsAndInfoReadsThemBack) {
+  struct Case {
+    std::string args;
+    double z_min, z_max;
+  };
+  const std::vector<Case> cases = {
+      {"pits --ramp-deg 30 --count 2 --pit-size 6 --depth 1.5", -1.5, 0.0},
+      {"terrace --steps 3 --step-height 0.4 --ramp-width 3", 0.0, 1.2},
+      {"knife_ridge --angle 45 --height 2 --pass-width 4", 0.0, 2.0},
+      {"boulders --count 10 --size 20 --height-min 0.5 --height-max 0.5", 0.0, 0.5},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.args);
+    const std::string out = scratch(c.args.substr(0, c.args.find(' ')) + ".ply");
+    const auto gen = runHapsim("terrain gen " + c.args + " --json --out '" + out + "'");
+    ASSERT_EQ(gen.exit_code, 0) << gen.err;
+    const auto info = runHapsim("terrain info '" + out + "' --json");
+    ASSERT_EQ(info.exit_code, 0) << info.err;
+    const auto j = nlohmann::json::parse(info.out);
+    EXPECT_TRUE(j["grid"].get<bool>());
+    EXPECT_NEAR(j["z_min"].get<double>(), c.z_min, 1e-5);
+    EXPECT_NEAR(j["z_max"].get<double>(), c.z_max, 0.006);  // boulders: the peak between samples
+    EXPECT_EQ(j["size_xy"], nlohmann::json::parse(gen.out)["size_xy"]);
+  }
+  const auto pass =
+      runHapsim("terrain gen knife_ridge --pass-width 40 --out '" + scratch("ridge.ply") + "'");
+  EXPECT_EQ(pass.exit_code, 2);
+  EXPECT_EQ(lines(pass.err), 1) << pass.err;
+  EXPECT_NE(pass.err.find("pass_width = 40; expected"), std::string::npos) << pass.err;
+}
