@@ -35,13 +35,18 @@ namespace hapsim::scenarios {
 
 /// A static obstacle the scenario adds to the terrain.
 struct ObstacleSpec {
-  std::string kind = "cylinder";      // cylinder | box | mesh
+  std::string kind = "cylinder";      // cylinder | box | mesh | canopy
   std::string file;                   // mesh: a terrain-like file whose ground becomes the obstacle
   double x = 0, y = 0, yaw = 0;       // placement on the ground (m, rad)
   double radius = 0.2;                // cylinder (m)
   double height = 1.0;                // cylinder, box (m)
   double size_x = 1.0, size_y = 1.0;  // box footprint (m)
   double scale = 1.0;                 // mesh
+  // canopy: a trunk from the ground to canopy_top and a disc of foliage from canopy_base to
+  // canopy_top (heights above the ground at (x, y); m)
+  double trunk_radius = 0.2;
+  double canopy_base = 1.2, canopy_top = 3.0;
+  double canopy_radius = 5.0;
 };
 
 struct TerrainSpec {

@@ -25,6 +25,12 @@ constexpr double kBig = 1e6;  // sanity bound for coordinates (m)
 
 // --- small readers for sub-tables -----------------------------------------------------------
 
+std::string fmtNumber(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
 Eigen::Vector2d readXY(TableReader& t) {
   Eigen::Vector2d p(NAN, NAN);
   if (!t.number("x", p.x(), -kBig, kBig, "m")) t.fail("x", "a number (m): x is required");
@@ -80,7 +86,7 @@ void readGenerate(TableReader& t, engine::TerrainGenOptions& g) {
 }
 
 void readObstacle(TableReader& t, ObstacleSpec& o, const fs::path& dir) {
-  t.choice("kind", o.kind, {"cylinder", "box", "mesh"});
+  t.choice("kind", o.kind, {"cylinder", "box", "mesh", "canopy"});
   const Eigen::Vector2d p = readXY(t);
   o.x = p.x();
   o.y = p.y();
@@ -92,6 +98,24 @@ void readObstacle(TableReader& t, ObstacleSpec& o, const fs::path& dir) {
   t.number("scale", o.scale, 1e-6, 1e6);
   if (t.string("file", o.file)) o.file = (dir / o.file).lexically_normal().string();
   if (o.kind == "mesh" && o.file.empty()) t.fail("file", "a mesh file for kind = \"mesh\"");
+  t.number("trunk_radius", o.trunk_radius, 0.01, 100, "m");
+  t.number("canopy_base", o.canopy_base, 0.01, 1000, "m");
+  t.number("canopy_top", o.canopy_top, 0.01, 1000, "m");
+  t.number("canopy_radius", o.canopy_radius, 0.01, 100, "m");
+  if (o.kind == "canopy") {
+    // name the key the script gave (the other is its default)
+    if (!(o.canopy_top > o.canopy_base)) {
+      if (t.has("canopy_top"))
+        t.fail("canopy_top", "a height above canopy_base = " + fmtNumber(o.canopy_base) + " m");
+      t.fail("canopy_base", "a height below canopy_top = " + fmtNumber(o.canopy_top) + " m");
+    }
+    if (!(o.canopy_radius > o.trunk_radius)) {
+      if (t.has("canopy_radius"))
+        t.fail("canopy_radius",
+               "a radius above trunk_radius = " + fmtNumber(o.trunk_radius) + " m");
+      t.fail("trunk_radius", "a radius below canopy_radius = " + fmtNumber(o.canopy_radius) + " m");
+    }
+  }
 }
 
 // raster-only keys (size, height_range, region, resample); an error on a mesh or generator

@@ -39,6 +39,31 @@ engine::TriangleMesh cylinderMesh(double r, double h) {
   return m;
 }
 
+// a closed cylinder (caps at both ends) from z0 to z1: a convex solid, so the LiDAR takes its
+// face-plane path (engine/convex_solid.h); vertices on the circle of radius r
+engine::TriangleMesh closedCylinderMesh(double r, double z0, double z1) {
+  engine::TriangleMesh m;
+  for (int i = 0; i < kCylinderSides; ++i) {
+    const double a = 2 * M_PI * i / kCylinderSides;
+    const float x = static_cast<float>(r * std::cos(a)), y = static_cast<float>(r * std::sin(a));
+    m.vertices.emplace_back(x, y, static_cast<float>(z0));
+    m.vertices.emplace_back(x, y, static_cast<float>(z1));
+  }
+  const auto bottom = static_cast<uint32_t>(m.vertices.size());
+  m.vertices.emplace_back(0.0f, 0.0f, static_cast<float>(z0));
+  m.vertices.emplace_back(0.0f, 0.0f, static_cast<float>(z1));
+  const uint32_t top = bottom + 1;
+  for (uint32_t i = 0; i < kCylinderSides; ++i) {
+    const uint32_t j = (i + 1) % kCylinderSides;
+    const uint32_t b0 = 2 * i, t0 = 2 * i + 1, b1 = 2 * j, t1 = 2 * j + 1;
+    m.triangles.push_back({b0, b1, t1});
+    m.triangles.push_back({b0, t1, t0});
+    m.triangles.push_back({t0, t1, top});
+    m.triangles.push_back({b1, b0, bottom});
+  }
+  return m;
+}
+
 engine::TriangleMesh boxMesh(double sx, double sy, double h) {
   engine::TriangleMesh m;
   const float x = static_cast<float>(sx / 2), y = static_cast<float>(sy / 2),
@@ -70,28 +95,40 @@ engine::Terrain buildTerrain(const ScenarioSpec& spec) {
   int n = 0;
   for (const ObstacleSpec& o : spec.terrain.obstacles) {
     ++n;
-    engine::Obstacle ob;
-    ob.name = "obstacle_" + std::to_string(n);
-    if (o.kind == "cylinder")
-      ob.mesh = cylinderMesh(o.radius, o.height);
-    else if (o.kind == "box")
-      ob.mesh = boxMesh(o.size_x, o.size_y, o.height);
-    else {
-      engine::TerrainLoadOptions load;
-      load.scale = o.scale;
-      try {
-        ob.mesh = engine::loadTerrain(o.file, load).ground;
-      } catch (const InputError& e) {
-        throw InputError(spec.file + ": terrain.obstacles[" + std::to_string(n) + "]: " + e.what());
-      }
-    }
+    const std::string name = "obstacle_" + std::to_string(n);
     const double z = engine::groundHeight(t, o.x, o.y);
     if (std::isnan(z))
       throw InputError(spec.file + ": terrain.obstacles[" + std::to_string(n) + "] at " +
                        fmtXY(o.x, o.y) + ": expected a position on the terrain");
-    ob.pose = Eigen::Translation3d(o.x, o.y, z - kObstacleSink) *
-              Eigen::AngleAxisd(o.yaw, Eigen::Vector3d::UnitZ());
-    t.obstacles.push_back(std::move(ob));
+    const Eigen::Isometry3d pose = Eigen::Translation3d(o.x, o.y, z - kObstacleSink) *
+                                   Eigen::AngleAxisd(o.yaw, Eigen::Vector3d::UnitZ());
+    auto add = [&](const std::string& ob_name, engine::TriangleMesh mesh) {
+      engine::Obstacle ob;
+      ob.name = ob_name;
+      ob.mesh = std::move(mesh);
+      ob.pose = pose;
+      t.obstacles.push_back(std::move(ob));
+    };
+    if (o.kind == "cylinder") {
+      add(name, cylinderMesh(o.radius, o.height));
+    } else if (o.kind == "box") {
+      add(name, boxMesh(o.size_x, o.size_y, o.height));
+    } else if (o.kind == "canopy") {
+      // two convex solids, since an obstacle is one mesh for the LiDAR's face-plane test: the
+      // trunk from below the ground to canopy_top, the foliage from canopy_base to canopy_top
+      // (the mesh frame sits kObstacleSink below the ground at (x, y))
+      add(name + "_trunk", closedCylinderMesh(o.trunk_radius, 0, o.canopy_top + kObstacleSink));
+      add(name + "_canopy", closedCylinderMesh(o.canopy_radius, o.canopy_base + kObstacleSink,
+                                               o.canopy_top + kObstacleSink));
+    } else {
+      engine::TerrainLoadOptions load;
+      load.scale = o.scale;
+      try {
+        add(name, engine::loadTerrain(o.file, load).ground);
+      } catch (const InputError& e) {
+        throw InputError(spec.file + ": terrain.obstacles[" + std::to_string(n) + "]: " + e.what());
+      }
+    }
   }
   return t;
 }
@@ -106,11 +143,16 @@ void checkPoses(const ScenarioSpec& spec, const engine::Terrain& terrain) {
                        std::to_string(st.min_xy.y()) + ", " + std::to_string(st.max_xy.y()) + "])");
     }
   };
+  // an obstacle whose underside is above the vehicle's roof there (a canopy) leaves room
+  const double roof = spec.vehicle.height;
   auto clearOfObstacles = [&](const Eigen::Vector2d& p, const std::string& what, double clearance) {
+    const double ground = engine::groundHeight(terrain, p.x(), p.y());
     for (const engine::Obstacle& o : terrain.obstacles) {
-      Eigen::AlignedBox2d box;
-      for (const auto& v : o.mesh.vertices) box.extend((o.pose * v.cast<double>()).head<2>());
-      if (box.exteriorDistance(p) <= clearance)
+      Eigen::AlignedBox3d box;
+      for (const auto& v : o.mesh.vertices) box.extend(o.pose * v.cast<double>());
+      if (box.min().z() > ground + roof) continue;
+      const Eigen::AlignedBox2d footprint(box.min().head<2>(), box.max().head<2>());
+      if (footprint.exteriorDistance(p) <= clearance)
         throw InputError(spec.file + ": " + what + " " + fmtXY(p.x(), p.y()) +
                          " is inside obstacle '" + o.name + "' (expected a free spot)");
     }

@@ -1,12 +1,17 @@
-// The scenario schema in-process: defaults, presets, overrides, terrain building.
+// The scenario schema in-process: defaults, presets, overrides, terrain building (obstacles, the
+// canopy, generator fields).
 
 #include "scenarios/scenario.h"
 
 #include <gtest/gtest.h>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "engine/input_error.h"
+#include "engine/ray_caster.h"
+#include "engine/terrain_shape.h"
+#include "engine/vehicle.h"
 
 namespace hapsim::scenarios {
 namespace {
@@ -77,6 +82,193 @@ return {
   // the ramp rises from x = 0 at 10 deg: the cylinder's base sits at about 5 tan 10 deg
   EXPECT_NEAR(sc.terrain.obstacles[0].pose.translation().z(), 5 * std::tan(10 * M_PI / 180) - 0.05,
               0.05);
+}
+
+const char* kCanopy = R"(
+return {
+  terrain = { generate = { kind = "flat", size = 20 },
+              obstacles = { { kind = "canopy", x = 0, y = 0 } } },
+  start = { x = 2.5, y = 0 }, goal = { x = 8, y = 0 },
+}
+)";
+
+// the world-frame bounding box of an obstacle
+Eigen::AlignedBox3d worldBox(const engine::Obstacle& o) {
+  Eigen::AlignedBox3d box;
+  for (const auto& v : o.mesh.vertices) box.extend(o.pose * v.cast<double>());
+  return box;
+}
+
+// the message of the InputError loading `code` throws ("" when none)
+std::string loadError(const std::string& code, const std::string& name) {
+  try {
+    loadScenarioString(code, name, ".");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ScenarioSchema, CanopyIsATrunkAndAFoliageDiscWithUniqueNames) {
+  const Scenario sc = loadScenarioString(kCanopy, "canopy.lua", ".");
+  ASSERT_EQ(sc.terrain.obstacles.size(), 2u);
+  const engine::Obstacle& trunk = sc.terrain.obstacles[0];
+  const engine::Obstacle& canopy = sc.terrain.obstacles[1];
+  EXPECT_EQ(trunk.name, "obstacle_1_trunk");
+  EXPECT_EQ(canopy.name, "obstacle_1_canopy");
+  // defaults: trunk 0.2 m from below the ground to 3 m; foliage 5 m in radius from 1.2 to 3 m
+  const Eigen::AlignedBox3d t = worldBox(trunk), c = worldBox(canopy);
+  EXPECT_LT(t.min().z(), 0.0);
+  EXPECT_NEAR(t.max().z(), 3.0, 1e-6);
+  EXPECT_NEAR(t.max().x(), 0.2, 1e-6);
+  EXPECT_NEAR(c.min().z(), 1.2, 1e-6);
+  EXPECT_NEAR(c.max().z(), 3.0, 1e-6);
+  EXPECT_NEAR(c.max().x(), 5.0, 1e-6);
+  EXPECT_NEAR(c.min().y(), -5.0, 1e-6);  // vertices on the circle
+}
+
+TEST(ScenarioSchema, ALidarRayFromUnderTheCanopyHitsItsBase) {
+  const Scenario sc = loadScenarioString(kCanopy, "canopy.lua", ".");
+  const engine::RayCaster caster(sc.terrain);
+  const engine::RayHit up =
+      caster.cast(Eigen::Vector3f(2.5f, 0.5f, 0.5f), Eigen::Vector3f::UnitZ(), 30.0f);
+  EXPECT_EQ(up.target, engine::kFirstObstacleTarget + 1);  // the canopy, not the trunk
+  EXPECT_NEAR(up.range, 0.7, 1e-4);
+  // sideways under it, a ray at 0.5 m meets the trunk only
+  const engine::RayHit side =
+      caster.cast(Eigen::Vector3f(4.0f, 0.0f, 0.5f), -Eigen::Vector3f::UnitX(), 30.0f);
+  EXPECT_EQ(side.target, engine::kFirstObstacleTarget);
+  EXPECT_NEAR(side.range, 4.0 - 0.2, 0.01);
+}
+
+TEST(ScenarioSchema, AVehicleUnderTheCanopyStandsWithoutTouchingIt) {
+  const Scenario sc = loadScenarioString(kCanopy, "canopy.lua", ".");
+  engine::World world;
+  world.setTerrain(sc.terrain);
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = Eigen::Vector3d(2.5, 0, 0);
+  engine::Vehicle v(world, sc.spec.vehicle, pose);
+  for (int i = 0; i < 240; ++i) {
+    v.brake();
+    v.preStep(world.dt());
+    world.step();
+  }
+  const std::vector<btRigidBody*> bodies = world.terrainCollision()->bodies();
+  const std::set<const btCollisionObject*> obstacles(bodies.begin() + 1, bodies.end());
+  btDispatcher& d = *world.bullet().getDispatcher();
+  for (int m = 0; m < d.getNumManifolds(); ++m) {
+    const btPersistentManifold* mf = d.getManifoldByIndexInternal(m);
+    const bool ours = v.isPart(mf->getBody0()) || v.isPart(mf->getBody1());
+    const bool obstacle = obstacles.count(mf->getBody0()) || obstacles.count(mf->getBody1());
+    if (ours && obstacle) {
+      EXPECT_EQ(mf->getNumContacts(), 0);
+    }
+  }
+  // upright on its wheels, its roof well below the canopy's base
+  EXPECT_NEAR(v.basePose().translation().z(), 0.0, 0.02);
+  EXPECT_LT(v.basePose().translation().z() + sc.spec.vehicle.height, 1.2 - 0.5);
+  EXPECT_GT(v.basePose().linear()(2, 2), 0.999);
+}
+
+TEST(ScenarioSchema, StartsAndGoalsUnderACanopyAreFreeButNotAtItsTrunk) {
+  EXPECT_EQ(loadError(kCanopy, "canopy.lua"), "");
+  std::string code = kCanopy;
+  code.replace(code.find("x = 2.5"), 7, "x = 0.3");
+  const std::string err = loadError(code, "trunk.lua");
+  EXPECT_NE(err.find("start (0.3, 0) is inside obstacle 'obstacle_1_trunk'"), std::string::npos)
+      << err;
+}
+
+TEST(ScenarioSchema, BadCanopyKeysNameTheirLine) {
+  const std::string err = loadError(R"(
+return {
+  terrain = { generate = { kind = "flat", size = 20 },
+              obstacles = { { kind = "canopy", x = 0, y = 0,
+                              canopy_base = 2.5, canopy_top = 2 } } },
+  start = { x = 8, y = 0 }, goal = { x = -8, y = 0 },
+}
+)",
+                                    "canopy_top.lua");
+  EXPECT_EQ(err.rfind("canopy_top.lua:5: scenario.terrain.obstacles[1].canopy_top = 2: expected "
+                      "a height above canopy_base = 2.5 m",
+                      0),
+            0u)
+      << err;
+  const std::string radius = loadError(R"(
+return {
+  terrain = { generate = { kind = "flat", size = 20 },
+              obstacles = { { kind = "canopy", x = 0, y = 0, trunk_radius = 6 } } },
+  start = { x = 8, y = 0 }, goal = { x = -8, y = 0 },
+}
+)",
+                                       "trunk.lua");
+  EXPECT_EQ(radius.rfind("trunk.lua:4: scenario.terrain.obstacles[1].trunk_radius = 6: expected "
+                         "a radius below canopy_radius = 5 m",
+                         0),
+            0u)
+      << radius;
+  const std::string base = loadError(R"(
+return {
+  terrain = { generate = { kind = "flat", size = 20 },
+              obstacles = { { kind = "canopy", x = 0, y = 0, canopy_base = 0 } } },
+  start = { x = 8, y = 0 }, goal = { x = -8, y = 0 },
+}
+)",
+                                     "base.lua");
+  EXPECT_EQ(base.rfind("base.lua:4: scenario.terrain.obstacles[1].canopy_base = 0: expected a "
+                       "number in [0.01, 1000] m",
+                       0),
+            0u)
+      << base;
+}
+
+TEST(ScenarioSchema, HazardGeneratorsAndTheirBadFieldsNameTheLine) {
+  const Scenario sc = loadScenarioString(R"(
+return {
+  terrain = { generate = { kind = "knife_ridge", angle_deg = 60, pass_width = 3 } },
+  start = { x = -8, y = 0 }, goal = { x = 8, y = 0 },
+}
+)",
+                                         "ridge.lua", ".");
+  ASSERT_TRUE(sc.spec.terrain.generate.has_value());
+  EXPECT_EQ(*sc.spec.terrain.generate->angle_deg, 60.0);
+  EXPECT_NEAR(engine::groundHeight(sc.terrain, 0, 10), 3.0, 1e-5);
+  EXPECT_NEAR(engine::groundHeight(sc.terrain, 0, 0), 0.0, 1e-9);
+
+  const std::string depth = loadError(R"(
+return {
+  terrain = { generate = { kind = "pits",
+                           depth = 40 } },
+  start = { x = 8, y = 0 }, goal = { x = -8, y = 0 },
+}
+)",
+                                      "deep.lua");
+  EXPECT_EQ(depth.rfind("deep.lua:4: scenario.terrain.generate.depth = 40: expected a number in "
+                        "(0, 30) m (below size)",
+                        0),
+            0u)
+      << depth;
+  // a default that clashes with a field given is named, as the default
+  const std::string pit = loadError(R"(
+return {
+  terrain = { generate = { kind = "pits", size = 8, count = 2 } },
+  start = { x = 0, y = 0 }, goal = { x = 1, y = 0 },
+}
+)",
+                                    "pit.lua");
+  EXPECT_NE(pit.find("pit.lua:3: scenario.terrain.generate.pit_size = 5 (the default): expected"),
+            std::string::npos)
+      << pit;
+  const std::string type = loadError(R"(
+return {
+  terrain = { generate = { kind = "terrace", steps = 1.5 } },
+  start = { x = 0, y = 0 }, goal = { x = 1, y = 0 },
+}
+)",
+                                     "steps.lua");
+  EXPECT_EQ(
+      type.rfind("steps.lua:3: scenario.terrain.generate.steps = 1.5: expected an integer", 0), 0u)
+      << type;
 }
 
 }  // namespace
