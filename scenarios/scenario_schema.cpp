@@ -25,6 +25,12 @@ constexpr double kBig = 1e6;  // sanity bound for coordinates (m)
 
 // --- small readers for sub-tables -----------------------------------------------------------
 
+std::string fmtNumber(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
 Eigen::Vector2d readXY(TableReader& t) {
   Eigen::Vector2d p(NAN, NAN);
   if (!t.number("x", p.x(), -kBig, kBig, "m")) t.fail("x", "a number (m): x is required");
@@ -34,22 +40,53 @@ Eigen::Vector2d readXY(TableReader& t) {
 
 void readGenerate(TableReader& t, engine::TerrainGenOptions& g) {
   std::string kind;
-  std::vector<const char*> kinds;
-  if (!t.has("kind")) t.fail("kind", "a terrain kind (hills, forest, ramp, tilt_table, flat)");
-  t.choice("kind", kind, {"hills", "forest", "ramp", "tilt_table", "flat"});
+  if (!t.has("kind"))
+    t.fail("kind",
+           "a terrain kind (hills, forest, ramp, tilt_table, flat, pits, terrace, knife_ridge, "
+           "boulders)");
+  t.choice("kind", kind,
+           {"hills", "forest", "ramp", "tilt_table", "flat", "pits", "terrace", "knife_ridge",
+            "boulders"});
   g.kind = kind;
   long long seed = 0;
   if (t.integer("seed", seed, 0, (1LL << 53))) g.seed = static_cast<uint64_t>(seed);
-  double r = 0;
-  if (t.number("resolution", r, 0.01, 10, "m")) g.resolution = r;
-  t.number("angle_deg", g.angle_deg, 0, 80, "deg");
+  // broad limits here (a wrong type or a wild value names its line); the generator's own checks
+  // (per kind, against size and each other) follow below with the same line
+  constexpr double kMax = 2000;  // m
+  double v = 0;
+  if (t.number("resolution", v, 0.01, 10, "m")) g.resolution = v;
+  if (t.number("angle_deg", v, 0, 89, "deg")) g.angle_deg = v;
   t.number("length", g.length, 0.5, 1000, "m");
   t.number("width", g.width, 0.5, 1000, "m");
-  t.number("size", g.size, 0.5, 1000, "m");
+  if (t.number("size", v, 0.5, kMax, "m")) g.size = v;
+  t.number("amplitude", g.amplitude, 0, kMax, "m");
+  long long n = 0;
+  if (t.integer("count", n, 1, 100000)) g.count = static_cast<int>(n);
+  t.number("pit_size", g.pit_size, 0, kMax, "m");
+  t.number("depth", g.depth, 0, kMax, "m");
+  t.number("ramp_deg", g.ramp_deg, 0, 89, "deg");
+  if (t.integer("steps", n, 1, 100000)) g.steps = static_cast<int>(n);
+  t.number("step_height", g.step_height, 0, kMax, "m");
+  t.number("ramp_width", g.ramp_width, 0, kMax, "m");
+  t.number("height", g.height, 0, kMax, "m");
+  t.number("crest_width", g.crest_width, 0, kMax, "m");
+  t.number("pass_width", g.pass_width, 0, kMax, "m");
+  t.number("radius_min", g.radius_min, 0, kMax, "m");
+  t.number("radius_max", g.radius_max, 0, kMax, "m");
+  t.number("height_min", g.height_min, 0, kMax, "m");
+  t.number("height_max", g.height_max, 0, kMax, "m");
+  if (const auto p = engine::checkTerrainGen(g)) {
+    if (t.has(p->field.c_str())) t.fail(p->field.c_str(), p->expected);
+    // a default that clashes with the fields given: name it, at the table's line
+    std::ostringstream os;
+    os << t.where("kind") << t.path() << "." << p->field << " = " << p->value
+       << " (the default): expected " << p->expected;
+    throw InputError(os.str());
+  }
 }
 
 void readObstacle(TableReader& t, ObstacleSpec& o, const fs::path& dir) {
-  t.choice("kind", o.kind, {"cylinder", "box", "mesh"});
+  t.choice("kind", o.kind, {"cylinder", "box", "mesh", "canopy"});
   const Eigen::Vector2d p = readXY(t);
   o.x = p.x();
   o.y = p.y();
@@ -61,6 +98,24 @@ void readObstacle(TableReader& t, ObstacleSpec& o, const fs::path& dir) {
   t.number("scale", o.scale, 1e-6, 1e6);
   if (t.string("file", o.file)) o.file = (dir / o.file).lexically_normal().string();
   if (o.kind == "mesh" && o.file.empty()) t.fail("file", "a mesh file for kind = \"mesh\"");
+  t.number("trunk_radius", o.trunk_radius, 0.01, 100, "m");
+  t.number("canopy_base", o.canopy_base, 0.01, 1000, "m");
+  t.number("canopy_top", o.canopy_top, 0.01, 1000, "m");
+  t.number("canopy_radius", o.canopy_radius, 0.01, 100, "m");
+  if (o.kind == "canopy") {
+    // name the key the script gave (the other is its default)
+    if (!(o.canopy_top > o.canopy_base)) {
+      if (t.has("canopy_top"))
+        t.fail("canopy_top", "a height above canopy_base = " + fmtNumber(o.canopy_base) + " m");
+      t.fail("canopy_base", "a height below canopy_top = " + fmtNumber(o.canopy_top) + " m");
+    }
+    if (!(o.canopy_radius > o.trunk_radius)) {
+      if (t.has("canopy_radius"))
+        t.fail("canopy_radius",
+               "a radius above trunk_radius = " + fmtNumber(o.trunk_radius) + " m");
+      t.fail("trunk_radius", "a radius below canopy_radius = " + fmtNumber(o.canopy_radius) + " m");
+    }
+  }
 }
 
 // raster-only keys (size, height_range, region, resample); an error on a mesh or generator
