@@ -8,6 +8,7 @@
 
 #include <Eigen/SVD>
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -47,6 +48,52 @@ bool isObstacleName(const std::string& name) {
   return false;
 }
 
+bool matchesAny(const std::vector<std::string>& patterns, const std::string& name) {
+  for (const std::string& p : patterns)
+    if (globMatch(p, name)) return true;
+  return false;
+}
+
+// every node name below the root and every mesh name, sorted, without repeats or empty names
+void collectNames(const aiNode& node, bool is_root, std::vector<std::string>& out) {
+  if (!is_root && node.mName.length > 0) out.emplace_back(node.mName.C_Str());
+  for (unsigned i = 0; i < node.mNumChildren; ++i) collectNames(*node.mChildren[i], false, out);
+}
+
+std::vector<std::string> sceneNames(const aiScene& scene) {
+  std::vector<std::string> names;
+  collectNames(*scene.mRootNode, true, names);
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m)
+    if (scene.mMeshes[m]->mName.length > 0) names.emplace_back(scene.mMeshes[m]->mName.C_Str());
+  std::sort(names.begin(), names.end());
+  names.erase(std::unique(names.begin(), names.end()), names.end());
+  return names;
+}
+
+// a pattern that matches no name in the file is a typo, not a choice: refuse it, listing names
+void checkPatternsMatch(const aiScene& scene, const TerrainLoadOptions& opt,
+                        const std::string& path) {
+  if (opt.obstacle_names.empty() && opt.ground_names.empty()) return;
+  const std::vector<std::string> names = sceneNames(scene);
+  auto check = [&](const std::vector<std::string>& patterns, const char* key) {
+    for (const std::string& p : patterns) {
+      if (std::any_of(names.begin(), names.end(),
+                      [&](const std::string& n) { return globMatch(p, n); }))
+        continue;
+      constexpr size_t kListed = 10;
+      std::string list;
+      for (size_t i = 0; i < names.size() && i < kListed; ++i) list += (i ? ", " : "") + names[i];
+      if (names.size() > kListed)
+        list += ", ... " + std::to_string(names.size() - kListed) + " more";
+      fail(path, std::string(key) + " pattern '" + p +
+                     "' matches no node or mesh name in the file; expected a pattern for one of " +
+                     (names.empty() ? "its names (it has none)" : "its names: " + list));
+    }
+  };
+  check(opt.ground_names, "ground_names");
+  check(opt.obstacle_names, "obstacle_names");
+}
+
 Mat4 toEigen(const aiMatrix4x4& m) {
   Mat4 r;
   r << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3,
@@ -82,18 +129,28 @@ void checkFinite(const aiMesh& mesh, const std::string& path) {
 class SceneCollector {
  public:
   // `axes`: the rotation from file axes to hapsim's (obstacle frames are re-expressed Z up)
-  SceneCollector(const aiScene& scene, const std::string& path, const Eigen::Matrix3d& axes)
-      : scene_(scene), path_(path), axes_(axes) {}
+  SceneCollector(const aiScene& scene, const std::string& path, const Eigen::Matrix3d& axes,
+                 const TerrainLoadOptions& opt)
+      : scene_(scene), path_(path), axes_(axes), opt_(opt) {}
 
-  void walk(const aiNode& node, const Mat4& parent) {
+  // the outermost name that decides a role decides it for everything below. The root node is
+  // assimp's container for the whole scene (named after the file for OBJ, "ROOT" for glTF with
+  // several top nodes, "<STL_BINARY>", COLLADA's visual scene): as an obstacle it would leave no
+  // ground, so its name never decides
+  void walk(const aiNode& node, const Mat4& parent, bool is_root) {
     const Mat4 world = parent * toEigen(node.mTransformation);
-    if (isObstacleName(node.mName.C_Str())) {
+    const MeshRole role = is_root ? MeshRole::kNone : nameRole(node.mName.C_Str(), opt_);
+    if (role == MeshRole::kObstacle) {
       addObstacle(node.mName.C_Str(), node, world);
+      return;
+    }
+    if (role == MeshRole::kGround) {
+      appendSubtree(node, world, ground);
       return;
     }
     for (unsigned i = 0; i < node.mNumMeshes; ++i) {
       const aiMesh& mesh = *scene_.mMeshes[node.mMeshes[i]];
-      if (isObstacleName(mesh.mName.C_Str())) {
+      if (nameRole(mesh.mName.C_Str(), opt_) == MeshRole::kObstacle) {
         Obstacle ob = startObstacle(mesh.mName.C_Str(), world);
         appendMesh(mesh, ob.pose.inverse().matrix() * world, ob.mesh);
         finishObstacle(std::move(ob));
@@ -101,7 +158,7 @@ class SceneCollector {
         appendMesh(mesh, world, ground);
       }
     }
-    for (unsigned i = 0; i < node.mNumChildren; ++i) walk(*node.mChildren[i], world);
+    for (unsigned i = 0; i < node.mNumChildren; ++i) walk(*node.mChildren[i], world, false);
   }
 
   TriangleMesh ground;
@@ -176,6 +233,7 @@ class SceneCollector {
   const aiScene& scene_;
   const std::string& path_;
   Eigen::Matrix3d axes_;
+  const TerrainLoadOptions& opt_;
 };
 
 // drops vertices no triangle uses, keeping the order of the rest
@@ -243,9 +301,49 @@ bool formatIsYUp(const std::string& ext) {
 
 }  // namespace
 
+bool globMatch(std::string_view pattern, std::string_view name) {
+  auto same = [](char a, char b) {
+    return std::tolower(static_cast<unsigned char>(a)) ==
+           std::tolower(static_cast<unsigned char>(b));
+  };
+  // greedy with one backtrack point: on a mismatch, let the last `*` swallow one more character.
+  // Earlier stars never need revisiting, so this is O(|pattern| * |name|) at worst.
+  size_t p = 0, n = 0;
+  size_t star = std::string_view::npos, resume = 0;
+  while (n < name.size()) {
+    if (p < pattern.size() && pattern[p] == '*') {
+      star = p++;
+      resume = n;
+    } else if (p < pattern.size() && (pattern[p] == '?' || same(pattern[p], name[n]))) {
+      ++p;
+      ++n;
+    } else if (star != std::string_view::npos) {
+      p = star + 1;
+      n = ++resume;
+    } else {
+      return false;
+    }
+  }
+  while (p < pattern.size() && pattern[p] == '*') ++p;
+  return p == pattern.size();
+}
+
+MeshRole nameRole(const std::string& name, const TerrainLoadOptions& opt) {
+  if (name.empty()) return MeshRole::kNone;
+  if (matchesAny(opt.ground_names, name)) return MeshRole::kGround;
+  if (matchesAny(opt.obstacle_names, name) || isObstacleName(name)) return MeshRole::kObstacle;
+  return MeshRole::kNone;
+}
+
 Terrain loadTerrain(const std::string& path, const TerrainLoadOptions& opt) {
   namespace fs = std::filesystem;
-  if (isRasterPath(path)) return loadRasterTerrain(path, opt);
+  if (isRasterPath(path)) {
+    if (!opt.obstacle_names.empty() || !opt.ground_names.empty())
+      fail(path,
+           "obstacle_names and ground_names name the meshes of a mesh file (.obj .ply .stl .dae "
+           ".gltf .glb); expected none for a raster terrain");
+    return loadRasterTerrain(path, opt);
+  }
   std::error_code ec;
   if (!fs::exists(path, ec)) fail(path, "no such file; expected a terrain mesh file");
   if (!fs::is_regular_file(path, ec))
@@ -292,8 +390,9 @@ Terrain loadTerrain(const std::string& path, const TerrainLoadOptions& opt) {
   base.block<3, 3>(0, 0) = opt.scale * axes;
   base.block<3, 1>(0, 3) = opt.offset;
 
-  SceneCollector collect(*scene, path, axes);
-  collect.walk(*scene->mRootNode, base);
+  checkPatternsMatch(*scene, opt, path);
+  SceneCollector collect(*scene, path, axes, opt);
+  collect.walk(*scene->mRootNode, base, true);
 
   Terrain t;
   t.source = path;
@@ -306,9 +405,11 @@ Terrain loadTerrain(const std::string& path, const TerrainLoadOptions& opt) {
                    " triangles are degenerate (zero area); expected a surface");
   if (t.ground.triangles.empty())
     fail(path, "no ground triangles (" + std::to_string(t.obstacles.size()) +
-                   " obstacle meshes named tree*/rock*/obstacle*, " +
+                   " obstacle meshes named tree*/rock*/obstacle*" +
+                   (opt.obstacle_names.empty() ? "" : " or by obstacle_names") + ", " +
                    std::to_string(collect.ignored_primitives) +
-                   " points/lines); expected at least one other triangle mesh as ground");
+                   " points/lines); expected at least one other triangle mesh as ground (or "
+                   "ground_names naming the ground's meshes)");
 
   compact(t.ground);
   for (auto& ob : t.obstacles) compact(ob.mesh);

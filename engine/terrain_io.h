@@ -8,8 +8,11 @@
 //   STL are taken as Z up. `up_axis` overrides what the raw file coordinates are.
 // - Units: COLLADA's <unit meter="…"> is honoured (assimp scales the root node); glTF is metres;
 //   OBJ, PLY and STL are metres. `scale` multiplies on top of that.
-// - Obstacles: a node whose name starts with "tree", "rock" or "obstacle" (case-insensitive),
-//   with everything below it, is one Obstacle; so is a mesh with such a name under a plain node.
+// - Roles: a mesh is ground or part of an obstacle by the names inside the file only. A node
+//   whose name marks an obstacle ("tree*", "rock*", "obstacle*", case-insensitive, or one of
+//   `obstacle_names`), with everything below it, is one Obstacle; so is a mesh with such a name
+//   under a plain node. `ground_names` wins over both and makes a node's subtree or a mesh ground.
+//   The scene's root node is never matched: assimp names it, after the file for OBJ.
 //   Everything else is ground.
 // - Bad input throws hapsim::InputError with one line naming the file, the value and what was
 //   expected. Degenerate triangles are dropped and counted, not an error, unless nothing is left.
@@ -18,6 +21,8 @@
 #include <Eigen/Geometry>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "engine/terrain.h"
 
@@ -50,7 +55,28 @@ struct TerrainLoadOptions {
   UpAxis up_axis = UpAxis::kAuto;         // up axis of the raw file coordinates
   Eigen::Vector3d offset{0.0, 0.0, 0.0};  // added last, in hapsim's frame (m)
   RasterLoadOptions raster;               // rasters only; an error for a mesh file
+  /// Glob patterns (globMatch()) of node and mesh names that make obstacles, on top of the
+  /// built-in tree*/rock*/obstacle*; meshes only, an error for a raster.
+  std::vector<std::string> obstacle_names;
+  /// Glob patterns of node and mesh names that are ground; they win over obstacle_names and the
+  /// built-in rule. Meshes only.
+  std::vector<std::string> ground_names;
 };
+
+/// Whether `name` matches the glob `pattern` as a whole, ASCII case-insensitively: `*` matches
+/// any run of characters (none included), `?` exactly one, every other character itself.
+bool globMatch(std::string_view pattern, std::string_view name);
+
+/// What a node or mesh name says about its role (loadTerrain's rule).
+enum class MeshRole {
+  kNone,      // nothing: a mesh is ground, a node leaves the decision to what is below it
+  kGround,    // matches ground_names
+  kObstacle,  // matches obstacle_names or the built-in tree*/rock*/obstacle*
+};
+
+/// The role `name` gives: ground_names first, then obstacle_names, then the built-in prefixes.
+/// An empty name says nothing.
+MeshRole nameRole(const std::string& name, const TerrainLoadOptions& opt);
 
 /// A near-vertical ground triangle has a slope above this (deg).
 inline constexpr double kVerticalSlopeDeg = 80.0;

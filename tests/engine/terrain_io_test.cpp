@@ -2,9 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "engine/input_error.h"
 #include "engine/terrain_gen.h"
@@ -56,6 +60,50 @@ std::string squareDae(const std::string& asset, const std::string& positions) {
   <scene><instance_visual_scene url="#s"/></scene>
 </COLLADA>
 )";
+}
+
+// one horizontal triangle per OBJ object `o NAME`, each at its own spot along x
+std::string objects(const std::vector<std::string>& names) {
+  std::string s;
+  for (size_t i = 0; i < names.size(); ++i) {
+    const std::string x0 = std::to_string(2 * i), x1 = std::to_string(2 * i + 1);
+    const std::string v = std::to_string(3 * i + 1);
+    s += "o " + names[i] + "\nv " + x0 + " 0 0\nv " + x1 + " 0 0\nv " + x0 + " 1 0\nf " + v + " " +
+         std::to_string(3 * i + 2) + " " + std::to_string(3 * i + 3) + "\n";
+  }
+  return s;
+}
+
+// a glTF file over one 1 m square mesh (Y up, at file y = 0); `nodes` and `scene` are JSON text
+std::string squareGltf(const std::string& name, const std::string& nodes,
+                       const std::string& scene) {
+  const float pos[12] = {0, 0, 0, 1, 0, 0, 1, 0, -1, 0, 0, -1};
+  const uint16_t idx[6] = {0, 1, 2, 0, 2, 3};
+  {
+    std::ofstream bin(scratchDir() / "unit_square.bin", std::ios::binary);
+    bin.write(reinterpret_cast<const char*>(pos), sizeof pos);
+    bin.write(reinterpret_cast<const char*>(idx), sizeof idx);
+  }
+  return writeScratch(name, R"({
+  "asset": {"version": "2.0"},
+  "buffers": [{"uri": "unit_square.bin", "byteLength": 60}],
+  "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48},
+                  {"buffer": 0, "byteOffset": 48, "byteLength": 12}],
+  "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
+                 "min": [0, 0, -1], "max": [1, 0, 0]},
+                {"bufferView": 1, "componentType": 5123, "count": 6, "type": "SCALAR"}],
+  "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
+  "nodes": )" + nodes + R"(,
+  "scenes": [{"nodes": )" + scene +
+                                R"(}], "scene": 0
+})");
+}
+
+std::vector<std::string> obstacleNames(const Terrain& t) {
+  std::vector<std::string> names;
+  for (const auto& o : t.obstacles) names.push_back(o.name);
+  std::sort(names.begin(), names.end());
+  return names;
 }
 
 Eigen::AlignedBox3f bounds(const TriangleMesh& m) {
@@ -265,6 +313,144 @@ TEST(TerrainLoad, ObstacleNamingRule) {
   EXPECT_EQ(t.ground.triangles.size(), 3u);  // ground + street
 }
 
+// ---- roles: ground or obstacle by the names inside the file, never by the file's name
+
+TEST(TerrainRoles, TheFileNameNeverDecidesARole) {
+  // files named like obstacles, each holding one mesh with no obstacle name: all ground. What
+  // assimp 5.2 names the root node (which never decides) is noted per file.
+  const std::string square = "v 0 0 0\nv 4 0 0\nv 4 4 0\nv 0 4 0\nf 1 2 3\nf 1 3 4\n";
+  const std::string facets =
+      "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 1 1 0\nendloop\n"
+      "endfacet\n";
+  std::string binary_stl(80, ' ');
+  binary_stl.replace(0, 4, "rock");  // the header is not a name
+  const uint32_t one = 1;
+  const float facet[12] = {0, 0, 1, 0, 0, 0, 1, 0, 0, 1, 1, 0};
+  binary_stl.append(reinterpret_cast<const char*>(&one), 4);
+  binary_stl.append(reinterpret_cast<const char*>(facet), sizeof facet);
+  binary_stl.append(2, '\0');
+  const std::string ply =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n1 0 0\n1 1 0\n3 0 1 2\n";
+  std::string dae_scene = squareDae("<up_axis>Z_UP</up_axis>", "0 0 0  1 0 0  1 1 0  0 1 0");
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{R"(<visual_scene id="s">)",
+                                            R"(<visual_scene id="rocks" name="rocks">)"},
+        {"#s\"", "#rocks\""},
+        {R"(name="ground")", R"(name="patch")"}})
+    dae_scene.replace(dae_scene.find(from), from.size(), to);
+  const std::string paths[] = {
+      writeScratch("rocks_big.obj", square),  // root "rocks_big.obj", mesh "defaultobject"
+      writeScratch("obstacle_park.obj", "o patch\n" + square),  // root "obstacle_park.obj"
+      writeScratch("rock_a.ply", ply),                          // root "", mesh ""
+      writeScratch("rock_s.stl", "solid s\n" + facets + "endsolid s\n"),  // root "", mesh "s"
+      writeScratch("rock_u.stl", "solid\n" + facets + "endsolid\n"),      // root "<STL_ASCII>"
+      writeScratch("rock_b.stl", binary_stl),                             // root "<STL_BINARY>"
+      squareGltf("rock_one.gltf", R"([{"mesh": 0}])", "[0]"),  // root "nodes[0]", "meshes[0]"
+      squareGltf("tree_two.gltf", R"([{"mesh": 0}, {"mesh": 0, "translation": [2, 0, 0]}])",
+                 "[0, 1]"),                   // root "ROOT"
+      writeScratch("rock_c.dae", dae_scene),  // root "rocks" (the visual scene), mesh "patch"
+  };
+  for (const std::string& path : paths) {
+    SCOPED_TRACE(path);
+    const Terrain t = loadTerrain(path);
+    EXPECT_EQ(obstacleNames(t), std::vector<std::string>{});
+    EXPECT_FALSE(t.ground.triangles.empty());
+  }
+}
+
+TEST(TerrainRoles, NamesInsideTheFileStillSplitWhateverItIsCalled) {
+  for (const std::string g : {"o", "g"}) {  // objects and groups
+    SCOPED_TRACE(g);
+    const Terrain t = loadTerrain(writeScratch(
+        "rocks_big_" + g + ".obj", g + " rock_1\nv 0 0 0\nv 4 0 0\nv 4 4 1\nf 1 2 3\n" + g +
+                                       " ground\nv 0 0 0\nv 4 0 0\nv 4 4 0\nf 4 5 6\n"));
+    EXPECT_EQ(obstacleNames(t), std::vector<std::string>{"rock_1"});
+    EXPECT_EQ(t.ground.triangles.size(), 1u);
+  }
+  const std::string facets =
+      "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 1 1 0\nendloop\n"
+      "endfacet\n";
+  const Terrain stl = loadTerrain(writeScratch("ground.stl", "solid ground\n" + facets +
+                                                                 "endsolid ground\nsolid Tree_2\n" +
+                                                                 facets + "endsolid Tree_2\n"));
+  EXPECT_EQ(obstacleNames(stl), std::vector<std::string>{"Tree_2"});
+  const Terrain gltf = loadTerrain(squareGltf(
+      "world.gltf", R"([{"name": "ground", "mesh": 0}, {"name": "rock_7", "mesh": 0}])", "[0, 1]"));
+  EXPECT_EQ(obstacleNames(gltf), std::vector<std::string>{"rock_7"});
+}
+
+TEST(TerrainRoles, ObstacleAndGroundNamePatterns) {
+  const std::string path =
+      writeScratch("solar_world.obj", objects({"ground", "panel_row_1", "Panel_Row_2", "pipe_a",
+                                               "pipe_bb", "rocky_ground", "tree_1"}));
+  // the built-in rule alone: rocky_ground and tree_1
+  EXPECT_EQ(obstacleNames(loadTerrain(path)), (std::vector<std::string>{"rocky_ground", "tree_1"}));
+  TerrainLoadOptions opt;
+  opt.obstacle_names = {"panel*", "pipe_?"};
+  opt.ground_names = {"rocky*"};
+  const Terrain t = loadTerrain(path, opt);
+  // patterns match case-insensitively and whole names (pipe_bb is not pipe_?); ground_names
+  // overrides the built-in rock* for rocky_ground; tree_1 keeps the built-in rule
+  EXPECT_EQ(obstacleNames(t),
+            (std::vector<std::string>{"Panel_Row_2", "panel_row_1", "pipe_a", "tree_1"}));
+  EXPECT_EQ(t.ground.triangles.size(), 3u);  // ground, pipe_bb, rocky_ground
+}
+
+TEST(TerrainRoles, TheOutermostNameDecidesForItsSubtreeAndGroundWins) {
+  // Panels (two meshes below it) is one obstacle; rock_field keeps rock_5 below it as ground
+  const std::string nodes = R"([
+    {"name": "Terrain", "mesh": 0},
+    {"name": "Panels", "children": [2, 3]},
+    {"name": "Cube.001", "mesh": 0, "translation": [3, 0, 0]},
+    {"name": "Cube.002", "mesh": 0, "translation": [5, 0, 0]},
+    {"name": "rock_field", "children": [5]},
+    {"name": "rock_5", "mesh": 0, "translation": [0, 0, -3]}])";
+  const std::string path = squareGltf("panels.gltf", nodes, "[0, 1, 4]");
+  EXPECT_EQ(obstacleNames(loadTerrain(path)), std::vector<std::string>{"rock_field"});
+  TerrainLoadOptions opt;
+  opt.obstacle_names = {"panels"};
+  opt.ground_names = {"rock_field"};
+  Terrain t = loadTerrain(path, opt);
+  ASSERT_EQ(obstacleNames(t), std::vector<std::string>{"Panels"});
+  EXPECT_EQ(t.obstacles[0].mesh.triangles.size(), 4u);
+  EXPECT_EQ(t.ground.triangles.size(), 4u);  // Terrain and rock_5
+  // everything an obstacle but the ground: ground_names wins over obstacle_names = {"*"}
+  opt.obstacle_names = {"*"};
+  opt.ground_names = {"terrain"};
+  t = loadTerrain(path, opt);
+  EXPECT_EQ(obstacleNames(t), (std::vector<std::string>{"Panels", "rock_field"}));
+  EXPECT_EQ(t.ground.triangles.size(), 2u);
+}
+
+TEST(GlobMatch, StarQuestionMarkCaseAndLiterals) {
+  EXPECT_TRUE(globMatch("panel*", "panel"));
+  EXPECT_TRUE(globMatch("panel*", "PANEL_row_1"));
+  EXPECT_FALSE(globMatch("panel*", "solar_panel"));
+  EXPECT_TRUE(globMatch("*panel*", "solar_panel_3"));
+  EXPECT_TRUE(globMatch("pipe_?", "pipe_a"));
+  EXPECT_FALSE(globMatch("pipe_?", "pipe_"));
+  EXPECT_FALSE(globMatch("pipe_?", "pipe_ab"));
+  EXPECT_TRUE(globMatch("a*b*c", "aXbYc"));
+  EXPECT_TRUE(globMatch("a*b*c", "abc"));
+  EXPECT_FALSE(globMatch("a*b*c", "acb"));
+  EXPECT_TRUE(globMatch("a*b", "aXbYb"));  // the star takes the first b, then backtracks
+  EXPECT_TRUE(globMatch("*", ""));
+  EXPECT_TRUE(globMatch("**", "x"));
+  EXPECT_FALSE(globMatch("*?", ""));
+  EXPECT_TRUE(globMatch("", ""));
+  EXPECT_FALSE(globMatch("", "a"));
+  // regex and shell specials are plain characters
+  EXPECT_TRUE(globMatch("pipe.(1)+[a]", "pipe.(1)+[a]"));
+  EXPECT_FALSE(globMatch("pipe.(1)", "pipeX(1)"));
+  EXPECT_FALSE(globMatch("[ab]", "a"));
+  // no exponential backtracking: many stars against a long near-miss
+  EXPECT_FALSE(globMatch("a*a*a*a*a*a*a*a*b", std::string(5000, 'a')));
+  EXPECT_EQ(nameRole("", {}), MeshRole::kNone);  // an unnamed mesh says nothing
+  EXPECT_EQ(nameRole("Tree_3", {}), MeshRole::kObstacle);
+}
+
 TEST(TerrainLoad, DegenerateTrianglesAreDroppedAndCounted) {
   const std::string obj =
       "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 2 0 0\nf 1 2 3\nf 1 2 4\nf 1 1 3\n";  // collinear, repeated
@@ -339,6 +525,25 @@ TEST(TerrainLoadErrors, NotTerrainLike) {
   // only obstacles
   expectLoadError(writeScratch("trees_only.obj", "o tree\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"),
                   "no ground triangles");
+}
+
+TEST(TerrainLoadErrors, NamePatternsThatMatchNothingOrNameARaster) {
+  const std::string path = writeScratch("typo_world.obj", objects({"ground", "panel_1"}));
+  TerrainLoadOptions opt;
+  opt.obstacle_names = {"pannel*"};
+  expectLoadError(path,
+                  "obstacle_names pattern 'pannel*' matches no node or mesh name in the file; "
+                  "expected a pattern for one of its names: ground, panel_1",
+                  opt);
+  opt.obstacle_names = {};
+  opt.ground_names = {"typo_world.obj"};  // the root node's name (the file's) is not matched
+  expectLoadError(path, "ground_names pattern 'typo_world.obj' matches no", opt);
+  opt.ground_names = {"*"};
+  expectLoadError(writeScratch("dem.asc", "not read\n"), "expected none for a raster terrain", opt);
+  // everything an obstacle leaves no ground; the message says what else to use
+  opt.ground_names = {};
+  opt.obstacle_names = {"*"};
+  expectLoadError(path, "or ground_names naming the ground's meshes", opt);
 }
 
 TEST(TerrainLoadErrors, BadOverrides) {
