@@ -156,6 +156,55 @@ void readRasterKeys(TableReader& t, TerrainSpec& s) {
                       ": it applies to raster terrain files only (.png .bmp .tif .asc ...)");
 }
 
+// a list of glob patterns (obstacle_names, ground_names): strings with * and ?, nothing else
+void readNamePatterns(TableReader& t, const char* key, std::vector<std::string>& out) {
+  const std::string expected =
+      "a list of name patterns (strings; * matches any run, ? one character), e.g. {\"panel*\", "
+      "\"pipe_?\"}";
+  if (!t.has(key)) {
+    t.accept(key);
+    return;
+  }
+  if (t.type(key) != LUA_TTABLE) t.fail(key, expected);
+  t.pushTable(key);
+  lua_State* L = t.L();
+  const auto n = static_cast<lua_Integer>(lua_rawlen(L, -1));
+  // every key is 1..n: no holes, no named fields
+  lua_Integer keys = 0;
+  lua_pushnil(L);
+  while (lua_next(L, -2) != 0) {
+    lua_pop(L, 1);
+    ++keys;
+  }
+  if (keys != n) {
+    t.popTable();
+    t.fail(key, expected);
+  }
+  for (lua_Integer i = 1; i <= n; ++i) {
+    lua_rawgeti(L, -1, i);
+    const int type = lua_type(L, -1);
+    const bool ok = type == LUA_TSTRING && lua_rawlen(L, -1) > 0;
+    std::string value;
+    if (type == LUA_TSTRING) {
+      value = lua_tostring(L, -1);
+    } else if (type == LUA_TNUMBER || type == LUA_TBOOLEAN) {
+      value = luaL_tolstring(L, -1, nullptr);
+      lua_pop(L, 1);  // the string luaL_tolstring pushed
+    } else {
+      value = std::string("<") + luaL_typename(L, -1) + ">";
+    }
+    lua_pop(L, 1);
+    if (!ok) {
+      t.popTable();
+      throw InputError(t.where(key) + t.childPath(key) + "[" + std::to_string(i) +
+                       "] = " + (type == LUA_TSTRING ? "\"" + value + "\"" : value) +
+                       ": expected a non-empty string (a name pattern with * and ?)");
+    }
+    out.push_back(value);
+  }
+  t.popTable();
+}
+
 void readTerrain(TableReader& t, TerrainSpec& s, const fs::path& dir) {
   if (t.string("file", s.file)) s.file = (dir / s.file).lexically_normal().string();
   t.number("scale", s.load.scale, 1e-9, 1e9);
@@ -177,6 +226,12 @@ void readTerrain(TableReader& t, TerrainSpec& s, const fs::path& dir) {
   });
   if (s.file.empty() == !s.generate)
     t.fail("file", "exactly one of terrain.file and terrain.generate");
+  readNamePatterns(t, "obstacle_names", s.load.obstacle_names);
+  readNamePatterns(t, "ground_names", s.load.ground_names);
+  for (const char* key : {"obstacle_names", "ground_names"})
+    if (t.has(key) && (s.generate || engine::isRasterPath(s.file)))
+      t.fail(key, "no " + std::string(key) +
+                      ": it names meshes in a mesh terrain file (.obj .ply .stl .dae .gltf .glb)");
   if (t.pushTable("obstacles")) {
     const int n = static_cast<int>(lua_rawlen(t.L(), -1));
     for (int i = 1; i <= n; ++i) {

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <string>
+#include <vector>
 
 #include "engine/input_error.h"
 #include "engine/ray_caster.h"
@@ -100,9 +102,10 @@ Eigen::AlignedBox3d worldBox(const engine::Obstacle& o) {
 }
 
 // the message of the InputError loading `code` throws ("" when none)
-std::string loadError(const std::string& code, const std::string& name) {
+std::string loadError(const std::string& code, const std::string& name,
+                      const std::string& dir = ".") {
   try {
-    loadScenarioString(code, name, ".");
+    loadScenarioString(code, name, dir);
   } catch (const InputError& e) {
     return e.what();
   }
@@ -269,6 +272,88 @@ return {
   EXPECT_EQ(
       type.rfind("steps.lua:3: scenario.terrain.generate.steps = 1.5: expected an integer", 0), 0u)
       << type;
+}
+
+// a folder of mesh files for the tests below: a tilted 2 x 1 m plate (z 0.5..1), and a 20 x 20 m
+// world of OBJ objects with a solar-panel row, two pipes and a rocky patch on a flat ground
+std::string meshDir() {
+  const std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "schema_meshes";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "plate.obj") << "v 0 0 0.5\nv 2 0 0.5\nv 2 1 1\nv 0 1 1\nf 1 2 3\nf 1 3 4\n";
+  std::ofstream(dir / "solar.obj")
+      << "o ground\nv -10 -10 0\nv 10 -10 0\nv 10 10 0\nv -10 10 0\nf 1 2 3\nf 1 3 4\n"
+         "o panel_row_1\nv 2 -5 0.5\nv 4 -5 1\nv 4 5 1\nv 2 5 0.5\nf 5 6 7\nf 5 7 8\n"
+         "o pipe_a\nv -4 -6 0.2\nv -4 6 0.2\nv -3.8 6 0.4\nf 9 10 11\n"
+         "o pipe_bb\nv -6 -6 0.2\nv -6 6 0.2\nv -5.8 6 0.4\nf 12 13 14\n"
+         "o rocky_patch\nv 6 6 0.01\nv 8 6 0.01\nv 8 8 0.01\nf 15 16 17\n";
+  return dir.string();
+}
+
+std::vector<std::string> obstacleNames(const engine::Terrain& t) {
+  std::vector<std::string> names;
+  for (const auto& o : t.obstacles) names.push_back(o.name);
+  return names;
+}
+
+TEST(ScenarioSchema, TerrainNamePatternsMakeStructuresObstacles) {
+  const std::string dir = meshDir();
+  const Scenario plain = loadScenarioString(R"(
+return { terrain = "solar.obj", start = { x = -8, y = 0 }, goal = { x = 8, y = 0 } }
+)",
+                                            "plain.lua", dir);
+  EXPECT_EQ(obstacleNames(plain.terrain), std::vector<std::string>{"rocky_patch"});
+  const Scenario sc = loadScenarioString(R"(
+return {
+  terrain = { file = "solar.obj", obstacle_names = { "panel*", "PIPE_?" },
+              ground_names = { "rocky*" } },
+  start = { x = -8, y = 0 }, goal = { x = 8, y = 0 },
+}
+)",
+                                         "solar.lua", dir);
+  EXPECT_EQ(sc.spec.terrain.load.obstacle_names, (std::vector<std::string>{"panel*", "PIPE_?"}));
+  EXPECT_EQ(obstacleNames(sc.terrain), (std::vector<std::string>{"panel_row_1", "pipe_a"}));
+  EXPECT_EQ(sc.terrain.ground.triangles.size(), 4u);  // ground, pipe_bb, rocky_patch
+}
+
+TEST(ScenarioSchema, BadNamePatternKeysNameTheirLine) {
+  const std::string dir = meshDir();
+  auto err = [&](const std::string& terrain_keys) {
+    return loadError("return {\n  terrain = { file = \"solar.obj\",\n    " + terrain_keys +
+                         " },\n  start = { x = -8, y = 0 }, goal = { x = 8, y = 0 },\n}\n",
+                     "pat.lua", dir);
+  };
+  auto expectStart = [](const std::string& msg, const std::string& start) {
+    EXPECT_EQ(msg.rfind(start, 0), 0u) << msg;
+  };
+  expectStart(err("obstacle_names = \"panel*\""),
+              "pat.lua:3: scenario.terrain.obstacle_names = \"panel*\": expected a list of name "
+              "patterns (strings; * matches any run, ? one character)");
+  expectStart(
+      err("ground_names = { first = \"panel*\" }"),
+      "pat.lua:3: scenario.terrain.ground_names = <table>: expected a list of name patterns");
+  expectStart(err("obstacle_names = { \"panel*\", 5 }"),
+              "pat.lua:3: scenario.terrain.obstacle_names[2] = 5: expected a non-empty string");
+  expectStart(err("obstacle_names = { \"\" }"),
+              "pat.lua:3: scenario.terrain.obstacle_names[1] = \"\": expected a non-empty string");
+  expectStart(err("obstacle_name = { \"panel*\" }"),
+              "pat.lua:3: unknown key 'scenario.terrain.obstacle_name' (expected one of:");
+  // a pattern that matches nothing in the file names the script, the file and the pattern
+  const std::string none = err("obstacle_names = { \"pannel*\" }");
+  EXPECT_EQ(none.rfind("pat.lua: terrain: " + dir, 0), 0u) << none;
+  EXPECT_NE(none.find("obstacle_names pattern 'pannel*' matches no node or mesh name"),
+            std::string::npos)
+      << none;
+  // not for a generator
+  expectStart(loadError(R"(
+return {
+  terrain = { generate = { kind = "flat", size = 20 },
+              ground_names = { "ground" } },
+  start = { x = 8, y = 0 }, goal = { x = -8, y = 0 },
+}
+)",
+                        "gen.lua"),
+              "gen.lua:4: scenario.terrain.ground_names = <table>: expected no ground_names: it "
+              "names meshes in a mesh terrain file");
 }
 
 }  // namespace
