@@ -33,13 +33,19 @@
 
 namespace hapsim::scenarios {
 
+/// Where a mesh obstacle goes: set on the ground at (x, y), or kept in its file's coordinates.
+enum class Placement { kGround, kWorld };
+
 /// A static obstacle the scenario adds to the terrain.
 struct ObstacleSpec {
-  std::string kind = "cylinder";      // cylinder | box | mesh | canopy
-  std::string file;                   // mesh: a terrain-like file whose ground becomes the obstacle
-  double x = 0, y = 0, yaw = 0;       // placement on the ground (m, rad)
-  double radius = 0.2;                // cylinder (m)
-  double height = 1.0;                // cylinder, box (m)
+  std::string kind = "cylinder";  // cylinder | box | mesh | canopy
+  std::string file;               // mesh: a terrain-like file whose ground becomes the obstacle
+  Placement placement = Placement::kGround;
+  double x = 0, y = 0;              // kGround: the spot on the ground (m)
+  double yaw = 0;                   // kGround: about the spot; kWorld: about the world z axis (rad)
+  Eigen::Vector3d offset{0, 0, 0};  // kWorld (mesh only): added after yaw (m)
+  double radius = 0.2;              // cylinder (m)
+  double height = 1.0;              // cylinder, box (m)
   double size_x = 1.0, size_y = 1.0;  // box footprint (m)
   double scale = 1.0;                 // mesh
   // canopy: a trunk from the ground to canopy_top and a disc of foliage from canopy_base to

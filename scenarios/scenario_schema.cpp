@@ -85,11 +85,44 @@ void readGenerate(TableReader& t, engine::TerrainGenOptions& g) {
   }
 }
 
-void readObstacle(TableReader& t, ObstacleSpec& o, const fs::path& dir) {
-  t.choice("kind", o.kind, {"cylinder", "box", "mesh", "canopy"});
+// placement, and the keys that go with it: x, y on the ground, or offset in world coordinates
+void readPlacement(TableReader& t, ObstacleSpec& o) {
+  std::string placement;
+  t.choice("placement", placement, {"ground", "world"});
+  o.placement = placement == "world" ? Placement::kWorld : Placement::kGround;
+  if (o.placement == Placement::kWorld) {
+    if (o.kind != "mesh")
+      t.fail("placement", "\"ground\" for kind = \"" + o.kind +
+                              "\" (placement = \"world\" applies to kind = \"mesh\")");
+    for (const char* key : {"x", "y"})
+      if (t.has(key))
+        t.fail(key, std::string("no ") + key +
+                        " with placement = \"world\": the mesh keeps its file coordinates; move "
+                        "it with offset = {x, y, z}");
+    withTable(t, "offset", [&](TableReader& r) {
+      // a key left out (or a list {1, 2, 3}) is named at the offset's line
+      for (const char* key : {"x", "y", "z"})
+        if (!r.has(key))
+          t.fail("offset",
+                 std::string("{x = .., y = .., z = ..} (m), all three; ") + key + " is missing");
+      r.number("x", o.offset.x(), -kBig, kBig, "m");
+      r.number("y", o.offset.y(), -kBig, kBig, "m");
+      r.number("z", o.offset.z(), -kBig, kBig, "m");
+    });
+    return;
+  }
+  if (t.has("offset"))
+    t.fail("offset",
+           "no offset with placement = \"ground\" (x, y set the obstacle on the ground; offset "
+           "goes with placement = \"world\")");
   const Eigen::Vector2d p = readXY(t);
   o.x = p.x();
   o.y = p.y();
+}
+
+void readObstacle(TableReader& t, ObstacleSpec& o, const fs::path& dir) {
+  t.choice("kind", o.kind, {"cylinder", "box", "mesh", "canopy"});
+  readPlacement(t, o);
   t.number("yaw", o.yaw, -10, 10, "rad");
   t.number("radius", o.radius, 0.01, 100, "m");
   t.number("height", o.height, 0.01, 1000, "m");

@@ -81,6 +81,43 @@ std::string fmtXY(double x, double y) {
   return s;
 }
 
+// "x a..b, y c..d[, z e..f] m"
+std::string fmtBox(const Eigen::AlignedBox3d& b, bool with_z) {
+  char s[160];
+  if (with_z)
+    std::snprintf(s, sizeof s, "x %g..%g, y %g..%g, z %g..%g m", b.min().x(), b.max().x(),
+                  b.min().y(), b.max().y(), b.min().z(), b.max().z());
+  else
+    std::snprintf(s, sizeof s, "x %g..%g, y %g..%g m", b.min().x(), b.max().x(), b.min().y(),
+                  b.max().y());
+  return s;
+}
+
+Eigen::AlignedBox3d worldBox(const engine::TriangleMesh& mesh, const Eigen::Isometry3d& pose) {
+  Eigen::AlignedBox3d box;
+  for (const auto& v : mesh.vertices) box.extend(pose * v.cast<double>());
+  return box;
+}
+
+// a mesh kept in world coordinates must meet the terrain: overlap the ground's x, y extent and
+// reach above its lowest point (a box wholly outside is a wrong offset or frame, never intended)
+void checkWorldPlaced(const Eigen::AlignedBox3d& ground, const Eigen::AlignedBox3d& box,
+                      const std::string& where) {
+  const bool meets_xy = box.min().x() <= ground.max().x() && box.max().x() >= ground.min().x() &&
+                        box.min().y() <= ground.max().y() && box.max().y() >= ground.min().y();
+  if (!meets_xy)
+    throw InputError(where + ": placement = \"world\" puts the mesh at " + fmtBox(box, true) +
+                     ", entirely off the terrain (" + fmtBox(ground, false) +
+                     "); expected a box that overlaps it (check offset, or the mesh's own frame)");
+  if (box.max().z() < ground.min().z()) {
+    char z[32];
+    std::snprintf(z, sizeof z, "%g", ground.min().z());
+    throw InputError(where + ": placement = \"world\" puts the mesh at " + fmtBox(box, true) +
+                     ", entirely below the terrain's lowest ground point (z " + z +
+                     " m); expected a mesh that reaches the ground (check offset.z)");
+  }
+}
+
 }  // namespace
 
 engine::Terrain buildTerrain(const ScenarioSpec& spec) {
@@ -92,14 +129,37 @@ engine::Terrain buildTerrain(const ScenarioSpec& spec) {
     throw InputError(spec.file + ": terrain: " + e.what());
   }
   t.friction = spec.terrain.friction;
+  Eigen::AlignedBox3d ground_box;
+  for (const auto& v : t.ground.vertices) ground_box.extend(v.cast<double>());
   int n = 0;
   for (const ObstacleSpec& o : spec.terrain.obstacles) {
     ++n;
     const std::string name = "obstacle_" + std::to_string(n);
+    const std::string where = spec.file + ": terrain.obstacles[" + std::to_string(n) + "]";
+    auto loadMesh = [&]() {
+      engine::TerrainLoadOptions load;
+      load.scale = o.scale;
+      try {
+        return engine::loadTerrain(o.file, load).ground;
+      } catch (const InputError& e) {
+        throw InputError(where + ": " + e.what());
+      }
+    };
+    if (o.placement == Placement::kWorld) {
+      // the file's own coordinates (scaled), turned about the world z axis, then offset; the
+      // terrain's scale and offset do not apply (it is placed in hapsim's world, as Gazebo's
+      // model pose places a link)
+      engine::Obstacle ob;
+      ob.name = name;
+      ob.mesh = loadMesh();
+      ob.pose = Eigen::Translation3d(o.offset) * Eigen::AngleAxisd(o.yaw, Eigen::Vector3d::UnitZ());
+      checkWorldPlaced(ground_box, worldBox(ob.mesh, ob.pose), where);
+      t.obstacles.push_back(std::move(ob));
+      continue;
+    }
     const double z = engine::groundHeight(t, o.x, o.y);
     if (std::isnan(z))
-      throw InputError(spec.file + ": terrain.obstacles[" + std::to_string(n) + "] at " +
-                       fmtXY(o.x, o.y) + ": expected a position on the terrain");
+      throw InputError(where + " at " + fmtXY(o.x, o.y) + ": expected a position on the terrain");
     const Eigen::Isometry3d pose = Eigen::Translation3d(o.x, o.y, z - kObstacleSink) *
                                    Eigen::AngleAxisd(o.yaw, Eigen::Vector3d::UnitZ());
     auto add = [&](const std::string& ob_name, engine::TriangleMesh mesh) {
@@ -121,13 +181,7 @@ engine::Terrain buildTerrain(const ScenarioSpec& spec) {
       add(name + "_canopy", closedCylinderMesh(o.canopy_radius, o.canopy_base + kObstacleSink,
                                                o.canopy_top + kObstacleSink));
     } else {
-      engine::TerrainLoadOptions load;
-      load.scale = o.scale;
-      try {
-        add(name, engine::loadTerrain(o.file, load).ground);
-      } catch (const InputError& e) {
-        throw InputError(spec.file + ": terrain.obstacles[" + std::to_string(n) + "]: " + e.what());
-      }
+      add(name, loadMesh());
     }
   }
   return t;
@@ -148,8 +202,7 @@ void checkPoses(const ScenarioSpec& spec, const engine::Terrain& terrain) {
   auto clearOfObstacles = [&](const Eigen::Vector2d& p, const std::string& what, double clearance) {
     const double ground = engine::groundHeight(terrain, p.x(), p.y());
     for (const engine::Obstacle& o : terrain.obstacles) {
-      Eigen::AlignedBox3d box;
-      for (const auto& v : o.mesh.vertices) box.extend(o.pose * v.cast<double>());
+      const Eigen::AlignedBox3d box = worldBox(o.mesh, o.pose);
       if (box.min().z() > ground + roof) continue;
       const Eigen::AlignedBox2d footprint(box.min().head<2>(), box.max().head<2>());
       if (footprint.exteriorDistance(p) <= clearance)

@@ -356,5 +356,75 @@ return {
               "names meshes in a mesh terrain file");
 }
 
+TEST(ScenarioSchema, WorldPlacedMeshKeepsItsFileCoordinates) {
+  const std::string dir = meshDir();
+  const Scenario sc = loadScenarioString(R"(
+return {
+  terrain = { generate = { kind = "flat", size = 20 },
+              obstacles = { { kind = "mesh", file = "plate.obj", placement = "world" },
+                            { kind = "mesh", file = "plate.obj", placement = "world",
+                              yaw = math.pi / 2, offset = { x = 3, y = -2, z = 0.25 } },
+                            { kind = "mesh", file = "plate.obj", x = -5, y = 5 } } },
+  start = { x = -8, y = 0 }, goal = { x = 8, y = 0 },
+}
+)",
+                                         "world.lua", dir);
+  ASSERT_EQ(sc.terrain.obstacles.size(), 3u);
+  EXPECT_EQ(sc.spec.terrain.obstacles[1].placement, Placement::kWorld);
+  // as in the file
+  const Eigen::AlignedBox3d a = worldBox(sc.terrain.obstacles[0]);
+  EXPECT_LT((a.min() - Eigen::Vector3d(0, 0, 0.5)).norm(), 1e-6);
+  EXPECT_LT((a.max() - Eigen::Vector3d(2, 1, 1)).norm(), 1e-6);
+  // turned 90 deg about the world z axis ((x, y) -> (-y, x)), then moved by the offset
+  const Eigen::AlignedBox3d b = worldBox(sc.terrain.obstacles[1]);
+  EXPECT_LT((b.min() - Eigen::Vector3d(2, -2, 0.75)).norm(), 1e-6);
+  EXPECT_LT((b.max() - Eigen::Vector3d(3, 0, 1.25)).norm(), 1e-6);
+  // placement = "ground" (the default) as before: the file's origin set on the ground at (x, y)
+  EXPECT_LT((sc.terrain.obstacles[2].pose.translation() - Eigen::Vector3d(-5, 5, -0.05)).norm(),
+            1e-9);
+}
+
+TEST(ScenarioSchema, BadPlacementKeysNameTheirLineOrTheObstacle) {
+  const std::string dir = meshDir();
+  auto err = [&](const std::string& obstacle) {
+    return loadError("return {\n  terrain = { generate = { kind = \"flat\", size = 20 },\n" +
+                         std::string("    obstacles = { { ") + obstacle +
+                         " } } },\n  start = { x = -8, y = 0 }, goal = { x = 8, y = 0 },\n}\n",
+                     "place.lua", dir);
+  };
+  auto expectStart = [](const std::string& msg, const std::string& start) {
+    EXPECT_EQ(msg.rfind(start, 0), 0u) << msg;
+  };
+  const std::string mesh = "kind = \"mesh\", file = \"plate.obj\", ";
+  expectStart(err(mesh + "placement = \"floating\""),
+              "place.lua:3: scenario.terrain.obstacles[1].placement = \"floating\": expected one "
+              "of ground, world");
+  expectStart(err(mesh + "placement = \"world\", x = 3, y = 0"),
+              "place.lua:3: scenario.terrain.obstacles[1].x = 3: expected no x with placement = "
+              "\"world\": the mesh keeps its file coordinates; move it with offset = {x, y, z}");
+  expectStart(err(mesh + "x = 3, y = 0, offset = { x = 1, y = 0, z = 0 }"),
+              "place.lua:3: scenario.terrain.obstacles[1].offset = <table>: expected no offset "
+              "with placement = \"ground\"");
+  expectStart(err("kind = \"box\", placement = \"world\""),
+              "place.lua:3: scenario.terrain.obstacles[1].placement = \"world\": expected "
+              "\"ground\" for kind = \"box\" (placement = \"world\" applies to kind = \"mesh\")");
+  expectStart(err(mesh + "placement = \"world\", offset = { x = 1, y = 2 }"),
+              "place.lua:3: scenario.terrain.obstacles[1].offset = <table>: expected {x = .., y = "
+              ".., z = ..} (m), all three; z is missing");
+  expectStart(err(mesh + "placement = \"world\", offset = { x = 0/0, y = 2, z = 0 }"),
+              "place.lua:3: scenario.terrain.obstacles[1].offset.x = nan: expected a number in");
+  expectStart(err(mesh + "placement = \"world\", offset = { 1, 2, 3 }"),
+              "place.lua:3: scenario.terrain.obstacles[1].offset = <table>: expected {x = .., y = "
+              ".., z = ..} (m), all three; x is missing");
+  // wholly off the terrain, or wholly under it: the obstacle's index and its box
+  expectStart(err(mesh + "placement = \"world\", offset = { x = 50, y = 0, z = 0 }"),
+              "place.lua: terrain.obstacles[1]: placement = \"world\" puts the mesh at x 50..52, "
+              "y 0..1, z 0.5..1 m, entirely off the terrain (x -10..10, y -10..10 m); expected a "
+              "box that overlaps it");
+  expectStart(err(mesh + "placement = \"world\", offset = { x = 0, y = 0, z = -3 }"),
+              "place.lua: terrain.obstacles[1]: placement = \"world\" puts the mesh at x 0..2, y "
+              "0..1, z -2.5..-2 m, entirely below the terrain's lowest ground point (z 0 m)");
+}
+
 }  // namespace
 }  // namespace hapsim::scenarios
