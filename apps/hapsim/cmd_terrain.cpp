@@ -22,6 +22,8 @@ struct InfoOptions {
   double scale = 1.0;
   std::string up_axis = "auto";
   std::string offset;  // "x,y,z"
+  // meshes: name patterns (repeatable flags, or comma-separated)
+  std::vector<std::string> obstacle_names, ground_names;
   // rasters
   std::string size;          // "x,y"
   std::string height_range;  // "min,max"
@@ -179,6 +181,8 @@ int runInfo(const InfoOptions& o) {
   lo.up_axis = parseUpAxis(o.up_axis);
   lo.offset = parseOffset(o.offset);
   lo.raster = parseRaster(o);
+  lo.obstacle_names = o.obstacle_names;
+  lo.ground_names = o.ground_names;
   const engine::Terrain t = engine::loadTerrain(o.file, lo);
   const engine::TerrainStats s = engine::terrainStats(t);
   if (o.json)
@@ -225,6 +229,12 @@ void addTerrainCommand(CLI::App& parent, Runner& run) {
   ci->add_option("--scale", info->scale, "multiply coordinates after the file's own unit");
   ci->add_option("--up-axis", info->up_axis, "up axis of the file's coordinates: auto, y or z");
   ci->add_option("--offset", info->offset, "x,y,z added last, in metres (Z up)");
+  ci->add_option("--obstacle-names", info->obstacle_names,
+                 "mesh: node/mesh name patterns (* and ?) that are obstacles, comma-separated")
+      ->delimiter(',');
+  ci->add_option("--ground-names", info->ground_names,
+                 "mesh: node/mesh name patterns that are ground (win over the obstacle rules)")
+      ->delimiter(',');
   ci->add_option("--size", info->size,
                  "raster: x,y in m from the first to the last sample (required for images)");
   ci->add_option("--height-range,--z-range", info->height_range,

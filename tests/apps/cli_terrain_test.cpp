@@ -47,6 +47,29 @@ TEST(CliTerrain, InfoOverridesApply) {
   EXPECT_NEAR(j["z_min"].get<double>(), 5.0, 1e-6);
 }
 
+TEST(CliTerrain, InfoNamePatternsSplitAWorld) {
+  const std::string obj = scratch("rocks_world.obj");  // named like an obstacle: no matter
+  std::ofstream(obj) << "o ground\nv 0 0 0\nv 9 0 0\nv 0 9 0\nf 1 2 3\n"
+                        "o panel_1\nv 1 1 0.5\nv 2 1 0.5\nv 1 2 0.6\nf 4 5 6\n"
+                        "o pipe_a\nv 3 3 0.2\nv 4 3 0.2\nv 3 4 0.3\nf 7 8 9\n"
+                        "o rocky_ground\nv 5 5 0\nv 6 5 0\nv 5 6 0\nf 10 11 12\n";
+  const auto plain = runHapsim("terrain info '" + obj + "' --json");
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  EXPECT_EQ(nlohmann::json::parse(plain.out)["obstacles"].get<int>(), 1);  // rocky_ground
+  const auto r = runHapsim("terrain info '" + obj +
+                           "' --json --obstacle-names 'panel*,pipe_?' --ground-names 'rocky*'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["obstacles"].get<int>(), 2);
+  EXPECT_EQ(j["triangles"].get<int>(), 2);
+  const auto typo = runHapsim("terrain info '" + obj + "' --obstacle-names 'pannel*'");
+  EXPECT_EQ(typo.exit_code, 2);
+  EXPECT_EQ(lines(typo.err), 1) << typo.err;
+  EXPECT_NE(typo.err.find("obstacle_names pattern 'pannel*' matches no node or mesh name"),
+            std::string::npos)
+      << typo.err;
+}
+
 TEST(CliTerrain, BadFilesExitTwoWithOneLine) {
   const std::string garbage = scratch("garbage.glb");
   std::ofstream(garbage) << "definitely not a glb";
