@@ -11,7 +11,9 @@ namespace hapsim::engine {
 namespace {
 
 constexpr float kNoPoint = -std::numeric_limits<float>::infinity();
-constexpr int kMaxCountLimit = 65535;  // counts are uint16
+constexpr float kNoLow = std::numeric_limits<float>::infinity();
+constexpr int kMaxCountLimit = 65535;   // counts are uint16
+constexpr int kMaxOverhangWindow = 10;  // cells
 
 int floorToInt(double v) { return static_cast<int>(std::floor(v)); }
 int positiveMod(int v, int m) { return ((v % m) + m) % m; }
@@ -33,6 +35,10 @@ void validate(const ElevationMapDef& d, const std::string& where) {
   if (!(d.fusion_gate > 0)) fail("fusion_gate", d.fusion_gate, "a value > 0 m");
   if (d.max_count < 1 || d.max_count > kMaxCountLimit)
     fail("max_count", d.max_count, "an integer in [1, 65535]");
+  if (!(d.overhang_clearance > 0))
+    fail("overhang_clearance", d.overhang_clearance, "a value > 0 m");
+  if (d.overhang_window < 0 || d.overhang_window > kMaxOverhangWindow)
+    fail("overhang_window", d.overhang_window, "an integer in [0, 10] cells");
 }
 
 ElevationMap::ElevationMap(const ElevationMapDef& def, const Eigen::Vector2d& center,
@@ -45,6 +51,8 @@ ElevationMap::ElevationMap(const ElevationMapDef& def, const Eigen::Vector2d& ce
   z_.assign(cells, kUnknown);
   n_.assign(cells, 0);
   scan_max_.assign(cells, kNoPoint);
+  scan_min_.assign(cells, kNoLow);
+  band_.assign(cells, kNoLow);
   if (!explored_box.isEmpty()) {
     explored_cell0_ = {floorToInt(explored_box.min().x() / def_.resolution),
                        floorToInt(explored_box.min().y() / def_.resolution)};
@@ -127,31 +135,67 @@ void ElevationMap::clear() {
 void ElevationMap::integrate(std::span<const Eigen::Vector3f> points) {
   const Eigen::Vector2d o = origin();
   const double res = def_.resolution;
-  // bin: the highest point of this scan per cell
+  // the cell's slot, or -1 outside the window (the same cell rule as MapView::cellOf)
+  auto slotOf = [&](const Eigen::Vector3f& p) -> long {
+    const int ix = floorToInt((p.x() - o.x()) / res), iy = floorToInt((p.y() - o.y()) / res);
+    if (ix < 0 || iy < 0 || ix >= cols_ || iy >= rows_) return -1;
+    return static_cast<long>(slot(ix, iy));
+  };
+  // pass 1: the explored mask and the lowest point of this scan per cell
   for (const Eigen::Vector3f& p : points) {
-    const double x = p.x(), y = p.y();
     if (!explored_.empty()) {
-      const int ex = floorToInt(x / res) - explored_cell0_.x();
-      const int ey = floorToInt(y / res) - explored_cell0_.y();
+      const int ex = floorToInt(p.x() / res) - explored_cell0_.x();
+      const int ey = floorToInt(p.y() / res) - explored_cell0_.y();
       if (ex >= 0 && ey >= 0 && ex < explored_cols_ && ey < explored_rows_)
         explored_[static_cast<size_t>(ey) * explored_cols_ + ex] = 1;
     }
-    // the same cell rule as MapView::cellOf
-    const int ix = floorToInt((x - o.x()) / res), iy = floorToInt((y - o.y()) / res);
-    if (ix < 0 || iy < 0 || ix >= cols_ || iy >= rows_) continue;
-    const size_t s = slot(ix, iy);
-    if (scan_max_[s] == kNoPoint) touched_.push_back(static_cast<uint32_t>(s));
+    const long s = slotOf(p);
+    if (s < 0) continue;
+    if (scan_min_[s] == kNoLow) touched_.push_back(static_cast<uint32_t>(s));
+    scan_min_[s] = std::min(scan_min_[s], p.z());
+  }
+  // the overhang band of each touched cell: the local ground (lowest return of this scan or
+  // height of the map in the window) plus the clearance
+  const bool banded = std::isfinite(def_.overhang_clearance);
+  if (banded) {
+    const int w = def_.overhang_window;
+    for (uint32_t s : touched_) {
+      // the logical cell of slot s, and its logical neighbours inside the window
+      const int ix = positiveMod(static_cast<int>(s % cols_) - slot_x0_, cols_);
+      const int iy = positiveMod(static_cast<int>(s / cols_) - slot_y0_, rows_);
+      float ground = kNoLow;
+      for (int ny = std::max(iy - w, 0); ny <= std::min(iy + w, rows_ - 1); ++ny)
+        for (int nx = std::max(ix - w, 0); nx <= std::min(ix + w, cols_ - 1); ++nx) {
+          const size_t ns = slot(nx, ny);
+          ground = std::min(ground, scan_min_[ns]);
+          if (n_[ns] > 0) ground = std::min(ground, z_[ns]);
+        }
+      band_[s] = ground + static_cast<float>(def_.overhang_clearance);
+    }
+  }
+  // pass 2: the highest point of this scan per cell, under the band
+  for (const Eigen::Vector3f& p : points) {
+    const long s = slotOf(p);
+    if (s < 0) continue;
+    if (banded && p.z() > band_[s]) continue;
     scan_max_[s] = std::max(scan_max_[s], p.z());
   }
   // fuse each touched cell's per-scan height into its running mean
   const float gate = static_cast<float>(def_.fusion_gate);
   for (uint32_t s : touched_) {
     const float h = scan_max_[s];
+    const float band = band_[s];
     scan_max_[s] = kNoPoint;
+    scan_min_[s] = kNoLow;
+    band_[s] = kNoLow;
     float& z = z_[s];
     uint16_t& n = n_[s];
-    if (n == 0 || h > z + gate) {
-      z = h;
+    if (h == kNoPoint) {  // every return of this cell was above the band
+      if (n > 0 && banded && z > band) z = kUnknown, n = 0;  // and so is what it held: forget it
+      continue;
+    }
+    if (n == 0 || h > z + gate || (banded && z > band)) {
+      z = h;  // unknown, something taller, or an overhang read from afar
       n = 1;
     } else if (h >= z - gate) {
       z += (h - z) / static_cast<float>(n + 1);

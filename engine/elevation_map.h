@@ -14,6 +14,9 @@
 //     h < z - fusion_gate -> ignored           (a lower return beside a thin obstacle)
 //     otherwise           -> z += (h - z) / (n + 1), n += 1, n capped at max_count
 //   i.e. a running mean of per-scan maxima, which averages range noise away.
+//   Before binning, returns above the overhang band (ElevationMapDef::overhang_clearance over
+//   the local ground) are dropped, and a cell whose height lies above the band of a scan that
+//   sees lower returns in it takes the scan's height: it held an overhang seen from afar.
 // - Also a global explored mask (cells with at least one return) over a fixed world box, for
 //   metrics and pictures; the planner never reads it.
 // Heights are world z (m); unknown is NaN.
@@ -38,6 +41,13 @@ struct ElevationMapDef {
   double fusion_gate = 0.1;  // per-scan heights further than this from the cell's are not
                              // averaged in (m); keep it above 3 sigma of the range noise
   int max_count = 20;        // scans a cell's mean remembers (caps n, so it keeps adapting)
+  // overhang band: returns more than this above the local ground are dropped (m; inf = off).
+  // The local ground is the lowest of this scan's returns and of the map's heights within
+  // overhang_window cells. A canopy or a ceiling is not ground the robot drives on, and a 2.5-D
+  // map that keeps it sees a wall; a wall keeps a step of this height, which no edge climbs.
+  // 0.8 m: the Scout with its LiDAR is 0.5 m tall.
+  double overhang_clearance = 0.8;
+  int overhang_window = 2;  // half width of the local-ground window (cells), 0-10
 };
 
 /// Throws InputError naming `where` and the first invalid field.
@@ -114,8 +124,10 @@ class ElevationMap final : public planner::MapView {
   std::vector<float> z_;               // fused height per slot (m), NaN unknown
   std::vector<uint16_t> n_;            // scans fused per slot
 
-  // per-scan scratch: highest point per slot and the slots touched
+  // per-scan scratch: highest and lowest point per slot and the slots touched
   std::vector<float> scan_max_;
+  std::vector<float> scan_min_;
+  std::vector<float> band_;  // per touched slot: the overhang band's top (m)
   std::vector<uint32_t> touched_;
 
   Eigen::Vector2i explored_cell0_{0, 0};  // global cell of the mask's (0, 0)

@@ -45,8 +45,7 @@ struct BlindZone {
   double radius = 2.5;       ///< unknown cells up to this far out may be filled
   double own_radius = 0.7;   ///< the inward known height must lie this close: the robot's own
                              ///< footprint, which proprioception knows
-  double ring_radius = 2.2;  ///< the outward known height must lie this close: where the
-                             ///< LiDAR's lowest beam meets level ground, plus a ring's slack
+  double ring_radius = 5.0;  ///< the outward known height is searched for this far out
 };
 
 /// Fills the sensor's blind zone around the robot in `map`: an unknown cell within `zone.radius`
@@ -56,11 +55,11 @@ struct BlindZone {
 /// step at the rim of the blind zone.
 ///
 /// The fill only bridges what the mount geometry hides, never a shadow: the inward known cell
-/// must be the footprint (within `zone.own_radius`) and the outward one the first ring (within
-/// `zone.ring_radius`). Sensed ground between the footprint and the cell means the cell was in
-/// view from an earlier pose and is unknown because something hid it; a first return beyond the
-/// ring means the ground in that direction falls away faster than the lowest beam (a drop-off, a
-/// pit's rim, a steep down-slope). Both stay unknown, and unknown is never driven on.
+/// must be the footprint (within `zone.own_radius`). Sensed ground between the footprint and the
+/// cell means the cell was in view from an earlier pose and is unknown because something hid
+/// it: the far side of a drop-off's rim, whose bottom a fill would turn into a gentle ramp (from
+/// a rim 2.4 m away to a pit's far side 5 m away, a 2 m drop reads as 23 degrees). Such cells
+/// stay unknown, and unknown is never driven on.
 void fillBlindZone(planner::GridMap& map, const Eigen::Vector2d& center, double center_z,
                    const BlindZone& zone);
 

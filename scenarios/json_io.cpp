@@ -53,7 +53,11 @@ nlohmann::json toJson(const engine::ElevationMapDef& d) {
           {"height", d.height},
           {"resolution", d.resolution},
           {"fusion_gate", d.fusion_gate},
-          {"max_count", d.max_count}};
+          {"max_count", d.max_count},
+          {"overhang_clearance", std::isfinite(d.overhang_clearance)
+                                     ? nlohmann::json(d.overhang_clearance)
+                                     : nlohmann::json("inf")},
+          {"overhang_window", d.overhang_window}};
 }
 
 nlohmann::json toJson(const PlannerSpec& s) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "engine/input_error.h"
@@ -219,6 +220,13 @@ void readMap(TableReader& t, engine::ElevationMapDef& d) {
   t.number("fusion_gate", d.fusion_gate, 0, 100, "m");
   long long v = 0;
   if (t.integer("max_count", v, 1, 60000)) d.max_count = static_cast<int>(v);
+  // "inf" switches the overhang band off (every return counts, as before it existed)
+  std::string inf;
+  if (t.type("overhang_clearance") == LUA_TSTRING && t.choice("overhang_clearance", inf, {"inf"}))
+    d.overhang_clearance = std::numeric_limits<double>::infinity();
+  else
+    t.number("overhang_clearance", d.overhang_clearance, 0.01, 1000, "m");
+  if (t.integer("overhang_window", v, 0, 10)) d.overhang_window = static_cast<int>(v);
 }
 
 void readLimits(TableReader& t, LimitsSpec& l) {

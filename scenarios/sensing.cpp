@@ -45,18 +45,13 @@ engine::GapRule gapRule(const engine::LidarDef& lidar, const engine::VehicleDef&
   return rule;
 }
 
-// the part of the map around the robot that its LiDAR cannot see (engine/map_fill.h): the
-// footprint's circumcircle inward; outward, the first ring on level ground, pushed out by as
-// much as a step of the vehicle's clearance inside the blind zone would push it
-engine::BlindZone blindZone(const engine::LidarDef& lidar, const engine::VehicleDef& vehicle,
-                            double resolution) {
-  const double ring = firstRingRange(lidar);
-  const Eigen::Vector3d mount = lidar.mount.translation();
-  const double slack = vehicle.ground_clearance * ring / std::max(mount.z(), 1e-3);
+// the part of the map around the robot the planner's view interpolates (engine/map_fill.h): from
+// the footprint's circumcircle out to the first known cell within twice the blind radius
+engine::BlindZone blindZone(const engine::VehicleDef& vehicle, double resolution) {
   engine::BlindZone zone;
+  zone.radius = kBlindZoneRadius;
   zone.own_radius = 0.5 * std::hypot(vehicle.length, vehicle.width) + resolution;
-  zone.ring_radius = std::min(kBlindZoneRadius, ring + mount.head<2>().norm() + slack);
-  zone.radius = zone.ring_radius;
+  zone.ring_radius = 2.0 * kBlindZoneRadius;
   return zone;
 }
 
@@ -77,7 +72,7 @@ Sensing::Sensing(const engine::LidarDef& lidar, const engine::ElevationMapDef& m
       lidar_(lidar),
       map_(map, center, explored_box),
       fence_(fence),
-      blind_(blindZone(lidar, vehicle, map.resolution)),
+      blind_(blindZone(vehicle, map.resolution)),
       gap_rule_(gapRule(lidar, vehicle)),
       lidar_mount_(lidar.mount) {}
 

@@ -22,5 +22,6 @@ hapsim_add_test(sensing_tests
   convex_solid_test.cpp
   elevation_map_test.cpp
   lidar_test.cpp
+  map_fill_test.cpp
 )
 target_link_libraries(sensing_tests PRIVATE hapsim::engine)

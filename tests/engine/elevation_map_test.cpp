@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <map>
 #include <set>
@@ -114,8 +115,63 @@ TEST(ElevationMap, TreeShowsAsTallCells) {
         EXPECT_LT(std::abs(map.height(ix, iy)), 0.01) << "phantom at " << ix << "," << iy;
       }
     }
-  // the +15 deg beam meets the trunk's near face at 0.45 + 2.8 tan 15 = 1.2 m
-  EXPECT_GT(tallest, 1.0);
+  // the +15 deg beam meets the trunk's near face at 0.45 + 2.8 tan 15 = 1.2 m, but the map keeps
+  // no return above the overhang band: the trunk reads 0.8 m, still a wall to every edge
+  EXPECT_NEAR(tallest, ElevationMapDef{}.overhang_clearance, 0.05);
+}
+
+// A canopy from 1.2 m up over flat ground: the 0.5 m tall robot drives under it, and with the
+// overhang band the map says so; without it (as a 2.5-D map keeping the highest return per cell
+// does) the canopy's underside reads as a wall 1.2 m high. Scans from five poses of an approach,
+// judged within 4.5 m of the last: farther out, cells between the VLP-16's last rings (5.1 and
+// 8.6 m on level ground) see only the underside and no ground near them until the robot is
+// closer.
+TEST(ElevationMap, CanopyAboveTheBandIsNotAWall) {
+  Terrain terrain = test::flatTerrain(30.0);
+  const Eigen::Vector2d canopy(4.0, 0.0);
+  terrain.obstacles.push_back(test::prism(canopy.x(), canopy.y(), 2.5, 1.2, 3.0));
+  const RayCaster caster(terrain);
+  // the share of the known cells under the canopy that read as more than 0.5 m above the ground
+  auto wallShare = [&](const ElevationMapDef& def) {
+    ElevationMap map(def, Eigen::Vector2d(0.0, 0.0));
+    LidarScan scan;
+    for (double x : {-2.0, -1.5, -1.0, -0.5, 0.0}) {
+      Lidar().scan(caster, Eigen::Isometry3d(Eigen::Translation3d(x, 0.02, kMount)), scan);
+      map.integrate(scan.points);
+    }
+    int known = 0, wall = 0;
+    for (int iy = 0; iy < map.rows(); ++iy)
+      for (int ix = 0; ix < map.cols(); ++ix)
+        if (map.known(ix, iy) && (map.cellCenter(ix, iy) - canopy).norm() < 2.3 &&
+            map.cellCenter(ix, iy).norm() < 4.5) {
+          ++known;
+          wall += map.height(ix, iy) > 0.5 ? 1 : 0;
+        }
+    EXPECT_GT(known, 50);
+    return static_cast<double>(wall) / known;
+  };
+  ElevationMapDef off;
+  off.overhang_clearance = std::numeric_limits<double>::infinity();
+  const double with_band = wallShare(ElevationMapDef{}), without = wallShare(off);
+  std::printf("canopy wall share: %.3f with the band, %.3f without\n", with_band, without);
+  EXPECT_LT(with_band, 0.1);
+  EXPECT_GT(without, 0.5);
+}
+
+// A cell first seen with only an overhang's returns (nothing lower around yet) holds the
+// overhang; a later scan that sees the ground beside it puts the cell above the band, and the
+// cell is forgotten (its own returns are all overhang) or takes the scan's lower height.
+TEST(ElevationMap, OverhangSeenFromAfarIsForgotten) {
+  ElevationMap map({}, Eigen::Vector2d::Zero());
+  const Eigen::Vector2i c = map.cellOf({0.05, 0.05});
+  const Eigen::Vector2i d = map.cellOf({0.25, 0.05});
+  map.integrate(std::vector<Eigen::Vector3f>{{0.05f, 0.05f, 1.5f}, {0.25f, 0.05f, 1.5f}});
+  EXPECT_FLOAT_EQ(map.height(c.x(), c.y()), 1.5f);
+  map.integrate(std::vector<Eigen::Vector3f>{
+      {0.05f, 0.05f, 1.5f}, {0.15f, 0.05f, 0.0f}, {0.25f, 0.05f, 1.5f}, {0.25f, 0.05f, 0.02f}});
+  EXPECT_FALSE(map.known(c.x(), c.y()));
+  EXPECT_FLOAT_EQ(map.height(d.x(), d.y()), 0.02f);
+  EXPECT_FLOAT_EQ(map.height(c.x() + 1, c.y()), 0.0f);
 }
 
 TEST(ElevationMap, ForestTreesShowAsTallCells) {
@@ -303,6 +359,12 @@ TEST(ElevationMap, BadDefinitionNamesTheField) {
   }
   d = ElevationMapDef{};
   d.max_count = 0;
+  EXPECT_THROW(ElevationMap(d, Eigen::Vector2d::Zero()), InputError);
+  d = ElevationMapDef{};
+  d.overhang_window = 11;
+  EXPECT_THROW(ElevationMap(d, Eigen::Vector2d::Zero()), InputError);
+  d = ElevationMapDef{};
+  d.overhang_clearance = 0;
   EXPECT_THROW(ElevationMap(d, Eigen::Vector2d::Zero()), InputError);
 }
 

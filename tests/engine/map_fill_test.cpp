@@ -1,0 +1,76 @@
+// The planner's view of the map: which gaps the fills close and which they must leave unknown
+// because a drop the vehicle cannot take could hide there.
+#include "engine/map_fill.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "planner/grid_map.h"
+
+namespace hapsim::engine {
+namespace {
+
+using planner::GridMap;
+
+// 20 x 2 m of 0.1 m cells from (0, 0), all unknown
+GridMap strip() { return GridMap(200, 20, 0.1, {0.0, 0.0}); }
+
+// known level ground at z on columns [x0, x1) of every row
+void ground(GridMap& m, int x0, int x1, float z = 0.0f) {
+  for (int iy = 0; iy < m.rows(); ++iy)
+    for (int ix = x0; ix < x1; ++ix) m.set(ix, iy, z);
+}
+
+// A gap of 7 cells (0.7 m) along x: at 3 m from a sensor 0.45 m up it is a ring gap that can
+// hide no more than a 0.09 m step, and is filled; 1.0 m from the sensor the same gap could hide
+// a 0.32 m drop and stays unknown; so does a 2 m gap at 3 m. The old fixed rule (5 cells) fills
+// neither 0.7 m gap.
+TEST(MapFill, GapRuleFillsWhatCannotHideAStep) {
+  GridMap in = strip();
+  ground(in, 0, 30);    // x in [0, 3)
+  ground(in, 37, 60);   // a 7-cell gap at x in [3.0, 3.7)
+  ground(in, 80, 200);  // a 20-cell gap at x in [6.0, 8.0)
+  GapRule rule;
+  rule.sensor = {0.0, 1.0, 0.45};
+  GridMap out(1, 1, 0.1, {0.0, 0.0});
+  fillGaps(in, rule, out);
+  EXPECT_TRUE(out.known(33, 10));
+  EXPECT_FLOAT_EQ(out.height(33, 10), 0.0f);
+  EXPECT_FALSE(out.known(70, 10));
+  // the sensor 1.0 m before the 7-cell gap: too close to trust it
+  rule.sensor = {2.0, 1.0, 0.45};
+  fillGaps(in, rule, out);
+  EXPECT_FALSE(out.known(33, 10));
+  fillGaps(in, 5, out);
+  EXPECT_FALSE(out.known(33, 10));
+}
+
+// The blind zone (2.5 m around a robot at x = 5): level ground known on the footprint and from the
+// first ring out is filled in between; behind the robot, beyond a sensed rim (ground known 1.0 to
+// 1.6 m away, then nothing until a pit's floor 2.4 m away) the cells stay unknown. Without the
+// footprint rule (own_radius large, as before) the fill bridges the rim to the floor and shows
+// the planner a ramp into the pit.
+TEST(MapFill, BlindZoneNeverBridgesASensedRim) {
+  const Eigen::Vector2d robot(5.0, 1.0);
+  GridMap map = strip();
+  ground(map, 46, 55);        // the footprint, x in [4.6, 5.5)
+  ground(map, 67, 80);        // ahead: the first ring 1.7 m out, and beyond
+  ground(map, 34, 40);        // behind: sensed ground up to a rim 1.6 m away (x = 3.4) ...
+  ground(map, 0, 26, -2.0f);  // ... and a pit's floor from 2.4 m away (x < 2.6)
+  BlindZone zone;
+  GridMap a = map;
+  fillBlindZone(a, robot, 0.0, zone);
+  EXPECT_TRUE(a.known(60, 10));  // x = 6.05, between the footprint and the first ring
+  EXPECT_FLOAT_EQ(a.height(60, 10), 0.0f);
+  EXPECT_TRUE(a.known(42, 10));   // x = 4.25, between the footprint and the sensed ground
+  EXPECT_FALSE(a.known(30, 10));  // x = 3.05, beyond the rim: never bridged
+  zone.own_radius = 100.0;
+  GridMap b = map;
+  fillBlindZone(b, robot, 0.0, zone);
+  ASSERT_TRUE(b.known(30, 10));  // the old rule bridges the rim to the pit's floor
+  EXPECT_LT(b.height(30, 10), -0.5f);
+}
+
+}  // namespace
+}  // namespace hapsim::engine
