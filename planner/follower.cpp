@@ -60,7 +60,9 @@ Command Follower::limit(double v_target, double kappa_or_omega, double dt, bool 
                         bool reverse) {
   Command c;
   c.v = std::clamp(v_target, last_v_ - p_.max_decel * dt, last_v_ + p_.max_accel * dt);
-  c.v = std::clamp(c.v, reverse ? -p_.reverse_speed : 0.0, p_.max_speed);  // forward, or backing up
+  // forward; backing up; or ramping back up to a stop after backing up
+  const double lowest = reverse ? -p_.reverse_speed : std::min(0.0, last_v_ + p_.max_accel * dt);
+  c.v = std::clamp(c.v, lowest, p_.max_speed);
   last_v_ = c.v;
   // on an arc the turn rate follows the speed actually commanded
   const double omega_target = is_curvature ? c.v * kappa_or_omega : kappa_or_omega;

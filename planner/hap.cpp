@@ -45,7 +45,17 @@ Hap::Hap(const HapParams& params)
       hazards_(std::max(params_.hazard_radius, params_.soft_hazard_radius)),
       graph_(params_.graph_edge_radius) {}
 
+bool Hap::onNewGround(const Eigen::Vector2d& p) {
+  const float r2 = static_cast<float>(params_.progress_new_ground * params_.progress_new_ground);
+  const Eigen::Vector2f q = p.cast<float>();
+  for (const Eigen::Vector2f& t : trail_)
+    if ((t - q).squaredNorm() <= r2) return false;
+  trail_.push_back(q);
+  return true;
+}
+
 void Hap::reset() {
+  trail_.clear();
   tree_.clear();
   hazards_.clear();
   graph_.clear();
@@ -79,6 +89,8 @@ Plan Hap::tick(const MapView& map, const Pose2& pose, const Eigen::Vector2d& goa
     global_path_.clear();
     visited_.clear();
     no_frontier_ticks_ = 0;
+    closest_ = progress_anchor_ = (pose.xy - goal).norm();
+    no_progress_ticks_ = 0;
   }
   window_ = windowAround(pose.xy, params_.window_size);
   pruned_this_tick_ = false;
@@ -91,6 +103,16 @@ Plan Hap::tick(const MapView& map, const Pose2& pose, const Eigen::Vector2d& goa
     fillStats(plan);
     return plan;
   }
+
+  const double to_goal = (pose.xy - goal).norm();
+  closest_ = std::min(closest_, to_goal);
+  if (to_goal < progress_anchor_ - params_.progress_min_distance || onNewGround(pose.xy)) {
+    progress_anchor_ = std::min(progress_anchor_, to_goal);
+    no_progress_ticks_ = 0;
+  } else {
+    ++no_progress_ticks_;
+  }
+  plan.closest_approach = closest_;
 
   grow(map, goal, budget, rng, plan);
   rewireRandom(map, budget.rewire_random);
@@ -718,6 +740,7 @@ void Hap::decide(const MapView& map, const Pose2& pose, const Eigen::Vector2d& g
       plan.events.push_back({PlanEventType::unreachable, SubgoalKind::none, goal, 0.0});
     subgoal_ = {};
     plan.status = PlanStatus::unreachable;
+    plan.unreachable = UnreachableReason::goal_in_hazard;
     return;
   }
   // "S+ found": head straight for the goal once the tree reaches it
@@ -735,8 +758,12 @@ void Hap::decide(const MapView& map, const Pose2& pose, const Eigen::Vector2d& g
   }
   if (subgoal_.kind == SubgoalKind::goal) subgoal_ = {};  // the goal node went away
 
+  // arrived: at the subgoal, or at the end its path was cut back to (trimPathEnd): as close as
+  // the body may go
+  const bool at_trimmed = subgoal_.kind != SubgoalKind::none && trimmed_for_ == subgoal_.xy &&
+                          (pose.xy - trimmed_end_).norm() <= params_.subgoal_tolerance;
   const bool arrived = subgoal_.kind != SubgoalKind::none &&
-                       (pose.xy - subgoal_.xy).norm() <= params_.subgoal_tolerance;
+                       ((pose.xy - subgoal_.xy).norm() <= params_.subgoal_tolerance || at_trimmed);
   if (arrived) {
     visited_.push_back(subgoal_.xy.cast<float>());
     plan.events.push_back({PlanEventType::subgoal_reached, subgoal_.kind, subgoal_.xy, 0.0});
@@ -757,12 +784,23 @@ void Hap::decide(const MapView& map, const Pose2& pose, const Eigen::Vector2d& g
       if (no_frontier_ticks_ == params_.no_frontier_patience)
         plan.events.push_back({PlanEventType::unreachable, SubgoalKind::none, goal, 0.0});
       plan.status = PlanStatus::unreachable;
+      plan.unreachable = UnreachableReason::no_frontier;
     } else {
       plan.status = PlanStatus::no_frontier;
     }
   } else {
     no_frontier_ticks_ = 0;
     plan.status = PlanStatus::navigating;
+  }
+  // a budget for progress: frontiers that never lead closer (a rim, a ramp below a wall) must not
+  // be explored until the time limit
+  if (params_.progress_patience > 0 && plan.status != PlanStatus::unreachable &&
+      no_progress_ticks_ >= params_.progress_patience) {
+    if (no_progress_ticks_ == params_.progress_patience)
+      plan.events.push_back({PlanEventType::unreachable, SubgoalKind::none, goal, closest_});
+    subgoal_ = {};
+    plan.status = PlanStatus::unreachable;
+    plan.unreachable = UnreachableReason::no_progress;
   }
 }
 
@@ -811,6 +849,8 @@ void Hap::trimPathEnd(const MapView& map) {
   // leg: move the end back along that leg until the strip ahead of it is known and feasible (a
   // frontier leaf or the goal may lie right at a rim); a leg with no such point is dropped
   const double ahead = params_.node_clearance_ahead;
+  const std::size_t untrimmed = pts_.size();
+  trimmed_for_ = Eigen::Vector2d::Constant(std::nan(""));
   while (pts_.size() >= 2) {
     const Eigen::Vector2d a = pts_[pts_.size() - 2], b = pts_.back();
     const double len = (b - a).norm();
@@ -823,6 +863,10 @@ void Hap::trimPathEnd(const MapView& map) {
     for (double back = 0.0; back < len; back += map.resolution()) {
       const Eigen::Vector2d e = b - d * back;
       if (checkEdge(map, e, e + d * ahead, params_).ok()) {
+        if (back > 0.0 || pts_.size() < untrimmed) {
+          trimmed_end_ = e;
+          trimmed_for_ = subgoal_.xy;
+        }
         pts_.back() = e;
         pts_z_.back() = map.heightAt(e);
         return;
@@ -831,6 +875,8 @@ void Hap::trimPathEnd(const MapView& map) {
     if (pts_.size() == 2) {  // not even the robot's own spot: stand still
       pts_.pop_back();
       pts_z_.pop_back();
+      trimmed_end_ = pts_.front();
+      trimmed_for_ = subgoal_.xy;
       return;
     }
     pts_.pop_back();
@@ -900,6 +946,7 @@ void Hap::fillStats(Plan& plan) {
   stats_.hazard_bytes = hazards_.bytes();
   stats_.other_bytes =
       candidates_.capacity() * sizeof(Candidate) + visited_.capacity() * sizeof(Eigen::Vector2f) +
+      trail_.capacity() * sizeof(Eigen::Vector2f) +
       (q_rand_.capacity() + q_root_.capacity()) * sizeof(NodeRef) +
       (ids_.capacity() + branch_.capacity()) * sizeof(NodeId) +
       near_.capacity() * sizeof(std::pair<float, NodeId>) + terms_.capacity() * sizeof(LocalTerms) +
@@ -931,6 +978,20 @@ std::string Hap::checkInvariants() const {
   for (const Candidate& c : candidates_)
     if (!tree_.alive(c.node)) return "stale candidate entry";
   return "";
+}
+
+const char* toString(UnreachableReason r) {
+  switch (r) {
+    case UnreachableReason::none:
+      return "none";
+    case UnreachableReason::goal_in_hazard:
+      return "goal_in_hazard";
+    case UnreachableReason::no_frontier:
+      return "no_frontier";
+    case UnreachableReason::no_progress:
+      return "no_progress";
+  }
+  return "none";
 }
 
 }  // namespace hapsim::planner

@@ -8,6 +8,7 @@
 // Deterministic: the same map, poses, goals, budgets and seeded Rng give the same plans.
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -31,8 +32,17 @@ enum class PlanStatus : std::uint8_t {
   navigating,   ///< a subgoal is chosen and the path leads to it
   reached,      ///< the robot is within goal_tolerance of the goal
   no_frontier,  ///< no subgoal right now (tree still growing or nothing left); path is empty
-  unreachable,  ///< the goal sits in a hazard bubble, or no_frontier lasted no_frontier_patience
+  unreachable,  ///< the planner gave up on the goal (Plan::unreachable says why)
 };
+
+/// Why the planner gave up on the goal.
+enum class UnreachableReason : std::uint8_t {
+  none,
+  goal_in_hazard,  ///< the goal lies in a hazard bubble
+  no_frontier,     ///< no subgoal for no_frontier_patience ticks: nothing the tree reaches is left
+  no_progress,     ///< the closest approach did not shrink for progress_patience ticks
+};
+const char* toString(UnreachableReason r);
 
 /// What the current subgoal is.
 enum class SubgoalKind : std::uint8_t { none, local, global, goal };
@@ -91,6 +101,8 @@ struct PlanStats {
 /// Result of one tick.
 struct Plan {
   PlanStatus status = PlanStatus::no_frontier;
+  UnreachableReason unreachable = UnreachableReason::none;  ///< set with status unreachable
+  double closest_approach = 0.0;  ///< the robot's closest approach to this goal so far (m)
   /// Waypoints from the robot to the subgoal: x, y (m) and ground z (m, NaN where unknown).
   std::vector<Eigen::Vector3d> path;
   Subgoal subgoal;
@@ -186,6 +198,8 @@ class Hap {
   LocalTerms localTerms(NodeId n, const Eigen::Vector2d& goal);
   void disqualify(NodeId v);
   void compactCandidates();
+  // true (and remembered) when p is farther than progress_new_ground from the trail
+  bool onNewGround(const Eigen::Vector2d& p);
   // moves the path's end back until the body fits ahead of it (HapParams::node_clearance_ahead)
   void trimPathEnd(const MapView& map);
   void shortcutAndSmooth(const MapView& map);
@@ -215,6 +229,12 @@ class Hap {
   Eigen::Vector2d goal_ = Eigen::Vector2d::Constant(std::nan(""));
   VertexId root_vertex_ = kNoVertex;
   int no_frontier_ticks_ = 0;
+  Eigen::Vector2d trimmed_end_{0.0, 0.0};  // where trimPathEnd cut the last path back to ...
+  Eigen::Vector2d trimmed_for_{std::nan(""), std::nan("")};  // ... for the subgoal here
+  double closest_ = 0.0;                                     // closest approach to the goal (m)
+  double progress_anchor_ = 0.0;        // distance to the goal at the last progress (m)
+  int no_progress_ticks_ = 0;           // ticks since the last progress
+  std::vector<Eigen::Vector2f> trail_;  // where the robot has been, progress_new_ground apart
   PlanStats stats_;
 
   // scratch reused between ticks (counted in bytes())

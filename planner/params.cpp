@@ -60,6 +60,9 @@ void HapParams::validate() const {
   openLo("subgoal_tolerance", subgoal_tolerance, 0.0, 10.0);
   openLo("goal_tolerance", goal_tolerance, 0.0, 10.0);
   closed("no_frontier_patience", no_frontier_patience, 1, 1e9);
+  closed("progress_patience", progress_patience, 0, 1e9);
+  openLo("progress_min_distance", progress_min_distance, 0.0, 100.0);
+  openLo("progress_new_ground", progress_new_ground, 0.0, 100.0);
   openLo("graph_vertex_spacing", graph_vertex_spacing, 0.0, 10.0);
   closed("graph_edge_radius", graph_edge_radius, graph_vertex_spacing, 20.0);
   closed("smooth_passes", smooth_passes, 0, 8);

@@ -134,6 +134,17 @@ struct HapParams {
   double goal_tolerance = 0.5;
   /// Consecutive no_frontier ticks before the planner reports unreachable, [1, 1e9].
   int no_frontier_patience = 100;
+  /// Ticks without progress before the planner reports unreachable, [0, 1e9]; 0 = never.
+  /// Progress is the robot's closest approach to the goal shrinking by progress_min_distance, or
+  /// the robot reaching new ground: farther than progress_new_ground from everywhere it has
+  /// been (backing out of a dead end is progress). Below a pit wall or at a goal ringed by
+  /// cliffs there are always frontiers (the rim, the ramps): without a budget the robot explores
+  /// them until the run's time limit. 1500 = 150 s at 10 Hz.
+  int progress_patience = 1500;
+  /// What counts as progress towards the goal (m), (0, 100].
+  double progress_min_distance = 1.0;
+  /// What counts as new ground (m), (0, 100].
+  double progress_new_ground = 3.0;
 
   // --- history graph (§IV-B) ---
   /// A new vertex closer than this to an existing one is merged into it (m), (0, 10].
@@ -236,6 +247,9 @@ void visitFields(P& p, V&& v) {
   v("subgoal_tolerance", p.subgoal_tolerance);
   v("goal_tolerance", p.goal_tolerance);
   v("no_frontier_patience", p.no_frontier_patience);
+  v("progress_patience", p.progress_patience);
+  v("progress_min_distance", p.progress_min_distance);
+  v("progress_new_ground", p.progress_new_ground);
   v("graph_vertex_spacing", p.graph_vertex_spacing);
   v("graph_edge_radius", p.graph_edge_radius);
   v("shortcut_path", p.shortcut_path);

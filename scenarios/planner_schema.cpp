@@ -42,6 +42,7 @@ void readFollower(TableReader& t, planner::FollowerParams& f) {
   t.number("rotate_in_place_angle", f.rotate_in_place_angle, 0, M_PI, "rad");
   t.number("stop_distance", f.stop_distance, 0, 10, "m");
   t.number("turn_check_radius", f.turn_check_radius, 0, 5, "m");
+
   t.number("reverse_speed", f.reverse_speed, 0, 10, "m/s");
   t.number("max_reverse", f.max_reverse, 0, 10, "m");
   t.finish();
@@ -133,6 +134,10 @@ PlannerSpec readPlanner(TableReader& t, const PlannerSpec& base) {
   t.number("subgoal_switch_margin", p.subgoal_switch_margin, 0, 100, "m");
   if (t.integer("no_frontier_patience", v, 1, 1'000'000'000))
     p.no_frontier_patience = static_cast<int>(v);
+  if (t.integer("progress_patience", v, 0, 1'000'000'000))
+    p.progress_patience = static_cast<int>(v);
+  t.number("progress_min_distance", p.progress_min_distance, 0, 100, "m");
+  t.number("progress_new_ground", p.progress_new_ground, 0, 100, "m");
   t.number("graph_vertex_spacing", p.graph_vertex_spacing, 0, 10, "m");
   t.number("graph_edge_radius", p.graph_edge_radius, 0, 20, "m");
   t.boolean("shortcut_path", p.shortcut_path);

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <limits>
 #include <utility>
 
 #include "engine/hash.h"
@@ -27,11 +28,38 @@ namespace hapsim::scenarios {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / M_PI;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // the vehicle is dropped onto the terrain and settles, brakes on, for this long before sensing,
 // planning and callbacks start (s); it is part of the run's sim time
 constexpr double kSettleS = 0.5;
 // LiDAR ray threads: one, since the loop runs sensing on the second core beside physics
 constexpr int kRayThreads = 1;
+
+// the outcome_reason of an unreachable run: the planner's reason and its evidence
+std::string unreachableReason(const planner::Plan& plan, const planner::HapParams& p,
+                              double planner_period) {
+  char buf[200];
+  switch (plan.unreachable) {
+    case planner::UnreachableReason::goal_in_hazard:
+      std::snprintf(buf, sizeof buf, "the goal lies in a hazard bubble (closest approach %.1f m)",
+                    plan.closest_approach);
+      break;
+    case planner::UnreachableReason::no_progress:
+      std::snprintf(buf, sizeof buf,
+                    "no progress: the closest approach to the goal, %.1f m, did not shrink by "
+                    "%.1f m in %.0f s",
+                    plan.closest_approach, p.progress_min_distance,
+                    p.progress_patience * planner_period);
+      break;
+    default:
+      std::snprintf(buf, sizeof buf,
+                    "no subgoal for %.0f s: nothing the tree reaches is left to explore (closest "
+                    "approach %.1f m)",
+                    p.no_frontier_patience * planner_period, plan.closest_approach);
+      break;
+  }
+  return buf;
+}
 
 const char* kindName(planner::SubgoalKind k) {
   switch (k) {
@@ -172,6 +200,7 @@ class Loop {
   size_t goal_index_ = 0;
   Fnv1a traj_hash_;
   double path_length_ = 0;
+  double closest_approach_ = kInfinity;  // to the current goal, over the run (m)
   std::vector<double> tick_ms_;
   size_t peak_nodes_ = 0, peak_bytes_ = 0;
   int next_known_ = 0;
@@ -345,6 +374,7 @@ RunRecord Loop::run() {
     const engine::VehicleSample& s = sim_.monitor().last();
     path_length_ += (s.position.head<2>() - last_xy).norm();
     last_xy = s.position.head<2>();
+    closest_approach_ = std::min(closest_approach_, (last_xy - control_.goal).norm());
 
     // outcomes, most specific first
     if (sim_.monitor().outcome() != engine::Outcome::kNone) {
@@ -357,12 +387,12 @@ RunRecord Loop::run() {
       event("goal_reached",
             {{"x", control_.goal.x()}, {"y", control_.goal.y()}, {"index", goal_index_ + 1}});
       if (++goal_index_ < spec_.goals.size())
-        control_.goal = spec_.goals[goal_index_];
+        control_.goal = spec_.goals[goal_index_], closest_approach_ = kInfinity;
       else
         outcome_ = "reached", outcome_reason_ = "within goal_tolerance of the last goal";
     } else if (plan_.status == planner::PlanStatus::unreachable) {
       outcome_ = "unreachable";
-      outcome_reason_ = "the planner found no way to the goal";
+      outcome_reason_ = unreachableReason(plan_, spec_.planner.params, rates_.planner_period);
     } else if (sim_.world().steps() >= max_steps) {
       outcome_ = "timeout";
       outcome_reason_ = "limits.sim_time_s reached";
@@ -390,6 +420,9 @@ RunRecord Loop::run() {
       {"seed", spec_.seed},
       {"outcome", outcome_},
       {"outcome_reason", outcome_reason_},
+      {"unreachable_reason",
+       outcome_ == "unreachable" ? planner::toString(plan_.unreachable) : "none"},
+      {"closest_approach_m", closest_approach_},
       {"sim_time_s", sim_.time()},
       {"wall_time_s", wall},
       {"rtf", sim_.time() / wall},

@@ -167,6 +167,7 @@ LoopResult runClosedLoop(const World& world, const HapParams& params,
     const Plan plan = hap.tick(map, pose, world.goal, config.budget, rng);
     out.ticks = t + 1;
     out.status = plan.status;
+    out.unreachable = plan.unreachable;
     out.last_stats = plan.stats;
     for (const PlanEvent& e : plan.events)
       if (e.type == PlanEventType::subgoal_chosen && e.kind == SubgoalKind::global)

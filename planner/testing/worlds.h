@@ -83,6 +83,7 @@ struct LoopConfig {
 /// What happened in one closed-loop run.
 struct LoopResult {
   PlanStatus status = PlanStatus::navigating;
+  UnreachableReason unreachable = UnreachableReason::none;  ///< why, when status is unreachable
   bool reached = false;
   int ticks = 0;
   double distance = 0.0;                    ///< driven (m)

@@ -116,5 +116,29 @@ TEST(Follower, InPlaceTurnHasHysteresis) {
   EXPECT_GT(g.command(straight(10.0), pose, 0.0, 0.02).v, 0.0);
 }
 
+// At a rim whose far side is unseen (unknown cells 0.3 m ahead of the robot's centre), the path
+// turning back: the turn's 0.6 m disc is not known, so the follower first backs straight up, then
+// turns on the spot where the disc is known. With the check off it turns where it stands, its
+// body sweeping over the unknown.
+TEST(Follower, BacksUpBeforeTurningWhereTheTurnDiscIsUnknown) {
+  GridMap map = test::flatGrid(100, 40, 0.1, {-5.0, -2.0});
+  for (int iy = 0; iy < map.rows(); ++iy)
+    for (int ix = 53; ix < map.cols(); ++ix) map.set(ix, iy, GridMap::kUnknown);  // x >= 0.3
+  const std::vector<Eigen::Vector3d> back = {{0.0, 0.0, 0.0}, {-4.0, 0.0, 0.0}};
+  Follower f(FollowerParams{});
+  Pose2 pose;  // at the origin, facing +x: the rim is 0.3 m ahead
+  drive(f, back, pose, 4.0, &map);
+  EXPECT_LT(pose.xy.x(), -0.25);  // backed up before turning ...
+  EXPECT_GT(std::cos(pose.yaw), -1.0 + 1e-9);
+  EXPECT_LT(std::cos(pose.yaw), 0.0);  // ... and then turned towards the path
+  FollowerParams off;
+  off.turn_check_radius = 0.0;
+  Follower g(off);
+  Pose2 stay;
+  drive(g, back, stay, 1.0, &map);
+  EXPECT_NEAR(stay.xy.x(), 0.0, 1e-9);  // turned on the spot, at the rim
+  EXPECT_GT(std::fabs(stay.yaw), 0.3);
+}
+
 }  // namespace
 }  // namespace hapsim::planner

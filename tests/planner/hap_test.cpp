@@ -69,13 +69,13 @@ TEST(HapParams, FieldTableCoversEveryFieldOnce) {
       ++doubles;
     }
   });
-  EXPECT_EQ(names.size(), 39u);
+  EXPECT_EQ(names.size(), 44u);
   EXPECT_NEAR(p.step, HapParams{}.step + 1.0, 1e-12);
   EXPECT_GT(doubles, 20);
   FollowerParams f;
   int n = 0;
   visitFollowerFields(f, [&](const char*, auto&) { ++n; });
-  EXPECT_EQ(n, 12);
+  EXPECT_EQ(n, 15);
   Mode m = Mode::hap;
   EXPECT_TRUE(parse("full_tree", m));
   EXPECT_EQ(m, Mode::full_tree);
@@ -228,7 +228,8 @@ TEST(Hap, CandidatesAreLeavesAtTheKnownBoundary) {
   map.fill([](const Eigen::Vector2d& c) {
     return (c - Eigen::Vector2d(10.0, 10.0)).norm() < 3.0 ? 0.0 : GridMap::kUnknown;
   });
-  const HapParams p = smallWindow();
+  HapParams p = smallWindow();
+  p.node_clearance_ahead = 0.0;  // the path ends at the subgoal itself (the trim has its own test)
   Hap hap(p);
   Rng rng(4);
   tickN(hap, map, {{10.0, 10.0}, 0.0}, {30.0, 10.0}, 20, rng);
@@ -282,6 +283,63 @@ TEST(Hap, GoalInsideABubbleIsUnreachable) {
   const Eigen::Vector2d in_bubble = hap.hazards().all().front().p.cast<double>();
   const Plan plan = hap.tick(map, {{10.0, 10.0}, 0.0}, in_bubble, Budget{}, rng);
   EXPECT_EQ(plan.status, PlanStatus::unreachable);
+  EXPECT_EQ(plan.unreachable, UnreachableReason::goal_in_hazard);
+}
+
+// Frontiers that never lead closer: a robot that never gets nearer the goal nor onto new ground
+// ends `unreachable` with reason no_progress once progress_patience ticks have passed, while
+// frontiers remain; with the budget off it goes on navigating.
+TEST(Hap, NoProgressWithinTheBudgetEndsUnreachable) {
+  GridMap map(400, 200, 0.1, {0.0, 0.0});
+  map.fill([](const Eigen::Vector2d& c) {
+    return (c - Eigen::Vector2d(10.0, 10.0)).norm() < 3.0 ? 0.0 : GridMap::kUnknown;
+  });
+  auto run = [&](int patience) {
+    HapParams p = smallWindow();
+    p.progress_patience = patience;
+    Hap hap(p);
+    Rng rng(5);
+    Plan plan;
+    int ticks = 0;
+    while (ticks < 200 && plan.status != PlanStatus::unreachable) {
+      plan = hap.tick(map, {{10.0, 10.0}, 0.0}, {35.0, 10.0}, Budget{}, rng);
+      ++ticks;
+    }
+    return std::make_pair(plan, ticks);
+  };
+  const auto [stopped, ticks] = run(50);
+  EXPECT_EQ(stopped.status, PlanStatus::unreachable);
+  EXPECT_EQ(stopped.unreachable, UnreachableReason::no_progress);
+  EXPECT_EQ(ticks, 51);  // the first tick stands on new ground
+  EXPECT_NEAR(stopped.closest_approach, 25.0, 1e-9);
+  EXPECT_TRUE(stopped.path.empty());
+  const auto [going, all] = run(0);
+  EXPECT_EQ(going.status, PlanStatus::navigating);
+  EXPECT_EQ(all, 200);
+}
+
+// A frontier leaf at a drop-off's rim (unknown beyond x = 12): the path ends where half the body
+// fits ahead of it, node_clearance_ahead before the unknown, never at the rim; off, it may end
+// closer.
+TEST(Hap, PathEndsWhereTheBodyFitsAheadOfIt) {
+  GridMap map(400, 200, 0.1, {0.0, 0.0});
+  map.fill([](const Eigen::Vector2d& c) { return c.x() < 12.0 ? 0.0 : GridMap::kUnknown; });
+  auto closest = [&](double ahead) {
+    HapParams p = smallWindow();
+    p.node_clearance_ahead = ahead;
+    Hap hap(p);
+    Rng rng(7);
+    double worst = 0.0;  // the largest x a path ended at
+    for (int i = 0; i < 60; ++i) {
+      const Plan plan = hap.tick(map, {{9.0, 10.0}, 0.0}, {20.0, 10.0}, Budget{}, rng);
+      if (!plan.path.empty()) worst = std::max(worst, plan.path.back().x());
+    }
+    return worst;
+  };
+  const double with = closest(0.5), without = closest(0.0);
+  // the strip's bilinear samples need known cells: 0.5 m ahead + half a cell before x = 12
+  EXPECT_LE(with, 12.0 - 0.5 - 0.05 + 1e-9);
+  EXPECT_GT(without, with + 0.2);
 }
 
 TEST(Hap, NothingToExploreEndsUnreachable) {
