@@ -200,4 +200,37 @@ TEST(ShippedScenarios, EachLoadsAndRuns) {
   }
 }
 
+// A smoke version of scenarios/hazards.lua (the whole suite is a sweep users run): on the 2 m pit
+// the robot starting 1.5 m from the rim reaches a goal beyond it without tipping, and a goal on
+// the pit's floor ends `unreachable` (with its reason and evidence), never a fall into the pit.
+// Both fell in before the blind-zone fill, the path-end and turn checks (docs/planner.md).
+TEST(HazardSuite, SmokePitRimStartAndPitFloor) {
+  const std::string file = hapsim::test::sourceDir() + "/scenarios/hazards/pits.lua";
+  struct Case {
+    const char* name;
+    const char* set;
+    const char* outcome;
+  };
+  for (const Case& c : {Case{"rim_start",
+                             "--set start.x=-4 --set start.y=0 --set start.yaw=0.4636 "
+                             "--set goal.x=8 --set goal.y=6",
+                             "reached"},
+                        Case{"pit_floor",
+                             "--set start.x=-10 --set start.y=0 --set start.yaw=0 "
+                             "--set goal.x=0 --set goal.y=0 --set limits.sim_time_s=200",
+                             "unreachable"}}) {
+    const fs::path out = fs::path(testing::TempDir()) / (std::string("hazard_") + c.name);
+    const auto r =
+        runHapsim("run '" + file + "' --out '" + out.string() + "' --no-render --quiet " + c.set);
+    const nlohmann::json res = result(out);
+    EXPECT_EQ(res["outcome"], c.outcome) << c.name << ": " << res["outcome_reason"] << r.err;
+    EXPECT_LT(res["max_roll_deg"].get<double>(), 30.0) << c.name;
+    EXPECT_LT(res["max_pitch_deg"].get<double>(), 30.0) << c.name;
+    if (std::string(c.outcome) == "unreachable") {
+      EXPECT_NE(res["unreachable_reason"], "none");
+      EXPECT_GT(res["closest_approach_m"].get<double>(), 2.5);  // never onto the 5 m pit's floor
+    }
+  }
+}
+
 }  // namespace
