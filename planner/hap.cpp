@@ -253,11 +253,12 @@ bool Hap::tryExtend(const MapView& map, const Eigen::Vector2d& s, Plan& plan) {
 
   EdgeCheck ec;
   if (!edgeOk(map, pn, q, n == tree_.root(), &ec)) {
-    if (ec.terrainFailure() && !nearAreaEdge(map, pn, q)) markFailure(n, q, plan);
+    if (ec.terrainFailure() && !nearAreaEdge(map, pn, q, params_.footprint_half_width))
+      markFailure(n, q, plan);
     return false;
   }
   // the robot may turn on the spot at any node: what is sensed around it must allow that
-  if (!nodeClear(map, pn, q, n, plan)) return false;
+  if (!nodeClear(map, q)) return false;
 
   // RRT* choose-parent: cheapest feasible neighbour, checked in cost order
   const float pen = penaltyAt(q);
@@ -286,20 +287,18 @@ bool Hap::tryExtend(const MapView& map, const Eigen::Vector2d& s, Plan& plan) {
   return true;
 }
 
-bool Hap::nodeClear(const MapView& map, const Eigen::Vector2d& from, const Eigen::Vector2d& q,
-                    NodeId parent, Plan& plan) {
-  const EdgeCheck turn = checkTurnClearance(map, q, params_);
-  if (turn.ok()) return true;
-  if (turn.terrainFailure() && !nearAreaEdge(map, from, q)) markFailure(parent, q, plan);
-  return false;
+bool Hap::nodeClear(const MapView& map, const Eigen::Vector2d& q) {
+  // a placement rule, not a failed connection: it sets no sector bit (Eq. 5 counts directions
+  // in which the terrain stops an edge; a disc that fails on a rock beside a node says nothing
+  // about the directions out of its parent, and counting it ringed forest starts in bubbles)
+  return checkTurnClearance(map, q, params_).ok();
 }
 
-bool Hap::nearAreaEdge(const MapView& map, const Eigen::Vector2d& a,
-                       const Eigen::Vector2d& b) const {
+bool Hap::nearAreaEdge(const MapView& map, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                       double reach) const {
   if (!has_area_) return false;
-  // the strip's samples lie within footprint_half_width of the segment; bilinear reads reach
-  // one cell further
-  const double m = params_.footprint_half_width + kAreaMarginCells * map.resolution();
+  // the samples lie within `reach` of the segment; bilinear reads reach one cell further
+  const double m = reach + kAreaMarginCells * map.resolution();
   const Eigen::Vector2d mv = Eigen::Vector2d::Constant(m);
   const Box2 inner{area_.lo + mv, area_.hi - mv};
   return !inner.contains(a) || !inner.contains(b);

@@ -168,11 +168,11 @@ class Hap {
   void grow(const MapView& map, const Eigen::Vector2d& goal, const Budget& budget, Rng& rng,
             Plan& plan);
   bool tryExtend(const MapView& map, const Eigen::Vector2d& sample, Plan& plan);
-  // the turn-clearance disc at a new node q reached from `from` (feasibility.h); a terrain
-  // failure counts for `parent`'s sectors
-  bool nodeClear(const MapView& map, const Eigen::Vector2d& from, const Eigen::Vector2d& q,
-                 NodeId parent, Plan& plan);
-  bool nearAreaEdge(const MapView& map, const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
+  // the turn-clearance disc at a new node q (feasibility.h)
+  bool nodeClear(const MapView& map, const Eigen::Vector2d& q);
+  // true when samples within `reach` of segment a-b may read the fence wall
+  bool nearAreaEdge(const MapView& map, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                    double reach) const;
   void markFailure(NodeId n, const Eigen::Vector2d& toward, Plan& plan);
   void saturate(NodeId n, Plan& plan);
   void rewireRandom(const MapView& map, int budget);

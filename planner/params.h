@@ -74,12 +74,13 @@ struct HapParams {
   /// drop-off's rim, its edge's strip fine up to the rim, and the front half of the body would
   /// stand over the drop. The end moves back along the last leg until the strip fits.
   double node_clearance_ahead = 0.5;
-  /// Radius (m) of the disc around every new tree node that must be known and no steeper than α
-  /// from the node outward, [0, 5]; 0 = off (the paper). The robot may stop and turn on the spot
-  /// at any node: turning, the 0.93 x 0.70 m Scout sweeps a disc of its half diagonal, 0.58 m,
-  /// wider than the strip and reaching past an edge's end. Without it a node on a drop-off's rim
-  /// passes (its strip runs along the rim) and the front half of the body stands over the drop.
-  double turn_clearance_radius = 0.6;
+  /// Radius (m) of the disc around every new tree node that must be no steeper than α from the
+  /// node outward, [0, 5]; 0 = off (the paper, and the default). Turning on the spot, the
+  /// 0.93 x 0.70 m Scout sweeps a disc of its half diagonal (0.58 m), wider than the strip. On
+  /// by default (0.6) it kept nodes off the rocks and trunks of the forest so widely that the
+  /// robustness sweep's forest pairs fell from 30/30 to 1/30 (no candidate left): off until a
+  /// disc check that costs the forest nothing exists (docs/planner.md "Hazards").
+  double turn_clearance_radius = 0.0;
   /// Edges that touch an unknown (NaN) cell are infeasible. The paper is silent; off = the code.
   bool unknown_is_infeasible = true;
 

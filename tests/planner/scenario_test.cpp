@@ -99,11 +99,9 @@ TEST(Scenario, DeadEndCorridorNeedsAGlobalSubgoalAndAGraphPath) {
   const World w = testing::deadEndWorld();
   // the world and its start 2.5 m inside the corridor were laid out for a 0.3 m strip (the
   // default until the Scout's 0.5 m); with 0.5 m some seeds give up inside the corridor
-  // (docs/planner.md, known limits). The turn-clearance disc is off for the same reason: even at
-  // 0.4 m it leaves 5 of 20 seeds without a candidate out of this corridor (known limits)
+  // (docs/planner.md, known limits)
   HapParams p;
   p.footprint_half_width = 0.3;
-  p.turn_clearance_radius = 0.0;
   const Summary s = runSeeds(w, p);
   EXPECT_EQ(s.reached, kSeeds);
   EXPECT_EQ(s.with_global, kSeeds);
