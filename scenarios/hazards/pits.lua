@@ -1,11 +1,2 @@
 -- Hazard suite world (scenarios/hazards.lua): one 5 m pit, 2 m deep with vertical walls, at the centre of a flat 30 m square
-return {
-  name = "pits",
-  terrain = { generate = { kind = "pits", size = 30, depth = 2, pit_size = 5 } },
-  start = { x = -12, y = -12, yaw = 0 },  -- every pair of the suite sets start and goal
-  goal = { x = 1, y = 0 },
-  vehicle = { preset = "scout2", axle = "suspended" },
-  lidar = "vlp16",
-  planner = { mode = "hap", slope_max_deg = 35, slope_sum_max = 3.2 },
-  limits = { sim_time_s = 300 },
-}
+return require("hazard_world")("pits", { generate = { kind = "pits", size = 30, depth = 2, pit_size = 5 } })
