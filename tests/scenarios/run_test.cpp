@@ -203,7 +203,8 @@ TEST(ShippedScenarios, EachLoadsAndRuns) {
 // A smoke version of scenarios/hazards.lua (the whole suite is a sweep users run): on the 2 m pit
 // the robot starting 1.5 m from the rim reaches a goal beyond it without tipping, and a goal on
 // the pit's floor ends `unreachable` (with its reason and evidence), never a fall into the pit.
-// Both fell in before the blind-zone fill, the path-end and turn checks (docs/planner.md).
+// Both fell in before the blind-zone fill, the path-end and turn checks (docs/planner.md). The
+// verdict comes after about 200 s (the no-progress budget is 150 s), hence the 300 s limit.
 TEST(HazardSuite, SmokePitRimStartAndPitFloor) {
   const std::string file = hapsim::test::sourceDir() + "/scenarios/hazards/pits.lua";
   struct Case {
@@ -217,7 +218,7 @@ TEST(HazardSuite, SmokePitRimStartAndPitFloor) {
                              "reached"},
                         Case{"pit_floor",
                              "--set start.x=-10 --set start.y=0 --set start.yaw=0 "
-                             "--set goal.x=0 --set goal.y=0 --set limits.sim_time_s=200",
+                             "--set goal.x=0 --set goal.y=0 --set limits.sim_time_s=300",
                              "unreachable"}}) {
     const fs::path out = fs::path(testing::TempDir()) / (std::string("hazard_") + c.name);
     const auto r =
