@@ -19,29 +19,10 @@ constexpr double kObstacleSink = 0.05;
 // vehicle's width
 constexpr double kStartClearance = 0.35;
 
-engine::TriangleMesh cylinderMesh(double r, double h) {
-  engine::TriangleMesh m;
-  for (int i = 0; i < kCylinderSides; ++i) {
-    const double a = 2 * M_PI * i / kCylinderSides;
-    const float x = static_cast<float>(r * std::cos(a)), y = static_cast<float>(r * std::sin(a));
-    m.vertices.emplace_back(x, y, 0.0f);
-    m.vertices.emplace_back(x, y, static_cast<float>(h));
-  }
-  const auto top = static_cast<uint32_t>(m.vertices.size());
-  m.vertices.emplace_back(0.0f, 0.0f, static_cast<float>(h));
-  for (uint32_t i = 0; i < kCylinderSides; ++i) {
-    const uint32_t j = (i + 1) % kCylinderSides;
-    const uint32_t b0 = 2 * i, t0 = 2 * i + 1, b1 = 2 * j, t1 = 2 * j + 1;
-    m.triangles.push_back({b0, b1, t1});
-    m.triangles.push_back({b0, t1, t0});
-    m.triangles.push_back({t0, t1, top});
-  }
-  return m;
-}
-
-// a closed cylinder (caps at both ends) from z0 to z1: a convex solid, so the LiDAR takes its
-// face-plane path (engine/convex_solid.h); vertices on the circle of radius r
-engine::TriangleMesh closedCylinderMesh(double r, double z0, double z1) {
+// a cylinder of radius r from z0 to z1 (vertices on the circle), capped on top, and at the bottom
+// when `bottom_cap`: closed, it is a convex solid, so the LiDAR takes its face-plane path
+// (engine/convex_solid.h)
+engine::TriangleMesh cylinderMesh(double r, double z0, double z1, bool bottom_cap) {
   engine::TriangleMesh m;
   for (int i = 0; i < kCylinderSides; ++i) {
     const double a = 2 * M_PI * i / kCylinderSides;
@@ -50,16 +31,16 @@ engine::TriangleMesh closedCylinderMesh(double r, double z0, double z1) {
     m.vertices.emplace_back(x, y, static_cast<float>(z1));
   }
   const auto bottom = static_cast<uint32_t>(m.vertices.size());
-  m.vertices.emplace_back(0.0f, 0.0f, static_cast<float>(z0));
+  if (bottom_cap) m.vertices.emplace_back(0.0f, 0.0f, static_cast<float>(z0));
+  const auto top = static_cast<uint32_t>(m.vertices.size());
   m.vertices.emplace_back(0.0f, 0.0f, static_cast<float>(z1));
-  const uint32_t top = bottom + 1;
   for (uint32_t i = 0; i < kCylinderSides; ++i) {
     const uint32_t j = (i + 1) % kCylinderSides;
     const uint32_t b0 = 2 * i, t0 = 2 * i + 1, b1 = 2 * j, t1 = 2 * j + 1;
     m.triangles.push_back({b0, b1, t1});
     m.triangles.push_back({b0, t1, t0});
     m.triangles.push_back({t0, t1, top});
-    m.triangles.push_back({b1, b0, bottom});
+    if (bottom_cap) m.triangles.push_back({b1, b0, bottom});
   }
   return m;
 }
@@ -170,16 +151,16 @@ engine::Terrain buildTerrain(const ScenarioSpec& spec) {
       t.obstacles.push_back(std::move(ob));
     };
     if (o.kind == "cylinder") {
-      add(name, cylinderMesh(o.radius, o.height));
+      add(name, cylinderMesh(o.radius, 0, o.height, false));
     } else if (o.kind == "box") {
       add(name, boxMesh(o.size_x, o.size_y, o.height));
     } else if (o.kind == "canopy") {
       // two convex solids, since an obstacle is one mesh for the LiDAR's face-plane test: the
       // trunk from below the ground to canopy_top, the foliage from canopy_base to canopy_top
       // (the mesh frame sits kObstacleSink below the ground at (x, y))
-      add(name + "_trunk", closedCylinderMesh(o.trunk_radius, 0, o.canopy_top + kObstacleSink));
-      add(name + "_canopy", closedCylinderMesh(o.canopy_radius, o.canopy_base + kObstacleSink,
-                                               o.canopy_top + kObstacleSink));
+      add(name + "_trunk", cylinderMesh(o.trunk_radius, 0, o.canopy_top + kObstacleSink, true));
+      add(name + "_canopy", cylinderMesh(o.canopy_radius, o.canopy_base + kObstacleSink,
+                                         o.canopy_top + kObstacleSink, true));
     } else {
       add(name, loadMesh());
     }
