@@ -2,6 +2,7 @@
 # The only module that sees a lua_State.
 add_library(hapsim_scenarios STATIC
   atomic_file.cpp
+  fatal_exit.cpp
   json_io.cpp
   lua_sim_api.cpp
   lua_state.cpp

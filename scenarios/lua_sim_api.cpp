@@ -2,6 +2,7 @@
 
 #include <lua.hpp>
 
+#include "engine/text.h"
 #include "engine/vehicle_sim.h"
 #include "planner/hap.h"
 
@@ -9,8 +10,23 @@ namespace hapsim::scenarios {
 
 namespace {
 
+// registry key of the box (a userdata holding the SimControl*) every sim function shares
+constexpr const char* kSimBox = "hapsim.sim";
+
 SimControl& control(lua_State* L) {
-  return *static_cast<SimControl*>(lua_touserdata(L, lua_upvalueindex(1)));
+  auto* const* box = static_cast<SimControl**>(lua_touserdata(L, lua_upvalueindex(1)));
+  if (!*box) luaL_error(L, "sim: the run has ended (sim is valid only inside the run's callbacks)");
+  return **box;
+}
+
+// A string argument whole, refused when it is not UTF-8 (result.json is UTF-8). No C++ object
+// lives across a Lua error here: it unwinds with longjmp.
+std::string utf8Arg(lua_State* L, int arg) {
+  size_t n = 0;
+  const char* s = luaL_checklstring(L, arg, &n);
+  if (!engine::isValidUtf8(std::string(s, n)))
+    luaL_argerror(L, arg, "expected text in valid UTF-8");
+  return std::string(s, n);
 }
 
 void setNumber(lua_State* L, const char* key, double v) {
@@ -86,25 +102,22 @@ int simPush(lua_State* L) {
 
 int simLog(lua_State* L) {
   SimControl& c = control(L);
-  const char* key = luaL_checkstring(L, 1);
-  switch (lua_type(L, 2)) {
-    case LUA_TNUMBER:
-      c.log[key] = lua_tonumber(L, 2);
-      break;
-    case LUA_TBOOLEAN:
-      c.log[key] = static_cast<bool>(lua_toboolean(L, 2));
-      break;
-    case LUA_TSTRING:
-      c.log[key] = lua_tostring(L, 2);
-      break;
-    default:
-      return luaL_argerror(L, 2, "expected a number, string or boolean");
-  }
+  const int type = lua_type(L, 2);
+  if (type != LUA_TNUMBER && type != LUA_TBOOLEAN && type != LUA_TSTRING)
+    return luaL_argerror(L, 2, "expected a number, string or boolean");
+  if (type == LUA_TSTRING) utf8Arg(L, 2);  // checked before any C++ object is made
+  const std::string key = utf8Arg(L, 1);
+  if (type == LUA_TNUMBER)
+    c.log[key] = lua_tonumber(L, 2);
+  else if (type == LUA_TBOOLEAN)
+    c.log[key] = static_cast<bool>(lua_toboolean(L, 2));
+  else
+    c.log[key] = utf8Arg(L, 2);
   return 0;
 }
 
 int simStop(lua_State* L) {
-  const std::string outcome = luaL_checkstring(L, 1);
+  const char* outcome = luaL_checkstring(L, 1);
   if (!isOutcomeName(outcome))
     return luaL_argerror(
         L, 1, "expected reached, tipped, stuck, fell_off, timeout, unreachable or physics_error");
@@ -128,9 +141,22 @@ void pushSimTable(lua_State* L, SimControl* c) {
       {"set_goal", simSetGoal}, {"push", simPush},          {"log", simLog},
       {"stop", simStop},        {nullptr, nullptr},
   };
+  if (lua_getfield(L, LUA_REGISTRYINDEX, kSimBox) != LUA_TUSERDATA) {
+    lua_pop(L, 1);
+    lua_newuserdatauv(L, sizeof(SimControl*), 0);
+    lua_pushvalue(L, -1);
+    lua_setfield(L, LUA_REGISTRYINDEX, kSimBox);
+  }
+  *static_cast<SimControl**>(lua_touserdata(L, -1)) = c;
   luaL_newlibtable(L, kFunctions);
-  lua_pushlightuserdata(L, c);
+  lua_insert(L, -2);
   luaL_setfuncs(L, kFunctions, 1);
+}
+
+void releaseSimTables(lua_State* L) {
+  if (lua_getfield(L, LUA_REGISTRYINDEX, kSimBox) == LUA_TUSERDATA)
+    *static_cast<SimControl**>(lua_touserdata(L, -1)) = nullptr;
+  lua_pop(L, 1);
 }
 
 }  // namespace hapsim::scenarios

@@ -42,7 +42,9 @@ struct SimControl {
 /// Outcomes a script may pass to sim.stop().
 bool isOutcomeName(const std::string& name);
 
-/// Pushes a new `sim` table bound to `control` (which must outlive every call).
+/// Pushes a new `sim` table bound to `control`, which must live until releaseSimTables().
 void pushSimTable(lua_State* L, SimControl* control);
+/// Unbinds every `sim` table of `L`: a script that kept one gets an error, not a dangling pointer.
+void releaseSimTables(lua_State* L);
 
 }  // namespace hapsim::scenarios

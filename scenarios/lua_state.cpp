@@ -2,59 +2,213 @@
 
 #include <lua.hpp>
 
+#include <pthread.h>
+#include <time.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <sstream>
+#include <thread>
 #include <utility>
 
 #include "engine/input_error.h"
+#include "scenarios/fatal_exit.h"
 
 namespace hapsim::scenarios {
+
+// The limits of one state: the allocator's accounting, the instruction budget of the current
+// call, and the watchdog that ends the process when a call runs past its CPU time.
+struct LuaState::Guard {
+  LuaLimits limits;
+  std::string chunk;  // the script, for the watchdog's message
+  // allocator (runs on the thread that calls into Lua)
+  size_t used = 0;
+  bool capped = false;   // the cap holds inside calls only: outside one a failed
+  bool hit_cap = false;  // allocation would be an unprotected error (a panic)
+  long budget_left = 0;
+  int depth = 0;  // nested protected calls (a metamethod read inside a callback)
+  // watchdog
+  std::mutex mutex;
+  std::condition_variable wake;
+  std::thread thread;
+  bool stop = false, armed = false;
+  clockid_t clock{};
+  double cpu_at_start = 0;
+
+  void watch();
+  void arm();
+  void disarm();
+};
 
 namespace {
 
 // how often (in VM instructions) the budget hook runs
 constexpr int kHookInterval = 10'000;
+// how often the watchdog looks at a call's CPU time
+constexpr auto kWatchdogPeriod = std::chrono::milliseconds(50);
+// scripts and modules larger than this are refused before they are read whole
+constexpr std::uintmax_t kMaxScriptBytes = 16u << 20;
 
+double cpuSeconds(clockid_t clock) {
+  timespec ts{};
+  clock_gettime(clock, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// the message handler: the error with a traceback; a non-string error object (error({}))
+// gets the position of the Lua code that raised it
 int traceback(lua_State* L) {
-  const char* msg = lua_tostring(L, 1);
-  luaL_traceback(L, L, msg ? msg : "(error object is not a string)", 1);
+  std::string msg;
+  if (lua_type(L, 1) == LUA_TSTRING || lua_type(L, 1) == LUA_TNUMBER) {
+    msg = lua_tostring(L, 1);
+  } else {
+    lua_Debug ar;
+    for (int level = 1; lua_getstack(L, level, &ar); ++level) {
+      lua_getinfo(L, "Sl", &ar);
+      if (ar.currentline > 0) {
+        msg = std::string(ar.short_src) + ":" + std::to_string(ar.currentline) + ": ";
+        break;
+      }
+    }
+    msg += std::string("error object is a ") + luaL_typename(L, 1) +
+           " value (expected a string message)";
+  }
+  luaL_traceback(L, L, msg.c_str(), 1);
   return 1;
 }
 
-struct Budget {
-  long left;
-};
-
-void budgetHook(lua_State* L, lua_Debug*) {
+LuaState::Guard& guardOf(lua_State* L) {
   void* ud = nullptr;
   lua_getallocf(L, &ud);
-  auto* b = static_cast<Budget*>(ud);
-  b->left -= kHookInterval;
-  if (b->left < 0) luaL_error(L, "instruction budget exhausted (endless loop?)");
+  return *static_cast<LuaState::Guard*>(ud);
 }
 
-// the allocator carries the budget as its user data (one place per state, no globals)
-void* alloc(void*, void* ptr, size_t, size_t nsize) {
+void budgetHook(lua_State* L, lua_Debug*) {
+  LuaState::Guard& g = guardOf(L);
+  g.budget_left -= kHookInterval;
+  if (g.budget_left < 0) luaL_error(L, "instruction budget exhausted (endless loop?)");
+}
+
+// the allocator: realloc with the state's memory counted and capped. `osize` is the old block's
+// size only when `ptr` is set (else it tells the object's type).
+void* alloc(void* ud, void* ptr, size_t osize, size_t nsize) {
+  auto* g = static_cast<LuaState::Guard*>(ud);
+  const size_t old = ptr ? osize : 0;
   if (nsize == 0) {
     free(ptr);
+    g->used -= old;
     return nullptr;
   }
-  return realloc(ptr, nsize);
+  if (g->capped && nsize > old && g->used - old + nsize > g->limits.memory_bytes) {
+    g->hit_cap = true;  // Lua collects garbage and tries once more before it raises the error
+    return nullptr;
+  }
+  void* p = realloc(ptr, nsize);
+  if (p) g->used = g->used - old + nsize;
+  return p;
 }
+
+// an unprotected error (only an allocation that fails outside a call, the cap being off there)
+int panic(lua_State* L) {
+  const char* msg = lua_tostring(L, -1);
+  std::fprintf(stderr, "hapsim: internal error: Lua: %s\n", msg ? msg : "unprotected error");
+  std::fflush(stderr);
+  _exit(3);
+}
+
+}  // namespace
+
+void LuaState::Guard::watch() {
+  std::unique_lock<std::mutex> lock(mutex);
+  while (!stop) {
+    wake.wait_for(lock, kWatchdogPeriod);
+    if (armed && cpuSeconds(clock) - cpu_at_start > limits.cpu_seconds) {
+      std::ostringstream os;
+      os << chunk << ": a call into the script ran past its CPU-time limit of "
+         << limits.cpu_seconds
+         << " s (a string pattern that backtracks without end? HAPSIM_LUA_CPU_S sets the limit)";
+      fatalInputError(os.str());
+    }
+  }
+}
+
+void LuaState::Guard::arm() {
+  std::lock_guard<std::mutex> lock(mutex);
+  if (!thread.joinable()) thread = std::thread([this] { watch(); });
+  pthread_getcpuclockid(pthread_self(), &clock);
+  cpu_at_start = cpuSeconds(clock);
+  armed = true;
+}
+
+void LuaState::Guard::disarm() {
+  std::lock_guard<std::mutex> lock(mutex);
+  armed = false;
+}
+
+std::string luaString(lua_State* L, int index) {
+  size_t n = 0;
+  const char* s = lua_tolstring(L, index, &n);
+  return s ? std::string(s, n) : std::string();
+}
+
+LuaLimits LuaLimits::fromEnvironment() {
+  LuaLimits l;
+  auto read = [](const char* name, double& out) {
+    const char* text = std::getenv(name);
+    if (!text) return false;
+    char* end = nullptr;
+    const double v = std::strtod(text, &end);
+    if (!*text || *end || !std::isfinite(v) || !(v > 0) || v > 1e6)
+      throw InputError(std::string(name) + "=" + text +
+                       ": expected a positive number (at most 1e6)");
+    out = v;
+    return true;
+  };
+  double v = 0;
+  if (read("HAPSIM_LUA_MEMORY_MB", v)) l.memory_bytes = static_cast<size_t>(v * (1 << 20));
+  if (read("HAPSIM_LUA_CPU_S", v)) l.cpu_seconds = v;
+  return l;
+}
+
+namespace {
 
 // registry key of the table of required modules: name -> value (false while it is loading)
 constexpr const char* kModules = "hapsim.modules";
 
-bool readText(const std::string& path, std::string& out) {
+// Reads a script: "" when it is read, else why not (a FIFO or /dev/zero is never read)
+std::string readText(const std::string& path, std::string& out) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status)) return "cannot open";
+  if (!std::filesystem::is_regular_file(status)) return "not a regular file";
+  if (std::filesystem::file_size(path, ec) > kMaxScriptBytes)
+    return "larger than " + std::to_string(kMaxScriptBytes >> 20) + " MB";
   std::ifstream f(path, std::ios::binary);
-  if (!f) return false;
+  if (!f) return "cannot open";
   std::stringstream text;
   text << f.rdbuf();
   out = text.str();
-  return true;
+  return "";
+}
+
+// Script text as Lua takes it: a UTF-8 BOM dropped and a `#` first line (#!) blanked, as the
+// standard interpreter does, so line numbers stay those of the file. A precompiled chunk is
+// refused: crafted bytecode can crash the VM.
+std::string sourceForLua(std::string text, const std::string& chunk) {
+  if (text.rfind(LUA_SIGNATURE, 0) == 0)
+    throw InputError(chunk + ": precompiled chunks are not accepted (expected Lua source text)");
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
+  if (!text.empty() && text[0] == '#') text.erase(0, text.find('\n'));
+  return text;
 }
 
 bool isModuleName(const char* name) {
@@ -80,6 +234,33 @@ int loadTextOnly(lua_State* L) {
   lua_insert(L, 1);
   lua_call(L, lua_gettop(L) - 1, LUA_MULTRET);
   return lua_gettop(L);
+}
+
+// setmetatable(t, mt) refusing a metatable with __gc; upvalue 1 is the base library's
+int setMetatableWithoutGc(lua_State* L) {
+  if (lua_type(L, 2) == LUA_TTABLE) {
+    lua_pushliteral(L, "__gc");
+    const bool gc = lua_rawget(L, 2) != LUA_TNIL;
+    lua_pop(L, 1);
+    if (gc)
+      return luaL_error(L,
+                        "setmetatable: __gc finalizers are not allowed in scenario scripts (they "
+                        "would run after the run has ended)");
+  }
+  lua_pushvalue(L, lua_upvalueindex(1));
+  lua_insert(L, 1);
+  lua_call(L, lua_gettop(L) - 1, LUA_MULTRET);
+  return lua_gettop(L);
+}
+
+int getTable(lua_State* L) {  // (t, key) -> t[key]
+  lua_gettable(L, 1);
+  return 1;
+}
+
+int setTable(lua_State* L) {  // (t, key, value): t[key] = value
+  lua_settable(L, 1);
+  return 0;
 }
 
 // keep only the first line of a traceback: "file:line: message"
@@ -110,10 +291,14 @@ std::string withFullName(lua_State* L, std::string msg, const std::string& path)
 
 }  // namespace
 
-LuaState::LuaState(uint64_t seed, long instruction_budget)
-    : instruction_budget_(instruction_budget) {
-  L_ = lua_newstate(alloc, new Budget{instruction_budget});
-  if (!L_) throw std::runtime_error("lua: out of memory");
+LuaState::LuaState(uint64_t seed, LuaLimits limits) : guard_(new Guard) {
+  guard_->limits = limits;
+  L_ = lua_newstate(alloc, guard_);
+  if (!L_) {
+    delete guard_;
+    throw std::runtime_error("lua: out of memory");
+  }
+  lua_atpanic(L_, panic);
   luaL_requiref(L_, "_G", luaopen_base, 1);
   luaL_requiref(L_, LUA_TABLIBNAME, luaopen_table, 1);
   luaL_requiref(L_, LUA_STRLIBNAME, luaopen_string, 1);
@@ -126,6 +311,9 @@ LuaState::LuaState(uint64_t seed, long instruction_budget)
   lua_getglobal(L_, "load");
   lua_pushcclosure(L_, loadTextOnly, 1);
   lua_setglobal(L_, "load");
+  lua_getglobal(L_, "setmetatable");
+  lua_pushcclosure(L_, setMetatableWithoutGc, 1);
+  lua_setglobal(L_, "setmetatable");
   lua_newtable(L_);
   lua_setfield(L_, LUA_REGISTRYINDEX, kModules);
   lua_pushlightuserdata(L_, this);
@@ -145,17 +333,22 @@ void LuaState::seedRandom(uint64_t seed) {
 }
 
 LuaState::~LuaState() {
-  void* ud = nullptr;
-  lua_getallocf(L_, &ud);
-  lua_close(L_);
-  delete static_cast<Budget*>(ud);
+  lua_close(L_);  // no script code runs here: setmetatable refused every finalizer
+  {
+    std::lock_guard<std::mutex> lock(guard_->mutex);
+    guard_->stop = true;
+  }
+  guard_->wake.notify_one();
+  if (guard_->thread.joinable()) guard_->thread.join();
+  delete guard_;
 }
 
 void LuaState::runFile(const std::string& path) {
   std::string text;
-  if (!readText(path, text))
-    throw InputError(path + ": cannot open file (expected a readable Lua script)");
-  run(text, path, std::filesystem::path(path).parent_path().string());
+  if (const std::string why = readText(path, text); !why.empty())
+    throw InputError(path + ": " + (why == "cannot open" ? "cannot open file" : why) +
+                     " (expected a readable Lua script)");
+  run(std::move(text), path, std::filesystem::path(path).parent_path().string());
 }
 
 void LuaState::runString(const std::string& code, const std::string& chunk_name,
@@ -184,13 +377,20 @@ bool loadModule(lua_State* L, const char* name, const std::string& lib_dir,
   const std::string chunk =
       (std::filesystem::path(lib_dir) / (std::string(name) + ".lua")).string();
   std::string text;
-  if (!readText(chunk, text)) {
-    pushError(L,
-              quoted + ": cannot open " + chunk + " (expected a module in lib/ beside the script)");
+  if (const std::string why = readText(chunk, text); !why.empty()) {
+    pushError(L, quoted + ": cannot open " + chunk + (why == "cannot open" ? "" : ": " + why) +
+                     " (expected a module in lib/ beside the script)");
     return false;
   }
   modules.push_back({name, chunk, text});  // recorded first: its errors carry its name
-  if (luaL_loadbufferx(L, text.data(), text.size(), ("@" + chunk).c_str(), "t") != LUA_OK) {
+  std::string code;
+  try {
+    code = sourceForLua(text, chunk);
+  } catch (const InputError& e) {
+    lua_pushstring(L, e.what());
+    return false;
+  }
+  if (luaL_loadbufferx(L, code.data(), code.size(), ("@" + chunk).c_str(), "t") != LUA_OK) {
     const std::string msg =
         withFullName(L, lua_tostring(L, -1) ? lua_tostring(L, -1) : "cannot load", chunk);
     lua_pop(L, 1);
@@ -240,13 +440,15 @@ bool LuaState::hasPosition(const std::string& msg) const {
                      [&](const LuaModule& m) { return msg.rfind(m.chunk + ":", 0) == 0; });
 }
 
-void LuaState::run(const std::string& code, const std::string& chunk_name, const std::string& dir) {
+void LuaState::run(std::string code, const std::string& chunk_name, const std::string& dir) {
   chunk_name_ = chunk_name;
+  guard_->chunk = chunk_name;
   source_ = code;
   lib_dir_ = (std::filesystem::path(dir) / "lib").string();
+  code = sourceForLua(std::move(code), chunk_name);
   // "@name": Lua calls the chunk by its name, or by "..." and the name's tail when it is long;
   // withFullNames puts the whole name back
-  if (luaL_loadbuffer(L_, code.data(), code.size(), ("@" + chunk_name).c_str()) != LUA_OK) {
+  if (luaL_loadbufferx(L_, code.data(), code.size(), ("@" + chunk_name).c_str(), "t") != LUA_OK) {
     std::string msg = lua_tostring(L_, -1);
     lua_pop(L_, 1);
     throw InputError(withFullNames(firstLine(msg)));
@@ -254,23 +456,61 @@ void LuaState::run(const std::string& code, const std::string& chunk_name, const
   call(0, 1);
 }
 
-void LuaState::call(int nargs, int results) {
-  void* ud = nullptr;
-  lua_getallocf(L_, &ud);
-  static_cast<Budget*>(ud)->left = instruction_budget_;
+std::string LuaState::protectedCall(int nargs, int results) const {
+  Guard& g = *guard_;
+  const bool outer = g.depth++ == 0;
+  if (outer) {
+    g.budget_left = g.limits.instructions;
+    g.hit_cap = false;
+    g.capped = true;
+    g.arm();
+  }
   const int fn = lua_gettop(L_) - nargs;
   lua_pushcfunction(L_, traceback);
   lua_insert(L_, fn);
   const int rc = lua_pcall(L_, nargs, results, fn);
   lua_remove(L_, fn);
-  if (rc != LUA_OK) {
-    std::string msg = lua_tostring(L_, -1) ? lua_tostring(L_, -1) : "unknown Lua error";
-    lua_pop(L_, 1);
-    msg = withFullNames(firstLine(msg));
-    // errors raised outside Lua code (the budget hook) carry no position: name the script
-    if (!hasPosition(msg)) msg = chunk_name_ + ": " + msg;
-    throw InputError(msg);
+  if (outer) {
+    g.disarm();
+    g.capped = false;
   }
+  --g.depth;
+  if (rc == LUA_OK) return "";
+  std::string msg = lua_tostring(L_, -1) ? lua_tostring(L_, -1) : "unknown Lua error";
+  lua_pop(L_, 1);
+  if (rc == LUA_ERRMEM && g.hit_cap) {
+    std::ostringstream os;
+    os << "memory limit of " << (g.limits.memory_bytes >> 20)
+       << " MB exceeded (a script may hold at most that; HAPSIM_LUA_MEMORY_MB sets the limit)";
+    msg = os.str();
+  }
+  msg = withFullNames(firstLine(msg));
+  // errors raised outside Lua code (the budget hook, the allocator) carry no position
+  if (!hasPosition(msg)) msg = chunk_name_ + ": " + msg;
+  return msg;
+}
+
+void LuaState::call(int nargs, int results) {
+  const std::string error = protectedCall(nargs, results);
+  if (!error.empty()) throw InputError(error);
+}
+
+int LuaState::getField(int index, const char* key) const {
+  index = lua_absindex(L_, index);
+  lua_pushcfunction(L_, getTable);
+  lua_pushvalue(L_, index);
+  lua_pushstring(L_, key);
+  if (const std::string error = protectedCall(2, 1); !error.empty()) throw InputError(error);
+  return lua_type(L_, -1);
+}
+
+void LuaState::setField(int index, const char* key) const {
+  index = lua_absindex(L_, index);
+  lua_pushcfunction(L_, setTable);
+  lua_pushvalue(L_, index);
+  lua_pushstring(L_, key);
+  lua_rotate(L_, -4, -1);  // the value above the key: setTable(t, key, value)
+  if (const std::string error = protectedCall(3, 0); !error.empty()) throw InputError(error);
 }
 
 }  // namespace hapsim::scenarios

@@ -152,6 +152,13 @@ class Loop {
         "ms\n";
   }
 
+  // a `sim` a script kept past the run refuses to be used (its SimControl goes with the loop)
+  ~Loop() {
+    if (sc_.lua) releaseSimTables(sc_.lua->L());
+  }
+  Loop(const Loop&) = delete;
+  Loop& operator=(const Loop&) = delete;
+
   RunRecord run();
 
  private:

@@ -2,6 +2,7 @@
 
 #include <lua.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +13,7 @@
 #include "engine/terrain_raster.h"
 #include "engine/terrain_shape.h"
 #include "engine/terrain_stats.h"
+#include "engine/text.h"
 #include "scenarios/scenario.h"
 #include "scenarios/table_reader.h"
 #include "scenarios/vehicle_schema.h"
@@ -25,6 +27,18 @@ namespace {
 constexpr double kBig = 1e6;  // sanity bound for coordinates (m)
 
 // --- small readers for sub-tables -----------------------------------------------------------
+
+// the number of keys of the table at `index` (a list's length when it has no holes)
+int tableSize(lua_State* L, int index) {
+  index = lua_absindex(L, index);
+  int n = 0;
+  lua_pushnil(L);
+  while (lua_next(L, index) != 0) {
+    lua_pop(L, 1);
+    ++n;
+  }
+  return n;
+}
 
 std::string fmtNumber(double v) {
   std::ostringstream os;
@@ -260,6 +274,11 @@ void readTerrain(TableReader& t, TerrainSpec& s, const fs::path& dir) {
   });
   if (s.file.empty() == !s.generate)
     t.fail("file", "exactly one of terrain.file and terrain.generate");
+  for (const char* key : {"scale", "offset", "up_axis"})
+    if (s.generate && t.has(key))
+      t.fail(key, "no " + std::string(key) +
+                      " with terrain.generate: it applies to a terrain file (a generator's "
+                      "size and heights are set in generate)");
   readNamePatterns(t, "obstacle_names", s.load.obstacle_names);
   readNamePatterns(t, "ground_names", s.load.ground_names);
   for (const char* key : {"obstacle_names", "ground_names"})
@@ -268,6 +287,10 @@ void readTerrain(TableReader& t, TerrainSpec& s, const fs::path& dir) {
                       ": it names meshes in a mesh terrain file (.obj .ply .stl .dae .gltf .glb)");
   if (t.pushTable("obstacles")) {
     const int n = static_cast<int>(lua_rawlen(t.L(), -1));
+    if (tableSize(t.L(), -1) != n) {
+      t.popTable();
+      t.fail("obstacles", "a list {{kind = ..}, ...} with no holes and no named keys");
+    }
     for (int i = 1; i <= n; ++i) {
       lua_rawgeti(t.L(), -1, i);
       TableReader o(t.lua(), -1, t.childPath("obstacles") + "[" + std::to_string(i) + "]");
@@ -362,23 +385,28 @@ int readCallback(TableReader& t, const char* key) {
   return luaL_ref(t.L(), LUA_REGISTRYINDEX);
 }
 
-// sets table.path = value on the table at the top of the stack, creating sub-tables
-void applyOverride(lua_State* L, const Override& o, const std::string& chunk) {
+// sets table.path = value on the table at the top of the stack, creating sub-tables; reads and
+// writes go through the script's metamethods, protected
+void applyOverride(const LuaState& lua, const Override& o) {
+  lua_State* L = lua.L();
   std::vector<std::string> keys;
   std::stringstream ss(o.path);
   for (std::string k; std::getline(ss, k, '.');) keys.push_back(k);
+  const std::string where = lua.chunkName() + ": --set " + o.path + "=" + o.value + ": ";
+  if (keys.empty() ||
+      std::any_of(keys.begin(), keys.end(), [](const auto& k) { return k.empty(); }))
+    throw InputError(where + "expected key.path=value with no empty key");
   const int top = lua_gettop(L);
   lua_pushvalue(L, -1);
   for (size_t i = 0; i + 1 < keys.size(); ++i) {
-    if (lua_getfield(L, -1, keys[i].c_str()) == LUA_TNIL) {
+    if (lua.getField(-1, keys[i].c_str()) == LUA_TNIL) {
       lua_pop(L, 1);
       lua_newtable(L);
       lua_pushvalue(L, -1);
-      lua_setfield(L, -3, keys[i].c_str());
+      lua.setField(-3, keys[i].c_str());
     } else if (!lua_istable(L, -1)) {
       lua_settop(L, top);
-      throw InputError(chunk + ": --set " + o.path + "=" + o.value + ": '" + keys[i] +
-                       "' is not a table in the scenario");
+      throw InputError(where + "'" + keys[i] + "' is not a table in the scenario");
     }
     lua_remove(L, -2);
   }
@@ -392,10 +420,31 @@ void applyOverride(lua_State* L, const Override& o, const std::string& chunk) {
   } else if (o.value == "true" || o.value == "false") {
     lua_pushboolean(L, o.value == "true");
   } else {
-    lua_pushstring(L, o.value.c_str());
+    lua_pushlstring(L, o.value.data(), o.value.size());
   }
-  lua_setfield(L, -2, keys.back().c_str());
+  lua.setField(-2, keys.back().c_str());
   lua_settop(L, top);
+}
+
+// A run's name names its folder (runs/<name>): one plain file name in UTF-8, so it can never
+// reach outside runs/ or be unreadable in a report.
+void checkRunName(TableReader& t, const std::string& name, bool given) {
+  std::string why;
+  if (name.empty() || name == "." || name == "..")
+    why = "a non-empty file name other than . and ..";
+  else if (name.size() > 128)
+    why = "a name of at most 128 bytes";
+  else if (name.find_first_of("/\\") != std::string::npos)
+    why = "a plain file name (no / or \\: the name is the run folder under runs/)";
+  else if (std::any_of(name.begin(), name.end(),
+                       [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; }))
+    why = "a name without control characters";
+  else if (!engine::isValidUtf8(name))
+    why = "a name in valid UTF-8";
+  if (why.empty()) return;
+  if (given) t.fail("name", why);
+  throw InputError(t.lua().chunkName() + ": the scenario's name (from its file name) = \"" +
+                   engine::printable(name) + "\": expected " + why + "; set name = \"...\"");
 }
 
 Scenario readScenario(std::unique_ptr<LuaState> lua, const fs::path& dir,
@@ -404,7 +453,7 @@ Scenario readScenario(std::unique_ptr<LuaState> lua, const fs::path& dir,
   if (!lua_istable(L, -1))
     throw InputError(lua->chunkName() + ": expected the script to return a scenario table, got " +
                      luaL_typename(L, -1));
-  for (const Override& o : overrides) applyOverride(L, o, lua->chunkName());
+  for (const Override& o : overrides) applyOverride(*lua, o);
 
   Scenario sc;
   ScenarioSpec& s = sc.spec;
@@ -413,7 +462,8 @@ Scenario readScenario(std::unique_ptr<LuaState> lua, const fs::path& dir,
   s.modules = lua->modules();
   TableReader t(*lua, -1, "scenario");
   s.name = fs::path(s.file).stem().string();
-  t.string("name", s.name);
+  const bool named = t.string("name", s.name);
+  checkRunName(t, s.name, named);
   long long v = 0;
   if (t.integer("seed", v, 0, (1LL << 53))) s.seed = static_cast<uint64_t>(v);
   if (seed) s.seed = *seed;
@@ -433,9 +483,15 @@ Scenario readScenario(std::unique_ptr<LuaState> lua, const fs::path& dir,
       }))
     t.fail("start", "a table {x, y, yaw} (start is required)");
 
+  if (t.has("goal") && t.has("goals"))
+    t.fail("goals", "either goal or goals, not both (goals = {{x, y}, ...} lists them all)");
   withTable(t, "goal", [&](TableReader& r) { s.goals.push_back(readXY(r)); });
   if (t.pushTable("goals")) {
     const int n = static_cast<int>(lua_rawlen(L, -1));
+    if (tableSize(L, -1) != n) {
+      lua_pop(L, 1);
+      t.fail("goals", "a list {{x = .., y = ..}, ...} with no holes and no named keys");
+    }
     for (int i = 1; i <= n; ++i) {
       lua_rawgeti(L, -1, i);
       TableReader g(*lua, -1, "scenario.goals[" + std::to_string(i) + "]");

@@ -6,6 +6,7 @@
 #include "engine/input_error.h"
 #include "engine/terrain_shape.h"
 #include "engine/terrain_stats.h"
+#include "engine/vehicle_sim.h"
 #include "scenarios/scenario.h"
 
 namespace hapsim::scenarios {
@@ -194,6 +195,11 @@ void checkPoses(const ScenarioSpec& spec, const engine::Terrain& terrain) {
   const Eigen::Vector2d start(spec.start.x, spec.start.y);
   onGround(start, "start");
   clearOfObstacles(start, "start", kStartClearance);
+  try {  // the whole footprint on the ground, not only its centre
+    engine::placeOnGround(terrain, spec.vehicle, spec.start);
+  } catch (const InputError& e) {
+    throw InputError(spec.file + ": " + e.what());
+  }
   for (size_t i = 0; i < spec.goals.size(); ++i) {
     const std::string what =
         spec.goals.size() == 1 ? "goal" : "goals[" + std::to_string(i + 1) + "]";

@@ -5,35 +5,87 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <regex>
 #include <sstream>
 
 #include "engine/input_error.h"
+#include "engine/text.h"
 #include "scenarios/lua_state.h"
 
 namespace hapsim::scenarios {
 
 namespace {
 
-// 1-based line of the first `key =` (or `["key"] =`) in the text, 0 if none
+bool isIdentChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+// true when `text` at `pos` is `=` (after blanks) and not `==`
+bool assignmentAt(const std::string& text, size_t pos) {
+  while (pos < text.size() && (text[pos] == ' ' || text[pos] == '\t')) ++pos;
+  return pos < text.size() && text[pos] == '=' && (pos + 1 == text.size() || text[pos + 1] != '=');
+}
+
+// true when `key =` or `["key"] =` starts at `pos`
+bool keyAssignedAt(const std::string& text, size_t pos, const std::string& key) {
+  if (pos > 0 && isIdentChar(text[pos - 1])) return false;
+  if (text.compare(pos, key.size(), key) == 0 && !isIdentChar(text[pos + key.size()]))
+    return assignmentAt(text, pos + key.size());
+  if (text[pos] != '[') return false;
+  size_t i = pos + 1;
+  while (i < text.size() && text[i] == ' ') ++i;
+  if (i >= text.size() || (text[i] != '"' && text[i] != '\'')) return false;
+  const char quote = text[i++];
+  if (text.compare(i, key.size(), key) != 0 || text[i + key.size()] != quote) return false;
+  i += key.size() + 1;
+  while (i < text.size() && text[i] == ' ') ++i;
+  return i < text.size() && text[i] == ']' && assignmentAt(text, i + 1);
+}
+
+// 1-based line of the first `key =` (or `["key"] =`) outside a comment, 0 if none. A plain scan:
+// the key is user text, and a pattern built from it can be arbitrarily long.
 int lineOf(const std::string& text, const std::string& key) {
-  const bool identifier = !key.empty() && std::all_of(key.begin(), key.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
-  });
-  if (!identifier) return 0;
-  const std::regex re("(^|[^A-Za-z0-9_])(" + key + "|\\[\\s*[\"']" + key +
-                      "[\"']\\s*\\])\\s*=[^=]");
-  // the first match that is not inside a comment
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator();
-       ++it) {
-    const auto pos = static_cast<size_t>(it->position(0));
-    const size_t line_start =
-        text.rfind('\n', pos) == std::string::npos ? 0 : text.rfind('\n', pos) + 1;
-    if (text.substr(line_start, pos - line_start).find("--") != std::string::npos) continue;
-    return 1 +
-           static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
+  if (key.empty() || !std::all_of(key.begin(), key.end(), isIdentChar)) return 0;
+  int line = 1;
+  bool comment = false;  // after "--" on this line
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+      comment = false;
+    } else if (!comment && c == '-' && i + 1 < text.size() && text[i + 1] == '-') {
+      comment = true;
+    } else if (!comment && (c == key[0] || c == '[') && keyAssignedAt(text, i, key)) {
+      return line;
+    }
   }
   return 0;
+}
+
+// a key as messages show it: long ones cut, so the message stays one readable line
+std::string shownKey(const std::string& key) {
+  constexpr size_t kMax = 64;
+  if (key.size() <= kMax) return key;
+  return key.substr(0, kMax) + "... (" + std::to_string(key.size()) + " characters)";
+}
+
+// Levenshtein distance, for "did you mean"
+size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diag = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// a typo of `word`: at most one edit for short words, two for longer ones
+bool isNear(const std::string& typed, const std::string& word) {
+  if (typed.size() > word.size() + 2 || word.size() > typed.size() + 2) return false;
+  return editDistance(typed, word) <= (word.size() <= 4 ? 1u : 2u);
 }
 
 }  // namespace
@@ -58,10 +110,10 @@ std::string TableReader::where(const char* key) const {
 }
 
 std::string TableReader::valueText(const char* key) const {
-  lua_getfield(L_, index_, key);
+  lua_->getField(index_, key);
   std::string s;
   if (lua_type(L_, -1) == LUA_TSTRING) {
-    s = std::string("\"") + lua_tostring(L_, -1) + "\"";
+    s.append("\"").append(shownKey(engine::printable(luaString(L_, -1)))).append("\"");
   } else if (lua_type(L_, -1) == LUA_TNUMBER && std::isnan(lua_tonumber(L_, -1))) {
     s = "nan";  // not "-nan"
   } else if (lua_isnumber(L_, -1) || lua_isboolean(L_, -1) || lua_isnil(L_, -1)) {
@@ -75,19 +127,41 @@ std::string TableReader::valueText(const char* key) const {
 }
 
 void TableReader::fail(const char* key, const std::string& expected) const {
+  // a required key left out is often a typo of it: name the typo, where it is
+  if (!has(key)) {
+    const std::string typo = ownKeyNear(key);
+    if (!typo.empty())
+      throw InputError(where(typo.c_str()) + "unknown key '" + path_ + "." + shownKey(typo) +
+                       "' (did you mean '" + key + "'?)");
+  }
   throw InputError(where(key) + path_ + "." + key + " = " + valueText(key) + ": expected " +
                    expected);
 }
 
+std::string TableReader::ownKeyNear(const std::string& word) const {
+  std::string found;
+  lua_pushnil(L_);
+  while (lua_next(L_, index_) != 0) {
+    lua_pop(L_, 1);  // value
+    if (lua_type(L_, -1) == LUA_TSTRING && found.empty()) {
+      const std::string k = luaString(L_, -1);
+      if (k != word && isNear(k, word) &&
+          std::find(accepted_.begin(), accepted_.end(), k) == accepted_.end())
+        found = k;
+    }
+  }
+  return found;
+}
+
 bool TableReader::has(const char* key) const {
-  lua_getfield(L_, index_, key);
+  lua_->getField(index_, key);
   const bool present = !lua_isnil(L_, -1);
   lua_pop(L_, 1);
   return present;
 }
 
 int TableReader::type(const char* key) const {
-  const int t = lua_getfield(L_, index_, key);
+  const int t = lua_->getField(index_, key);
   lua_pop(L_, 1);
   return t;
 }
@@ -96,13 +170,13 @@ void TableReader::accept(const char* key) { accepted_.emplace_back(key); }
 
 void TableReader::push(const char* key) {
   accept(key);
-  lua_getfield(L_, index_, key);
+  lua_->getField(index_, key);
 }
 
 bool TableReader::number(const char* key, double& out, double lo, double hi, const char* unit) {
   accept(key);
   if (!has(key)) return false;
-  lua_getfield(L_, index_, key);
+  lua_->getField(index_, key);
   const bool ok = lua_type(L_, -1) == LUA_TNUMBER;
   const double v = ok ? lua_tonumber(L_, -1) : 0;
   lua_pop(L_, 1);
@@ -118,9 +192,9 @@ bool TableReader::number(const char* key, double& out, double lo, double hi, con
 bool TableReader::integer(const char* key, long long& out, long long lo, long long hi) {
   accept(key);
   if (!has(key)) return false;
-  lua_getfield(L_, index_, key);
-  int isint = 0;
-  const lua_Integer v = lua_tointegerx(L_, -1, &isint);
+  lua_->getField(index_, key);
+  int isint = 0;  // a number only: lua_tointegerx would also take the string "7"
+  const lua_Integer v = lua_type(L_, -1) == LUA_TNUMBER ? lua_tointegerx(L_, -1, &isint) : 0;
   lua_pop(L_, 1);
   if (!isint || v < lo || v > hi)
     fail(key, "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
@@ -131,7 +205,7 @@ bool TableReader::integer(const char* key, long long& out, long long lo, long lo
 bool TableReader::boolean(const char* key, bool& out) {
   accept(key);
   if (!has(key)) return false;
-  lua_getfield(L_, index_, key);
+  lua_->getField(index_, key);
   const bool ok = lua_isboolean(L_, -1);
   out = lua_toboolean(L_, -1);
   lua_pop(L_, 1);
@@ -142,11 +216,12 @@ bool TableReader::boolean(const char* key, bool& out) {
 bool TableReader::string(const char* key, std::string& out) {
   accept(key);
   if (!has(key)) return false;
-  lua_getfield(L_, index_, key);
+  lua_->getField(index_, key);
   const bool ok = lua_type(L_, -1) == LUA_TSTRING;
-  if (ok) out = lua_tostring(L_, -1);
+  if (ok) out = luaString(L_, -1);
   lua_pop(L_, 1);
   if (!ok) fail(key, "a string");
+  if (out.find('\0') != std::string::npos) fail(key, "a string without NUL bytes");
   return true;
 }
 
@@ -168,7 +243,7 @@ bool TableReader::choice(const char* key, std::string& out,
 bool TableReader::pushTable(const char* key) {
   accept(key);
   if (!has(key)) return false;
-  lua_getfield(L_, index_, key);
+  lua_->getField(index_, key);
   if (!lua_istable(L_, -1)) {
     lua_pop(L_, 1);
     fail(key, "a table");
@@ -182,15 +257,19 @@ void TableReader::finish() const {
     lua_pop(L_, 1);  // value
     std::string key;
     if (lua_type(L_, -1) == LUA_TSTRING)
-      key = lua_tostring(L_, -1);
+      key = luaString(L_, -1);
     else
-      key = "[" + std::string(luaL_typename(L_, -1)) + " key]";
+      key.append("[").append(luaL_typename(L_, -1)).append(" key]");
     if (std::find(accepted_.begin(), accepted_.end(), key) == accepted_.end()) {
       lua_pop(L_, 1);
+      for (const std::string& a : accepted_)
+        if (isNear(key, a))
+          throw InputError(where(key.c_str()) + "unknown key '" + path_ + "." + shownKey(key) +
+                           "' (did you mean '" + a + "'?)");
       std::string list;
       for (const auto& a : std::set<std::string>(accepted_.begin(), accepted_.end()))
         list += (list.empty() ? "" : ", ") + a;
-      throw InputError(where(key.c_str()) + "unknown key '" + path_ + "." + key +
+      throw InputError(where(key.c_str()) + "unknown key '" + path_ + "." + shownKey(key) +
                        "' (expected one of: " + list + ")");
     }
   }

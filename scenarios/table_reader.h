@@ -3,9 +3,10 @@
 //
 // Each accessor consumes one key, checks its type and range, and on a bad value throws
 // InputError("file:line: path.key = value: expected ..."). finish() rejects every key that no
-// accessor asked for ("unknown key", with the accepted keys listed), so a typo never silently
-// falls back to a default. Lines are found by looking for `key =` in the script's text, then in
-// the modules it required.
+// accessor asked for ("unknown key", with "did you mean" or the accepted keys listed), so a typo
+// never silently falls back to a default; a required key that is missing beside a near miss of it
+// is reported as that typo. Values are read with metamethods, protected (LuaState::getField). Lines
+// are found by looking for `key =` in the script's text, then in the modules it required.
 
 #include <initializer_list>
 #include <set>
@@ -61,6 +62,8 @@ class TableReader {
 
  private:
   std::string valueText(const char* key) const;
+  /// A key of the table itself, not yet accepted, that is a near miss of `word` ("" if none).
+  std::string ownKeyNear(const std::string& word) const;
 
   const LuaState* lua_ = nullptr;
   lua_State* L_ = nullptr;

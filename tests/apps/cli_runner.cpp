@@ -27,14 +27,15 @@ std::string scratch(const std::string& name) {
   return (dir.path / name).string();
 }
 
-CliResult runHapsim(const std::string& args) {
+CliResult runHapsim(const std::string& args, const std::string& env) {
   namespace fs = std::filesystem;
   static int counter = 0;
   const fs::path dir = fs::temp_directory_path();
   const std::string stem =
       "hapsim_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
   const fs::path out = dir / (stem + ".out"), err = dir / (stem + ".err");
-  std::string cmd = "'";  // built by appends: gcc 12 warns falsely on "lit" + std::string&&
+  std::string cmd = env;  // built by appends: gcc 12 warns falsely on "lit" + std::string&&
+  cmd += " '";
   cmd += HAPSIM_BINARY;
   cmd += "' " + args;
   cmd += " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";

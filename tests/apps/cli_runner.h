@@ -12,8 +12,9 @@ struct CliResult {
   std::string err;  // stderr
 };
 
-/// Runs `hapsim <args>` through /bin/sh; `args` is pasted verbatim (quote it yourself).
-CliResult runHapsim(const std::string& args);
+/// Runs `hapsim <args>` through /bin/sh; `args` is pasted verbatim (quote it yourself). `env`
+/// ("VAR=value ...") goes before the command.
+CliResult runHapsim(const std::string& args, const std::string& env = "");
 
 /// Path of the source tree (compiled in as HAPSIM_SOURCE_DIR).
 std::string sourceDir();

@@ -190,8 +190,9 @@ TEST(LuaRequire, BinaryModulesAreRefused) {
   writeText(dir / "main.lua", "return require('bin')\n");
   LuaState lua;
   const std::string err = errorOf(lua, dir / "main.lua");
-  EXPECT_EQ(err.rfind((dir / "lib" / "bin.lua").string() + ": attempt to load a binary chunk", 0),
-            0u)
+  EXPECT_EQ(
+      err.rfind((dir / "lib" / "bin.lua").string() + ": precompiled chunks are not accepted", 0),
+      0u)
       << err;
 }
 
@@ -199,7 +200,9 @@ TEST(LuaRequire, ModulesRunUnderTheSameInstructionBudget) {
   const fs::path dir = scriptDir("budget");
   writeText(dir / "lib" / "spin.lua", "while true do end\n");
   writeText(dir / "main.lua", "return require('spin')\n");
-  LuaState lua(0, 1'000'000);
+  LuaLimits limits;
+  limits.instructions = 1'000'000;
+  LuaState lua(0, limits);
   EXPECT_NE(errorOf(lua, dir / "main.lua").find("instruction budget exhausted"), std::string::npos);
 }
 
@@ -209,6 +212,87 @@ TEST(LuaRequire, RunStringLooksInTheGivenFolder) {
   LuaState lua;
   lua.runString("return require('k')", "inline.lua", dir.string());
   EXPECT_EQ(lua_tointeger(lua.L(), -1), 7);
+}
+
+TEST(LuaSandbox, ABomAndAShebangLineAreSkippedAndLinesStayTheFiles) {
+  LuaState lua;
+  try {
+    lua.runString("\xEF\xBB\xBF#!/usr/bin/env hapsim\nlocal x = 1\nerror('three')\n", "sh.lua");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "sh.lua:3: three");
+  }
+}
+
+TEST(LuaSandbox, APrecompiledScriptIsRefused) {
+  LuaState dumper;
+  dumper.runString("return string.dump(function() return 1 end)", "dump.lua");
+  const std::string bytes = luaString(dumper.L(), -1);
+  LuaState lua;
+  try {
+    lua.runString(bytes, "bin.lua");
+    FAIL() << "bytecode ran";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "bin.lua: precompiled chunks are not accepted (expected Lua source text)");
+  }
+}
+
+TEST(LuaSandbox, TheMemoryCapIsAnErrorAndTheStateLivesOn) {
+  LuaLimits limits;
+  limits.memory_bytes = 8u << 20;
+  LuaState lua(0, limits);
+  try {
+    lua.runString("local s = 'x' while true do s = s .. s end", "grow.lua");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "grow.lua: memory limit of 8 MB exceeded (a script may hold at most that; "
+                 "HAPSIM_LUA_MEMORY_MB sets the limit)");
+  }
+  // what the script held is garbage now: a modest call still runs under the same cap
+  lua.runString("return #string.rep('y', 1000000)", "small.lua");
+  EXPECT_EQ(lua_tointeger(lua.L(), -1), 1000000);
+}
+
+TEST(LuaSandbox, FinalizersAreRefusedAndOtherMetatablesWork) {
+  LuaState lua;
+  try {
+    lua.runString("setmetatable({}, { __gc = function() end })", "gc.lua");
+    FAIL() << "a finalizer was set";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("gc.lua:1: setmetatable: __gc finalizers are not allowed"),
+              std::string::npos)
+        << e.what();
+  }
+  lua.runString("return setmetatable({}, { __index = function() return 5 end }).anything",
+                "ok.lua");
+  EXPECT_EQ(lua_tointeger(lua.L(), -1), 5);
+}
+
+TEST(LuaSandbox, FieldReadsRunMetamethodsProtected) {
+  LuaState lua;
+  lua.runString(
+      "return setmetatable({ a = 1 }, { __index = function(t, k) error('no ' .. k) end })",
+      "meta.lua");
+  EXPECT_EQ(lua.getField(-1, "a"), LUA_TNUMBER);
+  lua_pop(lua.L(), 1);
+  try {
+    lua.getField(-1, "b");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "meta.lua:1: no b");
+  }
+}
+
+TEST(LuaSandbox, ANonStringErrorNamesItsLine) {
+  LuaState lua;
+  try {
+    lua.runString("local x = 1\nerror({})\n", "tbl.lua");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "tbl.lua:2: error object is a table value (expected a string message)");
+  }
 }
 
 }  // namespace

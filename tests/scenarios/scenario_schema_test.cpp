@@ -315,6 +315,16 @@ return {
   EXPECT_EQ(sc.terrain.ground.triangles.size(), 4u);  // ground, pipe_bb, rocky_patch
 }
 
+TEST(ScenarioSchema, AHugeUnknownKeyIsNamedShortOnItsLine) {
+  const std::string key(100000, 'k');
+  const std::string err = loadError(
+      "return {\n  terrain = { generate = { kind = \"flat\" } },\n  " + key + " = 1,\n}\n",
+      "huge.lua");
+  EXPECT_EQ(err.rfind("huge.lua:3: unknown key 'scenario.kkkk", 0), 0u) << err.substr(0, 200);
+  EXPECT_NE(err.find("... (100000 characters)'"), std::string::npos) << err.substr(0, 200);
+  EXPECT_LT(err.size(), 600u);
+}
+
 TEST(ScenarioSchema, BadNamePatternKeysNameTheirLine) {
   const std::string dir = meshDir();
   auto err = [&](const std::string& terrain_keys) {
@@ -336,7 +346,8 @@ TEST(ScenarioSchema, BadNamePatternKeysNameTheirLine) {
   expectStart(err("obstacle_names = { \"\" }"),
               "pat.lua:3: scenario.terrain.obstacle_names[1] = \"\": expected a non-empty string");
   expectStart(err("obstacle_name = { \"panel*\" }"),
-              "pat.lua:3: unknown key 'scenario.terrain.obstacle_name' (expected one of:");
+              "pat.lua:3: unknown key 'scenario.terrain.obstacle_name' (did you mean "
+              "'obstacle_names'?)");
   // a pattern that matches nothing in the file names the script, the file and the pattern
   const std::string none = err("obstacle_names = { \"pannel*\" }");
   EXPECT_EQ(none.rfind("pat.lua: terrain: " + dir, 0), 0u) << none;
