@@ -317,9 +317,10 @@ return {
 
 TEST(ScenarioSchema, AHugeUnknownKeyIsNamedShortOnItsLine) {
   const std::string key(100000, 'k');
-  const std::string err = loadError(
-      "return {\n  terrain = { generate = { kind = \"flat\" } },\n  " + key + " = 1,\n}\n",
-      "huge.lua");
+  const std::string err =
+      loadError("return {\n  terrain = { generate = { kind = \"flat\" } },\n  " + key +
+                    " = 1,\n  start = { x = 0, y = 0 }, goal = { x = 1, y = 0 },\n}\n",
+                "huge.lua");
   EXPECT_EQ(err.rfind("huge.lua:3: unknown key 'scenario.kkkk", 0), 0u) << err.substr(0, 200);
   EXPECT_NE(err.find("... (100000 characters)'"), std::string::npos) << err.substr(0, 200);
   EXPECT_LT(err.size(), 600u);
