@@ -17,6 +17,7 @@
 #include <memory>
 #include <span>
 #include <stdexcept>
+#include <system_error>
 #include <vector>
 
 namespace hapsim::render {
@@ -283,16 +284,16 @@ void PngWriter::write(const std::string& path, const Image& image) {
   ihdr[9] = 2;  // colour type: RGB (compression, filter method and interlace stay 0)
   const std::string tmp = path + ".tmp";
   FilePtr f(std::fopen(tmp.c_str(), "wb"));
-  if (!f) throw std::runtime_error(tmp + ": cannot open for writing: " + std::strerror(errno));
+  if (!f) throw std::system_error(errno, std::generic_category(), "cannot write " + path);
   const bool ok =
       std::fwrite(kPngSignature, 1, sizeof kPngSignature, f.get()) == sizeof kPngSignature &&
       writeChunk(f.get(), "IHDR", {ihdr}) && writeChunk(f.get(), "IDAT", idat) &&
       writeChunk(f.get(), "IEND", {}) && std::fflush(f.get()) == 0 && !std::ferror(f.get());
   if (!ok) {
-    const std::string why = std::strerror(errno);
+    const int err = errno;
     f.reset();
     std::filesystem::remove(tmp);
-    throw std::runtime_error(tmp + ": write failed: " + why);
+    throw std::system_error(err, std::generic_category(), "cannot write " + path);
   }
   f.reset();
   std::filesystem::rename(tmp, path);

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <system_error>
 
 #include "render/output.h"
 #include "render/plot.h"
@@ -76,7 +78,12 @@ void writeText(const std::string& path, const std::string& content) {
   {
     std::ofstream out(tmp, std::ios::binary);
     out << content;
-    if (!out) throw std::runtime_error(tmp + ": cannot write");
+    out.close();
+    if (!out) {
+      const int err = errno;
+      fs::remove(tmp);
+      throw std::system_error(err, std::generic_category(), "cannot write " + path);
+    }
   }
   fs::rename(tmp, path);
 }
@@ -380,8 +387,8 @@ std::string htmlEscape(const std::string& s) {
 bool gnuplotAvailable() { return !findProgram("gnuplot").empty(); }
 
 std::string writeRunReport(const std::string& dir, const ReportLimits& limits,
-                           const std::string& note) {
-  const RunFolder run = loadRunFolder(dir);
+                           const std::string& note, const nlohmann::json* result) {
+  const RunFolder run = loadRunFolder(dir, result);
   const std::string outcome = run.outcome();
   std::string h;
   h += "<h1>" + htmlEscape(run.scenario()) + "</h1>\n";

@@ -6,6 +6,7 @@
 // report says so where each plot would be. No EGL needed.
 
 #include <cmath>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -28,9 +29,10 @@ struct ReportLimits {
 /// (result.json), final.png when present, planner nodes/bytes vs time (planner.csv), roll /
 /// pitch / LTR vs time with the tip limits, elevation profile and speed along the path
 /// (trajectory.csv), and the events. `note` is shown under the image (e.g. why there is none).
-/// Returns the report's path. Throws RunFolderError on bad run-folder content.
+/// With `result`, that is the run's result.json (not yet written). Returns the report's path.
+/// Throws RunFolderError on bad run-folder content.
 std::string writeRunReport(const std::string& dir, const ReportLimits& limits = {},
-                           const std::string& note = "");
+                           const std::string& note = "", const nlohmann::json* result = nullptr);
 
 /// Writes `out_dir`/report.html comparing `dirs`: planner memory and live-node curves, mean ± sd
 /// over the runs of each mode (HAP vs Full Tree, the paper's Fig. 6), a success table per

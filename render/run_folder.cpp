@@ -1,5 +1,6 @@
 #include "render/run_folder.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -111,33 +112,103 @@ double RunFolder::number(const std::string& key, double fallback) const {
   return fallback;
 }
 
-RunFolder loadRunFolder(const std::string& dir) {
+int jsonDepth(const std::string& text, int limit) {
+  int depth = 0, deepest = 0;
+  bool in_string = false;
+  for (size_t i = 0; i < text.size() && deepest <= limit; ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\')
+        ++i;
+      else if (c == '"')
+        in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      deepest = std::max(deepest, ++depth);
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return deepest;
+}
+
+namespace {
+
+// "" when `path` is a regular file of at most `max_bytes`, else why not
+std::string whyNotReadable(const std::string& path, std::uintmax_t max_bytes) {
+  std::error_code ec;
+  const auto st = fs::status(path, ec);
+  if (ec || !fs::exists(st)) return "missing";
+  if (!fs::is_regular_file(st)) return "not a regular file";
+  if (fs::file_size(path, ec) > max_bytes)
+    return "larger than " + std::to_string(max_bytes >> 20) + " MB";
+  return "";
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw RunFolderError(path + ": cannot open");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// a file of the folder that is there: a regular file of a sane size
+bool present(const std::string& path) {
+  const std::string why = whyNotReadable(path, std::uintmax_t(1) << 30);
+  if (why == "missing") return false;
+  if (!why.empty()) throw RunFolderError(path + ": " + why);
+  return true;
+}
+
+}  // namespace
+
+nlohmann::json readJsonFile(const std::string& path, std::uintmax_t max_bytes) {
+  if (const std::string why = whyNotReadable(path, max_bytes); !why.empty())
+    throw RunFolderError(path + ": " + why + " (expected a JSON file)");
+  const std::string text = slurp(path);
+  if (jsonDepth(text) > kMaxJsonDepth)
+    throw RunFolderError(path + ": nested deeper than " + std::to_string(kMaxJsonDepth) +
+                         " levels (expected a run's JSON)");
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw RunFolderError(path + ": not valid JSON (" + e.what() + ")");
+  }
+}
+
+RunFolder loadRunFolder(const std::string& dir, const nlohmann::json* result) {
   RunFolder r;
   r.dir = dir;
   const std::string result_path = dir + "/result.json";
   if (!fs::is_directory(dir)) throw RunFolderError(dir + ": not a run folder (no such directory)");
-  std::ifstream in(result_path);
-  if (!in) throw RunFolderError(result_path + ": missing (expected a run folder with result.json)");
-  try {
-    r.result = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw RunFolderError(result_path + ": not valid JSON (" + e.what() + ")");
+  if (result) {
+    r.result = *result;
+  } else {
+    if (!fs::exists(result_path))
+      throw RunFolderError(result_path + ": missing (expected a run folder with result.json)");
+    r.result = readJsonFile(result_path);
   }
   if (!r.result.is_object()) throw RunFolderError(result_path + ": expected a JSON object");
-  if (fs::exists(dir + "/trajectory.csv")) {
+  if (present(dir + "/trajectory.csv")) {
     r.trajectory = readCsv(dir + "/trajectory.csv");
     requireColumns(*r.trajectory, kTrajectoryColumns);
   }
-  if (fs::exists(dir + "/planner.csv")) {
+  if (present(dir + "/planner.csv")) {
     r.planner = readCsv(dir + "/planner.csv");
     requireColumns(*r.planner, {"t", "tree_nodes", "planner_bytes"});
   }
-  if (std::ifstream ev(dir + "/events.jsonl"); ev) {
+  if (present(dir + "/events.jsonl")) {
+    std::ifstream ev(dir + "/events.jsonl");
     std::string line;
     int n = 0;
     while (std::getline(ev, line)) {
       ++n;
       if (trim(line).empty()) continue;
+      if (jsonDepth(line) > kMaxJsonDepth)
+        throw RunFolderError(dir + "/events.jsonl:" + std::to_string(n) + ": nested deeper than " +
+                             std::to_string(kMaxJsonDepth) + " levels");
       try {
         r.events.push_back(nlohmann::json::parse(line));
       } catch (const nlohmann::json::parse_error&) {

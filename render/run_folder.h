@@ -2,6 +2,7 @@
 // Reading a run folder (DESIGN §6): result.json, trajectory.csv, planner.csv, events.jsonl.
 // Only result.json is required; the other files are optional (a physics-only demo has no planner).
 
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
@@ -59,7 +60,18 @@ struct RunFolder {
 };
 
 /// Loads `dir`; throws RunFolderError when result.json is missing or malformed, or a present CSV
-/// lacks a required column.
-RunFolder loadRunFolder(const std::string& dir);
+/// lacks a required column. With `result`, that is result.json and the file is not read (a run
+/// writes its result.json last, after its report).
+RunFolder loadRunFolder(const std::string& dir, const nlohmann::json* result = nullptr);
+
+/// Reads a JSON file of at most `max_bytes` nested at most kMaxJsonDepth deep; throws
+/// RunFolderError naming the file for anything else (not a regular file, too large, too deep,
+/// not JSON). A FIFO or a device is never opened.
+nlohmann::json readJsonFile(const std::string& path, std::uintmax_t max_bytes = 64u << 20);
+/// The deepest nesting of arrays and objects readJsonFile accepts.
+constexpr int kMaxJsonDepth = 128;
+/// The nesting depth of the JSON text `text` (brackets outside strings); stops counting past
+/// `limit`.
+int jsonDepth(const std::string& text, int limit = kMaxJsonDepth);
 
 }  // namespace hapsim::render

@@ -3,6 +3,7 @@
 add_library(hapsim_scenarios STATIC
   atomic_file.cpp
   fatal_exit.cpp
+  output_folder.cpp
   json_io.cpp
   lua_sim_api.cpp
   lua_state.cpp

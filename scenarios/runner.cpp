@@ -487,6 +487,9 @@ void writeRunFolder(const RunRecord& record, const ScenarioSpec& spec, const std
   writeFileAtomic(dir + "/scenario.lua", spec.source);
   if (!spec.modules.empty()) std::filesystem::create_directories(dir + "/lib");
   for (const LuaModule& m : spec.modules) writeFileAtomic(dir + "/lib/" + m.name + ".lua", m.text);
+}
+
+void writeRunResult(const RunRecord& record, const std::string& dir) {
   writeFileAtomic(dir + "/result.json", record.result.dump(2) + "\n");
 }
 

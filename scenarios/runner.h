@@ -83,9 +83,11 @@ struct RunRecord {
 RunRecord runScenario(Scenario& scenario, const RunObserver& observer = {},
                       const LoopRates& rates = {});
 
-/// Writes result.json, trajectory.csv, planner.csv, events.jsonl, scenario.lua and the modules
-/// it required (lib/<name>.lua) into `dir` (created), each through a temporary name and a rename.
+/// Writes trajectory.csv, planner.csv, events.jsonl, scenario.lua and the modules it required
+/// (lib/<name>.lua) into `dir` (created), each through a temporary name and a rename.
 void writeRunFolder(const RunRecord& record, const ScenarioSpec& spec, const std::string& dir);
+/// Writes `dir`/result.json: the run's commit point, written after everything else.
+void writeRunResult(const RunRecord& record, const std::string& dir);
 
 /// trajectory.csv text.
 std::string trajectoryCsv(const std::vector<TrajectorySample>& trajectory);

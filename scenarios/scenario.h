@@ -119,6 +119,10 @@ Override parseOverride(const std::string& text);
 Scenario loadScenario(const std::string& path, const std::vector<Override>& overrides = {},
                       std::optional<uint64_t> seed = std::nullopt);
 
+/// Only the script and its schema, with the overrides: what loadScenario checks before it builds
+/// the terrain (a sweep checks each run's `set` this way before it starts any).
+ScenarioSpec loadScenarioSpec(const std::string& path, const std::vector<Override>& overrides = {});
+
 /// The same from a string (tests); `name` stands in for the file name, relative terrain paths
 /// are taken from `dir`.
 Scenario loadScenarioString(const std::string& code, const std::string& name,

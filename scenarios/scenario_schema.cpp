@@ -353,7 +353,8 @@ void readRender(TableReader& t, RenderSpec& r) {
   long long v = 0;
   if (t.integer("width", v, 16, 8192)) r.width = static_cast<int>(v);
   if (t.integer("height", v, 16, 8192)) r.height = static_cast<int>(v);
-  t.number("every_s", r.every_s, 0, 1e6, "s");
+  if (t.number("every_s", r.every_s, 0, 1e6, "s") && r.every_s > 0 && r.every_s < 0.05)
+    t.fail("every_s", "0 (no frames) or a period of at least 0.05 s");
   t.boolean("video", r.video);
   if (t.pushTable("layers")) {
     const int n = static_cast<int>(lua_rawlen(t.L(), -1));
@@ -553,6 +554,12 @@ Scenario loadScenario(const std::string& path, const std::vector<Override>& over
   sc.terrain = buildTerrain(sc.spec);
   checkPoses(sc.spec, sc.terrain);
   return sc;
+}
+
+ScenarioSpec loadScenarioSpec(const std::string& path, const std::vector<Override>& overrides) {
+  auto lua = std::make_unique<LuaState>();
+  lua->runFile(path);
+  return readScenario(std::move(lua), fs::path(path).parent_path(), overrides, std::nullopt).spec;
 }
 
 void readTerrainTable(TableReader& t, TerrainSpec& s, const std::string& dir) {

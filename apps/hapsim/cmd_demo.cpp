@@ -18,6 +18,7 @@ struct DemoOptions {
   std::optional<uint64_t> seed;
   std::vector<std::string> sets;
   bool quiet = false;
+  bool force = false;
   RenderRunOptions render;
 };
 
@@ -25,7 +26,7 @@ int runDemo(const DemoOptions& o) {
   std::vector<scenarios::Override> overrides;
   for (const std::string& s : o.sets) overrides.push_back(scenarios::parseOverride(s));
   scenarios::Scenario sc = scenarios::loadScenario(scenarioPath("demo.lua"), overrides, o.seed);
-  return runAndWrite(sc, {o.out, o.render, o.quiet});
+  return runAndWrite(sc, {o.out, o.render, o.quiet, o.force});
 }
 
 }  // namespace
@@ -40,6 +41,8 @@ void addDemoCommand(CLI::App& parent, Runner& run) {
   cmd->add_option("--seed", o->seed, "Replaces the scenario's seed");
   cmd->add_option("--set", o->sets, "Override a scenario key, as hapsim run --set (repeatable)");
   cmd->add_flag("--quiet", o->quiet, "No progress output");
+  cmd->add_flag("--force", o->force,
+                "Write into a non-empty --out folder that hapsim did not write (no .hapsim mark)");
   addRenderOptions(*cmd, o->render);
   cmd->callback([o, &run] { run = [o] { return runDemo(*o); }; });
 }

@@ -21,6 +21,7 @@ struct RunOptions {
   std::vector<std::string> sets;
   RenderRunOptions render;
   bool quiet = false;
+  bool force = false;
 };
 
 int runRun(const RunOptions& o) {
@@ -28,7 +29,7 @@ int runRun(const RunOptions& o) {
   for (const std::string& s : o.sets) overrides.push_back(scenarios::parseOverride(s));
   scenarios::Scenario sc = scenarios::loadScenario(o.scenario, overrides, o.seed);
   const std::string out = o.out.empty() ? "runs/" + sc.spec.name : o.out;
-  return runAndWrite(sc, {out, o.render, o.quiet});
+  return runAndWrite(sc, {out, o.render, o.quiet, o.force});
 }
 
 }  // namespace
@@ -46,6 +47,8 @@ void addRunCommand(CLI::App& parent, Runner& run) {
                   "Override a scenario key: --set planner.slope_max_deg=18 (repeatable)");
   addRenderOptions(*cmd, o->render);
   cmd->add_flag("--quiet", o->quiet, "No progress output");
+  cmd->add_flag("--force", o->force,
+                "Write into a non-empty --out folder that hapsim did not write (no .hapsim mark)");
   cmd->callback([o, &run] { run = [o] { return runRun(*o); }; });
 }
 

@@ -1,8 +1,14 @@
 // hapsim sweep: a grid of runs (scenarios x overrides x seeds), each a separate `hapsim run`
-// process, a few at a time. Resumable: a run whose folder already has result.json is not redone.
+// process, a few at a time. Resumable: a run whose folder already has a complete result.json is
+// not redone; one that is missing or broken is. The sweep folder is locked while a sweep writes it.
 // --shard I/N runs every N-th run, so one sweep splits across machines (docs/cli.md).
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
 
 #include <cstdio>
 #include <cstring>
@@ -12,12 +18,16 @@
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <thread>
 
 #include "apps/hapsim/commands.h"
 #include "apps/hapsim/process.h"
 #include "engine/input_error.h"
+#include "render/run_folder.h"
 #include "scenarios/atomic_file.h"
+#include "scenarios/output_folder.h"
+#include "scenarios/scenario.h"
 #include "scenarios/sweep.h"
 
 namespace hapsim::cli {
@@ -32,7 +42,60 @@ struct SweepOptions {
   int jobs = 0;     // 0 = the number of cores
   std::string shard = "1/1";
   bool render = false;
+  bool force = false;
 };
+
+// result.json of a finished run, or null when there is none or it cannot be read (an
+// interrupted or corrupted run: the sweep runs it again)
+nlohmann::json finishedResult(const fs::path& res) {
+  if (!fs::exists(res)) return nullptr;
+  try {
+    nlohmann::json j = render::readJsonFile(res.string());
+    if (j.is_object() && j.contains("outcome") && j["outcome"].is_string()) return j;
+  } catch (const render::RunFolderError&) {
+  }
+  std::fprintf(stderr, "sweep: %s is not a complete result; that run is made again\n",
+               res.string().c_str());
+  return nullptr;
+}
+
+// Holds `dir`/.lock for this process (released when it exits): two sweeps writing one folder
+// would start the same runs into the same run folders.
+void lockSweepFolder(const fs::path& dir) {
+  const std::string path = (dir / ".lock").string();
+  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0)
+    throw InputError("--out " + dir.string() + ": cannot create .lock: " + std::strerror(errno));
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    char pid[32] = {0};
+    const ssize_t n = ::pread(fd, pid, sizeof pid - 1, 0);
+    ::close(fd);
+    throw InputError("--out " + dir.string() + ": another hapsim sweep (pid " +
+                     (n > 0 ? std::string(pid, static_cast<size_t>(n)) : "?") +
+                     ") is writing this folder; wait for it or stop it first");
+  }
+  const std::string me = std::to_string(::getpid());
+  if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, me.data(), me.size(), 0) < 0) {
+    // the pid is only for the message of a second sweep; the lock itself holds
+  }
+  // fd stays open (and the lock held) until the process ends
+}
+
+// Every run's `set` against its scenario's schema, before any run starts: a typo is one line
+// here, not a crashed run per seed.
+void checkRuns(const scenarios::SweepSpec& spec, const std::string& file) {
+  std::set<std::pair<std::string, std::string>> seen;
+  for (const scenarios::SweepRun& r : spec.runs) {
+    std::string key;
+    for (const auto& o : r.overrides) key += o.path + "=" + o.value + "\n";
+    if (!seen.insert({r.scenario, key}).second) continue;
+    try {
+      scenarios::loadScenarioSpec(r.scenario, r.overrides);
+    } catch (const InputError& e) {
+      throw InputError(file + ": run " + r.id + ": " + e.what());
+    }
+  }
+}
 
 // "I/N" with 1 <= I <= N
 std::pair<int, int> parseShard(const std::string& s) {
@@ -75,7 +138,10 @@ nlohmann::json summaryRow(const scenarios::SweepRun& r, const nlohmann::json& re
 int runSweep(const SweepOptions& o) {
   const auto [shard_i, shard_n] = parseShard(o.shard);
   const scenarios::SweepSpec spec = scenarios::loadSweep(o.file);
+  checkRuns(spec, o.file);
   const fs::path out = o.out.empty() ? fs::path("runs") / ("sweep-" + spec.name) : fs::path(o.out);
+  claimFolder(out.string(), o.force);
+  lockSweepFolder(out);
   fs::create_directories(out / "runs");
   fs::create_directories(out / "logs");
   const std::string exe = selfExe();
@@ -86,7 +152,8 @@ int runSweep(const SweepOptions& o) {
   for (size_t i = 0; i < spec.runs.size(); ++i) {
     if (static_cast<int>(i % shard_n) != shard_i - 1) continue;
     ++mine;
-    if (!fs::exists(out / "runs" / spec.runs[i].id / "result.json")) todo.push_back(&spec.runs[i]);
+    if (finishedResult(out / "runs" / spec.runs[i].id / "result.json").is_null())
+      todo.push_back(&spec.runs[i]);
   }
   std::fprintf(
       stderr,
@@ -111,8 +178,10 @@ int runSweep(const SweepOptions& o) {
     const int code = exitCodeOf(status);
     std::string outcome =
         code >= 2 ? "error (exit " + std::to_string(code) + ", see logs/" + r->id + ".log)" : "?";
-    const fs::path res = out / "runs" / r->id / "result.json";
-    if (code < 2 && fs::exists(res)) outcome = nlohmann::json::parse(std::ifstream(res))["outcome"];
+    if (code < 2) {
+      const nlohmann::json res = finishedResult(out / "runs" / r->id / "result.json");
+      if (!res.is_null()) outcome = res["outcome"];
+    }
     if (code >= 2) ++failures;
     std::fprintf(stderr, "[%zu/%zu] %s: %s\n", finished, todo.size(), r->id.c_str(),
                  outcome.c_str());
@@ -125,10 +194,10 @@ int runSweep(const SweepOptions& o) {
   std::vector<std::string> order;
   int present = 0, reached = 0;
   for (const scenarios::SweepRun& r : spec.runs) {
-    const fs::path res = out / "runs" / r.id / "result.json";
-    if (!fs::exists(res)) continue;
+    const nlohmann::json res = finishedResult(out / "runs" / r.id / "result.json");
+    if (res.is_null()) continue;
     ++present;
-    const nlohmann::json row = summaryRow(r, nlohmann::json::parse(std::ifstream(res)));
+    const nlohmann::json row = summaryRow(r, res);
     lines += row.dump() + "\n";
     if (!groups.count(r.group)) order.push_back(r.group);
     const std::string outcome = row.value("outcome", "?");
@@ -174,6 +243,8 @@ void addSweepCommand(CLI::App& parent, Runner& run) {
   cmd->add_option("--shard", o->shard, "Run only shard I of N (1-based), e.g. --shard 2/4")
       ->capture_default_str();
   cmd->add_flag("--render", o->render, "Render final.png and report.html for each run (slower)");
+  cmd->add_flag("--force", o->force,
+                "Write into a non-empty --out folder that hapsim did not write (no .hapsim mark)");
   cmd->callback([o, &run] { run = [o] { return runSweep(*o); }; });
 }
 

@@ -4,20 +4,23 @@
 #include <exception>
 #include <iostream>
 #include <string>
+#include <system_error>
 
 #include "apps/hapsim/commands.h"
+#include "apps/hapsim/process.h"
 #include "engine/input_error.h"
 #include "engine/version.h"
 #include "render/egl_context.h"
 
 int main(int argc, char** argv) {
   using namespace hapsim::cli;
+  endWithParent();  // a run a sweep started goes when the sweep does
   // before any thread: frames make their EGL context on a thread of their own
   hapsim::render::setMesaDefaults();
   CLI::App app{
       "hapsim: History-Aware Planner simulator for mapless navigation on uneven terrain.\n"
       "Exit codes: 0 success, 1 a run ended in another outcome, 2 bad input, "
-      "3 internal error."};
+      "3 internal error or output that could not be written."};
   app.require_subcommand(1);
   app.set_version_flag("--version", hapsim::versionString());
 
@@ -69,6 +72,9 @@ int main(int argc, char** argv) {
   } catch (const hapsim::InputError& e) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;
+  } catch (const std::system_error& e) {  // a file that could not be written (WriteError, PNGs)
+    std::cerr << "hapsim: " << e.what() << "\n";
+    return kExitInternal;
   } catch (const std::exception& e) {
     std::cerr << "hapsim: internal error: " << e.what() << "\n";
     return kExitInternal;

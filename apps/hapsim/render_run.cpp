@@ -21,6 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr double kDegToRad = M_PI / 180.0;
+constexpr double kMinFrameEvery = 0.05;  // s of sim: below it frames, not the run, take the time
 constexpr double kDefaultVideoFrameEvery =
     1.0;  // s of sim time between frames when only --video is asked
 
@@ -126,8 +127,12 @@ void addRenderOptions(CLI::App& cmd, RenderRunOptions& o) {
       ->check(CLI::Range(64, 8192))
       ->capture_default_str();
   cmd.add_option("--frames-every", o.frames_every,
-                 "Write frames/NNNNNN.png every S sim seconds (0: none)")
-      ->check(CLI::Range(0.0, 3600.0));
+                 "Write frames/NNNNNN.png every S sim seconds (0: none; else at least 0.05)")
+      ->check([](const std::string& text) -> std::string {
+        const double s = std::strtod(text.c_str(), nullptr);
+        if (s == 0 || (s >= kMinFrameEvery && s <= 3600)) return "";
+        return "expected 0 (no frames) or a period in [0.05, 3600] s, got " + text;
+      });
   cmd.add_flag("--video", o.video,
                "Encode the frames into video.mp4 with ffmpeg (frames every 1 s unless set)");
   cmd.add_option("--video-fps", o.video_fps, "Frames per second of video.mp4")
@@ -251,14 +256,14 @@ std::unique_ptr<render::FrameRenderer> attachFrames(scenarios::RunObserver& obs,
 }
 
 int renderRunFolder(const std::string& dir, const RunPicture& pic, const RenderRunOptions& o,
-                    bool quiet) {
+                    bool quiet, const nlohmann::json* result) {
   render::LayerSet layers;
   try {
     layers = render::LayerSet::parse(o.layers);
   } catch (const std::invalid_argument& e) {
     throw InputError(std::string("--") + e.what());
   }
-  const render::RunFolder run = render::loadRunFolder(dir);
+  const render::RunFolder run = render::loadRunFolder(dir, result);
   const render::ReportLimits limits =
       pic.vehicle ? reportLimits(*pic.vehicle) : render::ReportLimits{};
   // pictures of an earlier run in this folder would no longer match it
@@ -266,7 +271,7 @@ int renderRunFolder(const std::string& dir, const RunPicture& pic, const RenderR
   if (o.no_render || !o.video) fs::remove(dir + "/video.mp4");
   if (o.no_render) {
     fs::remove(dir + "/final.png");
-    render::writeRunReport(dir, limits, "No picture: the run was made with --no-render.");
+    render::writeRunReport(dir, limits, "No picture: the run was made with --no-render.", result);
     return kExitOk;
   }
   render::Scene scene = baseScene(pic, run.scenario());
@@ -304,7 +309,7 @@ int renderRunFolder(const std::string& dir, const RunPicture& pic, const RenderR
     fs::remove_all(dir + "/frames");
     exit_code = kExitInternal;
   }
-  render::writeRunReport(dir, limits, note);
+  render::writeRunReport(dir, limits, note, result);
   return exit_code;
 }
 

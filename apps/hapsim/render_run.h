@@ -93,10 +93,10 @@ render::ReportLimits reportLimits(const nlohmann::json& result);
 
 /// Writes `dir`/final.png (terrain, trajectory coloured by elevation, vehicle footprint, goal
 /// star, header), finishes the run's frames/ and makes video.mp4 when asked, then
-/// `dir`/report.html. Reads result.json and trajectory.csv from `dir` (write them first). Returns
-/// an exit code: 0, or kExitInternal when EGL is unavailable (one line on stderr; the report is
-/// still written and says why).
+/// `dir`/report.html. Reads trajectory.csv from `dir` (write it first), and result.json too unless
+/// `result` is given (a run writes result.json last). Returns an exit code: 0, or kExitInternal
+/// when EGL is unavailable (one line on stderr; the report is still written and says why).
 int renderRunFolder(const std::string& dir, const RunPicture& picture, const RenderRunOptions& o,
-                    bool quiet);
+                    bool quiet, const nlohmann::json* result = nullptr);
 
 }  // namespace hapsim::cli

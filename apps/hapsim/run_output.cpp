@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "scenarios/output_folder.h"
 #include "scenarios/runner.h"
 
 namespace hapsim::cli {
@@ -62,6 +63,7 @@ int runAndWrite(scenarios::Scenario& sc, const RunOutputOptions& opts) {
       std::fflush(stderr);
     };
   }
+  RunFolderWriter folder(o.out_dir, o.force);
   RunPicture picture = runPicture(sc);
   // frames are drawn during the run, from the planner's live state
   const std::unique_ptr<render::FrameRenderer> frames =
@@ -79,7 +81,10 @@ int runAndWrite(scenarios::Scenario& sc, const RunOutputOptions& opts) {
   picture.overlays = &rec.overlays;
   picture.explored = &explored;
   picture.frames = frames.get();
-  if (const int rc = renderRunFolder(o.out_dir, picture, o.render, o.quiet)) return rc;
+  const int render_rc = renderRunFolder(o.out_dir, picture, o.render, o.quiet, &rec.result);
+  scenarios::writeRunResult(rec, o.out_dir);  // the commit point
+  folder.commit();
+  if (render_rc) return render_rc;
   if (!o.quiet) {
     const auto& r = rec.result;
     std::printf(

@@ -13,11 +13,14 @@ struct RunOutputOptions {
   std::string out_dir;
   RenderRunOptions render;  // final.png, frames, video, report.html (render_run.h)
   bool quiet = false;       // no progress output
+  bool force = false;       // write into a non-empty folder hapsim did not mark
 };
 
-/// Runs `sc`, writes the run folder, prints a one-line summary; returns the exit code (0 reached,
-/// 1 another outcome). Progress goes to stderr: one updating line on a terminal, else a plain line
-/// every 10 s of sim time.
+/// Claims the run folder (output_folder.h: an InputError before any simulation when it may not be
+/// written), runs `sc`, writes the folder with result.json last, prints a one-line summary;
+/// returns the exit code (0 reached, 1 another outcome). A failure part way removes what it wrote.
+/// Progress goes to stderr: one updating line on a terminal, else a plain line every 10 s of sim
+/// time.
 int runAndWrite(scenarios::Scenario& sc, const RunOutputOptions& o);
 
 }  // namespace hapsim::cli

@@ -82,4 +82,82 @@ TEST(Sweep, BadInputIsExitTwo) {
   EXPECT_EQ(runHapsim("sweep '" + (d / "sweep.lua").string() + "' --shard 3/2").exit_code, 2);
 }
 
+TEST(Sweep, ATypoInARunsSetIsFoundBeforeAnyRunStarts) {
+  const fs::path d = sweepDir(), out = d / "out_typo";
+  fs::remove_all(out);
+  std::ofstream(d / "typo.lua") << R"(
+return {
+  name = "typo",
+  runs = { { scenario = "flat.lua", label = "bad", set = { ["planner.slope_max_dge"] = 18 } } },
+}
+)";
+  const auto r =
+      runHapsim("sweep '" + (d / "typo.lua").string() + "' --out '" + out.string() + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("run bad-s1:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("did you mean 'slope_max_deg'?"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Sweep, ACorruptedResultIsRunAgainNotCounted) {
+  const fs::path d = sweepDir(), out = d / "out_corrupt";
+  fs::remove_all(out);
+  const std::string cmd =
+      "sweep '" + (d / "sweep.lua").string() + "' --out '" + out.string() + "' --jobs 2";
+  ASSERT_EQ(runHapsim(cmd).exit_code, 0);
+  std::ofstream(out / "runs" / "east-s2" / "result.json", std::ios::trunc) << "{\"outc";
+  const auto again = runHapsim(cmd);
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.err.find("1 to run, 3 already done"), std::string::npos) << again.err;
+  EXPECT_EQ(results(out).size(), 4u);
+}
+
+TEST(Sweep, TwoSweepsNeverWriteOneFolder) {
+  const fs::path d = sweepDir(), out = d / "out_locked";
+  fs::remove_all(out);
+  fs::create_directories(out);
+  std::ofstream(out / ".hapsim") << "";
+  // a sweep that holds the folder: flock(1) keeps .lock while it sleeps
+  const std::string lock = (out / ".lock").string();
+  ASSERT_EQ(std::system(("flock '" + lock + "' sleep 5 & sleep 0.5").c_str()), 0);
+  const auto r =
+      runHapsim("sweep '" + (d / "sweep.lua").string() + "' --out '" + out.string() + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("another hapsim sweep"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out / "runs"));
+}
+
+TEST(Sweep, KillingTheSweepEndsItsRuns) {
+  const fs::path d = sweepDir(), out = d / "out_killed";
+  fs::remove_all(out);
+  std::ofstream(d / "long.lua") << R"(
+return {
+  terrain = { generate = { kind = "flat", size = 12 } },
+  start = { x = -2, y = 0 }, goal = { x = 2, y = 0 },
+  tick_every_s = 0.05,
+  on_tick = function(sim) for i = 1, 3e6 do end end,  -- slow in wall time, not in sim time
+}
+)";
+  std::ofstream(d / "long_sweep.lua") << "return { name = 'long', runs = { { scenario = "
+                                         "'long.lua', seeds = { 1, 2 } } } }\n";
+  const std::string marker = out.string();
+  const std::string start = "'" HAPSIM_BINARY "' sweep '" + (d / "long_sweep.lua").string() +
+                            "' --out '" + marker + "' --jobs 2 >/dev/null 2>&1 & echo $! > '" +
+                            (d / "sweep.pid").string() + "'";
+  ASSERT_EQ(std::system(start.c_str()), 0);
+  auto runs = [&] {
+    // "[-]-out": the pattern matches the runs' command lines but not this shell's
+    return std::system(("pgrep -f -- '[-]-out " + marker + "/runs/' >/dev/null").c_str()) == 0;
+  };
+  for (int i = 0; i < 100 && !runs(); ++i) std::system("sleep 0.1");
+  ASSERT_TRUE(runs()) << "the sweep started no runs";
+  std::ifstream pid_file(d / "sweep.pid");
+  std::string pid;
+  pid_file >> pid;
+  ASSERT_EQ(std::system(("kill -9 " + pid).c_str()), 0);
+  for (int i = 0; i < 50 && runs(); ++i) std::system("sleep 0.1");
+  EXPECT_FALSE(runs()) << "runs outlived their sweep";
+}
+
 }  // namespace
