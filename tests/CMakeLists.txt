@@ -6,7 +6,11 @@ function(hapsim_add_test name)
   target_link_libraries(${name} PRIVATE GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE HAPSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              HAPSIM_BINARY="$<TARGET_FILE:hapsim>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  # scratch folders under this build (testing::TempDir()), never another build's or an older
+  # binary's leftovers in /tmp
+  file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test-tmp)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "TEST_TMPDIR=${CMAKE_BINARY_DIR}/test-tmp/")
 endfunction()
 
 add_subdirectory(planner)
