@@ -1,4 +1,8 @@
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include "tests/apps/cli_runner.h"
 
@@ -17,3 +21,35 @@ TEST(Cli, UnknownCommandIsUsageErrorTwo) {
 }
 
 TEST(Cli, NoCommandIsUsageErrorTwo) { EXPECT_EQ(runHapsim("").exit_code, 2); }
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// a run folder whose result.json is `text` (or a FIFO when `fifo`)
+std::string hostileRunFolder(const std::string& name, const std::string& text, bool fifo = false) {
+  const fs::path d = fs::path(testing::TempDir()) / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  if (fifo)
+    EXPECT_EQ(::mkfifo((d / "result.json").c_str(), 0644), 0);
+  else
+    std::ofstream(d / "result.json") << text;
+  return d.string();
+}
+
+}  // namespace
+
+TEST(Cli, ReportRefusesDeeplyNestedJsonAtOnce) {
+  const std::string dir = hostileRunFolder("report_deep", std::string(300000, '['));
+  const auto r = runHapsim("report '" + dir + "' --quiet");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("result.json: nested deeper than 128 levels"), std::string::npos) << r.err;
+}
+
+TEST(Cli, ReportNeverOpensAFifoAsResultJson) {
+  const std::string dir = hostileRunFolder("report_fifo", "", true);
+  const auto r = runHapsim("report '" + dir + "' --quiet");  // would block in open() if it tried
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("result.json: not a regular file"), std::string::npos) << r.err;
+}
