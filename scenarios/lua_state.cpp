@@ -67,22 +67,24 @@ double cpuSeconds(clockid_t clock) {
 // the message handler: the error with a traceback; a non-string error object (error({}))
 // gets the position of the Lua code that raised it
 int traceback(lua_State* L) {
-  std::string msg;
+  // Lua strings only: an error here unwinds with longjmp, past any C++ object
   if (lua_type(L, 1) == LUA_TSTRING || lua_type(L, 1) == LUA_TNUMBER) {
-    msg = lua_tostring(L, 1);
-  } else {
-    lua_Debug ar;
-    for (int level = 1; lua_getstack(L, level, &ar); ++level) {
-      lua_getinfo(L, "Sl", &ar);
-      if (ar.currentline > 0) {
-        msg = std::string(ar.short_src) + ":" + std::to_string(ar.currentline) + ": ";
-        break;
-      }
-    }
-    msg += std::string("error object is a ") + luaL_typename(L, 1) +
-           " value (expected a string message)";
+    luaL_traceback(L, L, lua_tostring(L, 1), 1);
+    return 1;
   }
-  luaL_traceback(L, L, msg.c_str(), 1);
+  lua_pushliteral(L, "");
+  lua_Debug ar;
+  for (int level = 1; lua_getstack(L, level, &ar); ++level) {
+    lua_getinfo(L, "Sl", &ar);
+    if (ar.currentline > 0) {
+      lua_pop(L, 1);
+      lua_pushfstring(L, "%s:%d: ", ar.short_src, ar.currentline);
+      break;
+    }
+  }
+  lua_pushfstring(L, "%serror object is a %s value (expected a string message)",
+                  lua_tostring(L, -1), luaL_typename(L, 1));
+  luaL_traceback(L, L, lua_tostring(L, -1), 1);
   return 1;
 }
 
