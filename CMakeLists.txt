@@ -33,6 +33,9 @@ find_package(Lua 5.4 EXACT REQUIRED)
 find_package(embree 3 REQUIRED CONFIG)
 # GDAL (libgdal-dev): raster terrains, heightmap images and DEMs (docs/terrain.md); target GDAL::GDAL.
 find_package(GDAL 3 REQUIRED)
+# SLEEF (libsleef-dev): the CPU-independent libm behind engine/portable_libm.c.
+find_path(SLEEF_INCLUDE_DIR sleef.h REQUIRED)
+find_library(SLEEF_LIBRARY sleef REQUIRED)
 
 add_library(hapsim_bullet INTERFACE)
 target_include_directories(hapsim_bullet SYSTEM INTERFACE ${BULLET_INCLUDE_DIRS})

@@ -3,10 +3,12 @@
 # or GL.
 add_library(hapsim_engine STATIC
   elevation_map.cpp
+  fp_env.cpp
   convex_solid.cpp
   lidar.cpp
   map_fill.cpp
   monitor.cpp
+  portable_libm.c
   ray_caster.cpp
   terrain_gen.cpp
   terrain_io.cpp
@@ -23,3 +25,13 @@ add_library(hapsim::engine ALIAS hapsim_engine)
 hapsim_target_defaults(hapsim_engine)
 target_link_libraries(hapsim_engine PUBLIC hapsim::planner hapsim::bullet assimp::assimp Eigen3::Eigen)
 target_link_libraries(hapsim_engine PRIVATE embree GDAL::GDAL Threads::Threads)
+# the commit a build came from, for provenance() (at configure time)
+execute_process(COMMAND git describe --always --dirty --abbrev=12
+                WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE HAPSIM_COMMIT
+                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+set_source_files_properties(version.cpp PROPERTIES COMPILE_DEFINITIONS
+                            "HAPSIM_COMMIT=\"${HAPSIM_COMMIT}\"")
+# SLEEF (libsleef-dev) behind portable_libm.c: every program linking the engine gets sin, exp, pow,
+# ... that give the same answers on every x86-64 CPU (docs/determinism.md).
+target_include_directories(hapsim_engine SYSTEM PRIVATE ${SLEEF_INCLUDE_DIR})
+target_link_libraries(hapsim_engine PUBLIC ${SLEEF_LIBRARY})

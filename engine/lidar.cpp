@@ -6,6 +6,7 @@
 #include <functional>
 #include <thread>
 
+#include "engine/fp_env.h"
 #include "engine/input_error.h"
 
 namespace hapsim::engine {
@@ -151,6 +152,7 @@ void Lidar::castObstacles(const RayCaster& caster, const Eigen::Isometry3d& sens
   }
   std::vector<std::vector<RayHit>> copies(static_cast<size_t>(threads - 1), hits_);
   const auto work = [&](int t, std::vector<RayHit>& hits) {
+    if (t > 0) pinFloatingPoint();
     std::vector<int> candidates;
     for (size_t i = static_cast<size_t>(t); i < boxes.size(); i += static_cast<size_t>(threads))
       castObstacle(caster, static_cast<int>(i), sensor_pose, reach, hits, candidates);

@@ -10,13 +10,16 @@
 // convex obstacle (a trunk, a rock, a box) through its face planes (ConvexSolid), any other
 // through an Embree scene of its own. Obstacles go first, so their hits end rays before the
 // ground's BVH walk. Embree's own threads are off, so the build and the answers are the same on
-// every run; the cast functions may be called from several threads at once.
+// every run; the cast functions may be called from several threads at once. Embree finds which
+// triangle a ray meets; the range is computed here in double (ray_caster.cpp), so it is the same
+// on every CPU and under every Embree ISA (docs/determinism.md).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "engine/terrain.h"
@@ -35,6 +38,12 @@ struct RayHit {
   /// No hit yet: +inf, no target.
   static RayHit miss() { return {std::numeric_limits<float>::infinity(), kNoTarget}; }
 };
+
+/// The Embree ISA every RayCaster uses: "sse2", or HAPSIM_EMBREE_ISA's value ("sse4.2", "avx",
+/// "avx2", "avx512"), which the determinism test sets to show the ranges do not depend on it.
+std::string embreeIsa();
+/// Embree's version, "3.13.5".
+std::string embreeVersion();
 
 class RayCaster {
  public:

@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "engine/fp_env.h"
+
 namespace hapsim::scenarios {
 
 TickWorker::TickWorker() : thread_([this] { loop(); }) {}
@@ -41,6 +43,7 @@ void TickWorker::wait() {
 }
 
 void TickWorker::loop() {
+  engine::pinFloatingPoint();
   std::unique_lock<std::mutex> lock(mu_);
   for (;;) {
     cv_.wait(lock, [this] { return stop_ || job_; });

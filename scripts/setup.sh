@@ -11,7 +11,7 @@ packages=(
   libfreetype-dev fonts-dejavu-core ffmpeg gnuplot-nox
   libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev
-  libembree-dev
+  libembree-dev libsleef-dev
   libgdal-dev
   clang-format
 )
