@@ -11,11 +11,13 @@
 #include <limits>
 #include <utility>
 
+#include "engine/fp_env.h"
 #include "engine/hash.h"
 #include "engine/input_error.h"
 #include "engine/lidar.h"
 #include "engine/ray_caster.h"
 #include "engine/terrain_stats.h"
+#include "engine/version.h"
 #include "planner/follower.h"
 #include "scenarios/atomic_file.h"
 #include "scenarios/json_io.h"
@@ -102,6 +104,14 @@ double percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
   return v[std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size())))];
+}
+
+// what a reproduction of the run needs (engine/version.h), and the Lua that ran the scenario
+nlohmann::json provenanceJson() {
+  nlohmann::json p = nlohmann::json::object();
+  for (const auto& [key, value] : provenance()) p[key] = value;
+  p["lua"] = LUA_RELEASE;
+  return p;
 }
 
 nlohmann::json paramsJson(const ScenarioSpec& s) {
@@ -450,6 +460,7 @@ RunRecord Loop::run() {
        }()},
       {"log", control_.log},
       {"params", paramsJson(spec_)},
+      {"provenance", provenanceJson()},
   };
   return std::move(record_);
 }
@@ -457,6 +468,7 @@ RunRecord Loop::run() {
 }  // namespace
 
 RunRecord runScenario(Scenario& scenario, const RunObserver& observer, const LoopRates& rates) {
+  engine::pinFloatingPoint();
   Loop loop(scenario, observer, rates);
   return loop.run();
 }

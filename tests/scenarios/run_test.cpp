@@ -87,6 +87,11 @@ TEST(Run, WritesTheRunFolderContractAndReachesAroundAWall) {
         "graph_edges", "hazards", "planner_bytes_peak", "planner_tick_ms_p50",
         "planner_tick_ms_p99", "trajectory_hash", "params"})
     EXPECT_TRUE(j.contains(k)) << k;
+  // what a reproduction needs (docs/determinism.md)
+  for (const char* k : {"hapsim", "commit", "bullet", "embree", "embree_isa", "assimp", "gdal",
+                        "lua", "glibc", "libm", "cpu"})
+    EXPECT_FALSE(j["provenance"][k].get<std::string>().empty()) << k;
+  EXPECT_EQ(j["provenance"]["embree_isa"], "sse2");
   // the path had to leave the straight line to pass the wall
   EXPECT_GT(j["path_length_m"].get<double>(), 6.2);
   // callbacks ran and logged
