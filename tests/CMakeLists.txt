@@ -18,3 +18,33 @@ add_subdirectory(scenarios)
 # Layering: planner/ sees Eigen only; engine/ never sees Lua or GL (DESIGN §2).
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
+
+# libm answers that do not depend on the CPU (engine/portable_libm.c), Bullet's calls included.
+add_executable(libm_probe determinism/libm_probe.cpp)
+hapsim_target_defaults(libm_probe)
+target_link_libraries(libm_probe PRIVATE hapsim::engine)
+add_test(NAME determinism_libm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism/libm.sh
+                                       $<TARGET_FILE:libm_probe> $<TARGET_FILE:hapsim>)
+set_tests_properties(determinism_libm PROPERTIES LABELS determinism)
+
+# Determinism across CPUs, simulated on this one: Embree ISAs, glibc hwcaps masks, ASLR, working
+# directory (docs/determinism.md). 15 s of sim per variant: the shortest that tells Embree's own
+# ranges under two ISAs apart.
+foreach(scenario demo forest marsyard)
+  add_test(NAME determinism_cross_cpu_${scenario}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism/cross_cpu.sh $<TARGET_FILE:hapsim>
+                   ${PROJECT_SOURCE_DIR} 15 scenarios/${scenario}.lua)
+  set_tests_properties(determinism_cross_cpu_${scenario} PROPERTIES LABELS determinism)
+endforeach()
+
+# Golden runs: every shipped single-run scenario and a few robustness-sweep runs give the outcome,
+# sim time and trajectory_hash in tests/golden/runs.tsv.
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/golden/runs.tsv golden_lines REGEX "^[a-z]")
+foreach(line IN LISTS golden_lines)
+  string(REGEX MATCH "^[^\t]+" id "${line}")
+  add_test(NAME golden_${id} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden/check.sh
+                                     $<TARGET_FILE:hapsim> ${PROJECT_SOURCE_DIR} ${id})
+  set_tests_properties(golden_${id} PROPERTIES LABELS golden)
+endforeach()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${CMAKE_CURRENT_SOURCE_DIR}/golden/runs.tsv)
