@@ -1,9 +1,11 @@
 -- The README's main job: HAP drives the Scout across the hills (the paper's scenario 1), short.
 return {
   name = "demo",
-  -- The closed loop is seed-sensitive (docs/planner.md); here seeds 1-6 all reach the goal (at
-  -- 83.6, 42.4, 42.5, 44.2, 41.8 and 66.5 s). `hapsim run scenarios/demo.lua --seed N` tries others.
-  seed = 1,
+  -- The closed loop is seed-sensitive (docs/planner.md). Seed 6 reaches the goal at 63.2 s
+  -- (tests/golden/runs.tsv holds the exact run); of seeds 1-6, 2 also reaches (85.4 s) and 1, 3,
+  -- 4, 5 stop 0.5-0.6 m short of the goal until the time limit, where the path's end is cut back
+  -- to keep the body on known ground. `hapsim run scenarios/demo.lua --seed N` tries others.
+  seed = 6,
   terrain = { file = "../assets/terrain/hills.ply" },
   start = { x = -13.0, y = 13.0, yaw = 0.0 },
   goal = { x = 6.0, y = 13.0 },

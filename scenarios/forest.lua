@@ -2,9 +2,9 @@
 -- HAP crosses it corner to corner with no prior map.
 return {
   name = "forest",
-  -- Corner to corner (53 m) is the longest forest crossing and seed-sensitive: of seeds 1-12,
-  -- 9 reach the goal and 3 (1, 2, 10) end `stuck` against a rock's flank or a trunk
-  -- (docs/planner.md).
+  -- Corner to corner (53 m) is the longest forest crossing and seed-sensitive: some seeds end
+  -- `stuck` against a rock's flank or a trunk (docs/planner.md). Seed 3 reaches the goal at
+  -- 109.8 s after 66.6 m (tests/golden/runs.tsv).
   seed = 3,
   terrain = { file = "../assets/terrain/forest.glb" },
   start = { x = -18.8, y = -18.8, yaw = 0.785 },

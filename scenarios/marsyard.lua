@@ -9,7 +9,8 @@
 --               region = { x_min = -18, y_min = -12.15, x_max = 6.12, y_max = 11.96 } },
 -- in that file's own frame (its centre at 0, 0): add (-5.934, -0.097) to start and goal below.
 -- (Same ground, but not the same run: the robot's map cells align to world coordinates, so a
--- shifted frame gives other maps and decisions.) Seed 1: reached in 52 s of sim time.
+-- shifted frame gives other maps and decisions.) Seed 1 reaches the goal at 25.0 s of sim time
+-- (tests/golden/runs.tsv).
 return {
   name = "marsyard",
   seed = 1,
