@@ -258,7 +258,7 @@ struct Packet {
   // than what was there and not beyond max_range
   void store(const Surface& surface, const Eigen::Vector3f& origin, const Eigen::Vector3f* dirs,
              const int* rays, int first, int m, float max_range, RayHit* hits) const {
-    std::vector<unsigned> scratch;
+    thread_local std::vector<unsigned> scratch;  // the triangles tried, kept between packets
     for (int k = 0; k < m; ++k) {
       if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
       const int r = index(rays, first, k);
