@@ -527,7 +527,7 @@ std::string writeComparisonReport(const std::vector<std::string>& dirs,
                                 " · seed " + seed + " · " + r.outcome();
     h += "<figure>";
     if (r.has_final_png) {
-      char name[32];
+      char name[48];  // room for any size_t: gcc checks it under -Wformat-truncation
       std::snprintf(name, sizeof name, "images/run%03zu.png", i);
       fs::copy_file(r.dir + "/final.png", out_dir + "/" + name,
                     fs::copy_options::overwrite_existing);
