@@ -39,6 +39,23 @@ void validate(const ElevationMapDef& d, const std::string& where) {
     fail("overhang_clearance", d.overhang_clearance, "a value > 0 m");
   if (d.overhang_window < 0 || d.overhang_window > kMaxOverhangWindow)
     fail("overhang_window", d.overhang_window, "an integer in [0, 10] cells");
+  const double cells = std::round(d.width / d.resolution) * std::round(d.height / d.resolution);
+  if (cells > kMaxMapCells) {
+    char expected[160];
+    std::snprintf(expected, sizeof expected,
+                  "a resolution that keeps the %g x %g m window within %.0f cells (it has %.0f)",
+                  d.width, d.height, kMaxMapCells, cells);
+    fail("resolution", d.resolution, expected);
+  }
+}
+
+double exploredCells(const Eigen::AlignedBox2d& box, double resolution) {
+  if (box.isEmpty()) return 0.0;
+  const double cols =
+      std::ceil(box.max().x() / resolution) - std::floor(box.min().x() / resolution);
+  const double rows =
+      std::ceil(box.max().y() / resolution) - std::floor(box.min().y() / resolution);
+  return cols * rows;
 }
 
 ElevationMap::ElevationMap(const ElevationMapDef& def, const Eigen::Vector2d& center,
@@ -53,6 +70,12 @@ ElevationMap::ElevationMap(const ElevationMapDef& def, const Eigen::Vector2d& ce
   scan_max_.assign(cells, kNoPoint);
   scan_min_.assign(cells, kNoLow);
   band_.assign(cells, kNoLow);
+  if (const double mask = exploredCells(explored_box, def_.resolution); mask > kMaxExploredCells) {
+    char msg[160];
+    std::snprintf(msg, sizeof msg, "elevation_map: explored mask of %g cells; expected at most %g",
+                  mask, kMaxExploredCells);
+    throw InputError(msg);
+  }
   if (!explored_box.isEmpty()) {
     explored_cell0_ = {floorToInt(explored_box.min().x() / def_.resolution),
                        floorToInt(explored_box.min().y() / def_.resolution)};

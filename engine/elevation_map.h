@@ -50,8 +50,19 @@ struct ElevationMapDef {
   int overhang_window = 2;  // half width of the local-ground window (cells), 0-10
 };
 
-/// Throws InputError naming `where` and the first invalid field.
+/// The window holds at most this many cells (width / resolution x height / resolution): the map
+/// and the planner's view of it are worked over on every scan (2000 x 2000, 200 m at 0.1 m).
+inline constexpr double kMaxMapCells = 4e6;
+/// The explored mask (one byte per cell at the map's resolution over the terrain's extent, also
+/// copied into the run's record) holds at most this many cells: 1 km square at 0.1 m.
+inline constexpr double kMaxExploredCells = 1e8;
+
+/// Throws InputError naming `where` and the first invalid field (the window's cell count too).
 void validate(const ElevationMapDef& def, const std::string& where);
+
+/// Cells of the explored mask over `box` (world xy, m) at `resolution` (m), as ElevationMap
+/// allocates them; 0 for an empty box.
+double exploredCells(const Eigen::AlignedBox2d& box, double resolution);
 
 class ElevationMap final : public planner::MapView {
  public:

@@ -28,6 +28,8 @@ constexpr unsigned kFtzDazBits = 0x8040;
 // packets of 8: one beam's adjacent azimuths are nearly parallel and walk the same BVH nodes
 // (about 15% faster than single rays here; 4 and 16 were slower than 8, before the coherent flag)
 static_assert(RayCaster::kPacket == 8, "the cast loops use rtcIntersect8");
+// the geometry id of the one geometry in each Embree scene
+constexpr unsigned kSceneGeometry = 0;
 // an obstacle's bounding box is grown by this much against float rounding (m)
 constexpr double kBoxMargin = 0.01;
 
@@ -127,12 +129,12 @@ struct Packet {
     context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     rtcIntersect8(valid, scene, &context, &rh);
   }
-  // writes the lanes that hit into hits[] (a hit is nearer than what was there: tfar began at it)
-  void store(const int* rays, int first, int m, RayHit* hits) const {
+  // writes the lanes that hit into hits[] as `target` (each scene holds one geometry); a hit is
+  // nearer than what was there, since tfar began at it
+  void store(const int* rays, int first, int m, RayHit* hits, int16_t target) const {
     for (int k = 0; k < m; ++k) {
       const int r = index(rays, first, k);
-      if (rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID)
-        hits[r] = {rh.ray.tfar[k], static_cast<int16_t>(rh.hit.geomID[k])};
+      if (rh.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID) hits[r] = {rh.ray.tfar[k], target};
     }
   }
 };
@@ -161,20 +163,24 @@ struct RayCaster::Impl {
 
 RayCaster::RayCaster(const Terrain& terrain, int threads) : impl_(std::make_unique<Impl>()) {
   setThreads(threads);
+  if (terrain.obstacles.size() > static_cast<size_t>(kMaxObstacles))
+    throw std::invalid_argument("RayCaster: " + std::to_string(terrain.obstacles.size()) +
+                                " obstacles; at most kMaxObstacles");
   impl_->device = rtcNewDevice(kDeviceConfig);
   if (!impl_->device) throw std::runtime_error("embree: rtcNewDevice failed");
-  // geometry id = target id: the ground is 0, obstacle i is i + 1
+  // one geometry per scene, always id 0: Embree sizes a scene's geometry table by the largest
+  // id in it, so ids counting up across the obstacles' own scenes cost memory quadratic in their
+  // number (20,000 obstacles: 6 GB). The cast functions know which target a scene is.
   impl_->ground = impl_->newScene();
   if (terrain.grid)
-    addGrid(impl_->device, impl_->ground, *terrain.grid, kGroundTarget);
+    addGrid(impl_->device, impl_->ground, *terrain.grid, kSceneGeometry);
   else
     addMesh(impl_->device, impl_->ground, terrain.ground, Eigen::Isometry3d::Identity(),
-            kGroundTarget);
+            kSceneGeometry);
   rtcCommitScene(impl_->ground);
   triangles_ = static_cast<int64_t>(terrain.ground.triangles.size());
   for (size_t i = 0; i < terrain.obstacles.size(); ++i) {
     const Obstacle& ob = terrain.obstacles[i];
-    const auto id = static_cast<unsigned>(i + kFirstObstacleTarget);
     // world-frame vertices rounded to float, the positions Embree would be given
     std::vector<Eigen::Vector3d> world;
     for (const auto& v : ob.mesh.vertices)
@@ -183,7 +189,7 @@ RayCaster::RayCaster(const Terrain& terrain, int threads) : impl_(std::make_uniq
     RTCScene own = nullptr;
     if (!impl_->convex.back()) {
       own = impl_->newScene();
-      addMesh(impl_->device, own, ob.mesh, ob.pose, id);
+      addMesh(impl_->device, own, ob.mesh, ob.pose, kSceneGeometry);
       rtcCommitScene(own);
     }
     impl_->each_obstacle.push_back(own);
@@ -238,7 +244,7 @@ void RayCaster::castGround(const Eigen::Vector3f& origin, const Eigen::Vector3f*
       const int m = std::min(kPacket, n - i0);
       Packet p(origin, dirs, nullptr, i0, m, max_range, hits);
       p.intersect(impl_->ground);
-      p.store(nullptr, i0, m, hits);
+      p.store(nullptr, i0, m, hits, kGroundTarget);
     }
   };
   std::vector<std::thread> workers;
@@ -267,7 +273,7 @@ void RayCaster::castObstacle(int index, const Eigen::Vector3f& origin, const Eig
     const int m = std::min(kPacket, count - i0);
     Packet p(origin, dirs, rays, i0, m, max_range, hits);
     p.intersect(scene);
-    p.store(rays, i0, m, hits);
+    p.store(rays, i0, m, hits, static_cast<int16_t>(index + kFirstObstacleTarget));
   }
 }
 

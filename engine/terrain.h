@@ -16,6 +16,10 @@
 
 namespace hapsim::engine {
 
+/// A terrain holds at most this many obstacles: a LiDAR ray's target is an int16_t (obstacle
+/// index + 1, engine/ray_caster.h). Loaders refuse more with an InputError.
+inline constexpr int kMaxObstacles = 32766;
+
 /// An indexed triangle mesh (vertices in metres).
 struct TriangleMesh {
   std::vector<Eigen::Vector3f> vertices;

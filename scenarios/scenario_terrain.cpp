@@ -1,6 +1,7 @@
 // Building a scenario's terrain (file or generator, plus placed obstacles) and checking its poses.
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "engine/input_error.h"
@@ -99,6 +100,23 @@ void checkWorldPlaced(const Eigen::AlignedBox3d& ground, const Eigen::AlignedBox
   }
 }
 
+// the explored mask spans the terrain at the map's resolution (runner.cpp's exploredBox): a wide
+// terrain at a fine map would need more memory than the machine has, so it is refused here,
+// before anything runs
+void checkExploredSize(const ScenarioSpec& spec, const Eigen::AlignedBox3d& ground) {
+  const Eigen::AlignedBox2d box(ground.min().head<2>(), ground.max().head<2>());
+  const double cells = engine::exploredCells(box, spec.map.resolution);
+  if (cells <= engine::kMaxExploredCells) return;
+  char msg[320];
+  std::snprintf(
+      msg, sizeof msg,
+      ": scenario.map.resolution = %g: the explored mask over the terrain's %g x %g m "
+      "would have %.3g cells; expected at most %.0f (a coarser map.resolution or a smaller "
+      "terrain)",
+      spec.map.resolution, box.sizes().x(), box.sizes().y(), cells, engine::kMaxExploredCells);
+  throw InputError(spec.file + msg);
+}
+
 }  // namespace
 
 engine::Terrain buildTerrain(const ScenarioSpec& spec) {
@@ -112,6 +130,7 @@ engine::Terrain buildTerrain(const ScenarioSpec& spec) {
   t.friction = spec.terrain.friction;
   Eigen::AlignedBox3d ground_box;
   for (const auto& v : t.ground.vertices) ground_box.extend(v.cast<double>());
+  checkExploredSize(spec, ground_box);
   int n = 0;
   for (const ObstacleSpec& o : spec.terrain.obstacles) {
     ++n;
@@ -165,6 +184,11 @@ engine::Terrain buildTerrain(const ScenarioSpec& spec) {
       add(name, loadMesh());
     }
   }
+  if (t.obstacles.size() > static_cast<size_t>(engine::kMaxObstacles))
+    throw InputError(spec.file + ": terrain: " + std::to_string(t.obstacles.size()) +
+                     " obstacles (the file's and scenario.terrain.obstacles' together); expected "
+                     "at most " +
+                     std::to_string(engine::kMaxObstacles));
   return t;
 }
 
