@@ -1,17 +1,26 @@
 #include "engine/terrain_shape.h"
 
+#include <BulletCollision/BroadphaseCollision/btQuantizedBvh.h>
 #include <BulletCollision/CollisionDispatch/btInternalEdgeUtility.h>
 #include <BulletCollision/CollisionShapes/btHeightfieldTerrainShape.h>
 #include <BulletCollision/CollisionShapes/btTriangleInfoMap.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace hapsim::engine {
 namespace {
 
 // height data axis for btHeightfieldTerrainShape: z
 constexpr int kUpAxisZ = 2;
+// Bullet's quantized BVH packs a triangle's part and index into one 31-bit field, 10 bits for the
+// part: a part holds at most 2^21 triangles (an index past that corrupts the part number and
+// crashes the first query that meets it), and a mesh at most 2^10 parts
+constexpr size_t kMaxPartTriangles = size_t{1} << (31 - MAX_NUM_PARTS_IN_BITS);
+constexpr size_t kMaxParts = size_t{1} << MAX_NUM_PARTS_IN_BITS;
 
 bool onContactAdded(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int /*part0*/,
                     int /*index0*/, const btCollisionObjectWrapper* w1, int part1, int index1) {
@@ -78,9 +87,24 @@ TerrainCollision::Part& TerrainCollision::addMeshPart(const TriangleMesh& m, boo
   part->indices.reserve(3 * m.triangles.size());
   for (const auto& t : m.triangles)
     for (uint32_t i : t) part->indices.push_back(static_cast<int>(i));
-  part->mesh = std::make_unique<btTriangleIndexVertexArray>(
-      static_cast<int>(m.triangles.size()), part->indices.data(), 3 * sizeof(int),
-      static_cast<int>(m.vertices.size()), part->vertices.data(), 3 * sizeof(btScalar));
+  // triangles in parts of at most kMaxPartTriangles, each indexing the one shared vertex array
+  const size_t parts = (m.triangles.size() + kMaxPartTriangles - 1) / kMaxPartTriangles;
+  if (parts > kMaxParts)
+    throw std::length_error("TerrainCollision: " + std::to_string(m.triangles.size()) +
+                            " triangles is more than Bullet's 2^31 per mesh");
+  part->mesh = std::make_unique<btTriangleIndexVertexArray>();
+  // (one part even for no triangles, as Bullet's single-mesh constructor makes)
+  for (size_t first = 0; first == 0 || first < m.triangles.size(); first += kMaxPartTriangles) {
+    btIndexedMesh im;
+    im.m_numTriangles = static_cast<int>(std::min(kMaxPartTriangles, m.triangles.size() - first));
+    im.m_triangleIndexBase =
+        reinterpret_cast<const unsigned char*>(part->indices.data() + 3 * first);
+    im.m_triangleIndexStride = 3 * sizeof(int);
+    im.m_numVertices = static_cast<int>(m.vertices.size());
+    im.m_vertexBase = reinterpret_cast<const unsigned char*>(part->vertices.data());
+    im.m_vertexStride = 3 * sizeof(btScalar);
+    part->mesh->addIndexedMesh(im, PHY_INTEGER);
+  }
   auto shape = std::make_unique<btBvhTriangleMeshShape>(part->mesh.get(), true);
   shape->setMargin(0);
   if (internal_edges) {

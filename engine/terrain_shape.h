@@ -3,7 +3,8 @@
 //
 // - Ground that is a regular grid becomes a btHeightfieldTerrainShape (offset for its centred
 //   height range, triangle winding flipped so faces point up, quad diagonal matching our
-//   triangulation, ray accelerator built); any other ground a btBvhTriangleMeshShape.
+//   triangulation, ray accelerator built); any other ground a btBvhTriangleMeshShape, its
+//   triangles in parts of 2^21 (the most Bullet's quantized BVH can number in one part).
 // - Both get internal-edge info (btGenerateInternalEdgeInfo + CF_CUSTOM_MATERIAL_CALLBACK + the
 //   process-wide gContactAddedCallback calling btAdjustInternalEdgeContacts), so bodies sliding
 //   over shared triangle edges do not bump. Margins are 0; rolling friction 0.

@@ -226,3 +226,33 @@ TEST(TerrainShape, BoxComesToRestOnARock) {
   w.world.removeRigidBody(&body);
   tc.removeFrom(w.world);
 }
+
+// Bullet's quantized BVH numbers at most 2^21 triangles in a part: a mesh past that is split
+// into parts, and a ray still finds the last triangle at its height (one indexed past 2^21 in a
+// single part corrupts the part number and crashes the query)
+TEST(TerrainShape, MeshPastBulletsPartLimitIsSplitIntoParts) {
+  HeightGrid g;
+  g.nx = 1025;
+  g.ny = 1026;  // 2 * 1024 * 1025 = 2,099,200 triangles > 2^21 = 2,097,152
+  g.dx = g.dy = 0.1;
+  g.z.resize(static_cast<size_t>(g.nx) * g.ny);
+  for (int iy = 0; iy < g.ny; ++iy)
+    for (int ix = 0; ix < g.nx; ++ix)
+      g.z[static_cast<size_t>(iy) * g.nx + ix] = 0.01f * static_cast<float>(iy);
+  Terrain t;
+  t.ground = gridMesh(g);
+  ASSERT_GT(t.ground.triangles.size(), size_t{1} << 21);
+  TerrainCollisionOptions opt;
+  opt.force_mesh = true;
+  opt.internal_edges = false;  // not under test; its per-triangle queries take long
+  BulletWorld w;
+  TerrainCollision tc(t, opt);
+  tc.addTo(w.world);
+  const auto& mesh = *static_cast<btBvhTriangleMeshShape*>(tc.ground().getCollisionShape());
+  EXPECT_EQ(mesh.getMeshInterface()->getNumSubParts(), 2);
+  // the first triangle's quad, and the last one's (in the second part)
+  EXPECT_NEAR(rayDown(w.world, 0.05, 0.02), 0.01 * 0.2, 1e-4);
+  const double y_last = (g.ny - 1) * g.dy - 0.02;
+  EXPECT_NEAR(rayDown(w.world, (g.nx - 1) * g.dx - 0.05, y_last), 0.1 * y_last, 1e-3);
+  tc.removeFrom(w.world);
+}
