@@ -16,6 +16,10 @@ option(HAPSIM_WERROR "Treat warnings as errors (CI)" OFF)
 option(HAPSIM_SANITIZE "Build with address + undefined sanitizers" OFF)
 option(HAPSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HAPSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# libFuzzer targets (tests/fuzz, docs/testing.md): clang only, in a build folder of their own
+# (scripts/fuzz.sh); builds the libraries they need with fuzzer, address and undefined
+# instrumentation, and nothing else.
+option(HAPSIM_FUZZ "Build the libFuzzer targets instead of the product (clang)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(HapsimDefaults)
@@ -42,6 +46,10 @@ add_library(hapsim::bullet ALIAS hapsim_bullet)
 add_subdirectory(planner)
 add_subdirectory(engine)
 add_subdirectory(scenarios)
+if(HAPSIM_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(render)
 add_subdirectory(apps)
 

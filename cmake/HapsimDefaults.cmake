@@ -15,5 +15,14 @@ if(HAPSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(HAPSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HAPSIM_FUZZ needs clang (CXX=clang++ CC=clang); scripts/fuzz.sh sets it")
+  endif()
+  # every library gets the fuzzer's coverage hooks; only the targets link libFuzzer's main
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 # Applies to every translation unit, our own and the tests'.
 add_compile_options(-ffp-contract=off)

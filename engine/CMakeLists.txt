@@ -14,6 +14,7 @@ add_library(hapsim_engine STATIC
   terrain_shape.cpp
   terrain_stats.cpp
   rigs.cpp
+  scene_check.cpp
   vehicle.cpp
   vehicle_sim.cpp
   version.cpp
@@ -22,4 +23,5 @@ add_library(hapsim_engine STATIC
 add_library(hapsim::engine ALIAS hapsim_engine)
 hapsim_target_defaults(hapsim_engine)
 target_link_libraries(hapsim_engine PUBLIC hapsim::planner hapsim::bullet assimp::assimp Eigen3::Eigen)
-target_link_libraries(hapsim_engine PRIVATE embree GDAL::GDAL Threads::Threads)
+# nlohmann_json: reading a glTF file's node graph before assimp does (engine/scene_check.h)
+target_link_libraries(hapsim_engine PRIVATE embree GDAL::GDAL Threads::Threads nlohmann_json::nlohmann_json)

@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "engine/input_error.h"
+#include "engine/scene_check.h"
 #include "engine/terrain_raster.h"
 #include "engine/text.h"
 
@@ -92,6 +93,20 @@ void checkPatternsMatch(const aiScene& scene, const TerrainLoadOptions& opt,
   };
   check(opt.ground_names, "ground_names");
   check(opt.obstacle_names, "obstacle_names");
+}
+
+// levels of nodes below and including `root`, without recursing
+int nodeDepth(const aiNode& root) {
+  std::vector<std::pair<const aiNode*, int>> stack{{&root, 1}};
+  int deepest = 0;
+  while (!stack.empty()) {
+    const auto [node, depth] = stack.back();
+    stack.pop_back();
+    deepest = std::max(deepest, depth);
+    for (unsigned i = 0; i < node->mNumChildren; ++i)
+      stack.emplace_back(node->mChildren[i], depth + 1);
+  }
+  return deepest;
 }
 
 Mat4 toEigen(const aiMatrix4x4& m) {
@@ -183,6 +198,11 @@ class SceneCollector {
 
   void finishObstacle(Obstacle ob) {
     if (ob.mesh.triangles.empty()) return;  // counted as dropped or ignored already
+    if (obstacles.size() >= static_cast<size_t>(kMaxObstacles))
+      fail(path_, "more than " + std::to_string(kMaxObstacles) +
+                      " obstacle meshes (tree*/rock*/obstacle* or obstacle_names); expected at "
+                      "most " +
+                      std::to_string(kMaxObstacles));
     obstacles.push_back(std::move(ob));
   }
 
@@ -363,6 +383,8 @@ Terrain loadTerrain(const std::string& path, const TerrainLoadOptions& opt) {
     fail(path, "scale " + fmt(opt.scale) + "; expected a finite number > 0");
   if (!opt.offset.allFinite()) fail(path, "offset is not finite; expected finite x, y, z (m)");
 
+  // before assimp: its readers recurse per node level and expand instances (scene_check.h)
+  checkSceneStructure(path, ext);
   Assimp::Importer importer;
   // drop what terrain does not need, so identical positions join across faces (STL normals)
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
@@ -379,6 +401,11 @@ Terrain loadTerrain(const std::string& path, const TerrainLoadOptions& opt) {
   if (!scene || !scene->mRootNode)
     fail(path, "cannot read (" + oneLine(importer.GetErrorString()) + "); expected a valid " +
                    ext.substr(1) + " file");
+  // the walks below recurse per level: bound them whatever the reader built (not counting the
+  // root assimp adds above the file's own nodes)
+  if (const int depth = nodeDepth(*scene->mRootNode) - 1; depth > kMaxSceneDepth)
+    fail(path, "scene graph " + std::to_string(depth) + " nodes deep; expected at most " +
+                   std::to_string(kMaxSceneDepth));
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) checkFinite(*scene->mMeshes[m], path);
   scene = importer.ApplyPostProcessing(aiProcess_JoinIdenticalVertices);
   if (!scene) fail(path, "cannot read (" + oneLine(importer.GetErrorString()) + ")");

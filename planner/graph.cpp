@@ -77,7 +77,9 @@ void HistoryGraph::shortestFromMany(const std::vector<std::pair<float, VertexId>
   }
   while (!heap_.empty()) {
     std::pop_heap(heap_.begin(), heap_.end(), cmp);
-    const auto [d, v] = heap_.back();
+    // plain names, not a structured binding: clang 14 (the fuzz build) cannot capture those
+    const float d = heap_.back().first;
+    const VertexId v = heap_.back().second;
     heap_.pop_back();
     if (d > dist[v]) continue;
     forEachNeighbor(v, [&](VertexId u, float len) {
@@ -106,7 +108,8 @@ std::vector<VertexId> HistoryGraph::shortestPath(VertexId s, VertexId t) const {
   const auto cmp = std::greater<std::pair<float, VertexId>>();
   while (!heap_.empty()) {
     std::pop_heap(heap_.begin(), heap_.end(), cmp);
-    const auto [f, v] = heap_.back();
+    const float f = heap_.back().first;
+    const VertexId v = heap_.back().second;
     heap_.pop_back();
     if (v == t) break;
     if (f > g_[v] + h(v) + 1e-6f) continue;  // stale entry

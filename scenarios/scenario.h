@@ -125,6 +125,11 @@ Scenario loadScenarioString(const std::string& code, const std::string& name,
                             const std::string& dir, const std::vector<Override>& overrides = {},
                             std::optional<uint64_t> seed = std::nullopt);
 
+/// The script and its schema alone, as loadScenarioString without building the terrain or
+/// checking poses (the scenario fuzzer, tests/fuzz); `instruction_budget` as LuaState's.
+Scenario readScenarioString(const std::string& code, const std::string& name,
+                            const std::string& dir, long instruction_budget);
+
 class TableReader;
 
 /// The scenario schema's readers, for other scripts that name terrains and sensors the same way

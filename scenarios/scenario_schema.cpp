@@ -267,7 +267,14 @@ void readTerrain(TableReader& t, TerrainSpec& s, const fs::path& dir) {
       t.fail(key, "no " + std::string(key) +
                       ": it names meshes in a mesh terrain file (.obj .ply .stl .dae .gltf .glb)");
   if (t.pushTable("obstacles")) {
-    const int n = static_cast<int>(lua_rawlen(t.L(), -1));
+    const lua_Unsigned len = lua_rawlen(t.L(), -1);
+    if (len > static_cast<lua_Unsigned>(engine::kMaxObstacles)) {
+      lua_pop(t.L(), 1);
+      t.fail("obstacles", "at most " + std::to_string(engine::kMaxObstacles) +
+                              " obstacles (a LiDAR ray's target is 16 bits), not " +
+                              std::to_string(len));
+    }
+    const int n = static_cast<int>(len);
     for (int i = 1; i <= n; ++i) {
       lua_rawgeti(t.L(), -1, i);
       TableReader o(t.lua(), -1, t.childPath("obstacles") + "[" + std::to_string(i) + "]");
@@ -526,6 +533,13 @@ Scenario loadScenarioString(const std::string& code, const std::string& name,
   sc.terrain = buildTerrain(sc.spec);
   checkPoses(sc.spec, sc.terrain);
   return sc;
+}
+
+Scenario readScenarioString(const std::string& code, const std::string& name,
+                            const std::string& dir, long instruction_budget) {
+  auto lua = std::make_unique<LuaState>(0, instruction_budget);
+  lua->runString(code, name, dir);
+  return readScenario(std::move(lua), dir, {}, std::nullopt);
 }
 
 }  // namespace hapsim::scenarios

@@ -14,6 +14,7 @@ packages=(
   libembree-dev
   libgdal-dev
   clang-format
+  clang libclang-rt-dev
 )
 
 missing=()

@@ -151,3 +151,21 @@ TEST(CliTerrain, GenHazardKindsAndInfoReadsThemBack) {
   EXPECT_EQ(lines(pass.err), 1) << pass.err;
   EXPECT_NE(pass.err.find("pass_width = 40; expected"), std::string::npos) << pass.err;
 }
+
+// a scene graph 100,000 nodes deep crashed assimp's COLLADA reader (stack overflow); now it is
+// one line and exit 2
+TEST(CliTerrain, InfoOnADeepSceneGraphIsOneLineAndExitTwo) {
+  const std::string dae = scratch("deep.dae");
+  {
+    std::ofstream out(dae);
+    out << "<?xml version=\"1.0\"?>\n<COLLADA "
+           "xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" version=\"1.4.1\">"
+           "<library_visual_scenes><visual_scene id=\"s\">";
+    for (int i = 0; i < 100000; ++i) out << "<node>";
+    for (int i = 0; i < 100000; ++i) out << "</node>";
+    out << "</visual_scene></library_visual_scenes></COLLADA>\n";
+  }
+  const auto r = runHapsim("terrain info '" + dae + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err, dae + ": COLLADA scene graph 100000 nodes deep; expected at most 1000\n");
+}

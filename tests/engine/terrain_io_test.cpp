@@ -617,3 +617,87 @@ TEST(GridDetect, RejectsWhatIsNotOurGrid) {
   jitter.vertices[5].x() += 1e-6f;
   EXPECT_TRUE(detectGrid(jitter).has_value());
 }
+
+namespace {
+
+// a COLLADA file whose one triangle sits under `levels` nested <node>s; `inside` goes into the
+// innermost node after its geometry
+std::string deepDae(int levels, const std::string& inside = "") {
+  std::string s = R"(<?xml version="1.0"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+<asset><up_axis>Z_UP</up_axis></asset>
+<library_geometries><geometry id="g"><mesh><source id="p">
+<float_array id="pa" count="9">0 0 0 1 0 0 0 1 0</float_array>
+<technique_common><accessor source="#pa" count="3" stride="3"><param name="X" type="float"/>
+<param name="Y" type="float"/><param name="Z" type="float"/></accessor></technique_common></source>
+<vertices id="v"><input semantic="POSITION" source="#p"/></vertices>
+<triangles count="1"><input semantic="VERTEX" source="#v" offset="0"/><p>0 1 2</p></triangles>
+</mesh></geometry></library_geometries>
+<library_visual_scenes><visual_scene id="s">)";
+  for (int i = 0; i < levels; ++i) s += "<node id=\"n" + std::to_string(i) + "\">";
+  s += "<instance_geometry url=\"#g\"/>" + inside;
+  for (int i = 0; i < levels; ++i) s += "</node>";
+  return s +
+         "</visual_scene></library_visual_scenes>"
+         "<scene><instance_visual_scene url=\"#s\"/></scene></COLLADA>\n";
+}
+
+// a glTF file with one triangle; node i has `children(i)` (node count `nodes`, the last holds
+// the mesh); `nodes_json` replaces the node list when given
+std::string gltfWithNodes(int nodes, const std::function<std::string(int)>& children) {
+  std::string list;
+  for (int i = 0; i < nodes; ++i)
+    list += std::string(i ? "," : "") +
+            (i + 1 == nodes ? "{\"mesh\":0}" : "{\"children\":[" + children(i) + "]}");
+  // the triangle (0,0,0) (1,0,0) (0,0,-1) in Y-up coordinates, as base64 little-endian floats
+  return R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[)" + list +
+         R"(],"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
+"accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,-1],"max":[1,0,0]}],
+"bufferViews":[{"buffer":0,"byteLength":36}],
+"buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAAAAAAIC/"}]})";
+}
+
+std::string loadError(const std::string& path) {
+  try {
+    loadTerrain(path);
+  } catch (const hapsim::InputError& e) {
+    return e.what();
+  }
+  return "(loaded)";
+}
+
+}  // namespace
+
+// assimp's readers recurse once per node level (COLLADA overflowed an 8 MB stack at ~6,600
+// levels, glTF at ~35,000), and so does the scene walk: deep files are refused before assimp
+TEST(TerrainLoadLimits, DeepSceneGraphsAreRefusedBeforeAssimpReadsThem) {
+  EXPECT_EQ(loadError(writeScratch("deep_ok.dae", deepDae(50))), "(loaded)");
+  const std::string dae = writeScratch("deep.dae", deepDae(100000));
+  EXPECT_EQ(loadError(dae), dae + ": COLLADA scene graph 100000 nodes deep; expected at most 1000");
+  const std::string gltf =
+      writeScratch("deep.gltf", gltfWithNodes(100000, [](int i) { return std::to_string(i + 1); }));
+  EXPECT_EQ(loadError(gltf), gltf + ": glTF scene graph 100000 nodes deep; expected at most 1000");
+  // nesting of the markup itself (the JSON reader recurses on it)
+  const std::string nested = writeScratch(
+      "nested.gltf", "{\"asset\":{\"version\":\"2.0\"},\"extras\":" + std::string(100000, '[') +
+                         std::string(100000, ']') + "}");
+  EXPECT_NE(loadError(nested).find("glTF JSON arrays and objects nested 1025 deep; expected at "
+                                   "most 1024 levels"),
+            std::string::npos)
+      << loadError(nested);
+}
+
+// a node that instances itself recursed forever in assimp; one instanced twice at every level
+// expands to 2^levels nodes
+TEST(TerrainLoadLimits, SelfInstancingAndExponentialExpansionAreRefused) {
+  const std::string self = writeScratch("self.dae", deepDae(3, "<instance_node url=\"#n1\"/>"));
+  EXPECT_EQ(loadError(self), self +
+                                 ": COLLADA node 'n1' contains itself (through its children or "
+                                 "instances); expected a scene graph without cycles");
+  const std::string twice = writeScratch(
+      "twice.gltf",
+      gltfWithNodes(31, [](int i) { return std::to_string(i + 1) + "," + std::to_string(i + 1); }));
+  EXPECT_EQ(loadError(twice), twice +
+                                  ": glTF scene graph of more than 1000000 nodes once instances "
+                                  "are expanded; expected at most 1000000");
+}
