@@ -130,6 +130,20 @@ bool isDegenerate(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eige
   return !(twice_area > kDegenerateRatio * longest2);
 }
 
+void checkFaces(const aiMesh& mesh, const std::string& path) {
+  for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+    const aiFace& face = mesh.mFaces[f];
+    if (face.mNumIndices == 0 || !face.mIndices)
+      fail(path, "mesh '" + std::string(mesh.mName.C_Str()) + "' face " + std::to_string(f) +
+                     " has no vertex indices; expected a point, line or polygon");
+    for (unsigned k = 0; k < face.mNumIndices; ++k)
+      if (face.mIndices[k] >= mesh.mNumVertices)
+        fail(path, "mesh '" + std::string(mesh.mName.C_Str()) + "' face " + std::to_string(f) +
+                       " uses vertex " + std::to_string(face.mIndices[k]) +
+                       "; expected one of its " + std::to_string(mesh.mNumVertices) + " vertices");
+  }
+}
+
 void checkFinite(const aiMesh& mesh, const std::string& path) {
   for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
     const aiVector3D& p = mesh.mVertices[v];
@@ -396,11 +410,17 @@ Terrain loadTerrain(const std::string& path, const TerrainLoadOptions& opt) {
   if (opt.up_axis != UpAxis::kAuto)
     importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   // vertices are checked before they are joined: joining treats NaN as equal to anything
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_ValidateDataStructure);
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_RemoveComponent | aiProcess_ValidateDataStructure);
   if (!scene || !scene->mRootNode)
     fail(path, "cannot read (" + oneLine(importer.GetErrorString()) + "); expected a valid " +
                    ext.substr(1) + " file");
+  // faces are checked before triangulating: assimp's validation lets a face without indices
+  // through when the reader left the mesh's primitive types unset (PLY), and its triangulation
+  // then aborts the process on an assert
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) checkFaces(*scene->mMeshes[m], path);
+  scene = importer.ApplyPostProcessing(aiProcess_Triangulate);
+  if (!scene) fail(path, "cannot read (" + oneLine(importer.GetErrorString()) + ")");
   // the walks below recurse per level: bound them whatever the reader built (not counting the
   // root assimp adds above the file's own nodes)
   if (const int depth = nodeDepth(*scene->mRootNode) - 1; depth > kMaxSceneDepth)

@@ -701,3 +701,19 @@ TEST(TerrainLoadLimits, SelfInstancingAndExponentialExpansionAreRefused) {
                                   ": glTF scene graph of more than 1000000 nodes once instances "
                                   "are expanded; expected at most 1000000");
 }
+
+// a PLY face with no indices passed assimp's validation (the reader leaves the mesh's primitive
+// types unset) and aborted the process on an assert in its triangulation (found by the fuzzer)
+TEST(TerrainLoadLimits, AFaceWithoutIndicesIsAnErrorNotAnAbort) {
+  const std::string ply = writeScratch("empty_face.ply",
+                                       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                                       "property float y\nproperty float z\nelement face 2\n"
+                                       "property list uchar int vertex_indices\nend_header\n"
+                                       "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n0\n");
+  EXPECT_EQ(loadError(ply),
+            ply + ": mesh '' face 1 has no vertex indices; expected a point, line or polygon");
+  // and a PLY header without its end line made assimp's reader loop forever
+  const std::string cut = writeScratch("cut.ply", "ply\nformat ascii 1.0\nelement vertex 3\n");
+  EXPECT_EQ(loadError(cut),
+            cut + ": PLY header has no end_header line; expected a complete header");
+}
