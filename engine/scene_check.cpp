@@ -295,7 +295,11 @@ void checkGlb(const std::string& path) {
   if (version != 1 && version != 2) return;
   in.seekg(0, std::ios::end);
   const auto file_bytes = static_cast<uint64_t>(in.tellg());
-  if (json_bytes > file_bytes - kGlbHeaderBytes) return;  // assimp refuses the truncated file
+  // assimp allocates and clears the declared length before it reads (a 1.7 GB claim in a 2 kB
+  // file took 17 s and 1.7 GB to refuse)
+  if (json_bytes > file_bytes - kGlbHeaderBytes)
+    fail(path, "binary glTF JSON chunk of " + std::to_string(json_bytes) + " bytes in a file of " +
+                   std::to_string(file_bytes) + " bytes; expected a chunk that fits the file");
   std::string json(json_bytes, '\0');
   in.seekg(kGlbHeaderBytes);
   if (!in.read(json.data(), static_cast<std::streamsize>(json.size()))) return;

@@ -717,3 +717,16 @@ TEST(TerrainLoadLimits, AFaceWithoutIndicesIsAnErrorNotAnAbort) {
   EXPECT_EQ(loadError(cut),
             cut + ": PLY header has no end_header line; expected a complete header");
 }
+
+// a binary glTF whose JSON chunk claims 1.7 GB: assimp allocated and cleared all of it before
+// failing (17 s, 1.7 GB; found by the fuzzer)
+TEST(TerrainLoadLimits, AGlbChunkLongerThanItsFileIsRefusedFirst) {
+  std::string glb = "glTF";
+  for (uint32_t v : {2u, 64u, 0x66000000u, 0x4E4F534Au})
+    for (int k = 0; k < 4; ++k) glb += static_cast<char>((v >> (8 * k)) & 0xFF);
+  glb += "{\"asset\":{\"version\":\"2.0\"}}";
+  const std::string path = writeScratch("huge_chunk.glb", glb);
+  EXPECT_EQ(loadError(path), path +
+                                 ": binary glTF JSON chunk of 1711276032 bytes in a file of 47 "
+                                 "bytes; expected a chunk that fits the file");
+}
