@@ -3,10 +3,12 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <unordered_map>
 #include <vector>
 
@@ -306,18 +308,70 @@ void checkGlb(const std::string& path) {
   checkGltfJson(json.data(), json.size(), path);
 }
 
-// PLY: the header, "ply" up to "end_header", must be complete
+// bytes of one PLY scalar type, 0 for an unknown name
+int plyTypeBytes(const std::string& t) {
+  if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
+  if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
+  if (t == "int" || t == "uint" || t == "int32" || t == "uint32" || t == "float" || t == "float32")
+    return 4;
+  if (t == "double" || t == "float64") return 8;
+  return 0;
+}
+
+// PLY: the header, "ply" up to "end_header", must be complete, and the element counts must fit
+// the file: assimp reserves count x size for each element before reading any (a header claiming
+// 10^99 vertices took 89 s and 11 GB to refuse)
 void checkPlyHeader(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::string line;
   if (!std::getline(in, line) || line.rfind("ply", 0) != 0) return;  // assimp refuses it
-  while (std::getline(in, line)) {
-    const size_t end = line.find_last_not_of(" \t\r");
-    const size_t begin = line.find_first_not_of(" \t");
-    if (begin != std::string::npos && line.compare(begin, end + 1 - begin, "end_header") == 0)
-      return;
+  struct Element {
+    std::string name, count_text;
+    double count = 0;
+    double min_bytes = 0;  // per element: binary sizes, or 2 characters per ASCII value
+  };
+  std::vector<Element> elements;
+  bool binary = false, ended = false;
+  while (!ended && std::getline(in, line)) {
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    if (key == "end_header") {
+      ended = true;
+    } else if (key == "format") {
+      std::string f;
+      words >> f;
+      binary = f.rfind("binary", 0) == 0;
+    } else if (key == "element") {
+      Element e;
+      words >> e.name >> e.count_text;
+      for (char c : e.count_text)
+        e.count = std::isdigit(static_cast<unsigned char>(c)) ? 10 * e.count + (c - '0') : e.count;
+      elements.push_back(e);
+    } else if (key == "property" && !elements.empty()) {
+      std::string type;
+      words >> type;
+      if (type == "list") words >> type;  // the count's type: a list holds at least its count
+      elements.back().min_bytes += binary ? std::max(1, plyTypeBytes(type)) : 2;
+    }
   }
-  fail(path, "PLY header has no end_header line; expected a complete header");
+  if (!ended) fail(path, "PLY header has no end_header line; expected a complete header");
+  const auto body_start = static_cast<double>(in.tellg());
+  in.seekg(0, std::ios::end);
+  const double body = static_cast<double>(in.tellg()) - body_start;
+  double need = 0;
+  for (const Element& e : elements) {
+    need += e.count * e.min_bytes;
+    if (need > body) {
+      const std::string count =
+          e.count_text.size() > 20 ? e.count_text.substr(0, 20) + "..." : e.count_text;
+      std::ostringstream os;
+      os << "PLY header declares " << count << " '" << e.name << "' elements (at least " << need
+         << " bytes of data) but the file has " << body
+         << " bytes after its header; expected counts that fit the file";
+      fail(path, os.str());
+    }
+  }
 }
 
 }  // namespace

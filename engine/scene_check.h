@@ -20,7 +20,8 @@ inline constexpr long kMaxSceneNodes = 1'000'000;
 /// per level too).
 inline constexpr int kMaxMarkupDepth = kMaxSceneDepth + 24;
 
-/// Throws InputError (one line naming `path`) when a PLY file's header has no end_header line, a
+/// Throws InputError (one line naming `path`) when a PLY file's header has no end_header line or
+/// declares more elements than the file has bytes for (assimp reserves the claim), a
 /// binary glTF's JSON chunk claims more bytes than the file has (assimp allocates the claim), or
 /// when the COLLADA (.dae), glTF (.gltf) or binary glTF (.glb) file at `path` nests deeper than
 /// kMaxSceneDepth nodes or kMaxMarkupDepth markup levels, has more than kMaxSceneNodes expanded

@@ -490,7 +490,7 @@ TEST(TerrainLoadErrors, CorruptFiles) {
                                "ply\nformat binary_little_endian 1.0\n"
                                "element vertex 1000\nproperty float x\nend_header\n"
                                "\x01\x02"),
-                  "cannot read");
+                  "expected counts that fit the file");  // truncated: refused before assimp
   expectLoadError(writeScratch("corrupt.dae", "<COLLADA><unclosed"), "cannot read");
 }
 
@@ -729,4 +729,18 @@ TEST(TerrainLoadLimits, AGlbChunkLongerThanItsFileIsRefusedFirst) {
   EXPECT_EQ(loadError(path), path +
                                  ": binary glTF JSON chunk of 1711276032 bytes in a file of 47 "
                                  "bytes; expected a chunk that fits the file");
+}
+
+// a PLY header claiming 10^12 vertices: assimp reserved the claim before reading (a claim of 10^99
+// took 89 s and 11 GB; found by the fuzzer)
+TEST(TerrainLoadLimits, PlyElementCountsMustFitTheFile) {
+  const std::string ply = writeScratch(
+      "huge_count.ply",
+      "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000000\nproperty float x\n"
+      "property float y\nproperty float z\nend_header\n" +
+          std::string(24, '\0'));
+  EXPECT_EQ(loadError(ply), ply +
+                                ": PLY header declares 1000000000000 'vertex' elements (at least "
+                                "1.2e+13 bytes of data) but the file has 24 bytes after its "
+                                "header; expected counts that fit the file");
 }
