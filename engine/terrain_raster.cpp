@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <mutex>
@@ -32,6 +33,8 @@ constexpr double kUndeclaredSentinels[] = {-32768.0, -32767.0, -9999.0};
 // a file without a CRS whose pixels are smaller than this (in its units) and whose corners lie
 // within +-180, +-90 is taken to be in degrees that lost their CRS, and refused
 constexpr double kDegreeLikePixel = 0.01;
+// TIFF blocks of the read window whose declared size is checked against the file's
+constexpr long kMaxBlockChecks = 100000;
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
   throw InputError(path + ": " + what);
@@ -541,8 +544,28 @@ Terrain loadRasterTerrain(const std::string& path, const TerrainLoadOptions& opt
                          fmt(100 * err, 3) + "% at the north/south edges)");
   }
 
+  std::error_code size_ec;
+  const auto file_bytes = static_cast<double>(fs::file_size(path, size_ec));
   std::vector<double> raw(static_cast<size_t>(cells));
   const auto readBand = [&](GDALRasterBand* band, std::vector<double>& buf) {
+    // a 2 kB TIFF declaring a 4 GB strip made GDAL allocate it (35 s, 4 GB) before failing: a
+    // TIFF block (strip or tile) the file says is larger than the file itself is refused. At
+    // most kMaxBlockChecks blocks of the window are looked at.
+    int bx = 1, by = 1;
+    band->GetBlockSize(&bx, &by);
+    bx = std::max(bx, 1);
+    by = std::max(by, 1);
+    long checked = 0;
+    for (int yb = row0 / by; yb <= (row0 + win.ny - 1) / by && checked < kMaxBlockChecks; ++yb)
+      for (int xb = col0 / bx; xb <= (col0 + win.nx - 1) / bx && checked < kMaxBlockChecks;
+           ++xb, ++checked) {
+        const std::string key = "BLOCK_SIZE_" + std::to_string(xb) + "_" + std::to_string(yb);
+        const char* bytes = band->GetMetadataItem(key.c_str(), "TIFF");
+        if (bytes && std::strtod(bytes, nullptr) > file_bytes)
+          fail(path, "TIFF block (" + std::to_string(xb) + ", " + std::to_string(yb) + ") of " +
+                         bytes + " bytes in a file of " + fmt(file_bytes) +
+                         " bytes; expected blocks that fit the file");
+      }
     if (band->RasterIO(GF_Read, col0, row0, win.nx, win.ny, buf.data(), win.nx, win.ny, GDT_Float64,
                        0, 0, nullptr) != CE_None)
       fail(path, "cannot read pixels (" + gdal.failure() + "); expected a complete raster");

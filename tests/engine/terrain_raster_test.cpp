@@ -524,7 +524,7 @@ TEST(RasterBad, CorruptTruncatedAndWrongFilesAreOneLineErrors) {
   writeRaster(full, s);
   const std::string bytes = hapsim::test::readBytes(full);
   const std::string cut = hapsim::test::writeScratch("cut.tif", bytes.substr(0, bytes.size() / 3));
-  expectError(cut, "cannot read");
+  expectError(cut, "expected blocks that fit the file");  // caught before GDAL reads the strip
 
   expectError(scratch("missing.png"), "no such file");
   TerrainLoadOptions up;
@@ -600,4 +600,23 @@ TEST(RasterExamples, VertiBenchWorldWithItsYamlScale) {
   EXPECT_NEAR(st.size().x(), 64.5, 1e-4);
   EXPECT_NEAR(st.z_min, 16.0 * 5 / 255, 1e-5);
   EXPECT_NEAR(st.z_max, 16.0 * 106 / 255, 1e-5);
+}
+
+// a 302-byte TIFF whose strip byte count says 4 GB: GDAL allocated the whole strip before failing
+// (35 s, 4 GB); found by the raster fuzzer, whose input (first byte: the extension) is replayed
+TEST(RasterLimits, ATiffBlockLargerThanTheFileIsRefusedBeforeReading) {
+  const std::string input = hapsim::test::readBytes(
+      std::string(HAPSIM_SOURCE_DIR) + "/tests/fuzz/corpus/raster/regress_tiff_huge_strip");
+  ASSERT_GT(input.size(), 1u);
+  const std::string tif = hapsim::test::writeScratch("huge_strip.tif", input.substr(1));
+  TerrainLoadOptions opt;
+  opt.raster.size = Eigen::Vector2d(20, 20);
+  try {
+    loadTerrain(tif, opt);
+    ADD_FAILURE() << "loaded";
+  } catch (const hapsim::InputError& e) {
+    EXPECT_EQ(std::string(e.what()), tif +
+                                         ": TIFF block (0, 0) of 4161331220 bytes in a file of 302 "
+                                         "bytes; expected blocks that fit the file");
+  }
 }
