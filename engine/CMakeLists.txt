@@ -16,6 +16,7 @@ add_library(hapsim_engine STATIC
   terrain_shape.cpp
   terrain_stats.cpp
   rigs.cpp
+  scene_check.cpp
   vehicle.cpp
   vehicle_sim.cpp
   version.cpp
@@ -24,7 +25,8 @@ add_library(hapsim_engine STATIC
 add_library(hapsim::engine ALIAS hapsim_engine)
 hapsim_target_defaults(hapsim_engine)
 target_link_libraries(hapsim_engine PUBLIC hapsim::planner hapsim::bullet assimp::assimp Eigen3::Eigen)
-target_link_libraries(hapsim_engine PRIVATE embree GDAL::GDAL Threads::Threads)
+# nlohmann_json: reading a glTF file's node graph before assimp does (engine/scene_check.h)
+target_link_libraries(hapsim_engine PRIVATE embree GDAL::GDAL Threads::Threads nlohmann_json::nlohmann_json)
 # the commit a build came from, for provenance() (at configure time)
 execute_process(COMMAND git describe --always --dirty --abbrev=12
                 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE HAPSIM_COMMIT

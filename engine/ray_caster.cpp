@@ -33,6 +33,8 @@ constexpr unsigned kFtzDazBits = 0x8040;
 // packets of 8: one beam's adjacent azimuths are nearly parallel and walk the same BVH nodes
 // (about 15% faster than single rays here; 4 and 16 were slower than 8, before the coherent flag)
 static_assert(RayCaster::kPacket == 8, "the cast loops use rtcIntersect8");
+// the geometry id of the one geometry in each Embree scene
+constexpr unsigned kSceneGeometry = 0;
 // an obstacle's bounding box is grown by this much against float rounding (m)
 constexpr double kBoxMargin = 0.01;
 // Embree is asked for hits up to this factor beyond the caller's bound: whether a hit is within
@@ -254,17 +256,17 @@ struct Packet {
     context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
     rtcIntersect8(valid, scene, &context, &rh);
   }
-  // writes the lanes that hit, with the range recomputed on `surface`, into hits[] when nearer
-  // than what was there and not beyond max_range
+  // writes the lanes that hit as `target` (each scene holds one geometry), with the range
+  // recomputed on `surface`, into hits[] when nearer than what was there and not beyond max_range
   void store(const Surface& surface, const Eigen::Vector3f& origin, const Eigen::Vector3f* dirs,
-             const int* rays, int first, int m, float max_range, RayHit* hits) const {
+             const int* rays, int first, int m, float max_range, RayHit* hits,
+             int16_t target) const {
     thread_local std::vector<unsigned> scratch;  // the triangles tried, kept between packets
     for (int k = 0; k < m; ++k) {
       if (rh.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
       const int r = index(rays, first, k);
       const auto t = static_cast<float>(surface.range(rh.hit.primID[k], origin, dirs[r], scratch));
-      if (t <= max_range && t < hits[r].range)
-        hits[r] = {t, static_cast<int16_t>(rh.hit.geomID[k])};
+      if (t <= max_range && t < hits[r].range) hits[r] = {t, target};
     }
   }
 };
@@ -295,23 +297,27 @@ struct RayCaster::Impl {
 
 RayCaster::RayCaster(const Terrain& terrain, int threads) : impl_(std::make_unique<Impl>()) {
   setThreads(threads);
+  if (terrain.obstacles.size() > static_cast<size_t>(kMaxObstacles))
+    throw std::invalid_argument("RayCaster: " + std::to_string(terrain.obstacles.size()) +
+                                " obstacles; at most kMaxObstacles");
   const std::string config = "threads=1,isa=" + embreeIsa();
   impl_->device = rtcNewDevice(config.c_str());
   if (!impl_->device)
     throw std::runtime_error("embree: rtcNewDevice(\"" + config +
                              "\") failed (is the ISA supported?)");
-  // geometry id = target id: the ground is 0, obstacle i is i + 1
+  // one geometry per scene, always id 0: Embree sizes a scene's geometry table by the largest
+  // id in it, so ids counting up across the obstacles' own scenes cost memory quadratic in their
+  // number (20,000 obstacles: 6 GB). The cast functions know which target a scene is.
   impl_->ground = impl_->newScene();
   if (terrain.grid)
-    impl_->ground_surface = addGrid(impl_->device, impl_->ground, *terrain.grid, kGroundTarget);
+    impl_->ground_surface = addGrid(impl_->device, impl_->ground, *terrain.grid, kSceneGeometry);
   else
     impl_->ground_surface = addMesh(impl_->device, impl_->ground, terrain.ground,
-                                    Eigen::Isometry3d::Identity(), kGroundTarget);
+                                    Eigen::Isometry3d::Identity(), kSceneGeometry);
   rtcCommitScene(impl_->ground);
   triangles_ = static_cast<int64_t>(terrain.ground.triangles.size());
   for (size_t i = 0; i < terrain.obstacles.size(); ++i) {
     const Obstacle& ob = terrain.obstacles[i];
-    const auto id = static_cast<unsigned>(i + kFirstObstacleTarget);
     // world-frame vertices rounded to float, the positions Embree would be given
     std::vector<Eigen::Vector3d> world;
     for (const auto& v : ob.mesh.vertices)
@@ -321,7 +327,7 @@ RayCaster::RayCaster(const Terrain& terrain, int threads) : impl_(std::make_uniq
     Surface surface;
     if (!impl_->convex.back()) {
       own = impl_->newScene();
-      surface = addMesh(impl_->device, own, ob.mesh, ob.pose, id);
+      surface = addMesh(impl_->device, own, ob.mesh, ob.pose, kSceneGeometry);
       rtcCommitScene(own);
     }
     impl_->each_obstacle.push_back(own);
@@ -385,7 +391,7 @@ void RayCaster::castGround(const Eigen::Vector3f& origin, const Eigen::Vector3f*
       const int m = std::min(kPacket, n - i0);
       Packet p(origin, dirs, nullptr, i0, m, max_range, hits);
       p.intersect(impl_->ground);
-      p.store(impl_->ground_surface, origin, dirs, nullptr, i0, m, max_range, hits);
+      p.store(impl_->ground_surface, origin, dirs, nullptr, i0, m, max_range, hits, kGroundTarget);
     }
   };
   std::vector<std::thread> workers;
@@ -415,7 +421,7 @@ void RayCaster::castObstacle(int index, const Eigen::Vector3f& origin, const Eig
     Packet p(origin, dirs, rays, i0, m, max_range, hits);
     p.intersect(scene);
     p.store(impl_->obstacle_surface[static_cast<size_t>(index)], origin, dirs, rays, i0, m,
-            max_range, hits);
+            max_range, hits, static_cast<int16_t>(index + kFirstObstacleTarget));
   }
 }
 

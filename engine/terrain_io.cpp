@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "engine/input_error.h"
+#include "engine/scene_check.h"
 #include "engine/terrain_raster.h"
 #include "engine/text.h"
 
@@ -94,6 +95,20 @@ void checkPatternsMatch(const aiScene& scene, const TerrainLoadOptions& opt,
   check(opt.obstacle_names, "obstacle_names");
 }
 
+// levels of nodes below and including `root`, without recursing
+int nodeDepth(const aiNode& root) {
+  std::vector<std::pair<const aiNode*, int>> stack{{&root, 1}};
+  int deepest = 0;
+  while (!stack.empty()) {
+    const auto [node, depth] = stack.back();
+    stack.pop_back();
+    deepest = std::max(deepest, depth);
+    for (unsigned i = 0; i < node->mNumChildren; ++i)
+      stack.emplace_back(node->mChildren[i], depth + 1);
+  }
+  return deepest;
+}
+
 Mat4 toEigen(const aiMatrix4x4& m) {
   Mat4 r;
   r << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3,
@@ -113,6 +128,20 @@ bool isDegenerate(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eige
   const double longest2 =
       std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
   return !(twice_area > kDegenerateRatio * longest2);
+}
+
+void checkFaces(const aiMesh& mesh, const std::string& path) {
+  for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+    const aiFace& face = mesh.mFaces[f];
+    if (face.mNumIndices == 0 || !face.mIndices)
+      fail(path, "mesh '" + std::string(mesh.mName.C_Str()) + "' face " + std::to_string(f) +
+                     " has no vertex indices; expected a point, line or polygon");
+    for (unsigned k = 0; k < face.mNumIndices; ++k)
+      if (face.mIndices[k] >= mesh.mNumVertices)
+        fail(path, "mesh '" + std::string(mesh.mName.C_Str()) + "' face " + std::to_string(f) +
+                       " uses vertex " + std::to_string(face.mIndices[k]) +
+                       "; expected one of its " + std::to_string(mesh.mNumVertices) + " vertices");
+  }
 }
 
 void checkFinite(const aiMesh& mesh, const std::string& path) {
@@ -183,6 +212,11 @@ class SceneCollector {
 
   void finishObstacle(Obstacle ob) {
     if (ob.mesh.triangles.empty()) return;  // counted as dropped or ignored already
+    if (obstacles.size() >= static_cast<size_t>(kMaxObstacles))
+      fail(path_, "more than " + std::to_string(kMaxObstacles) +
+                      " obstacle meshes (tree*/rock*/obstacle* or obstacle_names); expected at "
+                      "most " +
+                      std::to_string(kMaxObstacles));
     obstacles.push_back(std::move(ob));
   }
 
@@ -363,6 +397,8 @@ Terrain loadTerrain(const std::string& path, const TerrainLoadOptions& opt) {
     fail(path, "scale " + fmt(opt.scale) + "; expected a finite number > 0");
   if (!opt.offset.allFinite()) fail(path, "offset is not finite; expected finite x, y, z (m)");
 
+  // before assimp: its readers recurse per node level and expand instances (scene_check.h)
+  checkSceneStructure(path, ext);
   Assimp::Importer importer;
   // drop what terrain does not need, so identical positions join across faces (STL normals)
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
@@ -374,11 +410,22 @@ Terrain loadTerrain(const std::string& path, const TerrainLoadOptions& opt) {
   if (opt.up_axis != UpAxis::kAuto)
     importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   // vertices are checked before they are joined: joining treats NaN as equal to anything
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_ValidateDataStructure);
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_RemoveComponent | aiProcess_ValidateDataStructure);
   if (!scene || !scene->mRootNode)
     fail(path, "cannot read (" + oneLine(importer.GetErrorString()) + "); expected a valid " +
                    ext.substr(1) + " file");
+  // faces are checked before triangulating: assimp's validation lets a face without indices
+  // through when the reader left the mesh's primitive types unset (PLY), and its triangulation
+  // then aborts the process on an assert
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) checkFaces(*scene->mMeshes[m], path);
+  scene = importer.ApplyPostProcessing(aiProcess_Triangulate);
+  if (!scene) fail(path, "cannot read (" + oneLine(importer.GetErrorString()) + ")");
+  // the walks below recurse per level: bound them whatever the reader built (not counting the
+  // root assimp adds above the file's own nodes)
+  if (const int depth = nodeDepth(*scene->mRootNode) - 1; depth > kMaxSceneDepth)
+    fail(path, "scene graph " + std::to_string(depth) + " nodes deep; expected at most " +
+                   std::to_string(kMaxSceneDepth));
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) checkFinite(*scene->mMeshes[m], path);
   scene = importer.ApplyPostProcessing(aiProcess_JoinIdenticalVertices);
   if (!scene) fail(path, "cannot read (" + oneLine(importer.GetErrorString()) + ")");

@@ -490,7 +490,7 @@ TEST(TerrainLoadErrors, CorruptFiles) {
                                "ply\nformat binary_little_endian 1.0\n"
                                "element vertex 1000\nproperty float x\nend_header\n"
                                "\x01\x02"),
-                  "cannot read");
+                  "expected counts that fit the file");  // truncated: refused before assimp
   expectLoadError(writeScratch("corrupt.dae", "<COLLADA><unclosed"), "cannot read");
 }
 
@@ -616,4 +616,131 @@ TEST(GridDetect, RejectsWhatIsNotOurGrid) {
   TriangleMesh jitter = base;  // float-size jitter is still a grid
   jitter.vertices[5].x() += 1e-6f;
   EXPECT_TRUE(detectGrid(jitter).has_value());
+}
+
+namespace {
+
+// a COLLADA file whose one triangle sits under `levels` nested <node>s; `inside` goes into the
+// innermost node after its geometry
+std::string deepDae(int levels, const std::string& inside = "") {
+  std::string s = R"(<?xml version="1.0"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+<asset><up_axis>Z_UP</up_axis></asset>
+<library_geometries><geometry id="g"><mesh><source id="p">
+<float_array id="pa" count="9">0 0 0 1 0 0 0 1 0</float_array>
+<technique_common><accessor source="#pa" count="3" stride="3"><param name="X" type="float"/>
+<param name="Y" type="float"/><param name="Z" type="float"/></accessor></technique_common></source>
+<vertices id="v"><input semantic="POSITION" source="#p"/></vertices>
+<triangles count="1"><input semantic="VERTEX" source="#v" offset="0"/><p>0 1 2</p></triangles>
+</mesh></geometry></library_geometries>
+<library_visual_scenes><visual_scene id="s">)";
+  for (int i = 0; i < levels; ++i) s += "<node id=\"n" + std::to_string(i) + "\">";
+  s += "<instance_geometry url=\"#g\"/>" + inside;
+  for (int i = 0; i < levels; ++i) s += "</node>";
+  return s +
+         "</visual_scene></library_visual_scenes>"
+         "<scene><instance_visual_scene url=\"#s\"/></scene></COLLADA>\n";
+}
+
+// a glTF file with one triangle; node i has `children(i)` (node count `nodes`, the last holds
+// the mesh); `nodes_json` replaces the node list when given
+std::string gltfWithNodes(int nodes, const std::function<std::string(int)>& children) {
+  std::string list;
+  for (int i = 0; i < nodes; ++i)
+    list += std::string(i ? "," : "") +
+            (i + 1 == nodes ? "{\"mesh\":0}" : "{\"children\":[" + children(i) + "]}");
+  // the triangle (0,0,0) (1,0,0) (0,0,-1) in Y-up coordinates, as base64 little-endian floats
+  return R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[)" + list +
+         R"(],"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
+"accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,-1],"max":[1,0,0]}],
+"bufferViews":[{"buffer":0,"byteLength":36}],
+"buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAAAAAAIC/"}]})";
+}
+
+std::string loadError(const std::string& path) {
+  try {
+    loadTerrain(path);
+  } catch (const hapsim::InputError& e) {
+    return e.what();
+  }
+  return "(loaded)";
+}
+
+}  // namespace
+
+// assimp's readers recurse once per node level (COLLADA overflowed an 8 MB stack at ~6,600
+// levels, glTF at ~35,000), and so does the scene walk: deep files are refused before assimp
+TEST(TerrainLoadLimits, DeepSceneGraphsAreRefusedBeforeAssimpReadsThem) {
+  EXPECT_EQ(loadError(writeScratch("deep_ok.dae", deepDae(50))), "(loaded)");
+  const std::string dae = writeScratch("deep.dae", deepDae(100000));
+  EXPECT_EQ(loadError(dae), dae + ": COLLADA scene graph 100000 nodes deep; expected at most 1000");
+  const std::string gltf =
+      writeScratch("deep.gltf", gltfWithNodes(100000, [](int i) { return std::to_string(i + 1); }));
+  EXPECT_EQ(loadError(gltf), gltf + ": glTF scene graph 100000 nodes deep; expected at most 1000");
+  // nesting of the markup itself (the JSON reader recurses on it)
+  const std::string nested = writeScratch(
+      "nested.gltf", "{\"asset\":{\"version\":\"2.0\"},\"extras\":" + std::string(100000, '[') +
+                         std::string(100000, ']') + "}");
+  EXPECT_NE(loadError(nested).find("glTF JSON arrays and objects nested 1025 deep; expected at "
+                                   "most 1024 levels"),
+            std::string::npos)
+      << loadError(nested);
+}
+
+// a node that instances itself recursed forever in assimp; one instanced twice at every level
+// expands to 2^levels nodes
+TEST(TerrainLoadLimits, SelfInstancingAndExponentialExpansionAreRefused) {
+  const std::string self = writeScratch("self.dae", deepDae(3, "<instance_node url=\"#n1\"/>"));
+  EXPECT_EQ(loadError(self), self +
+                                 ": COLLADA node 'n1' contains itself (through its children or "
+                                 "instances); expected a scene graph without cycles");
+  const std::string twice = writeScratch(
+      "twice.gltf",
+      gltfWithNodes(31, [](int i) { return std::to_string(i + 1) + "," + std::to_string(i + 1); }));
+  EXPECT_EQ(loadError(twice), twice +
+                                  ": glTF scene graph of more than 1000000 nodes once instances "
+                                  "are expanded; expected at most 1000000");
+}
+
+// a PLY face with no indices passed assimp's validation (the reader leaves the mesh's primitive
+// types unset) and aborted the process on an assert in its triangulation (found by the fuzzer)
+TEST(TerrainLoadLimits, AFaceWithoutIndicesIsAnErrorNotAnAbort) {
+  const std::string ply = writeScratch("empty_face.ply",
+                                       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                                       "property float y\nproperty float z\nelement face 2\n"
+                                       "property list uchar int vertex_indices\nend_header\n"
+                                       "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n0\n");
+  EXPECT_EQ(loadError(ply),
+            ply + ": mesh '' face 1 has no vertex indices; expected a point, line or polygon");
+  // and a PLY header without its end line made assimp's reader loop forever
+  const std::string cut = writeScratch("cut.ply", "ply\nformat ascii 1.0\nelement vertex 3\n");
+  EXPECT_EQ(loadError(cut),
+            cut + ": PLY header has no end_header line; expected a complete header");
+}
+
+// a binary glTF whose JSON chunk claims 1.7 GB: assimp allocated and cleared all of it before
+// failing (17 s, 1.7 GB; found by the fuzzer)
+TEST(TerrainLoadLimits, AGlbChunkLongerThanItsFileIsRefusedFirst) {
+  std::string glb = "glTF";
+  for (uint32_t v : {2u, 64u, 0x66000000u, 0x4E4F534Au})
+    for (int k = 0; k < 4; ++k) glb += static_cast<char>((v >> (8 * k)) & 0xFF);
+  glb += "{\"asset\":{\"version\":\"2.0\"}}";
+  const std::string path = writeScratch("huge_chunk.glb", glb);
+  EXPECT_EQ(loadError(path), path +
+                                 ": binary glTF JSON chunk of 1711276032 bytes in a file of 47 "
+                                 "bytes; expected a chunk that fits the file");
+}
+
+// a PLY header claiming 10^12 vertices: assimp reserved the claim before reading (a claim of 10^99
+// took 89 s and 11 GB; found by the fuzzer)
+TEST(TerrainLoadLimits, PlyElementCountsMustFitTheFile) {
+  const std::string ply = writeScratch(
+      "huge_count.ply",
+      "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000000\nproperty float x\n"
+      "property float y\nproperty float z\nend_header\n" +
+          std::string(24, '\0'));
+  EXPECT_EQ(loadError(ply), ply +
+                                ": PLY header declares 1000000000000 'vertex' elements (at least "
+                                "1.2e+13 bytes of data) but the file has 24 bytes after its "
+                                "header; expected counts that fit the file");
 }
