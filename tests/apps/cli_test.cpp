@@ -53,3 +53,11 @@ TEST(Cli, ReportNeverOpensAFifoAsResultJson) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("result.json: not a regular file"), std::string::npos) << r.err;
 }
+
+TEST(Cli, AFramePeriodBelowTheFloorIsUsageErrorTwo) {
+  const auto r = runHapsim("demo --frames-every 1e-9 --quiet");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--frames-every: expected 0 (no frames) or a period in [0.05, 3600] s"),
+            std::string::npos)
+      << r.err;
+}
