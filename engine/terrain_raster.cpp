@@ -35,6 +35,10 @@ constexpr double kUndeclaredSentinels[] = {-32768.0, -32767.0, -9999.0};
 constexpr double kDegreeLikePixel = 0.01;
 // TIFF blocks of the read window whose declared size is checked against the file's
 constexpr long kMaxBlockChecks = 100000;
+// any format: GDAL allocates a whole block to read part of it, so a block larger than this and
+// than kMaxBlockExpansion times the file is refused (a small XPM declaring a 4 GB image block)
+constexpr double kMaxBlockBytes = 256.0 * (1 << 20);
+constexpr double kMaxBlockExpansion = 64;
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
   throw InputError(path + ": " + what);
@@ -566,6 +570,15 @@ Terrain loadRasterTerrain(const std::string& path, const TerrainLoadOptions& opt
                          bytes + " bytes in a file of " + fmt(file_bytes) +
                          " bytes; expected blocks that fit the file");
       }
+    // a pixel-interleaved file holds every band's samples in one block
+    const int bands = band->GetDataset() ? std::max(band->GetDataset()->GetRasterCount(), 1) : 1;
+    const double block_bytes = static_cast<double>(bx) * static_cast<double>(by) * bands *
+                               GDALGetDataTypeSizeBytes(band->GetRasterDataType());
+    if (block_bytes > std::max(kMaxBlockBytes, kMaxBlockExpansion * file_bytes))
+      fail(path, "raster block of " + std::to_string(bx) + " x " + std::to_string(by) +
+                     " pixels (" + fmt(block_bytes / (1 << 20)) + " MB) in a file of " +
+                     fmt(file_bytes) +
+                     " bytes; expected blocks of at most 256 MB or 64 times the file");
     if (band->RasterIO(GF_Read, col0, row0, win.nx, win.ny, buf.data(), win.nx, win.ny, GDT_Float64,
                        0, 0, nullptr) != CE_None)
       fail(path, "cannot read pixels (" + gdal.failure() + "); expected a complete raster");

@@ -39,6 +39,9 @@ if [ -f "$root/tests/fuzz/$target.dict" ]; then dict=(-dict="$root/tests/fuzz/$t
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 export ASAN_OPTIONS=detect_leaks=1
 export LSAN_OPTIONS=suppressions=$root/tests/fuzz/lsan.supp:print_suppressions=0
+# HAPSIM_FUZZ_SEED fixes libFuzzer's mutations (CI sets it, so a run retraces one known path;
+# 0, the default, draws a new seed each time)
 "$build/tests/fuzz/fuzz_$target" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=3072 \
+  -seed="${HAPSIM_FUZZ_SEED:-0}" \
   -print_final_stats=1 -artifact_prefix="$artifacts/$target-" "${dict[@]}" \
   "$corpus" "$root/tests/fuzz/corpus/$target"

@@ -602,6 +602,26 @@ TEST(RasterExamples, VertiBenchWorldWithItsYamlScale) {
   EXPECT_NEAR(st.z_max, 16.0 * 106 / 255, 1e-5);
 }
 
+// a TIFF of many pixel-interleaved bands whose one-row block is 4 GB without a strip size that
+// says so: refused by the block's own size (found by the raster fuzzer in CI's 45 s)
+TEST(RasterLimits, ABlockOfGigabytesIsRefusedBeforeReading) {
+  const std::string input =
+      hapsim::test::readBytes(std::string(HAPSIM_SOURCE_DIR) +
+                              "/tests/fuzz/corpus/raster/regress_tiff_interleaved_huge_block");
+  ASSERT_GT(input.size(), 1u);
+  const std::string tif = hapsim::test::writeScratch("huge_block.tif", input.substr(1));
+  TerrainLoadOptions opt;
+  opt.raster.size = Eigen::Vector2d(20, 20);
+  try {
+    loadTerrain(tif, opt);
+    ADD_FAILURE() << "loaded";
+  } catch (const hapsim::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("expected blocks of at most 256 MB or 64 times the file"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 // a 302-byte TIFF whose strip byte count says 4 GB: GDAL allocated the whole strip before failing
 // (35 s, 4 GB); found by the raster fuzzer, whose input (first byte: the extension) is replayed
 TEST(RasterLimits, ATiffBlockLargerThanTheFileIsRefusedBeforeReading) {
