@@ -602,41 +602,43 @@ TEST(RasterExamples, VertiBenchWorldWithItsYamlScale) {
   EXPECT_NEAR(st.z_max, 16.0 * 106 / 255, 1e-5);
 }
 
+namespace {
+
+// Replays the raster fuzzer's seed `name` (first byte: the extension) as `file` in the scratch
+// folder: the InputError message it loads with, or "" when it loads.
+std::string fuzzSeedError(const std::string& name, const std::string& file, std::string& path) {
+  const std::string input =
+      hapsim::test::readBytes(std::string(HAPSIM_SOURCE_DIR) + "/tests/fuzz/corpus/raster/" + name);
+  EXPECT_GT(input.size(), 1u);
+  path = hapsim::test::writeScratch(file, input.substr(1));
+  TerrainLoadOptions opt;
+  opt.raster.size = Eigen::Vector2d(20, 20);
+  try {
+    loadTerrain(path, opt);
+  } catch (const hapsim::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
 // a TIFF of many pixel-interleaved bands whose one-row block is 4 GB without a strip size that
 // says so: refused by the block's own size (found by the raster fuzzer in CI's 45 s)
 TEST(RasterLimits, ABlockOfGigabytesIsRefusedBeforeReading) {
-  const std::string input =
-      hapsim::test::readBytes(std::string(HAPSIM_SOURCE_DIR) +
-                              "/tests/fuzz/corpus/raster/regress_tiff_interleaved_huge_block");
-  ASSERT_GT(input.size(), 1u);
-  const std::string tif = hapsim::test::writeScratch("huge_block.tif", input.substr(1));
-  TerrainLoadOptions opt;
-  opt.raster.size = Eigen::Vector2d(20, 20);
-  try {
-    loadTerrain(tif, opt);
-    ADD_FAILURE() << "loaded";
-  } catch (const hapsim::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("expected blocks of at most 256 MB or 64 times the file"),
-              std::string::npos)
-        << e.what();
-  }
+  std::string tif;
+  const std::string err =
+      fuzzSeedError("regress_tiff_interleaved_huge_block", "huge_block.tif", tif);
+  EXPECT_NE(err.find("expected blocks of at most 256 MB or 64 times the file"), std::string::npos)
+      << err;
 }
 
 // a 302-byte TIFF whose strip byte count says 4 GB: GDAL allocated the whole strip before failing
-// (35 s, 4 GB); found by the raster fuzzer, whose input (first byte: the extension) is replayed
+// (35 s, 4 GB); found by the raster fuzzer
 TEST(RasterLimits, ATiffBlockLargerThanTheFileIsRefusedBeforeReading) {
-  const std::string input = hapsim::test::readBytes(
-      std::string(HAPSIM_SOURCE_DIR) + "/tests/fuzz/corpus/raster/regress_tiff_huge_strip");
-  ASSERT_GT(input.size(), 1u);
-  const std::string tif = hapsim::test::writeScratch("huge_strip.tif", input.substr(1));
-  TerrainLoadOptions opt;
-  opt.raster.size = Eigen::Vector2d(20, 20);
-  try {
-    loadTerrain(tif, opt);
-    ADD_FAILURE() << "loaded";
-  } catch (const hapsim::InputError& e) {
-    EXPECT_EQ(std::string(e.what()), tif +
-                                         ": TIFF block (0, 0) of 4161331220 bytes in a file of 302 "
-                                         "bytes; expected blocks that fit the file");
-  }
+  std::string tif;
+  const std::string err = fuzzSeedError("regress_tiff_huge_strip", "huge_strip.tif", tif);
+  EXPECT_EQ(err, tif +
+                     ": TIFF block (0, 0) of 4161331220 bytes in a file of 302 "
+                     "bytes; expected blocks that fit the file");
 }
