@@ -80,17 +80,26 @@ void fillGaps(const planner::MapView& in, const GapRule& rule, planner::GridMap&
   fillRowsAndColumns(in, fits, out);
 }
 
-void fillBlindZone(planner::GridMap& map, const Eigen::Vector2d& center, double center_z,
-                   const BlindZone& zone) {
+void fillBlindZone(planner::GridMap& map, const Footing& footing, const BlindZone& zone,
+                   const Eigen::AlignedBox2d* area) {
+  const Eigen::Vector2d center = footing.center;
   const double radius = zone.radius;
   const double res = map.resolution(), step = 0.5 * res;
   const Eigen::Vector2i lo = map.cellOf(center - Eigen::Vector2d::Constant(radius));
   const Eigen::Vector2i hi = map.cellOf(center + Eigen::Vector2d::Constant(radius));
-  // first known height along center + dir * s for s from s0 towards s1 (sign of the step)
-  auto march = [&](const Eigen::Vector2d& dir, double s0, double s1, double& s_hit) {
+  // first known height along center + dir * s for s from s0 towards s1 (sign of the step);
+  // `fenced` tells whether the march left the operating area first
+  auto march = [&](const Eigen::Vector2d& dir, double s0, double s1, double& s_hit,
+                   bool* fenced = nullptr) {
     const double ds = s1 > s0 ? step : -step;
     for (double s = s0; ds > 0 ? s <= s1 : s >= s1; s += ds) {
-      const Eigen::Vector2i c = map.cellOf(center + dir * s);
+      const Eigen::Vector2d p = center + dir * s;
+      if (fenced && area && !area->contains(p)) {
+        s_hit = s;
+        *fenced = true;
+        return std::nan("");
+      }
+      const Eigen::Vector2i c = map.cellOf(p);
       const float h = map.height(c.x(), c.y());
       if (!std::isnan(h)) {
         s_hit = s;
@@ -107,13 +116,20 @@ void fillBlindZone(planner::GridMap& map, const Eigen::Vector2d& center, double 
       const Eigen::Vector2d p = map.cellCenter(ix, iy);
       const double d = (p - center).norm();
       if (d > radius || d < 1e-9) continue;
+      if (area && !area->contains(p)) continue;
       const Eigen::Vector2d dir = (p - center) / d;
       double s_out = 0, s_in = 0;
-      const double h_out = march(dir, d, zone.ring_radius, s_out);
-      if (std::isnan(h_out)) continue;
+      bool fenced = false;
+      const double h_out = march(dir, d, zone.ring_radius, s_out, &fenced);
+      const bool fence_near = fenced && s_out <= radius;
+      if (std::isnan(h_out) && !fence_near) continue;
       double h_in = march(dir, d, 0.0, s_in);
-      if (std::isnan(h_in)) h_in = center_z, s_in = 0;
+      if (std::isnan(h_in)) h_in = footing.heightAt(center), s_in = 0;
       if (s_in > zone.own_radius) continue;  // sensed ground in between: a shadow
+      if (fence_near) {
+        fills.push_back({{ix, iy}, static_cast<float>(footing.heightAt(p))});
+        continue;
+      }
       const double f = (d - s_in) / (s_out - s_in);
       fills.push_back({{ix, iy}, static_cast<float>(h_in + (h_out - h_in) * f)});
     }

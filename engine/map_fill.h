@@ -48,11 +48,19 @@ struct BlindZone {
   double ring_radius = 5.0;  ///< the outward known height is searched for this far out
 };
 
+/// The ground under the robot: the plane its footprint stands on, z = z0 + slope · (p - center).
+struct Footing {
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();  ///< the robot's centre (m)
+  double z = 0.0;                                    ///< the plane's height at the centre (m)
+  Eigen::Vector2d slope = Eigen::Vector2d::Zero();   ///< dz/dx, dz/dy
+  double heightAt(const Eigen::Vector2d& p) const { return z + slope.dot(p - center); }
+};
+
 /// Fills the sensor's blind zone around the robot in `map`: an unknown cell within `zone.radius`
-/// of `center` gets the radial interpolation between the first known cell inward (or, failing
-/// that, `center_z`: the ground under the robot) and the first known cell outward. The result is
-/// continuous with both the robot's footprint and the first LiDAR ring, so the planner sees no
-/// step at the rim of the blind zone.
+/// of the robot gets the radial interpolation between the first known cell inward (or, failing
+/// that, the footing's plane: the ground under the robot) and the first known cell outward. The
+/// result is continuous with both the robot's footprint and the first LiDAR ring, so the planner
+/// sees no step at the rim of the blind zone.
 ///
 /// The fill only bridges what the mount geometry hides, never a shadow: the inward known cell
 /// must be the footprint (within `zone.own_radius`). Sensed ground between the footprint and the
@@ -60,8 +68,15 @@ struct BlindZone {
 /// it: the far side of a drop-off's rim, whose bottom a fill would turn into a gentle ramp (from
 /// a rim 2.4 m away to a pit's far side 5 m away, a 2 m drop reads as 23 degrees). Such cells
 /// stay unknown, and unknown is never driven on.
-void fillBlindZone(planner::GridMap& map, const Eigen::Vector2d& center, double center_z,
-                   const BlindZone& zone);
+///
+/// `area` (optional) is the operating area. Where the ray from the robot through a cell leaves it
+/// within `zone.radius` before any known cell, there is no ring to reach: the terrain ends where
+/// the first ring would land (a simulated world ends in a void). Such a cell, between the robot and
+/// the fence, takes the footing's plane, so that edges leaving a robot that stands near the fence
+/// have the ground beside its body; without it every edge's footprint strip starts on unknown cells
+/// and the robot never moves. The fence itself stays a wall (fenceOutside).
+void fillBlindZone(planner::GridMap& map, const Footing& footing, const BlindZone& zone,
+                   const Eigen::AlignedBox2d* area = nullptr);
 
 /// Fences the planner's view to an operating area: every cell whose centre lies outside `area`
 /// gets `wall_z` (m), a known wall no edge can climb. A simulated terrain ends in a void the LiDAR

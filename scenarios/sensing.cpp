@@ -55,6 +55,17 @@ engine::BlindZone blindZone(const engine::VehicleDef& vehicle, double resolution
   return zone;
 }
 
+// the plane the footprint stands on: the chassis frame's z = 0 plane, where sense() writes the
+// proprioceptive patch
+engine::Footing footing(const Eigen::Isometry3d& base) {
+  engine::Footing f;
+  f.center = base.translation().head<2>();
+  f.z = base.translation().z();
+  const Eigen::Vector3d n = base.rotation().col(2);
+  if (n.z() > 1e-6) f.slope = Eigen::Vector2d(-n.x() / n.z(), -n.y() / n.z());
+  return f;
+}
+
 }  // namespace
 
 Fence terrainFence(const engine::Terrain& terrain) {
@@ -96,7 +107,7 @@ void Sensing::sense(const engine::RayCaster& caster, const Eigen::Isometry3d& ba
   engine::GapRule gaps = gap_rule_;
   gaps.sensor = (base * lidar_mount_).translation();
   engine::fillGaps(map_, gaps, out);
-  engine::fillBlindZone(out, base.translation().head<2>(), base.translation().z(), blind_);
+  engine::fillBlindZone(out, footing(base), blind_, &fence_.area);
   // the operating area: the terrain's extent, as a mission's fence (engine/map_fill.h)
   engine::fenceOutside(out, fence_.area, fence_.wall_z);
 }

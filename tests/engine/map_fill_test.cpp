@@ -60,16 +60,45 @@ TEST(MapFill, BlindZoneNeverBridgesASensedRim) {
   ground(map, 0, 26, -2.0f);  // ... and a pit's floor from 2.4 m away (x < 2.6)
   BlindZone zone;
   GridMap a = map;
-  fillBlindZone(a, robot, 0.0, zone);
+  fillBlindZone(a, {robot, 0.0, {0.0, 0.0}}, zone);
   EXPECT_TRUE(a.known(60, 10));  // x = 6.05, between the footprint and the first ring
   EXPECT_FLOAT_EQ(a.height(60, 10), 0.0f);
   EXPECT_TRUE(a.known(42, 10));   // x = 4.25, between the footprint and the sensed ground
   EXPECT_FALSE(a.known(30, 10));  // x = 3.05, beyond the rim: never bridged
   zone.own_radius = 100.0;
   GridMap b = map;
-  fillBlindZone(b, robot, 0.0, zone);
+  fillBlindZone(b, {robot, 0.0, {0.0, 0.0}}, zone);
   ASSERT_TRUE(b.known(30, 10));  // the old rule bridges the rim to the pit's floor
   EXPECT_LT(b.height(30, 10), -0.5f);
+}
+
+// A robot 1.2 m from the fence (x = 6.2) on a 10 % slope up in x: the footprint and the ground
+// behind it are known, the void beyond the terrain's end returns nothing, so the cells between
+// the robot and the fence have no ring to reach. With the operating area they take the footing's
+// plane; without it they stay unknown, and every edge's strip leaving the robot starts on them.
+// Cells beyond the fence are left for fenceOutside, and ground behind a sensed rim stays unknown.
+TEST(MapFill, BlindZoneReachesTheFenceWithTheFootingsPlane) {
+  const Eigen::Vector2d robot(5.0, 1.0);
+  const Footing foot{robot, 0.5, {0.1, 0.0}};
+  GridMap map = strip();
+  ground(map, 46, 55, 0.5f);  // the footprint
+  ground(map, 0, 33, 0.2f);   // behind: the first ring and beyond
+  const Eigen::AlignedBox2d area(Eigen::Vector2d(-10.0, -10.0), Eigen::Vector2d(6.2, 10.0));
+  BlindZone zone;
+  GridMap a = map;
+  fillBlindZone(a, foot, zone, &area);
+  ASSERT_TRUE(a.known(58, 10));  // x = 5.85, between the robot and the fence
+  EXPECT_NEAR(a.height(58, 10), 0.5 + 0.1 * 0.85, 1e-5);
+  EXPECT_FALSE(a.known(63, 10));  // x = 6.35, beyond the fence
+  GridMap b = map;
+  fillBlindZone(b, foot, zone);
+  EXPECT_FALSE(b.known(58, 10));
+  // a sensed strip between the footprint and the cell is a rim: the fence does not bridge it
+  ground(map, 58, 59, 0.5f);  // x = 5.85, beyond the footprint's 0.7 m
+  GridMap c = map;
+  fillBlindZone(c, foot, zone, &area);
+  EXPECT_FALSE(c.known(60, 10));  // x = 6.05
+  EXPECT_TRUE(c.known(56, 10));   // x = 5.65, between the footprint and the strip
 }
 
 }  // namespace
