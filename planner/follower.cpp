@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "planner/feasibility.h"
+
 namespace hapsim::planner {
 namespace {
 // the slope is probed this far ahead of the robot (m): about one robot length
@@ -130,11 +132,20 @@ Command Follower::command(const std::vector<Eigen::Vector3d>& path, const Pose2&
 
 Command Follower::turnInPlace(double alpha, const Pose2& pose, double dt, const MapView* map) {
   // a turn sweeps the body's half diagonal: where that disc holds unknown cells (the unseen side
-  // of a rim), back up along the way the robot came until it is known, then turn
+  // of a rim), back up until it is known, then turn. Behind the robot lies ground it came over,
+  // except at the start and after turns: the line back (the rest of max_reverse, plus the disc
+  // for the rear of the body) must be known and, with an edge check, feasible; a start beside a
+  // drop-off otherwise backs over it.
   const Eigen::Vector2d heading(std::cos(pose.yaw), std::sin(pose.yaw));
   const bool check = map && p_.turn_check_radius > 0.0 && reversed_ < p_.max_reverse;
-  if (check && !discKnown(*map, pose.xy, p_.turn_check_radius) &&
-      discKnown(*map, pose.xy - heading * p_.turn_check_radius, p_.turn_check_radius)) {
+  auto backClear = [&]() {
+    if (!discKnown(*map, pose.xy - heading * p_.turn_check_radius, p_.turn_check_radius))
+      return false;
+    if (!has_edge_params_) return true;
+    const double back = p_.max_reverse - reversed_ + p_.turn_check_radius;
+    return checkEdge(*map, pose.xy, pose.xy - heading * back, edge_params_).ok();
+  };
+  if (check && !discKnown(*map, pose.xy, p_.turn_check_radius) && backClear()) {
     const Command c = limit(-p_.reverse_speed, 0.0, dt, false, true);
     reversed_ += std::fabs(c.v) * dt;
     return c;

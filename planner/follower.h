@@ -40,6 +40,14 @@ class Follower {
   }
   const FollowerParams& params() const { return p_; }
 
+  /// The feasibility check (α, β, strip; planner/feasibility.h) a back-up must pass: the robot
+  /// backs up only along a line the planner would accept as an edge. Without it (the default) a
+  /// back-up needs only known ground behind.
+  void setEdgeCheck(const HapParams& p) {
+    edge_params_ = p;
+    has_edge_params_ = true;
+  }
+
   /// Slope ratio |Δh|/Δl ahead of `from` toward `to` over `probe` m, 0 if unknown.
   static double slopeAhead(const MapView& map, const Eigen::Vector2d& from,
                            const Eigen::Vector2d& to, double probe);
@@ -59,6 +67,8 @@ class Follower {
   double last_omega_ = 0.0;
   bool rotating_ = false;  // in an in-place turn (hysteresis, see command())
   double reversed_ = 0.0;  // backed up so far before this turn (m)
+  HapParams edge_params_;  // see setEdgeCheck
+  bool has_edge_params_ = false;
 };
 
 }  // namespace hapsim::planner

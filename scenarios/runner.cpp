@@ -157,6 +157,8 @@ class Loop {
     control_.goal = spec_.goals.front();
     const Fence fence = terrainFence(sc.terrain);  // failures on its wall mark no hazards
     hap_.setOperatingArea({fence.area.min(), fence.area.max()});
+    follower_.setEdgeCheck(spec_.planner.params);
+    follower_.setEdgeCheck(spec_.planner.params);
     record_.planner_csv =
         "t,tree_nodes,tree_nodes_created,graph_vertices,graph_edges,hazards,planner_bytes,tick_"
         "ms\n";

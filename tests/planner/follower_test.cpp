@@ -140,5 +140,28 @@ TEST(Follower, BacksUpBeforeTurningWhereTheTurnDiscIsUnknown) {
   EXPECT_GT(std::fabs(stay.yaw), 0.3);
 }
 
+// At a start between an unknown rim ahead and a 1 m drop 0.8 m behind, a back-up over known
+// ground alone reverses off the drop; with the planner's edge check the line back is infeasible,
+// so the robot turns where it stands.
+TEST(Follower, BacksUpOnlyAlongAFeasibleLine) {
+  GridMap map = test::flatGrid(100, 40, 0.1, {-5.0, -2.0});
+  for (int iy = 0; iy < map.rows(); ++iy) {
+    for (int ix = 53; ix < map.cols(); ++ix) map.set(ix, iy, GridMap::kUnknown);  // x >= 0.3
+    for (int ix = 0; ix < 42; ++ix) map.set(ix, iy, -1.0f);                       // x < -0.8
+  }
+  const std::vector<Eigen::Vector3d> back = {{0.0, 0.0, 0.0}, {-4.0, 0.0, 0.0}};
+  Follower known_only(FollowerParams{});
+  Pose2 a;
+  drive(known_only, back, a, 1.5, &map);
+  EXPECT_LT(a.xy.x(), -0.1);  // backing towards the drop, still facing +x
+  EXPECT_NEAR(a.yaw, 0.0, 1e-9);
+  Follower checked(FollowerParams{});
+  checked.setEdgeCheck(HapParams{});
+  Pose2 b;
+  drive(checked, back, b, 1.5, &map);
+  EXPECT_NEAR(b.xy.x(), 0.0, 1e-9);  // turning where it stands
+  EXPECT_GT(std::fabs(b.yaw), 0.5);
+}
+
 }  // namespace
 }  // namespace hapsim::planner
