@@ -753,6 +753,7 @@ void Hap::decide(const MapView& map, const Pose2& pose, const Eigen::Vector2d& g
     subgoal_node_ = tree_.ref(gnode);
     plan.status = PlanStatus::navigating;
     no_frontier_ticks_ = 0;
+    checkProgressBudget(goal, plan);
     return;
   }
   if (subgoal_.kind == SubgoalKind::goal) subgoal_ = {};  // the goal node went away
@@ -791,8 +792,13 @@ void Hap::decide(const MapView& map, const Pose2& pose, const Eigen::Vector2d& g
     no_frontier_ticks_ = 0;
     plan.status = PlanStatus::navigating;
   }
+  checkProgressBudget(goal, plan);
+}
+
+void Hap::checkProgressBudget(const Eigen::Vector2d& goal, Plan& plan) {
   // a budget for progress: frontiers that never lead closer (a rim, a ramp below a wall) must not
-  // be explored until the time limit
+  // be explored until the time limit, nor a goal whose path is cut back short of it (trimPathEnd:
+  // the goal at the rim of ground the robot cannot see) waited for
   if (params_.progress_patience > 0 && plan.status != PlanStatus::unreachable &&
       no_progress_ticks_ >= params_.progress_patience) {
     if (no_progress_ticks_ == params_.progress_patience)

@@ -194,6 +194,8 @@ class Hap {
   bool nearVisited(const Eigen::Vector2d& p) const;
   void decide(const MapView& map, const Pose2& pose, const Eigen::Vector2d& goal, bool root_changed,
               Plan& plan);
+  // ends the run unreachable once progress_patience ticks passed without progress
+  void checkProgressBudget(const Eigen::Vector2d& goal, Plan& plan);
   bool subgoalValid(const MapView& map);
   LocalTerms localTerms(NodeId n, const Eigen::Vector2d& goal);
   void disqualify(NodeId v);

@@ -1,5 +1,6 @@
 // Building a scenario's terrain (file or generator, plus placed obstacles) and checking its poses.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -193,6 +194,42 @@ engine::Terrain buildTerrain(const ScenarioSpec& spec) {
   return t;
 }
 
+namespace {
+
+// The vehicle must be able to stand where it starts. The plane through its wheel contacts
+// (engine::restingPose) tilted beyond a static limit tips it over while it settles, before the
+// planner runs: a start on a cliff's edge or a 40 degree flank is bad input, not a tip-over.
+void checkStance(const ScenarioSpec& spec, const engine::Terrain& terrain) {
+  const Eigen::Isometry3d rest = engine::restingPose(terrain, spec.vehicle, spec.start);
+  const double pitch = std::asin(std::clamp(rest.linear()(2, 0), -1.0, 1.0)) * 180.0 / M_PI;
+  const double roll = std::asin(std::clamp(rest.linear()(2, 1), -1.0, 1.0)) * 180.0 / M_PI;
+  const engine::VehicleStatics st = engine::computeStatics(spec.vehicle);
+  const engine::VehicleDef& v = spec.vehicle;
+  const double nose_down_deg = std::atan((v.wheelbase / 2 - v.com_x) / v.com_height) * 180.0 / M_PI;
+  std::string why;
+  char buf[160];
+  if (pitch >= st.pitch_over_deg) {
+    std::snprintf(buf, sizeof buf, "%.1f deg nose-up (it pitches over from %.1f)", pitch,
+                  st.pitch_over_deg);
+    why = buf;
+  } else if (-pitch >= nose_down_deg) {
+    std::snprintf(buf, sizeof buf, "%.1f deg nose-down (it pitches over from %.1f)", -pitch,
+                  nose_down_deg);
+    why = buf;
+  } else if (std::fabs(roll) >= st.tip_deg) {
+    std::snprintf(buf, sizeof buf, "%.1f deg sideways (it tips from %.1f)", std::fabs(roll),
+                  st.tip_deg);
+    why = buf;
+  }
+  if (why.empty()) return;
+  std::snprintf(buf, sizeof buf, " yaw %.3f", spec.start.yaw);
+  throw InputError(spec.file + ": start " + fmtXY(spec.start.x, spec.start.y) + buf +
+                   ": the ground under the vehicle's wheels tilts " + why +
+                   "; expected a start where the vehicle can stand");
+}
+
+}  // namespace
+
 void checkPoses(const ScenarioSpec& spec, const engine::Terrain& terrain) {
   auto onGround = [&](const Eigen::Vector2d& p, const std::string& what) {
     if (std::isnan(engine::groundHeight(terrain, p.x(), p.y()))) {
@@ -224,6 +261,7 @@ void checkPoses(const ScenarioSpec& spec, const engine::Terrain& terrain) {
   } catch (const InputError& e) {
     throw InputError(spec.file + ": " + e.what());
   }
+  checkStance(spec, terrain);
   for (size_t i = 0; i < spec.goals.size(); ++i) {
     const std::string what =
         spec.goals.size() == 1 ? "goal" : "goals[" + std::to_string(i + 1) + "]";

@@ -318,6 +318,35 @@ TEST(Hap, NoProgressWithinTheBudgetEndsUnreachable) {
   EXPECT_EQ(all, 200);
 }
 
+// A goal at the rim of ground the robot cannot see (known up to x = 12, the goal at 11.9): the
+// tree reaches it, but the path ends where half the body fits ahead, 0.6 m short of the goal. A
+// robot standing there makes no progress, and once the budget is spent the goal is unreachable
+// (before, the goal branch skipped the budget and the run waited for its time limit).
+TEST(Hap, GoalShortOfReachWithinTheBudgetEndsUnreachable) {
+  GridMap map(400, 200, 0.1, {0.0, 0.0});
+  map.fill([](const Eigen::Vector2d& c) { return c.x() < 12.0 ? 0.0 : GridMap::kUnknown; });
+  HapParams p = smallWindow();
+  p.progress_patience = 50;
+  Hap hap(p);
+  Rng rng(7);
+  const Eigen::Vector2d goal(11.9, 10.0);
+  Pose2 pose{{9.0, 10.0}, 0.0};
+  Plan plan;
+  int ticks = 0;
+  bool goal_mode = false;
+  while (ticks < 200 && plan.status != PlanStatus::unreachable) {
+    plan = hap.tick(map, pose, goal, Budget{}, rng);
+    goal_mode = goal_mode || plan.subgoal.kind == SubgoalKind::goal;
+    if (!plan.path.empty()) pose.xy = plan.path.back().head<2>();  // drives to the path's end
+    ++ticks;
+  }
+  EXPECT_TRUE(goal_mode);
+  EXPECT_EQ(plan.status, PlanStatus::unreachable);
+  EXPECT_EQ(plan.unreachable, UnreachableReason::no_progress);
+  EXPECT_LT(ticks, 200);
+  EXPECT_GT(plan.closest_approach, p.goal_tolerance);
+}
+
 // A frontier leaf at a drop-off's rim (unknown beyond x = 12): the path ends where half the body
 // fits ahead of it, node_clearance_ahead before the unknown, never at the rim; off, it may end
 // closer.
