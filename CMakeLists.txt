@@ -22,6 +22,7 @@ option(HAPSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(HAPSIM_FUZZ "Build the libFuzzer targets instead of the product (clang)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
 include(HapsimDefaults)
 
 # Dependencies, all from Debian's archive (scripts/setup.sh installs them).
@@ -55,6 +56,8 @@ if(HAPSIM_FUZZ)
 endif()
 add_subdirectory(render)
 add_subdirectory(apps)
+# `cmake --install`, hapsimConfig.cmake and the .deb (docs/install.md)
+include(HapsimInstall)
 
 if(HAPSIM_BUILD_TESTS)
   enable_testing()

@@ -19,6 +19,10 @@ add_executable(hapsim
   hapsim/process.cpp
 )
 hapsim_target_defaults(hapsim)
+# Data: next to an installed binary (bin/../share/hapsim), else this source tree (apps/hapsim/assets.h).
+file(RELATIVE_PATH hapsim_data_from_bin ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_FULL_DATADIR}/hapsim)
 target_compile_definitions(hapsim PRIVATE HAPSIM_DEFAULT_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
-                                          HAPSIM_DEFAULT_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+                                          HAPSIM_DEFAULT_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
+                                          HAPSIM_DATA_FROM_BIN="${hapsim_data_from_bin}")
 target_link_libraries(hapsim PRIVATE hapsim::scenarios hapsim::engine hapsim::planner hapsim::planner_testing hapsim::render CLI11::CLI11 nlohmann_json::nlohmann_json)

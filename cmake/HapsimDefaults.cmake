@@ -8,7 +8,9 @@ function(hapsim_target_defaults target)
   if(HAPSIM_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
-  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
+  # headers are included as "planner/hap.h": the source tree, or include/hapsim once installed
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/hapsim>)
 endfunction()
 
 if(HAPSIM_SANITIZE)

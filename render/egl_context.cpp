@@ -167,6 +167,19 @@ EglContext::EglContext(const std::string& cache_dir) {
       std::string(renderer ? renderer : "?") + ", " + (version ? version : "?") + ", via " + path;
 }
 
+std::vector<std::pair<std::string, std::string>> glStackVersions() {
+  try {
+    EglContext context;
+    const EGLDisplay d = eglGetCurrentDisplay();
+    const char* version = eglQueryString(d, EGL_VERSION);
+    const char* vendor = eglQueryString(d, EGL_VENDOR);
+    return {{"egl", std::string(version ? version : "?") + " (" + (vendor ? vendor : "?") + ")"},
+            {"gl", context.description()}};
+  } catch (const RenderError& e) {
+    return {{"egl", std::string("unavailable: ") + e.what()}};
+  }
+}
+
 EglContext::~EglContext() {
   if (display_) {
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);

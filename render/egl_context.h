@@ -4,6 +4,8 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace hapsim::render {
 
@@ -20,6 +22,11 @@ class RenderError : public std::runtime_error {
 /// EglContext calls it; a program that starts threads calls it first, as setenv is not safe
 /// beside threads that read the environment.
 void setMesaDefaults(const std::string& cache_dir = "");
+
+/// The headless stack hapsim renders with, for `hapsim --version`: {"egl", "1.5 (Mesa Project)"},
+/// {"gl", "<renderer>, <GL version>, via <path>"}; without one, {"egl", "unavailable: <why>"}.
+/// Makes (and drops) a context.
+std::vector<std::pair<std::string, std::string>> glStackVersions();
 
 /// Owns an EGL display + GL 3.3 core context, current on the creating thread.
 /// Path: EGL_PLATFORM_SURFACELESS_MESA; fallback: EGL device enumeration, preferring Mesa's

@@ -980,8 +980,9 @@ void Renderer::Impl::fixedChrome(const Scene& s, const Layout& L, const LayerSet
       b.segment({x0 + 2 * bar_w, y}, {x0 + 2 * bar_w + 0.3 * u, y}, 1.0, kInk);
       text(formatNumber(z, step), {x0 + 2 * bar_w + 0.45 * u, y + 0.3 * small}, small, kInk);
     }
-    text("ground", {x0, top + bar_h + 1.2 * u}, small * 0.85, kInk);
-    text("path", {x0, top + bar_h + 2.2 * u}, small * 0.85, kInk);
+    // which bar is which: a bare "ground / path" under the pair read as a caption of both
+    text("left: ground", {x0, top + bar_h + 1.2 * u}, small * 0.85, kInk);
+    text("right: path", {x0, top + bar_h + 2.2 * u}, small * 0.85, kInk);
   }
 
   if (layers.has("header")) {

@@ -15,6 +15,7 @@ packages=(
   libgdal-dev
   clang-format
   clang libclang-rt-dev
+  lintian chromium python3
 )
 
 missing=()

@@ -52,3 +52,18 @@ foreach(line IN LISTS golden_lines)
 endforeach()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
              ${CMAKE_CURRENT_SOURCE_DIR}/golden/runs.tsv)
+
+# Installing (docs/install.md): `cmake --install` into a scratch prefix under this build, the
+# planner example and a consumer of every exported target built against it; the .deb checked
+# with dpkg-deb and lintian, its hapsim run on its own data.
+add_test(NAME install_prefix COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install.sh
+                                     ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+add_test(NAME install_deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/deb.sh
+                                  ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(install_prefix install_deb PROPERTIES LABELS install)
+
+# Every kind of HTML page hapsim writes, opened in headless Chromium: images load, no console
+# errors, links lead somewhere; screenshots in test-tmp/browser/shots (scripts/browser_check.py).
+add_test(NAME browser_pages COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/check.sh
+                                    $<TARGET_FILE:hapsim> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(browser_pages PROPERTIES LABELS browser)

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <lua.hpp>
 #include <string>
 #include <system_error>
 
@@ -11,6 +12,22 @@
 #include "engine/input_error.h"
 #include "engine/version.h"
 #include "render/egl_context.h"
+
+namespace {
+
+// `hapsim --version`: one "name version" line each for hapsim, the libraries a run's results
+// depend on (result.json's provenance) and the EGL/GL stack the pictures come from
+std::string versionText() {
+  auto lines = hapsim::provenance();
+  lines.emplace_back("lua", LUA_VERSION_MAJOR "." LUA_VERSION_MINOR "." LUA_VERSION_RELEASE);
+  for (auto& kv : hapsim::render::glStackVersions()) lines.push_back(std::move(kv));
+  std::string text;
+  for (const auto& [name, version] : lines) text += name + " " + version + "\n";
+  text.pop_back();  // CLI11 ends the text with a newline
+  return text;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace hapsim::cli;
@@ -22,7 +39,7 @@ int main(int argc, char** argv) {
       "Exit codes: 0 success, 1 a run ended in another outcome, 2 bad input, "
       "3 internal error or output that could not be written."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", hapsim::versionString());
+  app.set_version_flag("--version", versionText);
 
   Runner run;
   addRunCommand(app, run);

@@ -1,0 +1,12 @@
+# Links every exported hapsim target from an installed prefix (tests/install/install.sh).
+cmake_minimum_required(VERSION 3.25)
+project(hapsim_consumer LANGUAGES C CXX)
+find_package(hapsim 0.1 REQUIRED)
+foreach(t hapsim::planner hapsim::engine hapsim::scenarios)
+  if(NOT TARGET ${t})
+    message(FATAL_ERROR "find_package(hapsim) did not define ${t}")
+  endif()
+endforeach()
+add_executable(consumer main.cpp)
+target_compile_features(consumer PRIVATE cxx_std_20)
+target_link_libraries(consumer PRIVATE hapsim::scenarios)
