@@ -60,18 +60,25 @@ if(NOT gzip_status EQUAL 0)
 endif()
 install(FILES packaging/copyright ${HAPSIM_DEB_DOC}/changelog.gz
         DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT tool)
+configure_file(packaging/hapsim.1 ${HAPSIM_DEB_DOC}/hapsim.1 @ONLY)
+execute_process(COMMAND gzip -9nf ${HAPSIM_DEB_DOC}/hapsim.1 RESULT_VARIABLE gzip_status)
+if(NOT gzip_status EQUAL 0)
+  message(FATAL_ERROR "gzip failed on ${HAPSIM_DEB_DOC}/hapsim.1")
+endif()
+install(FILES ${HAPSIM_DEB_DOC}/hapsim.1.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT tool)
 
 # cpack -G DEB: hapsim_<version>_<arch>.deb, installing under /usr
 set(CPACK_PACKAGE_NAME hapsim)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_CONTACT "hapsim maintainers <maintainers@users.noreply.hapsim.example>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "simulator and planner for mapless navigation on uneven terrain")
-set(CPACK_PACKAGE_DESCRIPTION
-    "The History-Aware Planner (HAP) driving a Bullet rigid-body skid-steer robot on terrain\n"
-    "meshes and DEMs, sensed by a simulated LiDAR; scenarios are Lua scripts, pictures are\n"
-    "rendered headless with EGL. Ships the hapsim tool, its terrains, scenarios and docs,\n"
-    "and the static libraries, headers and CMake package (find_package(hapsim)).")
-string(REPLACE ";" "" CPACK_PACKAGE_DESCRIPTION "${CPACK_PACKAGE_DESCRIPTION}")
+# the extended description, in lines under 80 characters (Debian Policy 3.4.1)
+string(CONCAT CPACK_PACKAGE_DESCRIPTION
+       "The History-Aware Planner (HAP) driving a Bullet rigid-body skid-steer\n"
+       "robot on terrain meshes and DEMs, sensed by a simulated LiDAR. Scenarios\n"
+       "are Lua scripts; pictures are rendered headless with EGL. Ships the hapsim\n"
+       "tool with its terrains, scenarios and docs, and the static libraries,\n"
+       "headers and CMake package for find_package(hapsim).")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)
 set(CPACK_GENERATOR DEB)

@@ -36,7 +36,7 @@ for f in ./usr/bin/hapsim ./usr/share/hapsim/assets/terrain/hills.ply \
 done
 
 # lintian: errors fail; warnings are listed in docs/install.md
-lintian --fail-on error --no-tag-display-limit "$deb" >"$scratch/lintian.log" 2>&1 ||
+lintian --fail-on error --tag-display-limit 0 "$deb" >"$scratch/lintian.log" 2>&1 ||
   { cat "$scratch/lintian.log"; fail "lintian reports errors"; }
 echo "lintian: $(grep -c '^E:' "$scratch/lintian.log" || true) errors, $(grep -c '^W:' "$scratch/lintian.log" || true) warnings"
 
