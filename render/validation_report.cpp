@@ -28,6 +28,23 @@ std::string cellText(const json& v, int digits = 4) {
   return htmlEscape(v.dump());
 }
 
+// "0.5, 1" for a JSON array of numbers (other values as cellText)
+std::string listText(const json& v) {
+  if (!v.is_array()) return cellText(v);
+  std::string s;
+  for (const json& e : v) s += (s.empty() ? "" : ", ") + cellText(e);
+  return s;
+}
+
+// "slid 4, tipped 1" for a JSON object of counts
+std::string countsText(const json& v) {
+  if (!v.is_object()) return cellText(v);
+  std::string s;
+  for (const auto& [k, n] : v.items())
+    s += (s.empty() ? "" : ", ") + htmlEscape(k) + " " + cellText(n);
+  return s;
+}
+
 const json& cellAt(const json& grid, size_t i, size_t j) {
   return grid["cells"][i * grid["slope_sum_max"].size() + j];
 }
@@ -77,7 +94,10 @@ Plot heatMap(const std::string& dir, const std::string& rel, const json& v) {
                   " front fillstyle empty border lc rgb '#1a7f37' lw 3\n";
   }
   body +=
-      "plot $fa using 1:2:3 with image, $fa using 1:2:(sprintf('%d/%d', $4, $5)) with labels "
+      // one solid box per cell: `with image` came out smoothed across cells in a browser,
+      // showing rates between grid values that were never measured
+      "plot $fa using 1:2:(0.5):(0.5):3 with boxxyerror fs solid 1.0 noborder fc palette, $fa "
+      "using 1:2:(sprintf('%d/%d', $4, $5)) with labels "
       "font ',10' tc rgb '#222222'\n";
   return runGnuplot(dir, rel, body);
 }
@@ -215,7 +235,7 @@ std::string writeValidationReport(const std::string& dir) {
   std::string body = "<h1>α/β validation: " + htmlEscape(name) + "</h1>\n";
   body += "<p>" + cellText(j["edges"]) + " edges of " + cellText(j["edge_length_m"]) + " m on " +
           std::to_string(j["terrains"].size()) + " terrains, driven from rest at " +
-          htmlEscape(j["speeds"].dump()) + " m/s; seed " + cellText(j["seed"]) +
+          listText(j["speeds"]) + " m/s; seed " + cellText(j["seed"]) +
           ". Method: docs/validate.md; every edge in <a href=\"edges.csv\">edges.csv</a>.</p>\n";
   body += "<table>\n<tr><th>terrain</th><th>source</th><th>z scale</th><th>edges</th></tr>\n";
   for (const json& t : j["terrains"])
@@ -266,7 +286,7 @@ std::string writeValidationReport(const std::string& dir) {
     body += "<h3>ROC-style curves (sensed map)</h3>\n" +
             plotHtml(rocPlot(dir, "plots/roc_" + tag + ".svg", v), "ROC-style curves");
     body += "<h3>The grid</h3>\n" + gridTable(v);
-    body += "<p>Edge outcomes: " + htmlEscape(v["outcomes"].dump()) + "</p>\n";
+    body += "<p>Edge outcomes: " + countsText(v["outcomes"]) + "</p>\n";
   }
 
   if (j.contains("closed_loop") && j["closed_loop"].is_object()) {
