@@ -64,6 +64,24 @@ constexpr double kLtrHeadroom = 1.3;  // LTR axis spans ±1.3 so the ±1 lines a
 constexpr const char* kSeriesColors[] = {"#1f77b4", "#d62728", "#2ca02c",
                                          "#9467bd", "#ff7f0e", "#17becf"};
 
+// An event's fields after its time and type, for a reader: "at (-14.7, 10.64), kind local,
+// value 22.83" (the raw line, with its 17-digit numbers, is in events.jsonl).
+std::string eventDetails(const nlohmann::json& e) {
+  std::string s;
+  const auto add = [&](const std::string& part) { s += (s.empty() ? "" : ", ") + part; };
+  const bool xy = e.contains("x") && e.contains("y") && e["x"].is_number() && e["y"].is_number();
+  if (xy) add("at (" + num(e["x"].get<double>(), 4) + ", " + num(e["y"].get<double>(), 4) + ")");
+  for (const auto& [key, v] : e.items()) {
+    if (key == "t" || key == "type" || key == "event" || (xy && (key == "x" || key == "y")))
+      continue;
+    add(key + " " +
+        (v.is_number()   ? num(v.get<double>(), 4)
+         : v.is_string() ? v.get<std::string>()
+                         : v.dump()));
+  }
+  return s;
+}
+
 }  // namespace
 
 std::string num(double v, int digits) {
@@ -447,7 +465,7 @@ std::string writeRunReport(const std::string& dir, const ReportLimits& limits,
           : e.contains("type") && e["type"].is_string() ? e["type"].get<std::string>()
                                                         : "";
       h += "<tr><td class=\"n\">" + t + "</td><td>" + htmlEscape(kind) + "</td><td>" +
-           htmlEscape(e.dump()) + "</td></tr>\n";
+           htmlEscape(eventDetails(e)) + "</td></tr>\n";
     }
     h += "</table>\n";
     if (run.events.size() > kMaxEventsShown)

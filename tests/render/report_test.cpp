@@ -56,7 +56,9 @@ std::string makeRun(const std::string& name, const std::string& mode, const std:
     planner += std::to_string(i) + "," + std::to_string(static_cast<int>(growth * i)) +
                ",0,0,0,0," + std::to_string(static_cast<int>(100 * growth * i)) + ",1.5\n";
   write(dir + "/planner.csv", planner);
-  write(dir + "/events.jsonl", "{\"t\": 1.0, \"event\": \"subgoal\", \"kind\": \"local\"}\n");
+  write(dir + "/events.jsonl",
+        "{\"t\": 1.0, \"event\": \"subgoal\", \"kind\": \"local\", \"x\": -14.697094917297363, "
+        "\"y\": 10.641511917114258, \"value\": 22.831039437645217}\n");
   if (with_png) {
     Image img;
     img.width = 32;
@@ -82,6 +84,8 @@ TEST(Report, HasItsSectionsAndItsImagesExist) {
   EXPECT_NE(html.find("path_length_m"), std::string::npos);
   EXPECT_NE(html.find("src=\"final.png\""), std::string::npos);
   EXPECT_NE(html.find("subgoal"), std::string::npos);
+  // an event's details read as text, not as its JSON line
+  EXPECT_NE(html.find("<td>at (-14.7, 10.64), kind local, value 22.83</td>"), std::string::npos);
   // every image the page names is beside it
   for (size_t at = html.find("src=\""); at != std::string::npos; at = html.find("src=\"", at + 1)) {
     const std::string file = html.substr(at + 5, html.find('"', at + 5) - at - 5);
