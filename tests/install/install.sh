@@ -52,5 +52,13 @@ status=0
 grep -q "\"terrain\": \"$prefix/share/hapsim/assets/terrain/hills.ply\"" \
   "$scratch/empty/run/result.json" ||
   { echo "FAIL: the installed demo did not read the installed terrain:"; grep '"terrain"' "$scratch/empty/run/result.json"; exit 1; }
+# HAPSIM_SCENARIOS still wins over the installed scripts: the source tree's demo.lua, whose
+# terrain path is relative to it
+status=0
+(cd "$scratch/empty" && HAPSIM_SCENARIOS=$src/scenarios "$prefix/bin/hapsim" demo --no-render \
+  --quiet --set limits.sim_time_s=2 --out run-env) || status=$?
+[[ $status == 1 ]] || { echo "FAIL: a 2 s demo with HAPSIM_SCENARIOS exited $status"; exit 1; }
+grep -q "\"terrain\": \"$src/assets/terrain/hills.ply\"" "$scratch/empty/run-env/result.json" ||
+  { echo "FAIL: HAPSIM_SCENARIOS did not override:"; grep '"terrain"' "$scratch/empty/run-env/result.json"; exit 1; }
 
 echo "ok: installed into $prefix ($(du -sh "$prefix" | cut -f1)), example and consumer built and ran"
