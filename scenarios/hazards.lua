@@ -3,17 +3,22 @@
 -- narrower than the vehicle, canopies a 0.5 m robot drives under, starts near the terrain's edge,
 -- goals that cannot be reached by construction (labels starting `unreachable_`: a pit floor, a
 -- plateau behind steps, beyond a ridge, inside a ring wall), and real terrains the project was
--- never tuned on (the whole ERC 2022 Mars yard, three Verti-Bench worlds, a lunar DEM), plus a
+-- never tuned on (the whole ERC 2022 Mars yard, Verti-Bench world 5, a lunar DEM), plus a
 -- hills and a forest pair. Worlds: scenarios/hazards/*.lua (each says where its features lie).
 --
 --   hapsim sweep scenarios/hazards.lua --jobs 2
 --
 -- Pairs on the generated worlds are placed from the generators' documented geometry (never from
 -- outcomes). Pairs on the real terrains follow one rule, applied once: candidate points on a 4 m
--- grid at least 4 m inside the extent are kept where the steepest slope in the 1.2 m square
--- around them is below 15 deg (`hapsim terrain info --region ... --resample 0.1`); the kept
--- point nearest each corner of a square inset to 60 % of the half size is a corner, and the
--- pairs are the two diagonals (Verti-Bench world 1 keeps 3 points, so one corner serves twice).
+-- grid at least 4 m inside the extent are kept where the steepest slope of every terrain triangle
+-- touching the 1.2 m square around them is below 15 deg (`hapsim terrain info --region ...
+-- --resample 0.1` on the square widened by one raster pixel, so that the samples just outside the
+-- square, whose triangles reach into it, count); the kept point nearest each corner of a square
+-- inset to 60 % of the half size is a corner, and the pairs are the two diagonals. The rule's first
+-- application read the square's own samples only and missed a 1.5 m cliff 0.5 m from a Verti-Bench
+-- world 1 start (the vehicle fell off it while settling); applied as stated, Verti-Bench worlds 1
+-- and 3 keep no point at all (0 of 225 each: no 1.2 m square under 15 deg for the vehicle to stand
+-- and turn on), so they have no pairs here.
 -- The robot starts facing its goal unless a pair says otherwise.
 
 local function pair(world, label, s, g, yaw)
@@ -85,13 +90,12 @@ local runs = {
             ["goal.x"] = 18.8, ["goal.y"] = 18.8 }, seeds = { 1, 2, 3 } },
 }
 -- real terrains (the rule above; the Moon's DEM has 2.4 m samples, so its points are judged on a
--- 5 m square on an 8 m grid)
+-- 5 m square on an 8 m grid); points kept: Mars yard 16 of 121, Verti-Bench world 5 7 of 225, the
+-- Moon 60 of 81
 local real = {
-  { "marsyard2022", { -16, -12 }, { 16, 16 }, { -8, 20 }, { 16, -20 } },
-  { "vertibench1", { -16, 16 }, { 20, 20 }, { 20, 8 }, { -16, 16 } },  -- 3 of 225 points kept
-  { "vertibench3", { -28, 16 }, { 20, 20 }, { 16, -28 }, { -28, 16 } },
-  { "vertibench5", { -20, -20 }, { 20, 20 }, { -16, 20 }, { 20, -16 } },
-  { "moon", { -24, -24 }, { 24, 24 }, { -24, 24 }, { 24, -24 } },
+  { "marsyard2022", { -16, -12 }, { 16, 12 }, { -20, 0 }, { 16, -20 } },
+  { "vertibench5", { -20, -24 }, { 4, 4 }, { -20, 24 }, { 24, -20 } },
+  { "moon", { -24, -24 }, { 24, 24 }, { -24, 24 }, { 16, -24 } },
 }
 for _, r in ipairs(real) do
   runs[#runs + 1] = pair(r[1], r[1] .. "_a", r[2], r[3])
