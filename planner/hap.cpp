@@ -15,6 +15,8 @@ constexpr double kMinSteer = 1e-6;
 // an edge whose footprint strip comes within this many map cells of the operating area's edge
 // may read the fence wall (bilinear samples reach one cell over)
 constexpr double kAreaMarginCells = 1.5;
+// a stall's bubble is centred this far beyond its own radius from the robot (m)
+constexpr double kStallMarkMargin = 0.1;
 // the shortcut looks at most this many waypoints ahead (keeps it O(n) per tick)
 constexpr std::size_t kMaxShortcutSpan = 16;
 // corner cutting moves a corner at most this far along each adjacent segment (m)
@@ -96,6 +98,7 @@ Plan Hap::tick(const MapView& map, const Pose2& pose, const Eigen::Vector2d& goa
   pruned_this_tick_ = false;
 
   const bool root_changed = followRobot(map, pose, plan);
+  checkStall(pose, plan);
 
   if ((pose.xy - goal).norm() <= params_.goal_tolerance) {
     plan.status = PlanStatus::reached;
@@ -322,7 +325,13 @@ void Hap::markFailure(NodeId n, const Eigen::Vector2d& toward, Plan& plan) {
 }
 
 void Hap::saturate(NodeId n, Plan& plan) {
+  // the code's soft hazard drops the node itself; a hard bubble cuts it with everything inside
   const Eigen::Vector2d p = tree_.pos(n);
+  if (!isHard(params_)) tree_.removeSubtree(n);
+  markHazard(p, plan);
+}
+
+void Hap::markHazard(const Eigen::Vector2d& p, Plan& plan) {
   const NodeId root = tree_.root();
   if (isHard(params_)) {
     const double r = params_.hazard_radius;
@@ -345,11 +354,10 @@ void Hap::saturate(NodeId n, Plan& plan) {
       if (cut) tree_.removeSubtree(v);
     }
   } else {
-    // the code's soft hazard: drop the node, raise the penalty of nodes around it
+    // the code's soft hazard: raise the penalty of nodes around it
     const double r = params_.soft_hazard_radius;
     hazards_.add(p, r);
     plan.events.push_back({PlanEventType::hazard_marked, SubgoalKind::none, p, r});
-    tree_.removeSubtree(n);
     ids_.clear();
     tree_.index().forEachWithin(p, r, [&](std::uint32_t id, double) { ids_.push_back(id); });
     for (NodeId v : ids_) {
@@ -359,6 +367,38 @@ void Hap::saturate(NodeId n, Plan& plan) {
     }
     tree_.recomputeCosts();
   }
+}
+
+void Hap::checkStall(const Pose2& pose, Plan& plan) {
+  // pts_ still holds the last tick's path, which starts where the robot then stood
+  double length = 0.0;
+  for (std::size_t i = 1; i < pts_.size(); ++i) length += (pts_[i] - pts_[i - 1]).norm();
+  const bool driving = length > 2.0 * params_.stall_distance;
+  if (params_.stall_patience <= 0 || !driving ||
+      (pose.xy - stall_anchor_).norm() > params_.stall_distance) {
+    stall_anchor_ = pose.xy;
+    stall_ticks_ = 0;
+    return;
+  }
+  if (++stall_ticks_ < params_.stall_patience) return;
+  stall_anchor_ = pose.xy;
+  stall_ticks_ = 0;
+  // the bubble's centre: on the path, just beyond a bubble's radius from the robot (a bubble
+  // over the robot would cut every edge out of the root), or the path's end
+  const double want =
+      (isHard(params_) ? params_.hazard_radius : params_.soft_hazard_radius) + kStallMarkMargin;
+  Eigen::Vector2d p = pts_.back();
+  double s = 0.0;
+  for (std::size_t i = 1; i < pts_.size(); ++i) {
+    const double len = (pts_[i] - pts_[i - 1]).norm();
+    if (s + len >= want && len > 0.0) {
+      p = pts_[i - 1] + (pts_[i] - pts_[i - 1]) * ((want - s) / len);
+      break;
+    }
+    s += len;
+  }
+  markHazard(p, plan);
+  subgoal_ = {};  // choose again, round the bubble
 }
 
 // ---------------------------------------------------------------------------------------------

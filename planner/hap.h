@@ -196,6 +196,10 @@ class Hap {
               Plan& plan);
   // ends the run unreachable once progress_patience ticks passed without progress
   void checkProgressBudget(const Eigen::Vector2d& goal, Plan& plan);
+  // a robot that stood still for stall_patience ticks with a path to drive: a hazard ahead
+  void checkStall(const Pose2& pose, Plan& plan);
+  // a hazard bubble at p: hard, no node or edge inside it; soft, penalties around it
+  void markHazard(const Eigen::Vector2d& p, Plan& plan);
   bool subgoalValid(const MapView& map);
   LocalTerms localTerms(NodeId n, const Eigen::Vector2d& goal);
   void disqualify(NodeId v);
@@ -234,8 +238,10 @@ class Hap {
   Eigen::Vector2d trimmed_end_{0.0, 0.0};  // where trimPathEnd cut the last path back to ...
   Eigen::Vector2d trimmed_for_{std::nan(""), std::nan("")};  // ... for the subgoal here
   double closest_ = 0.0;                                     // closest approach to the goal (m)
-  double progress_anchor_ = 0.0;        // distance to the goal at the last progress (m)
-  int no_progress_ticks_ = 0;           // ticks since the last progress
+  double progress_anchor_ = 0.0;  // distance to the goal at the last progress (m)
+  int no_progress_ticks_ = 0;     // ticks since the last progress
+  Eigen::Vector2d stall_anchor_ = Eigen::Vector2d::Zero();  // where the robot stood (checkStall)
+  int stall_ticks_ = 0;                                     // ... for this many ticks
   std::vector<Eigen::Vector2f> trail_;  // where the robot has been, progress_new_ground apart
   PlanStats stats_;
 

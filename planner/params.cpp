@@ -63,6 +63,8 @@ void HapParams::validate() const {
   closed("progress_patience", progress_patience, 0, 1e9);
   openLo("progress_min_distance", progress_min_distance, 0.0, 100.0);
   openLo("progress_new_ground", progress_new_ground, 0.0, 100.0);
+  closed("stall_patience", stall_patience, 0, 1e9);
+  openLo("stall_distance", stall_distance, 0.0, 10.0);
   openLo("graph_vertex_spacing", graph_vertex_spacing, 0.0, 10.0);
   closed("graph_edge_radius", graph_edge_radius, graph_vertex_spacing, 20.0);
   closed("smooth_passes", smooth_passes, 0, 8);

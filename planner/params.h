@@ -146,6 +146,16 @@ struct HapParams {
   double progress_min_distance = 1.0;
   /// What counts as new ground (m), (0, 100].
   double progress_new_ground = 3.0;
+  /// Ticks the robot may stay within stall_distance of one spot while it has a path to drive
+  /// before the ground ahead of it counts as a hazard, [0, 1e9]; 0 = never. A slope the map
+  /// allows (α) may still be one the vehicle cannot climb from a standstill, or a turn on it may
+  /// slide: the robot then rocks in place until the run ends stuck. A failed drive is an edge
+  /// that failed in execution: a hazard bubble on the path, hazard_radius beyond the robot, makes
+  /// the planner route round it. 60 = 6 s at 10 Hz, longer than a half turn on the spot.
+  int stall_patience = 60;
+  /// How far the robot must get from where it stood to count as moving (m), (0, 10]: a robot
+  /// rocking on a slope it cannot climb moves back and forth by about 0.2 m.
+  double stall_distance = 0.3;
 
   // --- history graph (§IV-B) ---
   /// A new vertex closer than this to an existing one is merged into it (m), (0, 10].
@@ -251,6 +261,8 @@ void visitFields(P& p, V&& v) {
   v("progress_patience", p.progress_patience);
   v("progress_min_distance", p.progress_min_distance);
   v("progress_new_ground", p.progress_new_ground);
+  v("stall_patience", p.stall_patience);
+  v("stall_distance", p.stall_distance);
   v("graph_vertex_spacing", p.graph_vertex_spacing);
   v("graph_edge_radius", p.graph_edge_radius);
   v("shortcut_path", p.shortcut_path);

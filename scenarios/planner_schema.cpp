@@ -138,6 +138,8 @@ PlannerSpec readPlanner(TableReader& t, const PlannerSpec& base) {
     p.progress_patience = static_cast<int>(v);
   t.number("progress_min_distance", p.progress_min_distance, 0, 100, "m");
   t.number("progress_new_ground", p.progress_new_ground, 0, 100, "m");
+  if (t.integer("stall_patience", v, 0, 1'000'000'000)) p.stall_patience = static_cast<int>(v);
+  t.number("stall_distance", p.stall_distance, 0, 10, "m");
   t.number("graph_vertex_spacing", p.graph_vertex_spacing, 0, 10, "m");
   t.number("graph_edge_radius", p.graph_edge_radius, 0, 20, "m");
   t.boolean("shortcut_path", p.shortcut_path);

@@ -69,7 +69,7 @@ TEST(HapParams, FieldTableCoversEveryFieldOnce) {
       ++doubles;
     }
   });
-  EXPECT_EQ(names.size(), 44u);
+  EXPECT_EQ(names.size(), 46u);
   EXPECT_NEAR(p.step, HapParams{}.step + 1.0, 1e-12);
   EXPECT_GT(doubles, 20);
   FollowerParams f;
@@ -316,6 +316,40 @@ TEST(Hap, NoProgressWithinTheBudgetEndsUnreachable) {
   const auto [going, all] = run(0);
   EXPECT_EQ(going.status, PlanStatus::navigating);
   EXPECT_EQ(all, 200);
+}
+
+// A robot that does not move although it has a path to drive (a slope it cannot climb from a
+// standstill): after stall_patience ticks the ground ahead on its path becomes a hazard bubble,
+// just beyond a bubble's radius from the robot, and the path no longer runs through it. Off (0),
+// flat ground never gets a bubble.
+TEST(Hap, StallMarksTheGroundAheadAsAHazard) {
+  const GridMap map = test::flatGrid(400, 200, 0.1, {0.0, 0.0});
+  auto run = [&](int patience, std::vector<PlanEvent>& hazards, Plan& last) {
+    HapParams p = smallWindow();
+    p.stall_patience = patience;
+    Hap hap(p);
+    Rng rng(3);
+    for (int i = 0; i < 40; ++i) {
+      last = hap.tick(map, {{10.0, 10.0}, 0.0}, {13.5, 10.0}, Budget{}, rng);
+      for (const PlanEvent& e : last.events)
+        if (e.type == PlanEventType::hazard_marked) hazards.push_back(e);
+    }
+  };
+  std::vector<PlanEvent> marked, none;
+  Plan with, without;
+  run(15, marked, with);
+  run(0, none, without);
+  EXPECT_TRUE(none.empty());
+  ASSERT_FALSE(marked.empty());
+  EXPECT_LE(marked.size(), 3u);  // one per stall_patience ticks, not one per tick
+  const HapParams d = smallWindow();
+  const double from_robot = (marked.front().xy - Eigen::Vector2d(10.0, 10.0)).norm();
+  EXPECT_NEAR(from_robot, d.hazard_radius + 0.1, 0.05);
+  ASSERT_GE(with.path.size(), 2u);
+  for (std::size_t i = 1; i < with.path.size(); ++i)  // the newest path stays out of every bubble
+    for (const PlanEvent& e : marked)
+      EXPECT_GE(pointSegmentDistance(e.xy, with.path[i - 1].head<2>(), with.path[i].head<2>()),
+                e.value - 1e-6);
 }
 
 // A goal at the rim of ground the robot cannot see (known up to x = 12, the goal at 11.9): the
