@@ -2,7 +2,9 @@
 add_executable(hapsim
   hapsim/assets.cpp
   hapsim/cmd_bench_lidar.cpp
+  hapsim/cmd_benchmark.cpp
   hapsim/cmd_bench_loop.cpp
+  hapsim/cmd_bench_oracle.cpp
   hapsim/cmd_bench_physics.cpp
   hapsim/cmd_bench_planner.cpp
   hapsim/cmd_bench_render.cpp

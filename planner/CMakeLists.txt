@@ -2,13 +2,18 @@
 add_library(hapsim_planner STATIC
   costs.cpp
   draw_list.cpp
+  example_planner.cpp
   feasibility.cpp
   follower.cpp
   graph.cpp
+  greedy_planner.cpp
   grid_map.cpp
   hap.cpp
+  hap_planner.cpp
   hazards.cpp
+  oracle.cpp
   params.cpp
+  registry.cpp
   spatial_hash.cpp
   tree.cpp
 )

@@ -694,7 +694,9 @@ void Hap::chooseSubgoal(const MapView& map, const Pose2& pose, const Eigen::Vect
 
   // S_G: frontier vertices outside the window, reachable on the graph
   std::size_t global_all = 0;
-  if (ids_.size() < static_cast<std::size_t>(params_.min_local_candidates)) {
+  if (!use_graph_) {
+    if (!ids_.empty()) pickLocal();
+  } else if (ids_.size() < static_cast<std::size_t>(params_.min_local_candidates)) {
     entryVertices(map, tree_.pos(tree_.root()));
     const bool joined = !entries_.empty();
     if (joined) graph_.shortestFromMany(entries_, dist_, prev_);

@@ -139,6 +139,10 @@ class Hap {
     has_area_ = true;
   }
 
+  /// Ablation switch: off, decisions never use the history graph (no global subgoals; fewer
+  /// than n_δ local candidates are used as they are). Default on. Kept by reset().
+  void setHistoryGraph(bool on) { use_graph_ = on; }
+
   /// Replaces the subgoal cost model (default: from params.cost_model).
   void setCostModel(std::unique_ptr<CostModel> model) { cost_ = std::move(model); }
   /// Forgets the tree, graph, hazards and decisions (a new run).
@@ -222,6 +226,7 @@ class Hap {
   Box2 window_;
   Box2 area_;  // operating area (setOperatingArea); has_area_ false: none
   bool has_area_ = false;
+  bool use_graph_ = true;  // setHistoryGraph
   bool pruned_this_tick_ = false;
 
   Subgoal subgoal_;

@@ -15,6 +15,7 @@ add_library(hapsim_scenarios STATIC
   sweep.cpp
   table_reader.cpp
   tick_worker.cpp
+  truth_grid.cpp
   validate.cpp
   vehicle_schema.cpp
 )

@@ -67,6 +67,7 @@ nlohmann::json toJson(const PlannerSpec& s) {
   const nlohmann::json beta =
       std::isinf(p.slope_sum_max) ? nlohmann::json("inf") : nlohmann::json(p.slope_sum_max);
   return {
+      {"name", s.name},
       {"mode", planner::toString(p.mode)},
       {"window_size", p.window_size},
       {"step", p.step},

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "engine/input_error.h"
+#include "planner/registry.h"
 #include "scenarios/lua_state.h"
 #include "scenarios/table_reader.h"
 
@@ -82,6 +83,8 @@ PlannerSpec readPlanner(TableReader& t, const PlannerSpec& base) {
   PlannerSpec s = base;
   planner::HapParams& p = s.params;
   using planner::Mode;
+  if (t.string("name", s.name) && !planner::findPlanner(s.name))
+    t.fail("name", "one of " + planner::plannerNames());
   readEnum(t, "mode", p.mode, {{"hap", Mode::hap}, {"full_tree", Mode::full_tree}});
   t.number("window_size", p.window_size, 0, 1000, "m");
   t.number("step", p.step, 0, 100, "m");
@@ -156,6 +159,8 @@ PlannerSpec readPlanner(TableReader& t, const PlannerSpec& base) {
   }
   t.finish();
   validated(t, [&] { p.validate(); });
+  // the planner's own switches (an ablation's) must leave valid parameters too
+  validated(t, [&] { planner::effectiveParams(s.name, p).validate(); });
   return s;
 }
 

@@ -1,9 +1,12 @@
 #pragma once
-// The Lua schema of the `planner` table: the mode, every HapParams field (names per DESIGN §4),
-// the per-tick iteration budgets and the path follower.
+// The Lua schema of the `planner` table: which planner (`name`, planner/registry.h), the mode,
+// every HapParams field (names per DESIGN §4), the per-tick iteration budgets and the path
+// follower.
 //
-//   planner = { mode = "hap", slope_max_deg = 20, meta_segments = 8,
+//   planner = { name = "hap", mode = "hap", slope_max_deg = 20, meta_segments = 8,
 //               budget = { iterations = 200 }, follower = { max_speed = 0.8 } }
+
+#include <string>
 
 #include "planner/params.h"
 
@@ -13,6 +16,7 @@ class TableReader;
 
 /// Everything the `planner` table sets.
 struct PlannerSpec {
+  std::string name = "hap";  // a registered planner (planner/registry.h)
   planner::HapParams params;
   planner::Budget budget;
   planner::FollowerParams follower;

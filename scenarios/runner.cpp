@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <exception>
 #include <filesystem>
 #include <limits>
@@ -19,11 +20,13 @@
 #include "engine/terrain_stats.h"
 #include "engine/version.h"
 #include "planner/follower.h"
+#include "planner/registry.h"
 #include "scenarios/atomic_file.h"
 #include "scenarios/json_io.h"
 #include "scenarios/lua_sim_api.h"
 #include "scenarios/sensing.h"
 #include "scenarios/tick_worker.h"
+#include "scenarios/truth_grid.h"
 
 namespace hapsim::scenarios {
 
@@ -97,6 +100,25 @@ const char* eventName(planner::PlanEventType e) {
   return "unknown";
 }
 
+// CPU time of the calling thread (ms): what a planner tick costs, whatever else runs
+double threadCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+}
+
+// a number, or null when it is not defined for the run
+nlohmann::json numberOrNull(bool defined, double v) {
+  return defined && std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+// success weighted by path length (Anderson et al. 2018): S * l / max(p, l)
+double spl(bool reached, double oracle_m, double path_m) {
+  if (!reached) return 0.0;
+  const double d = std::max(path_m, oracle_m);
+  return d > 0.0 ? oracle_m / d : 1.0;
+}
+
 // steps of `dt` in `period`, at least 1
 long stepsPer(double period, double dt) { return std::max(1L, std::lround(period / dt)); }
 
@@ -127,7 +149,12 @@ nlohmann::json paramsJson(const ScenarioSpec& s) {
       {"vehicle", toJson(s.vehicle)},
       {"lidar", toJson(s.lidar)},
       {"map", toJson(s.map)},
-      {"planner", toJson(s.planner)},
+      {"planner",
+       [&] {
+         PlannerSpec eff = s.planner;
+         eff.params = planner::effectiveParams(s.planner.name, s.planner.params);
+         return toJson(eff);
+       }()},
       {"limits",
        {{"sim_time_s", s.limits.sim_time_s},
         {"roll_limit_deg", s.limits.monitor.roll_limit_deg},
@@ -150,13 +177,13 @@ class Loop {
         caster_(sc.terrain, kRayThreads),
         sensing_(spec_.lidar, spec_.map, spec_.vehicle, terrainFence(sc.terrain),
                  {spec_.start.x, spec_.start.y}, exploredBox(sc.terrain)),
-        hap_(spec_.planner.params),
+        planner_(planner::makePlanner(spec_.planner.name, spec_.planner.params)),
         follower_(spec_.planner.follower),
         rng_(spec_.seed) {
     control_.sim = &sim_;
     control_.goal = spec_.goals.front();
     const Fence fence = terrainFence(sc.terrain);  // failures on its wall mark no hazards
-    hap_.setOperatingArea({fence.area.min(), fence.area.max()});
+    planner_->setOperatingArea({fence.area.min(), fence.area.max()});
     record_.planner_csv =
         "t,tree_nodes,tree_nodes_created,graph_vertices,graph_edges,hazards,planner_bytes,tick_"
         "ms\n";
@@ -192,7 +219,7 @@ class Loop {
   void event(const std::string& type, const nlohmann::json& fields);
   void callback(int ref, int extra_args);
   RunView view() const {
-    return {spec_, sc_.terrain,        sim_,          sensing_.map(), hap_,
+    return {spec_, sc_.terrain,        sim_,          sensing_.map(), *planner_,
             plan_, record_.trajectory, control_.goal, outcome_};
   }
 
@@ -207,7 +234,8 @@ class Loop {
   planner::GridMap back_map_{1, 1, 1.0, {0, 0}};     // the next view, built while physics runs
   planner::Plan next_plan_;                          // the next plan, likewise
   double next_ms_ = 0, next_t_ = 0;                  // its tick's wall time (ms) and sim time (s)
-  planner::Hap hap_;
+  double next_cpu_ms_ = 0;                           // its tick's thread CPU time (ms)
+  std::unique_ptr<planner::Planner> planner_;
   planner::Follower follower_;
   planner::Rng rng_;
   planner::Plan plan_;
@@ -218,7 +246,7 @@ class Loop {
   Fnv1a traj_hash_;
   double path_length_ = 0;
   double closest_approach_ = kInfinity;  // to the current goal, over the run (m)
-  std::vector<double> tick_ms_;
+  std::vector<double> tick_ms_, tick_cpu_ms_;
   size_t peak_nodes_ = 0, peak_bytes_ = 0;
   int next_known_ = 0;
   double next_explored_ = 0;
@@ -237,7 +265,9 @@ void Loop::sense(const Eigen::Isometry3d& base, planner::GridMap& out) {
 void Loop::tick(const planner::GridMap& view, const planner::Pose2& pose,
                 const Eigen::Vector2d& goal) {
   const auto t0 = std::chrono::steady_clock::now();  // wall time for the tick_ms statistic only
-  next_plan_ = hap_.tick(view, pose, goal, spec_.planner.budget, rng_);
+  const double cpu0 = threadCpuMs();                 // and CPU time for planner_cpu_ms
+  next_plan_ = planner_->tick(view, pose, goal, spec_.planner.budget, rng_);
+  next_cpu_ms_ = threadCpuMs() - cpu0;
   next_ms_ =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -248,6 +278,7 @@ void Loop::adopt() {
   control_.known_cells = next_known_;
   control_.explored_fraction = next_explored_;
   tick_ms_.push_back(next_ms_);
+  tick_cpu_ms_.push_back(next_cpu_ms_);
   const planner::PlanStats& st = plan_.stats;
   peak_nodes_ = std::max(peak_nodes_, st.tree_nodes);
   peak_bytes_ = std::max(peak_bytes_, st.bytes);
@@ -330,6 +361,17 @@ RunRecord Loop::run() {
   const long max_steps = std::lround(spec_.limits.sim_time_s / dt);
   double next_follow = 0;
 
+  // the yardstick: the true terrain at the map's resolution, the oracle's shortest feasible path
+  // through the goals with the scenario's feasibility check (computed once, before any tick)
+  const auto oracle0 = std::chrono::steady_clock::now();
+  std::shared_ptr<const planner::GridMap> truth =
+      sampleTruth(caster_, terrainFence(sc_.terrain), spec_.map.resolution);
+  const OracleLength oracle = oracleLength(*truth, {spec_.start.x, spec_.start.y}, spec_.goals,
+                                           spec_.goal_tolerance, spec_.planner.params);
+  const double oracle_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - oracle0).count();
+  if (planner_->usesGroundTruth()) planner_->setGroundTruth(truth);
+
   sim_.vehicle().brake();
   const long settle_steps = std::lround(kSettleS / dt);
   for (long i = 0; i < settle_steps; ++i) sim_.step();
@@ -409,7 +451,9 @@ RunRecord Loop::run() {
         outcome_ = "reached", outcome_reason_ = "within goal_tolerance of the last goal";
     } else if (plan_.status == planner::PlanStatus::unreachable) {
       outcome_ = "unreachable";
-      outcome_reason_ = unreachableReason(plan_, spec_.planner.params, rates_.planner_period);
+      outcome_reason_ = planner_->usesGroundTruth()
+                            ? "the oracle found no feasible path to the goal on the true terrain"
+                            : unreachableReason(plan_, spec_.planner.params, rates_.planner_period);
     } else if (sim_.world().steps() >= max_steps) {
       outcome_ = "timeout";
       outcome_reason_ = "limits.sim_time_s reached";
@@ -423,9 +467,11 @@ RunRecord Loop::run() {
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   const engine::Monitor& m = sim_.monitor();
-  const planner::PlanStats& st = hap_.stats();
+  const planner::PlanStats& st = plan_.stats;
   record_.outcome = outcome_;
-  planner::drawPlanner(hap_, plan_, record_.overlays, &planner_map_);
+  planner_->draw(plan_, record_.overlays, &planner_map_);
+  const bool reached = outcome_ == "reached";
+  const bool has_oracle = oracle.found && oracle.length_m > 0.0;
   const engine::ElevationMap& map = sensing_.map();
   record_.explored = map.explored();
   record_.explored_cols = map.exploredCols();
@@ -456,6 +502,17 @@ RunRecord Loop::run() {
       {"planner_bytes_peak", peak_bytes_},
       {"planner_tick_ms_p50", percentile(tick_ms_, 0.5)},
       {"planner_tick_ms_p99", percentile(tick_ms_, 0.99)},
+      {"planner", spec_.planner.name},
+      {"ground_truth", planner_->usesGroundTruth()},
+      {"oracle_found", oracle.found},
+      {"oracle_length_m", numberOrNull(oracle.found, oracle.length_m)},
+      {"oracle_wall_time_s", oracle_s},
+      {"path_ratio", numberOrNull(reached && has_oracle, path_length_ / oracle.length_m)},
+      {"spl", numberOrNull(oracle.found, spl(reached, oracle.length_m, path_length_))},
+      {"time_to_goal_s", numberOrNull(reached, sim_.time())},
+      {"tip_overs", outcome_ == "tipped" ? 1 : 0},
+      {"planner_cpu_ms_p50", percentile(tick_cpu_ms_, 0.5)},
+      {"planner_cpu_ms_p99", percentile(tick_cpu_ms_, 0.99)},
       {"explored_fraction", map.exploredFraction()},
       {"goals_reached", goal_index_},
       {"trajectory_hash", traj_hash_.hex()},

@@ -4,8 +4,12 @@
 //
 //   every physics step (1/240 s): vehicle motors <- command, Bullet step, monitor
 //   every sensor period (1/lidar.rate_hz, 0.1 s): LiDAR scan -> elevation map (moved with the
-//   robot) every planner period (0.1 s): Hap::tick(map, pose, goal, budget, rng) -> plan every
-//   follower period (0.02 s): Follower::command(plan.path, pose) -> (v, omega)
+//   robot) every planner period (0.1 s): Planner::tick(map, pose, goal, budget, rng) -> plan
+//   (the planner named by planner.name, planner/registry.h) every follower period (0.02 s):
+//   Follower::command(plan.path, pose) -> (v, omega)
+//
+// Before the loop the true terrain is sampled at the map's resolution (scenarios/truth_grid.h)
+// for oracle_length_m and, only when the planner is the oracle, for the planner.
 //
 // One seeded planner::Rng per run (the scenario's seed) is passed to everything that draws
 // random numbers, in a fixed order, so the same seed gives the same trajectory_hash.
@@ -19,6 +23,7 @@
 #include "engine/vehicle_sim.h"
 #include "planner/draw_list.h"
 #include "planner/hap.h"
+#include "planner/planner.h"
 #include "scenarios/scenario.h"
 
 namespace hapsim::scenarios {
@@ -41,7 +46,7 @@ struct RunView {
   const engine::Terrain& terrain;
   const engine::VehicleSim& sim;
   const engine::ElevationMap& map;
-  const planner::Hap& hap;
+  const planner::Planner& planner;  // the one chosen by planner.name
   const planner::Plan& plan;
   const std::vector<TrajectorySample>& trajectory;
   Eigen::Vector2d goal;

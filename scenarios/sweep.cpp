@@ -2,11 +2,13 @@
 
 #include <lua.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
 
 #include "engine/input_error.h"
+#include "planner/registry.h"
 #include "scenarios/lua_state.h"
 #include "scenarios/table_reader.h"
 
@@ -61,6 +63,45 @@ std::string resolveScenario(TableReader& t, const fs::path& dir, const std::stri
   return path;
 }
 
+// a `set` table {["key.path"] = value}, sorted by key (pairs() order is not fixed: sorted for a
+// deterministic command line); empty when absent
+std::vector<Override> readSet(TableReader& r) {
+  std::vector<Override> overrides;
+  lua_State* L = r.L();
+  if (!r.pushTable("set")) return overrides;
+  lua_pushnil(L);
+  while (lua_next(L, -2) != 0) {
+    if (lua_type(L, -2) != LUA_TSTRING) {
+      lua_pop(L, 3);
+      r.fail("set", "a table of {[\"key.path\"] = value}");
+    }
+    overrides.push_back({lua_tostring(L, -2), literal(L)});
+    lua_pop(L, 1);
+  }
+  lua_pop(L, 1);
+  std::sort(overrides.begin(), overrides.end(),
+            [](const Override& a, const Override& b) { return a.path < b.path; });
+  return overrides;
+}
+
+// a list of strings under `key` (absent: empty)
+std::vector<std::string> readStrings(TableReader& t, const char* key) {
+  std::vector<std::string> out;
+  if (!t.pushTable(key)) return out;
+  lua_State* L = t.L();
+  for (int i = 1; i <= static_cast<int>(lua_rawlen(L, -1)); ++i) {
+    lua_rawgeti(L, -1, i);
+    if (lua_type(L, -1) != LUA_TSTRING) {
+      lua_pop(L, 2);
+      t.fail(key, "a list of strings");
+    }
+    out.emplace_back(lua_tostring(L, -1));
+    lua_pop(L, 1);
+  }
+  lua_pop(L, 1);
+  return out;
+}
+
 void addRuns(SweepSpec& s, const std::string& label, const std::string& scenario,
              const std::vector<Override>& overrides, const std::vector<uint64_t>& seeds) {
   for (uint64_t seed : seeds)
@@ -93,22 +134,7 @@ SweepSpec loadSweep(const std::string& path) {
       const std::string scenario = resolveScenario(r, dir, rel);
       std::string label = fs::path(rel).stem().string() + "-" + std::to_string(i);
       r.string("label", label);
-      std::vector<Override> overrides;
-      if (r.pushTable("set")) {
-        lua_pushnil(L);
-        while (lua_next(L, -2) != 0) {
-          if (lua_type(L, -2) != LUA_TSTRING) {
-            lua_pop(L, 3);
-            r.fail("set", "a table of {[\"key.path\"] = value}");
-          }
-          overrides.push_back({lua_tostring(L, -2), literal(L)});
-          lua_pop(L, 1);
-        }
-        lua_pop(L, 1);
-        // pairs() order is not fixed: sort for a deterministic command line
-        std::sort(overrides.begin(), overrides.end(),
-                  [](const Override& a, const Override& b) { return a.path < b.path; });
-      }
+      const std::vector<Override> overrides = readSet(r);
       const std::vector<uint64_t> seeds = readSeeds(r);
       r.finish();
       addRuns(s, safeName(label), scenario, overrides, seeds);
@@ -186,6 +212,88 @@ SweepSpec loadSweep(const std::string& path) {
     if (!ids.insert(r.id).second)
       throw InputError(path + ": two runs share the id '" + r.id + "' (give them labels)");
   return s;
+}
+
+BenchmarkSpec loadBenchmark(const std::string& path, const std::vector<std::string>& planners) {
+  LuaState lua;
+  lua.runFile(path);
+  lua_State* L = lua.L();
+  if (!lua_istable(L, -1))
+    throw InputError(path + ": expected the script to return a benchmark table, got " +
+                     luaL_typename(L, -1));
+  const fs::path dir = fs::path(path).parent_path();
+  BenchmarkSpec b;
+  b.name = fs::path(path).stem().string();
+  TableReader t(lua, -1, "benchmark");
+  t.string("name", b.name);
+  b.planners = readStrings(t, "planners");
+  if (!planners.empty()) b.planners = planners;
+  if (b.planners.empty()) t.fail("planners", "a non-empty list of planner names");
+  for (size_t i = 0; i < b.planners.size(); ++i) {
+    const std::string& p = b.planners[i];
+    if (std::find(b.planners.begin(), b.planners.begin() + static_cast<long>(i), p) !=
+        b.planners.begin() + static_cast<long>(i)) {
+      if (!planners.empty()) throw InputError("--planners: '" + p + "' is listed twice");
+      t.fail("planners", "each planner once ('" + p + "' is listed twice)");
+    }
+    if (planner::findPlanner(p)) continue;
+    const std::string msg =
+        "planner '" + p + "' is not known: expected one of " + planner::plannerNames();
+    if (!planners.empty()) throw InputError("--planners " + p + ": " + msg);
+    t.fail("planners", "registered planner names (" + msg + ")");
+  }
+  const std::vector<uint64_t> seeds = readSeeds(t);
+  const std::vector<Override> common = readSet(t);
+  struct Task {
+    std::string name, scenario;
+    std::vector<Override> set;
+  };
+  std::vector<Task> tasks;
+  if (!t.pushTable("tasks")) t.fail("tasks", "a list of {name = ..., scenario = ...}");
+  const int n = static_cast<int>(lua_rawlen(L, -1));
+  for (int i = 1; i <= n; ++i) {
+    lua_rawgeti(L, -1, i);
+    if (!lua_istable(L, -1)) {
+      lua_pop(L, 2);
+      t.fail("tasks", "a list of tables {name = ..., scenario = ...}");
+    }
+    TableReader r(lua, -1, "benchmark.tasks[" + std::to_string(i) + "]");
+    Task task;
+    if (!r.string("scenario", task.scenario))
+      r.fail("scenario", "a scenario file (scenario is required)");
+    task.scenario = resolveScenario(r, dir, task.scenario);
+    if (!r.string("name", task.name)) r.fail("name", "a task name (name is required)");
+    if (task.name.empty() || safeName(task.name) != task.name)
+      r.fail("name", "letters, digits, '-' and '.' only");
+    task.set = readSet(r);
+    r.finish();
+    tasks.push_back(std::move(task));
+    lua_pop(L, 1);
+  }
+  lua_pop(L, 1);
+  t.finish();
+  if (tasks.empty()) throw InputError(path + ": the benchmark has no tasks");
+
+  b.sweep.file = path;
+  b.sweep.name = b.name;
+  std::set<std::string> names;
+  for (const Task& task : tasks) {
+    if (!names.insert(task.name).second)
+      throw InputError(path + ": two tasks share the name '" + task.name + "'");
+    b.tasks.push_back(task.name);
+    for (const std::string& p : b.planners) {
+      std::vector<Override> overrides = common;
+      overrides.insert(overrides.end(), task.set.begin(), task.set.end());
+      overrides.push_back({"planner.name", p});
+      const std::string group = task.name + "-" + p;
+      for (uint64_t seed : seeds) {
+        b.sweep.runs.push_back(
+            {group + "-s" + std::to_string(seed), group, task.scenario, overrides, seed});
+        b.runs.push_back({task.name, p});
+      }
+    }
+  }
+  return b;
 }
 
 }  // namespace hapsim::scenarios

@@ -42,4 +42,33 @@ struct SweepSpec {
 /// a scenario file that does not exist and duplicate ids).
 SweepSpec loadSweep(const std::string& path);
 
+/// A benchmark suite: planners x tasks x seeds (`hapsim benchmark`, docs/cli.md).
+///
+///   return {
+///     name = "benchmark",
+///     planners = { "hap", "oracle", "greedy_local" },    -- registered names (planner/registry.h)
+///     seeds = { 1, 2 },
+///     set = { ["limits.sim_time_s"] = 120 },             -- for every task (optional)
+///     tasks = {
+///       { name = "hills_diag", scenario = "hills.lua", set = { ["goal.x"] = 12 } },
+///     },
+///   }
+/// A run is task x planner x seed, id "<task>-<planner>-s<seed>", group "<task>-<planner>"; its
+/// overrides are the suite's `set`, the task's `set`, then planner.name.
+struct BenchmarkRun {
+  std::string task, planner;
+};
+struct BenchmarkSpec {
+  std::string name;
+  std::vector<std::string> planners;  // in the suite's (or --planners') order
+  std::vector<std::string> tasks;     // in the suite's order
+  SweepSpec sweep;                    // the runs, in a fixed order: task, planner, seed
+  std::vector<BenchmarkRun> runs;     // parallel to sweep.runs
+};
+
+/// Loads and expands a benchmark suite. `planners`, when not empty, replaces the suite's list.
+/// Throws InputError("file:line: ...") on bad input (an unknown planner names itself and the
+/// known ones).
+BenchmarkSpec loadBenchmark(const std::string& path, const std::vector<std::string>& planners = {});
+
 }  // namespace hapsim::scenarios

@@ -7,6 +7,8 @@
 
 #include "apps/hapsim/commands.h"
 #include "apps/hapsim/run_output.h"
+#include "engine/input_error.h"
+#include "planner/registry.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
 
@@ -19,6 +21,7 @@ struct RunOptions {
   std::string out;  // default runs/<name>
   std::optional<uint64_t> seed;
   std::vector<std::string> sets;
+  std::string planner;  // --planner: replaces planner.name
   RenderRunOptions render;
   bool quiet = false;
   bool force = false;
@@ -27,6 +30,11 @@ struct RunOptions {
 int runRun(const RunOptions& o) {
   std::vector<scenarios::Override> overrides;
   for (const std::string& s : o.sets) overrides.push_back(scenarios::parseOverride(s));
+  if (!o.planner.empty()) {
+    if (!planner::findPlanner(o.planner))
+      throw InputError("--planner " + o.planner + ": expected one of " + planner::plannerNames());
+    overrides.push_back({"planner.name", o.planner});
+  }
   scenarios::Scenario sc = scenarios::loadScenario(o.scenario, overrides, o.seed);
   const std::string out = o.out.empty() ? "runs/" + sc.spec.name : o.out;
   return runAndWrite(sc, {out, o.render, o.quiet, o.force});
@@ -45,6 +53,8 @@ void addRunCommand(CLI::App& parent, Runner& run) {
   cmd->add_option("--seed", o->seed, "Replaces the scenario's seed");
   cmd->add_option("--set", o->sets,
                   "Override a scenario key: --set planner.slope_max_deg=18 (repeatable)");
+  cmd->add_option("--planner", o->planner,
+                  "Planner to run (replaces planner.name): " + planner::plannerNames());
   addRenderOptions(*cmd, o->render);
   cmd->add_flag("--quiet", o->quiet, "No progress output");
   cmd->add_flag("--force", o->force,

@@ -17,12 +17,14 @@
 #include <iostream>
 #include <map>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <set>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "apps/hapsim/commands.h"
 #include "apps/hapsim/process.h"
+#include "apps/hapsim/sweep_exec.h"
 #include "engine/input_error.h"
 #include "render/run_folder.h"
 #include "scenarios/atomic_file.h"
@@ -122,24 +124,101 @@ pid_t spawnRun(const std::string& exe, const scenarios::SweepRun& r, const fs::p
   return spawnLogged(args, (out / "logs" / (r.id + ".log")).string());
 }
 
+// the result.json fields results.jsonl and results.csv carry, in column order
+constexpr const char* kRowKeys[] = {"planner",
+                                    "ground_truth",
+                                    "outcome",
+                                    "sim_time_s",
+                                    "wall_time_s",
+                                    "rtf",
+                                    "path_length_m",
+                                    "oracle_length_m",
+                                    "path_ratio",
+                                    "spl",
+                                    "time_to_goal_s",
+                                    "tip_overs",
+                                    "max_roll_deg",
+                                    "max_pitch_deg",
+                                    "max_abs_ltr",
+                                    "subgoals",
+                                    "hazards",
+                                    "tree_nodes_peak",
+                                    "tree_nodes_created",
+                                    "planner_bytes_peak",
+                                    "planner_tick_ms_p50",
+                                    "planner_tick_ms_p99",
+                                    "planner_cpu_ms_p50",
+                                    "planner_cpu_ms_p99",
+                                    "trajectory_hash"};
+
 nlohmann::json summaryRow(const scenarios::SweepRun& r, const nlohmann::json& res) {
   nlohmann::json set = nlohmann::json::object();
   for (const auto& o : r.overrides) set[o.path] = o.value;
   nlohmann::json row = {
       {"id", r.id}, {"group", r.group}, {"scenario", r.scenario}, {"seed", r.seed}, {"set", set}};
-  for (const char* k :
-       {"outcome", "sim_time_s", "wall_time_s", "rtf", "path_length_m", "max_roll_deg",
-        "max_pitch_deg", "max_abs_ltr", "subgoals", "hazards", "tree_nodes_peak",
-        "tree_nodes_created", "planner_bytes_peak", "trajectory_hash"})
+  for (const char* k : kRowKeys)
     if (res.contains(k)) row[k] = res[k];
   return row;
 }
 
-int runSweep(const SweepOptions& o) {
+// CSV field: quoted when it holds a comma, a quote or a newline
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) {
+    if (c == '"') q += '"';
+    q += c;
+  }
+  q += '"';
+  return q;
+}
+
+std::string csvValue(const nlohmann::json& v) {
+  if (v.is_null()) return "";
+  if (v.is_string()) return csvField(v.get<std::string>());
+  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
+  if (v.is_object()) {  // `set`: key=value;key=value
+    std::string s;
+    // appended piece by piece: gcc 12 warns falsely on "lit" + std::string&&
+    for (const auto& [k, x] : v.items()) {
+      if (!s.empty()) s += ';';
+      s += k;
+      s += '=';
+      s += x.is_string() ? x.get<std::string>() : x.dump();
+    }
+    return csvField(s);
+  }
+  return v.dump();
+}
+
+// results.csv: one row per run, the columns of results.jsonl flattened (for pandas)
+std::string resultsCsv(const std::vector<nlohmann::json>& rows) {
+  std::vector<std::string> cols = {"id", "group", "scenario", "seed", "set"};
+  for (const char* k : kRowKeys) cols.emplace_back(k);
+  std::string out;
+  for (size_t i = 0; i < cols.size(); ++i) {
+    if (i) out += ',';
+    out += cols[i];
+  }
+  out += '\n';
+  for (const nlohmann::json& r : rows) {
+    for (size_t i = 0; i < cols.size(); ++i) {
+      if (i) out += ',';
+      if (r.contains(cols[i])) out += csvValue(r[cols[i]]);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+}  // namespace
+
+nlohmann::json finishedRunResult(const fs::path& res) { return finishedResult(res); }
+
+int executeSweep(const scenarios::SweepSpec& spec, const SweepExecOptions& o) {
   const auto [shard_i, shard_n] = parseShard(o.shard);
-  const scenarios::SweepSpec spec = scenarios::loadSweep(o.file);
-  checkRuns(spec, o.file);
-  const fs::path out = o.out.empty() ? fs::path("runs") / ("sweep-" + spec.name) : fs::path(o.out);
+  checkRuns(spec, spec.file);
+  const fs::path out = o.out;
   claimFolder(out.string(), o.force);
   lockSweepFolder(out);
   fs::create_directories(out / "runs");
@@ -156,9 +235,8 @@ int runSweep(const SweepOptions& o) {
       todo.push_back(&spec.runs[i]);
   }
   std::fprintf(
-      stderr,
-      "sweep %s: %zu runs, shard %d/%d has %d (%zu to run, %d already done), %d jobs -> %s/\n",
-      spec.name.c_str(), spec.runs.size(), shard_i, shard_n, mine, todo.size(),
+      stderr, "%s %s: %zu runs, shard %d/%d has %d (%zu to run, %d already done), %d jobs -> %s/\n",
+      o.what, spec.name.c_str(), spec.runs.size(), shard_i, shard_n, mine, todo.size(),
       mine - static_cast<int>(todo.size()), jobs, out.string().c_str());
 
   std::map<pid_t, const scenarios::SweepRun*> active;
@@ -190,6 +268,7 @@ int runSweep(const SweepOptions& o) {
   // results.jsonl and the summary cover every run of the sweep whose folder is here (all shards
   // that were copied together)
   std::string lines;
+  std::vector<nlohmann::json> rows;
   std::map<std::string, std::map<std::string, int>> groups;  // group -> outcome -> count
   std::vector<std::string> order;
   int present = 0, reached = 0;
@@ -199,12 +278,14 @@ int runSweep(const SweepOptions& o) {
     ++present;
     const nlohmann::json row = summaryRow(r, res);
     lines += row.dump() + "\n";
+    rows.push_back(row);
     if (!groups.count(r.group)) order.push_back(r.group);
     const std::string outcome = row.value("outcome", "?");
     ++groups[r.group][outcome];
     reached += outcome == "reached";
   }
   writeFileAtomic((out / "results.jsonl").string(), lines);
+  writeFileAtomic((out / "results.csv").string(), resultsCsv(rows));
   nlohmann::json summary = {{"sweep", spec.name},
                             {"runs", spec.runs.size()},
                             {"completed", present},
@@ -228,6 +309,19 @@ int runSweep(const SweepOptions& o) {
   if (failures) return kExitInternal;
   return reached == present && present == static_cast<int>(spec.runs.size()) ? kExitOk
                                                                              : kExitOutcome;
+}
+
+namespace {
+
+int runSweep(const SweepOptions& o) {
+  const scenarios::SweepSpec spec = scenarios::loadSweep(o.file);
+  SweepExecOptions e;
+  e.out = o.out.empty() ? fs::path("runs") / ("sweep-" + spec.name) : fs::path(o.out);
+  e.jobs = o.jobs;
+  e.shard = o.shard;
+  e.render = o.render;
+  e.force = o.force;
+  return executeSweep(spec, e);
 }
 
 }  // namespace

@@ -20,6 +20,7 @@ void addDemoCommand(CLI::App& parent, Runner& run);
 void addReportCommand(CLI::App& parent, Runner& run);
 void addRunCommand(CLI::App& parent, Runner& run);
 void addSweepCommand(CLI::App& parent, Runner& run);
+void addBenchmarkCommand(CLI::App& parent, Runner& run);
 void addValidateCommand(CLI::App& parent, Runner& run);
 // `hapsim bench <what>`: each adds itself under the bench command.
 void addBenchPhysicsCommand(CLI::App& bench, Runner& run);
@@ -27,6 +28,7 @@ void addBenchLoopCommand(CLI::App& bench, Runner& run);
 void addBenchRenderCommand(CLI::App& bench, Runner& run);
 void addBenchLidarCommand(CLI::App& bench, Runner& run);
 void addBenchPlannerCommand(CLI::App& bench, Runner& run);
+void addBenchOracleCommand(CLI::App& bench, Runner& run);
 void addTerrainCommand(CLI::App& parent, Runner& run);
 
 inline constexpr int kExitOk = 0;

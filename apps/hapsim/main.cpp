@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   Runner run;
   addRunCommand(app, run);
   addSweepCommand(app, run);
+  addBenchmarkCommand(app, run);
   addValidateCommand(app, run);
   addDemoCommand(app, run);
   addReportCommand(app, run);
@@ -39,6 +40,7 @@ int main(int argc, char** argv) {
   addBenchRenderCommand(*bench, run);
   addBenchLidarCommand(*bench, run);
   addBenchPlannerCommand(*bench, run);
+  addBenchOracleCommand(*bench, run);
 
   // name an unknown command (CLI11 would only say "a subcommand is required")
   if (argc > 1 && argv[1][0] != '-') {

@@ -224,7 +224,7 @@ render::FrameState captureFrame(const scenarios::RunView& v) {
   f.trajectory.push_back({now.t, now.position});
   f.vehicle = render::Footprint{now.position.head<2>(), now.yaw, v.spec.vehicle.length,
                                 v.spec.vehicle.width};
-  planner::drawPlanner(v.hap, v.plan, f.overlays, &v.map);
+  v.planner.draw(v.plan, f.overlays, &v.map);
   f.explored.nx = v.map.exploredCols();
   f.explored.ny = v.map.exploredRows();
   f.explored.dx = f.explored.dy = v.map.resolution();

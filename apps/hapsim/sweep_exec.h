@@ -1,0 +1,31 @@
+#pragma once
+// The part of `hapsim sweep` that `hapsim benchmark` shares: run a list of runs as separate
+// `hapsim run` processes, a few at a time, resumable, and collect results.jsonl, results.csv and
+// summary.json.
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "scenarios/sweep.h"
+
+namespace hapsim::cli {
+
+struct SweepExecOptions {
+  std::filesystem::path out;  // the sweep folder
+  int jobs = 0;               // 0 = the number of cores
+  std::string shard = "1/1";  // I/N
+  bool render = false;
+  bool force = false;
+  const char* what = "sweep";  // names the command in messages
+};
+
+/// Checks every run's overrides, claims and locks `out`, runs what shard I/N lacks, then writes
+/// results.jsonl, results.csv and summary.json over every run found there. Returns the exit code
+/// (0 all reached, 1 some other outcome or missing, 3 a run failed to start or crashed).
+int executeSweep(const scenarios::SweepSpec& spec, const SweepExecOptions& o);
+
+/// result.json of a finished run, or null when there is none or it cannot be read.
+nlohmann::json finishedRunResult(const std::filesystem::path& result_json);
+
+}  // namespace hapsim::cli

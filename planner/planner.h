@@ -1,0 +1,58 @@
+#pragma once
+// planner::Planner: the seam between the closed loop and any planner (HAP, its ablations, the
+// oracle, baselines, a user's own).
+//
+// Every planner period the loop hands a planner what the robot knows (the robot-centric MapView,
+// its pose, the goal, an iteration budget and the run's one seeded Rng) and follows the path it
+// returns. A planner is chosen by name from the registry (planner/registry.h). Only a planner
+// that says usesGroundTruth() is given the true terrain (the oracle); results label it.
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+
+#include "planner/draw_list.h"
+#include "planner/geometry.h"
+#include "planner/grid_map.h"
+#include "planner/hap.h"
+#include "planner/map_view.h"
+#include "planner/params.h"
+#include "planner/rng.h"
+
+namespace hapsim::planner {
+
+class Planner {
+ public:
+  virtual ~Planner() = default;
+
+  /// The registry name it was made under ("hap", "oracle", ...).
+  virtual std::string name() const = 0;
+
+  /// One planning step. `map` is the robot-centric window (NaN = unknown), `pose` the robot's
+  /// planar pose, `goal` the current goal (m), `budget` iteration counts (never seconds), `rng`
+  /// the run's only random source. Returns the status, the path from the robot (x, y, ground z;
+  /// z NaN where unknown), events and stats (Plan, planner/hap.h). Must be deterministic.
+  virtual Plan tick(const MapView& map, const Pose2& pose, const Eigen::Vector2d& goal,
+                    const Budget& budget, Rng& rng) = 0;
+
+  /// The planner's state as overlays for the pictures. Default: the path and the subgoal.
+  virtual void draw(const Plan& plan, DrawList& out, const MapView* map) const {
+    (void)map;
+    drawPath(plan, out);
+    drawSubgoal(plan, out);
+  }
+
+  /// The mission's operating area (m): the map beyond it is a fence wall, not terrain.
+  virtual void setOperatingArea(const Box2& area) { (void)area; }
+
+  /// True for a planner that needs the true terrain (only the oracle): the runner then calls
+  /// setGroundTruth() before the first tick, and the run's results say `ground_truth: true`.
+  virtual bool usesGroundTruth() const { return false; }
+  /// The true terrain sampled at the map's resolution (NaN outside the operating area).
+  virtual void setGroundTruth(std::shared_ptr<const GridMap> truth) { (void)truth; }
+
+  /// The planner's own consistency checks; "" when they hold.
+  virtual std::string checkInvariants() const { return {}; }
+};
+
+}  // namespace hapsim::planner
