@@ -1,6 +1,7 @@
 # Scenario scripts through the real hapsim binary: the bad-input corpus, callbacks, determinism.
 hapsim_add_test(scenarios_tests
   bad_scenarios_test.cpp
+  benchmark_test.cpp
   lua_sim_api_test.cpp
   lua_state_test.cpp
   output_folder_test.cpp
