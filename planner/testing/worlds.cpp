@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planner/hap_planner.h"
+
 namespace hapsim::planner::testing {
 namespace {
 constexpr double kRes = 0.1;         // world cell size (m)
@@ -153,18 +155,27 @@ LoopResult runClosedLoop(const World& world, const HapParams& params,
                          const FollowerParams& follower_params, std::uint64_t seed,
                          const LoopConfig& config,
                          const std::function<void(const Hap&, const Plan&)>& observer) {
+  HapPlanner hap("hap", params);
+  std::function<void(const Plan&)> see;
+  if (observer) see = [&](const Plan& plan) { observer(hap.hap(), plan); };
+  return runPlannerLoop(world, hap, params.window_size, follower_params, seed, config, see);
+}
+
+LoopResult runPlannerLoop(const World& world, Planner& planner, double window_m,
+                          const FollowerParams& follower_params, std::uint64_t seed,
+                          const LoopConfig& config,
+                          const std::function<void(const Plan&)>& observer) {
   LoopResult out;
-  Hap hap(params);
   Follower follower(follower_params);
   Rng rng(seed);
-  RevealingMap map(world, params.window_size, config.sensor_radius);
+  RevealingMap map(world, window_m, config.sensor_radius);
   Pose2 pose{world.start, world.start_yaw};
   double v = 0.0;
   const double h = config.dt / config.substeps;
   out.trajectory.push_back(pose.xy);
   for (int t = 0; t < config.max_ticks; ++t) {
     map.update(pose.xy);
-    const Plan plan = hap.tick(map, pose, world.goal, config.budget, rng);
+    const Plan plan = planner.tick(map, pose, world.goal, config.budget, rng);
     out.ticks = t + 1;
     out.status = plan.status;
     out.unreachable = plan.unreachable;
@@ -173,10 +184,10 @@ LoopResult runClosedLoop(const World& world, const HapParams& params,
       if (e.type == PlanEventType::subgoal_chosen && e.kind == SubgoalKind::global)
         ++out.global_subgoals;
     if (plan.global) ++out.global_ticks;
-    if (observer) observer(hap, plan);
+    if (observer) observer(plan);
     if (config.invariant_every > 0 && t % config.invariant_every == 0 &&
         out.invariant_error.empty())
-      out.invariant_error = hap.checkInvariants();
+      out.invariant_error = planner.checkInvariants();
     if (plan.status == PlanStatus::reached) {
       out.reached = true;
       break;

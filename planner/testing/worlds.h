@@ -12,6 +12,7 @@
 #include "planner/follower.h"
 #include "planner/grid_map.h"
 #include "planner/hap.h"
+#include "planner/planner.h"
 
 namespace hapsim::planner::testing {
 
@@ -102,5 +103,12 @@ LoopResult runClosedLoop(const World& world, const HapParams& params,
                          const FollowerParams& follower, std::uint64_t seed,
                          const LoopConfig& config = {},
                          const std::function<void(const Hap&, const Plan&)>& observer = {});
+
+/// The same loop with any Planner (planner/registry.h); `window_m` is the revealed map's size.
+/// A planner that usesGroundTruth() must have been given world.truth already.
+LoopResult runPlannerLoop(const World& world, Planner& planner, double window_m,
+                          const FollowerParams& follower, std::uint64_t seed,
+                          const LoopConfig& config = {},
+                          const std::function<void(const Plan&)>& observer = {});
 
 }  // namespace hapsim::planner::testing

@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
+#include "planner/hap_planner.h"
+#include "planner/oracle.h"
 #include "planner/testing/worlds.h"
 
 namespace hapsim::planner {
@@ -106,6 +109,43 @@ TEST(Scenario, DeadEndCorridorNeedsAGlobalSubgoalAndAGraphPath) {
   EXPECT_EQ(s.reached, kSeeds);
   EXPECT_EQ(s.with_global, kSeeds);
   EXPECT_EQ(s.with_graph_path, kSeeds);
+}
+
+// the hap_local ablation (planner/registry.h): without the graph there is no way back out of the
+// corridor, which HAP takes in every seed above
+TEST(Scenario, WithoutTheHistoryGraphTheDeadEndIsNotLeftByAGraphPath) {
+  const World w = testing::deadEndWorld();
+  HapParams p;
+  p.footprint_half_width = 0.3;
+  int reached = 0;
+  for (int seed = 0; seed < kSeeds; ++seed) {
+    HapPlanner local("hap_local", p, false);
+    const LoopResult r =
+        testing::runPlannerLoop(w, local, p.window_size, FollowerParams{}, 1000 + seed, config());
+    EXPECT_EQ(r.global_subgoals, 0) << "seed " << seed;
+    EXPECT_EQ(r.global_ticks, 0) << "seed " << seed;
+    EXPECT_EQ(r.invariant_error, "") << "seed " << seed;
+    reached += r.reached;
+  }
+  EXPECT_LT(reached, kSeeds / 2);
+}
+
+// the oracle sees the true world: it drives every hand-made world straight to its goal
+TEST(Scenario, TheOracleDrivesEveryWorldToTheGoal) {
+  for (const World& w : {testing::flatWorld(), testing::rampWorld(), testing::wallWorld(),
+                         testing::holeWorld(), testing::deadEndWorld()}) {
+    HapParams p;
+    p.footprint_half_width = 0.3;
+    OraclePlanner oracle(p);
+    oracle.setGroundTruth(std::make_shared<GridMap>(w.truth));
+    const OraclePath best = shortestFeasiblePath(w.truth, w.start, w.goal, p.goal_tolerance, p);
+    ASSERT_TRUE(best.found) << w.name;
+    const LoopResult r =
+        testing::runPlannerLoop(w, oracle, p.window_size, FollowerParams{}, 1, config());
+    EXPECT_TRUE(r.reached) << w.name;
+    EXPECT_FALSE(r.entered_blocked) << w.name;
+    EXPECT_LT(r.distance, 1.1 * best.length_m + 0.5) << w.name;
+  }
 }
 
 TEST(Scenario, FullTreeBaselineAlsoGetsThere) {
