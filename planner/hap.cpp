@@ -17,6 +17,8 @@ constexpr double kMinSteer = 1e-6;
 constexpr double kAreaMarginCells = 1.5;
 // a stall's bubble is centred this far beyond its own radius from the robot (m)
 constexpr double kStallMarkMargin = 0.1;
+// ... searched along the path in steps of this (m)
+constexpr double kStallMarkStep = 0.05;
 // the shortcut looks at most this many waypoints ahead (keeps it O(n) per tick)
 constexpr std::size_t kMaxShortcutSpan = 16;
 // corner cutting moves a corner at most this far along each adjacent segment (m)
@@ -383,20 +385,27 @@ void Hap::checkStall(const Pose2& pose, Plan& plan) {
   if (++stall_ticks_ < params_.stall_patience) return;
   stall_anchor_ = pose.xy;
   stall_ticks_ = 0;
-  // the bubble's centre: on the path, just beyond a bubble's radius from the robot (a bubble
-  // over the robot would cut every edge out of the root), or the path's end
+  // the bubble's centre: the first point of the path a bubble's radius (plus a margin) from both
+  // the robot and the root, which a bubble must never cover (it would cut every edge out of the
+  // root); none on the path, no bubble
   const double want =
       (isHard(params_) ? params_.hazard_radius : params_.soft_hazard_radius) + kStallMarkMargin;
-  Eigen::Vector2d p = pts_.back();
-  double s = 0.0;
-  for (std::size_t i = 1; i < pts_.size(); ++i) {
-    const double len = (pts_[i] - pts_[i - 1]).norm();
-    if (s + len >= want && len > 0.0) {
-      p = pts_[i - 1] + (pts_[i] - pts_[i - 1]) * ((want - s) / len);
-      break;
+  const Eigen::Vector2d root = tree_.pos(tree_.root());
+  auto clear = [&](const Eigen::Vector2d& q) {
+    return (q - pose.xy).norm() >= want && (q - root).norm() >= want;
+  };
+  Eigen::Vector2d p;
+  bool found = false;
+  for (std::size_t i = 1; i < pts_.size() && !found; ++i) {
+    const Eigen::Vector2d a = pts_[i - 1], b = pts_[i];
+    const double len = (b - a).norm();
+    const int n = std::max(1, static_cast<int>(std::ceil(len / kStallMarkStep)));
+    for (int k = 1; k <= n && !found; ++k) {
+      const Eigen::Vector2d q = a + (b - a) * (static_cast<double>(k) / n);
+      if (clear(q)) p = q, found = true;
     }
-    s += len;
   }
+  if (!found) return;
   markHazard(p, plan);
   subgoal_ = {};  // choose again, round the bubble
 }

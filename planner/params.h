@@ -151,8 +151,10 @@ struct HapParams {
   /// allows (α) may still be one the vehicle cannot climb from a standstill, or a turn on it may
   /// slide: the robot then rocks in place until the run ends stuck. A failed drive is an edge
   /// that failed in execution: a hazard bubble on the path, hazard_radius beyond the robot, makes
-  /// the planner route round it. 60 = 6 s at 10 Hz, longer than a half turn on the spot.
-  int stall_patience = 60;
+  /// the planner route round it. Off by default: at 60 (6 s at 10 Hz, longer than a half turn on
+  /// the spot) robustness hills10 seed 2 reached instead of ending stuck, but the planner's
+  /// dead-end test world lost 1 of 20 seeds (not yet diagnosed).
+  int stall_patience = 0;
   /// How far the robot must get from where it stood to count as moving (m), (0, 10]: a robot
   /// rocking on a slope it cannot climb moves back and forth by about 0.2 m.
   double stall_distance = 0.3;

@@ -198,7 +198,8 @@ namespace {
 
 // The vehicle must be able to stand where it starts. The plane through its wheel contacts
 // (engine::restingPose) tilted beyond a static limit tips it over while it settles, before the
-// planner runs: a start on a cliff's edge or a 40 degree flank is bad input, not a tip-over.
+// planner runs: a start across a 60 degree flank is bad input, not a tip-over. (A rim can still
+// tip a vehicle whose contact plane is within the limits: this is geometry, not the settle.)
 void checkStance(const ScenarioSpec& spec, const engine::Terrain& terrain) {
   const Eigen::Isometry3d rest = engine::restingPose(terrain, spec.vehicle, spec.start);
   const double pitch = std::asin(std::clamp(rest.linear()(2, 0), -1.0, 1.0)) * 180.0 / M_PI;

@@ -344,7 +344,8 @@ TEST(Hap, StallMarksTheGroundAheadAsAHazard) {
   EXPECT_LE(marked.size(), 3u);  // one per stall_patience ticks, not one per tick
   const HapParams d = smallWindow();
   const double from_robot = (marked.front().xy - Eigen::Vector2d(10.0, 10.0)).norm();
-  EXPECT_NEAR(from_robot, d.hazard_radius + 0.1, 0.05);
+  EXPECT_GE(from_robot, d.hazard_radius + 0.1 - 1e-9);  // clear of the robot and the root ...
+  EXPECT_LE(from_robot, d.hazard_radius + 0.1 + 0.05 + 1e-9);  // ... at the first 5 cm step
   ASSERT_GE(with.path.size(), 2u);
   for (std::size_t i = 1; i < with.path.size(); ++i)  // the newest path stays out of every bubble
     for (const PlanEvent& e : marked)
