@@ -141,9 +141,9 @@ Command Follower::turnInPlace(double alpha, const Pose2& pose, double dt, const 
   auto backClear = [&]() {
     if (!discKnown(*map, pose.xy - heading * p_.turn_check_radius, p_.turn_check_radius))
       return false;
-    if (!has_edge_params_) return true;
+    if (!edge_params_) return true;
     const double back = p_.max_reverse - reversed_ + p_.turn_check_radius;
-    return checkEdge(*map, pose.xy, pose.xy - heading * back, edge_params_).ok();
+    return checkEdge(*map, pose.xy, pose.xy - heading * back, *edge_params_).ok();
   };
   if (check && !discKnown(*map, pose.xy, p_.turn_check_radius) && backClear()) {
     const Command c = limit(-p_.reverse_speed, 0.0, dt, false, true);

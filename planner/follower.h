@@ -3,6 +3,7 @@
 // limits, slowing down for curvature, slope (read from the map) and the end of the path.
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "planner/geometry.h"
@@ -43,10 +44,7 @@ class Follower {
   /// The feasibility check (α, β, strip; planner/feasibility.h) a back-up must pass: the robot
   /// backs up only along a line the planner would accept as an edge. Without it (the default) a
   /// back-up needs only known ground behind.
-  void setEdgeCheck(const HapParams& p) {
-    edge_params_ = p;
-    has_edge_params_ = true;
-  }
+  void setEdgeCheck(const HapParams& p) { edge_params_ = p; }
 
   /// Slope ratio |Δh|/Δl ahead of `from` toward `to` over `probe` m, 0 if unknown.
   static double slopeAhead(const MapView& map, const Eigen::Vector2d& from,
@@ -65,10 +63,9 @@ class Follower {
   FollowerParams p_;
   double last_v_ = 0.0;  // previous command (m/s, rad/s)
   double last_omega_ = 0.0;
-  bool rotating_ = false;  // in an in-place turn (hysteresis, see command())
-  double reversed_ = 0.0;  // backed up so far before this turn (m)
-  HapParams edge_params_;  // see setEdgeCheck
-  bool has_edge_params_ = false;
+  bool rotating_ = false;                 // in an in-place turn (hysteresis, see command())
+  double reversed_ = 0.0;                 // backed up so far before this turn (m)
+  std::optional<HapParams> edge_params_;  // see setEdgeCheck
 };
 
 }  // namespace hapsim::planner

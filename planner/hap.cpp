@@ -74,6 +74,9 @@ void Hap::reset() {
   goal_ = Eigen::Vector2d::Constant(std::nan(""));
   root_vertex_ = kNoVertex;
   no_frontier_ticks_ = 0;
+  pts_.clear();  // checkStall reads the last path
+  pts_z_.clear();
+  stall_ticks_ = 0;
   stats_ = {};
 }
 
@@ -372,12 +375,12 @@ void Hap::markHazard(const Eigen::Vector2d& p, Plan& plan) {
 }
 
 void Hap::checkStall(const Pose2& pose, Plan& plan) {
+  if (params_.stall_patience <= 0) return;
   // pts_ still holds the last tick's path, which starts where the robot then stood
   double length = 0.0;
   for (std::size_t i = 1; i < pts_.size(); ++i) length += (pts_[i] - pts_[i - 1]).norm();
   const bool driving = length > 2.0 * params_.stall_distance;
-  if (params_.stall_patience <= 0 || !driving ||
-      (pose.xy - stall_anchor_).norm() > params_.stall_distance) {
+  if (!driving || (pose.xy - stall_anchor_).norm() > params_.stall_distance) {
     stall_anchor_ = pose.xy;
     stall_ticks_ = 0;
     return;
