@@ -273,13 +273,7 @@ void addBenchmarkCommand(CLI::App& parent, Runner& run) {
       "--planners", o->planners,
       "Comma-separated planners, replacing the suite's list: " + planner::plannerNames());
   cmd->add_option("--out", o->out, "Benchmark folder (default runs/benchmark-<name>)");
-  cmd->add_option("--jobs", o->jobs, "Runs at a time (default: the number of cores)")
-      ->check(CLI::Range(1, 1024));
-  cmd->add_option("--shard", o->shard, "Run only shard I of N (1-based), e.g. --shard 2/4")
-      ->capture_default_str();
-  cmd->add_flag("--render", o->render, "Render final.png and report.html for each run (slower)");
-  cmd->add_flag("--force", o->force,
-                "Write into a non-empty --out folder that hapsim did not write (no .hapsim mark)");
+  addBatchOptions(cmd, *o);
   cmd->callback([o, &run] { run = [o] { return runBenchmark(*o); }; });
 }
 

@@ -332,13 +332,7 @@ void addSweepCommand(CLI::App& parent, Runner& run) {
       "sweep", "A grid of runs (scenarios x parameters x seeds) in parallel processes; resumable");
   cmd->add_option("sweep", o->file, "Sweep script (.lua)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out, "Sweep folder (default runs/sweep-<name>)");
-  cmd->add_option("--jobs", o->jobs, "Runs at a time (default: the number of cores)")
-      ->check(CLI::Range(1, 1024));
-  cmd->add_option("--shard", o->shard, "Run only shard I of N (1-based), e.g. --shard 2/4")
-      ->capture_default_str();
-  cmd->add_flag("--render", o->render, "Render final.png and report.html for each run (slower)");
-  cmd->add_flag("--force", o->force,
-                "Write into a non-empty --out folder that hapsim did not write (no .hapsim mark)");
+  addBatchOptions(cmd, *o);
   cmd->callback([o, &run] { run = [o] { return runSweep(*o); }; });
 }
 

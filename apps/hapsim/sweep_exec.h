@@ -3,6 +3,7 @@
 // `hapsim run` processes, a few at a time, resumable, and collect results.jsonl, results.csv and
 // summary.json.
 
+#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -19,6 +20,19 @@ struct SweepExecOptions {
   bool force = false;
   const char* what = "sweep";  // names the command in messages
 };
+
+/// Declares the options every batch command (sweep, benchmark) has on `cmd`: --jobs, --shard,
+/// --render, --force, into o.jobs, o.shard, o.render and o.force.
+template <class Options>
+void addBatchOptions(CLI::App* cmd, Options& o) {
+  cmd->add_option("--jobs", o.jobs, "Runs at a time (default: the number of cores)")
+      ->check(CLI::Range(1, 1024));
+  cmd->add_option("--shard", o.shard, "Run only shard I of N (1-based), e.g. --shard 2/4")
+      ->capture_default_str();
+  cmd->add_flag("--render", o.render, "Render final.png and report.html for each run (slower)");
+  cmd->add_flag("--force", o.force,
+                "Write into a non-empty --out folder that hapsim did not write (no .hapsim mark)");
+}
 
 /// Checks every run's overrides, claims and locks `out`, runs what shard I/N lacks, then writes
 /// results.jsonl, results.csv and summary.json over every run found there. Returns the exit code
