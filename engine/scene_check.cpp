@@ -4,11 +4,15 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iomanip>
 #include <iterator>
 #include <sstream>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -318,20 +322,123 @@ int plyTypeBytes(const std::string& t) {
   return 0;
 }
 
-// PLY: the header, "ply" up to "end_header", must be complete, and the element counts must fit
-// the file: assimp reserves count x size for each element before reading any (a header claiming
-// 10^99 vertices took 89 s and 11 GB to refuse)
-void checkPlyHeader(const std::string& path) {
+struct PlyProperty {
+  bool list = false;
+  int bytes = 0;        // a scalar's bytes, or a list item's; 0: a type assimp does not know
+  int count_bytes = 0;  // a list's count
+  bool count_signed = false;
+};
+
+struct PlyElement {
+  std::string name, count_text;
+  double count = 0;
+  double min_bytes = 0;  // per element: binary sizes, or 2 characters per ASCII value
+  std::vector<PlyProperty> properties;
+  bool hasList() const {
+    return std::any_of(properties.begin(), properties.end(),
+                       [](const PlyProperty& p) { return p.list; });
+  }
+};
+
+[[noreturn]] void failPlyList(const std::string& path, const PlyElement& e, double instance,
+                              double count, double room) {
+  std::ostringstream os;
+  os << std::setprecision(20) << "PLY '" << e.name << "' element " << instance << " has a list of "
+     << count << " values where at most " << room
+     << " fit; expected a list count that fits the file";
+  fail(path, os.str());
+}
+
+// ASCII body: one line per element instance; a list's count must not exceed the values left on
+// its line
+void checkPlyAsciiLists(const std::string& body, const std::vector<PlyElement>& elements,
+                        const std::string& path) {
+  size_t at = 0;
+  auto nextLine = [&](std::string_view& line) {
+    while (at < body.size() && (body[at] == '\n' || body[at] == '\r')) ++at;
+    if (at >= body.size()) return false;
+    const size_t end = std::min(body.find('\n', at), body.size());
+    line = std::string_view(body).substr(at, end - at);
+    at = end;
+    return true;
+  };
+  auto isSpace = [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; };
+  for (const PlyElement& e : elements) {
+    const bool lists = e.hasList();
+    for (double i = 0; i < e.count; ++i) {
+      std::string_view line;
+      if (!nextLine(line)) return;  // a short body: assimp says so
+      if (!lists) continue;
+      std::vector<std::string_view> words;
+      for (size_t k = 0; k < line.size();) {
+        while (k < line.size() && isSpace(line[k])) ++k;
+        const size_t w = k;
+        while (k < line.size() && !isSpace(line[k])) ++k;
+        if (k > w) words.push_back(line.substr(w, k - w));
+      }
+      size_t next = 0;
+      for (const PlyProperty& p : e.properties) {
+        if (next >= words.size()) break;
+        const std::string_view word = words[next++];
+        if (!p.list) continue;
+        const double room = static_cast<double>(words.size() - next);
+        const double count = std::strtod(std::string(word).c_str(), nullptr);
+        if (!(count <= room)) failPlyList(path, e, i, count, room);
+        if (count > 0) next += static_cast<size_t>(count);
+      }
+    }
+  }
+}
+
+// binary body: a list's count must not claim more bytes than are left in the file
+void checkPlyBinaryLists(const std::string& body, bool big_endian,
+                         const std::vector<PlyElement>& elements, const std::string& path) {
+  size_t at = 0;
+  for (const PlyElement& e : elements) {
+    if (!e.hasList()) {
+      for (const PlyProperty& p : e.properties)
+        if (p.bytes == 0) return;                        // assimp refuses the type
+      at += static_cast<size_t>(e.count * e.min_bytes);  // fits: the header check came first
+      continue;
+    }
+    for (double i = 0; i < e.count; ++i) {
+      for (const PlyProperty& p : e.properties) {
+        if (p.bytes == 0 || (p.list && p.count_bytes == 0)) return;  // assimp refuses the type
+        if (!p.list) {
+          at += static_cast<size_t>(p.bytes);
+          continue;
+        }
+        if (at + static_cast<size_t>(p.count_bytes) > body.size()) return;  // short: assimp says
+        uint64_t raw = 0;
+        for (int k = 0; k < p.count_bytes; ++k) {
+          const int shift = 8 * (big_endian ? p.count_bytes - 1 - k : k);
+          raw |= static_cast<uint64_t>(static_cast<unsigned char>(body[at + k])) << shift;
+        }
+        at += static_cast<size_t>(p.count_bytes);
+        double count = static_cast<double>(raw);
+        if (p.count_signed && (raw >> (8 * p.count_bytes - 1)) != 0)
+          count -= std::ldexp(1.0, 8 * p.count_bytes);
+        const double room =
+            at >= body.size() ? 0.0 : static_cast<double>(body.size() - at) / p.bytes;
+        if (!(count >= 0 && count <= room)) failPlyList(path, e, i, count, std::floor(room));
+        at += static_cast<size_t>(count) * static_cast<size_t>(p.bytes);
+      }
+      if (at > body.size()) return;
+    }
+  }
+}
+
+// PLY: the header, "ply" up to "end_header", must be complete; the element counts must fit the
+// file, since assimp reserves count x size for each element before reading any (a header claiming
+// 10^99 vertices took 89 s and 11 GB to refuse); and so must every list's count, since assimp
+// reserves it and then reads that many values past the end of the file one at a time (a 150-byte
+// file with a face of 5 x 10^8 indices took 50 s and 2 GB)
+void checkPly(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::string line;
   if (!std::getline(in, line) || line.rfind("ply", 0) != 0) return;  // assimp refuses it
-  struct Element {
-    std::string name, count_text;
-    double count = 0;
-    double min_bytes = 0;  // per element: binary sizes, or 2 characters per ASCII value
-  };
-  std::vector<Element> elements;
-  bool binary = false, ended = false;
+  std::vector<PlyElement> elements;
+  bool binary = false, big_endian = false, ended = false;
   while (!ended && std::getline(in, line)) {
     std::istringstream words(line);
     std::string key;
@@ -342,17 +449,31 @@ void checkPlyHeader(const std::string& path) {
       std::string f;
       words >> f;
       binary = f.rfind("binary", 0) == 0;
+      big_endian = f == "binary_big_endian";
     } else if (key == "element") {
-      Element e;
+      PlyElement e;
       words >> e.name >> e.count_text;
       for (char c : e.count_text)
         e.count = std::isdigit(static_cast<unsigned char>(c)) ? 10 * e.count + (c - '0') : e.count;
       elements.push_back(e);
     } else if (key == "property" && !elements.empty()) {
+      PlyProperty p;
       std::string type;
       words >> type;
-      if (type == "list") words >> type;  // the count's type: a list holds at least its count
-      elements.back().min_bytes += binary ? std::max(1, plyTypeBytes(type)) : 2;
+      if (type == "list") {
+        p.list = true;
+        words >> type;  // the count's type: a list holds at least its count
+        p.count_bytes = plyTypeBytes(type);
+        p.count_signed = type == "char" || type == "int8" || type == "short" || type == "int16" ||
+                         type == "int" || type == "int32";
+        std::string item;
+        words >> item;
+        p.bytes = plyTypeBytes(item);
+      } else {
+        p.bytes = plyTypeBytes(type);
+      }
+      elements.back().min_bytes += binary ? std::max(1, p.list ? p.count_bytes : p.bytes) : 2;
+      elements.back().properties.push_back(p);
     }
   }
   if (!ended) fail(path, "PLY header has no end_header line; expected a complete header");
@@ -360,7 +481,7 @@ void checkPlyHeader(const std::string& path) {
   in.seekg(0, std::ios::end);
   const double body = static_cast<double>(in.tellg()) - body_start;
   double need = 0;
-  for (const Element& e : elements) {
+  for (const PlyElement& e : elements) {
     need += e.count * e.min_bytes;
     if (need > body) {
       const std::string count =
@@ -372,13 +493,23 @@ void checkPlyHeader(const std::string& path) {
       fail(path, os.str());
     }
   }
+  if (std::none_of(elements.begin(), elements.end(),
+                   [](const PlyElement& e) { return e.hasList(); }))
+    return;
+  std::string data(static_cast<size_t>(body), '\0');
+  in.seekg(static_cast<std::streamoff>(body_start));
+  if (!in.read(data.data(), static_cast<std::streamsize>(data.size()))) return;
+  if (binary)
+    checkPlyBinaryLists(data, big_endian, elements, path);
+  else
+    checkPlyAsciiLists(data, elements, path);
 }
 
 }  // namespace
 
 void checkSceneStructure(const std::string& path, const std::string& ext) {
   if (ext == ".ply") {
-    checkPlyHeader(path);
+    checkPly(path);
   } else if (ext == ".dae") {
     checkCollada(path);
   } else if (ext == ".gltf") {

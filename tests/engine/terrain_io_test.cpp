@@ -744,3 +744,29 @@ TEST(TerrainLoadLimits, PlyElementCountsMustFitTheFile) {
                                 "1.2e+13 bytes of data) but the file has 24 bytes after its "
                                 "header; expected counts that fit the file");
 }
+
+// a face whose list claims 5 x 10^8 indices in a 150-byte file: assimp reserved them and then read
+// each one past the end of the file (50 s and 2 GB; the fuzzer's timeout in CI)
+TEST(TerrainLoadLimits, PlyListCountsMustFitTheFile) {
+  const std::string header =
+      "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uint int vertex_indices\nend_header\n";
+  const std::string ascii =
+      writeScratch("huge_list.ply",
+                   "ply\nformat ascii 1.0\n" + header + "0 0 0\n1 0 0\n0 1 0\n500000000 0 1 2\n");
+  EXPECT_EQ(loadError(ascii), ascii +
+                                  ": PLY 'face' element 0 has a list of 500000000 values where "
+                                  "at most 3 fit; expected a list count that fits the file");
+  std::string body(36, '\0');  // three vertices at the origin
+  for (uint32_t v : {500000000u, 0u, 1u, 2u})
+    for (int k = 0; k < 4; ++k) body += static_cast<char>((v >> (8 * k)) & 0xFF);
+  const std::string binary =
+      writeScratch("huge_list_b.ply", "ply\nformat binary_little_endian 1.0\n" + header + body);
+  EXPECT_EQ(loadError(binary), binary +
+                                   ": PLY 'face' element 0 has a list of 500000000 values where "
+                                   "at most 3 fit; expected a list count that fits the file");
+  // a list that fits still loads, in both encodings
+  const std::string fine = writeScratch(
+      "fine_list.ply", "ply\nformat ascii 1.0\n" + header + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_NO_THROW(hapsim::engine::loadTerrain(fine));
+}
