@@ -14,6 +14,12 @@ constexpr double kSlopeProbe = 0.8;
 constexpr double kRotateExitFraction = 0.5;
 // below this curvature (1/m) the curvature limits do not apply
 constexpr double kStraight = 1e-6;
+// the swept arc is checked as this many chords; a failing arc's look-ahead is halved at most this
+// many times
+constexpr int kArcChords = 3;
+constexpr int kArcTries = 2;
+// spokes of the in-place turn's disc checked (8: 45 deg apart, the strips overlap at 0.6 m)
+constexpr int kTurnSpokes = 8;
 
 FollowerParams validated(const FollowerParams& p) {
   p.validate();
@@ -100,11 +106,34 @@ Command Follower::command(const std::vector<Eigen::Vector3d>& path, const Pose2&
   if (remaining <= p_.stop_distance && (end - pose.xy).norm() <= p_.stop_distance)
     return limit(0.0, 0.0, dt);
 
-  const double look = p_.lookahead_min + p_.lookahead_gain * std::fabs(speed_now);
-  const Eigen::Vector2d target = pointAt(path, s_proj + look);
-  const Eigen::Vector2d to = target - pose.xy;
-  const double ld = std::max(to.norm(), 1e-6);
-  const double alpha = wrapAngle(std::atan2(to.y(), to.x()) - pose.yaw);
+  double look = p_.lookahead_min + p_.lookahead_gain * std::fabs(speed_now);
+  Eigen::Vector2d target = pointAt(path, s_proj + look);
+  double ld = 0.0, alpha = 0.0;
+  auto aim = [&](const Eigen::Vector2d& t, double& dist, double& heading_error) {
+    const Eigen::Vector2d to = t - pose.xy;
+    dist = std::max(to.norm(), 1e-6);
+    heading_error = wrapAngle(std::atan2(to.y(), to.x()) - pose.yaw);
+  };
+  aim(target, ld, alpha);
+  // the arc cuts inside the path's corners: where its sweep fails the edge check (over a rim), a
+  // shorter look-ahead whose arc passes hugs the path; where none passes the arc stays as it was
+  // (the check may fail on the very ground under the robot, and a robot must not freeze there)
+  if (map && edge_params_ && p_.sweep_check && !rotating_ &&
+      std::fabs(alpha) <= p_.rotate_in_place_angle &&
+      !arcClear(*map, pose, 2.0 * std::sin(alpha) / ld, ld)) {
+    double shorter = look;
+    for (int k = 0; k < kArcTries; ++k) {
+      shorter *= 0.5;
+      const Eigen::Vector2d t = pointAt(path, s_proj + shorter);
+      double d = 0.0, e = 0.0;
+      aim(t, d, e);
+      if (std::fabs(e) <= p_.rotate_in_place_angle &&
+          arcClear(*map, pose, 2.0 * std::sin(e) / d, d)) {
+        target = t, ld = d, alpha = e;
+        break;
+      }
+    }
+  }
 
   // skid steer: turn on the spot beyond rotate_in_place_angle, and keep turning until the
   // heading error is below half of it (hysteresis: alternating between an in-place turn and a
@@ -130,6 +159,41 @@ Command Follower::command(const std::vector<Eigen::Vector3d>& path, const Pose2&
   return limit(v, kappa, dt, true);
 }
 
+bool Follower::arcClear(const MapView& map, const Pose2& pose, double kappa, double chord) const {
+  // points along the arc of curvature kappa from the pose, out to the look-ahead chord's length
+  const double len =
+      std::fabs(kappa) > kStraight
+          ? 2.0 * std::asin(std::min(1.0, 0.5 * chord * std::fabs(kappa))) / std::fabs(kappa)
+          : chord;
+  Eigen::Vector2d a = pose.xy;
+  for (int i = 1; i <= kArcChords; ++i) {
+    const double s = len * i / kArcChords;
+    const double yaw = pose.yaw + kappa * s;
+    const Eigen::Vector2d b =
+        std::fabs(kappa) > kStraight
+            ? Eigen::Vector2d(pose.xy + Eigen::Vector2d(std::sin(yaw) - std::sin(pose.yaw),
+                                                        std::cos(pose.yaw) - std::cos(yaw)) /
+                                            kappa)
+            : Eigen::Vector2d(pose.xy +
+                              s * Eigen::Vector2d(std::cos(pose.yaw), std::sin(pose.yaw)));
+    if (!checkEdge(map, a, b, *edge_params_).ok()) return false;
+    a = b;
+  }
+  return true;
+}
+
+bool Follower::turnClear(const MapView& map, const Eigen::Vector2d& c) const {
+  if (!discKnown(map, c, p_.turn_check_radius)) return false;
+  if (!edge_params_ || !p_.sweep_check) return true;
+  for (int k = 0; k < kTurnSpokes; ++k) {
+    const double a = 2.0 * kPi * k / kTurnSpokes;
+    const Eigen::Vector2d tip =
+        c + p_.turn_check_radius * Eigen::Vector2d(std::cos(a), std::sin(a));
+    if (!checkEdge(map, c, tip, *edge_params_).ok()) return false;
+  }
+  return true;
+}
+
 Command Follower::turnInPlace(double alpha, const Pose2& pose, double dt, const MapView* map) {
   // a turn sweeps the body's half diagonal: where that disc holds unknown cells (the unseen side
   // of a rim), back up until it is known, then turn. Behind the robot lies ground it came over,
@@ -145,7 +209,7 @@ Command Follower::turnInPlace(double alpha, const Pose2& pose, double dt, const 
     const double back = p_.max_reverse - reversed_ + p_.turn_check_radius;
     return checkEdge(*map, pose.xy, pose.xy - heading * back, *edge_params_).ok();
   };
-  if (check && !discKnown(*map, pose.xy, p_.turn_check_radius) && backClear()) {
+  if (check && !turnClear(*map, pose.xy) && backClear()) {
     const Command c = limit(-p_.reverse_speed, 0.0, dt, false, true);
     reversed_ += std::fabs(c.v) * dt;
     return c;

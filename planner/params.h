@@ -213,6 +213,14 @@ struct FollowerParams {
   double reverse_speed = 0.2;
   /// ... for at most this far per turn (m), [0, 10]; then it turns anyway.
   double max_reverse = 1.0;
+  /// With the planner's edge check (Follower::setEdgeCheck): the body's sweep must pass it too.
+  /// Pure pursuit cuts inside the path's corners, and an in-place turn swings the body's corners
+  /// out to turn_check_radius: beside a pit either puts a wheel over the rim though every path
+  /// edge passed. The arc to the look-ahead point is checked chord by chord, and is shortened
+  /// (the look-ahead halved, twice) until it passes, else the robot turns in place; the turn's
+  /// disc is checked on spokes, and where it fails the robot first backs up as for an unknown
+  /// disc. false = arcs and turns as planned.
+  bool sweep_check = true;
 
   void validate() const;
 };
@@ -289,6 +297,7 @@ void visitFollowerFields(P& p, V&& v) {
   v("turn_check_radius", p.turn_check_radius);
   v("reverse_speed", p.reverse_speed);
   v("max_reverse", p.max_reverse);
+  v("sweep_check", p.sweep_check);
 }
 
 /// Parses an enum from its toString() name; false (value untouched) if the name is unknown.

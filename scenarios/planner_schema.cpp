@@ -46,6 +46,7 @@ void readFollower(TableReader& t, planner::FollowerParams& f) {
 
   t.number("reverse_speed", f.reverse_speed, 0, 10, "m/s");
   t.number("max_reverse", f.max_reverse, 0, 10, "m");
+  t.boolean("sweep_check", f.sweep_check);
   t.finish();
 }
 

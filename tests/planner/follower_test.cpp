@@ -143,6 +143,44 @@ TEST(Follower, BacksUpBeforeTurningWhereTheTurnDiscIsUnknown) {
 // At a start between an unknown rim ahead and a 1 m drop 0.8 m behind, a back-up over known
 // ground alone reverses off the drop; with the planner's edge check the line back is infeasible,
 // so the robot turns where it stands.
+// a left turn whose inside is a 2 m pit 0.4 m from both legs: every path edge's strip passes the
+// edge check, but pure pursuit's arc cuts the corner over the pit (the hazard suite's pits world:
+// the Scout fell in at a pit's corner). With the sweep check the arc hugs the corner.
+TEST(Follower, TheArcsSweepPassesTheEdgeCheckAtACornerBesideAPit) {
+  GridMap map = test::flatGrid(100, 100, 0.1, {-5.0, -5.0});
+  for (int iy = 0; iy < map.rows(); ++iy)
+    for (int ix = 0; ix < map.cols(); ++ix)
+      if (-5.0 + (ix + 0.5) * 0.1 < -0.4 && -5.0 + (iy + 0.5) * 0.1 > 0.4) map.set(ix, iy, -2.0f);
+  const std::vector<Eigen::Vector3d> corner = {{-3.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 3.0, 0.0}};
+  // how close the body's centre comes to the pit (its half width is 0.35 m)
+  auto closest = [&](Follower& f) {
+    Pose2 pose;
+    pose.xy = {-3.0, 0.0};
+    double v = 0.0, nearest = 1e9;
+    for (int i = 0; i < 600; ++i) {
+      const Command c = f.command(corner, pose, v, 0.02, &map);
+      v = c.v;
+      pose.yaw += c.omega * 0.02;
+      pose.xy += v * 0.02 * Eigen::Vector2d(std::cos(pose.yaw), std::sin(pose.yaw));
+      const Eigen::Vector2d out(std::max(0.0, pose.xy.x() + 0.4),
+                                std::max(0.0, 0.4 - pose.xy.y()));
+      nearest = std::min(nearest, out.norm());
+    }
+    EXPECT_GT(pose.xy.y(), 2.0);  // around the corner
+    return nearest;
+  };
+  HapParams scout;  // the strip as the runner sets it for the Scout
+  scout.footprint_half_width = 0.35;
+  Follower plain(FollowerParams{});
+  plain.setEdgeCheck(scout);
+  FollowerParams off;
+  off.sweep_check = false;
+  Follower unchecked(off);
+  unchecked.setEdgeCheck(scout);
+  EXPECT_LT(closest(unchecked), 0.3);  // a wheel over the rim
+  EXPECT_GT(closest(plain), 0.35);
+}
+
 TEST(Follower, BacksUpOnlyAlongAFeasibleLine) {
   GridMap map = test::flatGrid(100, 40, 0.1, {-5.0, -2.0});
   for (int iy = 0; iy < map.rows(); ++iy) {
