@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "apps/hapsim/commands.h"
+#include "apps/hapsim/process.h"
 #include "apps/hapsim/sweep_exec.h"
 #include "engine/input_error.h"
 #include "planner/registry.h"
@@ -35,6 +36,9 @@ struct BenchmarkOptions {
   std::string shard = "1/1";
   bool render = false;
   bool force = false;
+  bool strict = false;
+  bool merge = false;
+  int emit_sbatch = 0;
 };
 
 // 95 % two-sided normal quantile
@@ -211,12 +215,14 @@ int runBenchmark(const BenchmarkOptions& o) {
   const scenarios::BenchmarkSpec spec = scenarios::loadBenchmark(o.file, only);
   SweepExecOptions e;
   e.out = o.out.empty() ? fs::path("runs") / ("benchmark-" + spec.name) : fs::path(o.out);
-  e.jobs = o.jobs;
-  e.shard = o.shard;
-  e.render = o.render;
-  e.force = o.force;
+  copyBatchOptions(o, e);
   e.what = "benchmark";
+  e.command = {selfExe(), "benchmark", fs::absolute(o.file).string(), "--out",
+               fs::absolute(e.out).string()};
+  if (!o.planners.empty()) e.command.insert(e.command.end(), {"--planners", o.planners});
+  if (o.render) e.command.push_back("--render");
   const int code = executeSweep(spec.sweep, e);
+  if (o.emit_sbatch) return code;
 
   // the leaderboard over every run present, in the suite's order (the same whatever --jobs or
   // --shard made them)

@@ -3,8 +3,6 @@
 // not redone; one that is missing or broken is. The sweep folder is locked while a sweep writes it.
 // --shard I/N runs every N-th run, so one sweep splits across machines (docs/cli.md).
 
-#include <fcntl.h>
-#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -22,6 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "apps/hapsim/batch.h"
 #include "apps/hapsim/commands.h"
 #include "apps/hapsim/process.h"
 #include "apps/hapsim/sweep_exec.h"
@@ -45,6 +44,9 @@ struct SweepOptions {
   std::string shard = "1/1";
   bool render = false;
   bool force = false;
+  bool strict = false;
+  bool merge = false;
+  int emit_sbatch = 0;
 };
 
 // result.json of a finished run, or null when there is none or it cannot be read (an
@@ -61,26 +63,18 @@ nlohmann::json finishedResult(const fs::path& res) {
   return nullptr;
 }
 
-// Holds `dir`/.lock for this process (released when it exits): two sweeps writing one folder
-// would start the same runs into the same run folders.
-void lockSweepFolder(const fs::path& dir) {
-  const std::string path = (dir / ".lock").string();
-  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd < 0)
-    throw InputError("--out " + dir.string() + ": cannot create .lock: " + std::strerror(errno));
-  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
-    char pid[32] = {0};
-    const ssize_t n = ::pread(fd, pid, sizeof pid - 1, 0);
-    ::close(fd);
-    throw InputError("--out " + dir.string() + ": another hapsim sweep (pid " +
-                     (n > 0 ? std::string(pid, static_cast<size_t>(n)) : "?") +
-                     ") is writing this folder; wait for it or stop it first");
-  }
-  const std::string me = std::to_string(::getpid());
-  if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, me.data(), me.size(), 0) < 0) {
-    // the pid is only for the message of a second sweep; the lock itself holds
-  }
-  // fd stays open (and the lock held) until the process ends
+// Locks `dir` for this process (released when it exits): two sweeps writing one folder would
+// start the same runs into the same run folders. A whole sweep (or a merge) holds .lock
+// exclusively; a shard of N > 1 holds it shared and its own .lock.shard-I-of-N exclusively, so
+// the shards of one sweep run side by side in one shared folder but never twice, nor beside a
+// whole sweep.
+void lockSweepFolder(const fs::path& dir, int shard_i, int shard_n) {
+  const std::string what = "--out " + dir.string();
+  if (shard_n == 1) return lockFile(dir / ".lock", false, false, what);
+  lockFile(dir / ".lock", true, false, what);
+  lockFile(dir / (".lock.shard-" + std::to_string(shard_i) + "-of-" + std::to_string(shard_n)),
+           false, false,
+           what + " (shard " + std::to_string(shard_i) + "/" + std::to_string(shard_n) + ")");
 }
 
 // Every run's `set` against its scenario's schema, before any run starts: a typo is one line
@@ -97,15 +91,6 @@ void checkRuns(const scenarios::SweepSpec& spec, const std::string& file) {
       throw InputError(file + ": run " + r.id + ": " + e.what());
     }
   }
-}
-
-// "I/N" with 1 <= I <= N
-std::pair<int, int> parseShard(const std::string& s) {
-  int i = 0, n = 0;
-  char tail = 0;
-  if (std::sscanf(s.c_str(), "%d/%d%c", &i, &n, &tail) != 2 || n < 1 || i < 1 || i > n)
-    throw InputError("--shard " + s + ": expected I/N with 1 <= I <= N (e.g. 2/4)");
-  return {i, n};
 }
 
 // starts `hapsim run` for one run; its output goes to <out>/logs/<id>.log
@@ -216,11 +201,29 @@ std::string resultsCsv(const std::vector<nlohmann::json>& rows) {
 nlohmann::json finishedRunResult(const fs::path& res) { return finishedResult(res); }
 
 int executeSweep(const scenarios::SweepSpec& spec, const SweepExecOptions& o) {
-  const auto [shard_i, shard_n] = parseShard(o.shard);
+  const auto [shard_i, shard_n] = o.merge || o.emit_sbatch ? std::pair{1, 1} : parseShard(o.shard);
   checkRuns(spec, spec.file);
   const fs::path out = o.out;
+  if (o.merge && !fs::exists(out / ".hapsim"))
+    throw InputError("--out " + out.string() + ": no " + o.what +
+                     " folder there to merge (expected the folder the shards wrote, with its "
+                     ".hapsim mark)");
   claimFolder(out.string(), o.force);
-  lockSweepFolder(out);
+  if (o.emit_sbatch) {
+    SbatchJob job;
+    job.name = std::string("hapsim-") + o.what + "-" + spec.name;
+    job.out = out;
+    job.command = o.command;
+    job.tasks = o.emit_sbatch;
+    job.cpus = o.jobs > 0 ? o.jobs : 1;
+    const fs::path submit = writeSbatch(job);
+    std::printf("%s\n", submit.string().c_str());
+    std::fprintf(stderr, "%s %s: %zu runs in %d shards; submit with: bash %s [sbatch options]\n",
+                 o.what, spec.name.c_str(), spec.runs.size(), o.emit_sbatch,
+                 submit.string().c_str());
+    return kExitOk;
+  }
+  lockSweepFolder(out, shard_i, shard_n);
   fs::create_directories(out / "runs");
   fs::create_directories(out / "logs");
   const std::string exe = selfExe();
@@ -231,17 +234,23 @@ int executeSweep(const scenarios::SweepSpec& spec, const SweepExecOptions& o) {
   for (size_t i = 0; i < spec.runs.size(); ++i) {
     if (static_cast<int>(i % shard_n) != shard_i - 1) continue;
     ++mine;
-    if (finishedResult(out / "runs" / spec.runs[i].id / "result.json").is_null())
+    if (!o.merge && finishedResult(out / "runs" / spec.runs[i].id / "result.json").is_null())
       todo.push_back(&spec.runs[i]);
   }
-  std::fprintf(
-      stderr, "%s %s: %zu runs, shard %d/%d has %d (%zu to run, %d already done), %d jobs -> %s/\n",
-      o.what, spec.name.c_str(), spec.runs.size(), shard_i, shard_n, mine, todo.size(),
-      mine - static_cast<int>(todo.size()), jobs, out.string().c_str());
+  if (o.merge)
+    std::fprintf(stderr, "%s %s: merging the run folders in %s/ (%zu runs in the %s)\n", o.what,
+                 spec.name.c_str(), out.string().c_str(), spec.runs.size(), o.what);
+  else
+    std::fprintf(stderr,
+                 "%s %s: %zu runs, shard %d/%d has %d (%zu to run, %d already done), %d jobs -> "
+                 "%s/\n",
+                 o.what, spec.name.c_str(), spec.runs.size(), shard_i, shard_n, mine, todo.size(),
+                 mine - static_cast<int>(todo.size()), jobs, out.string().c_str());
 
   std::map<pid_t, const scenarios::SweepRun*> active;
-  size_t next = 0, finished = 0;
+  size_t next = 0;
   int failures = 0;
+  Progress progress(todo.size());
   while (next < todo.size() || !active.empty()) {
     while (next < todo.size() && static_cast<int>(active.size()) < jobs) {
       active[spawnRun(exe, *todo[next], out, o.render)] = todo[next];
@@ -252,29 +261,31 @@ int executeSweep(const scenarios::SweepSpec& spec, const SweepExecOptions& o) {
     if (pid < 0) break;
     const scenarios::SweepRun* r = active[pid];
     active.erase(pid);
-    ++finished;
     const int code = exitCodeOf(status);
-    std::string outcome =
-        code >= 2 ? "error (exit " + std::to_string(code) + ", see logs/" + r->id + ".log)" : "?";
+    std::string outcome = "error (exit " + std::to_string(code) + ", see logs/" + r->id + ".log)";
     if (code < 2) {
       const nlohmann::json res = finishedResult(out / "runs" / r->id / "result.json");
       if (!res.is_null()) outcome = res["outcome"];
     }
-    if (code >= 2) ++failures;
-    std::fprintf(stderr, "[%zu/%zu] %s: %s\n", finished, todo.size(), r->id.c_str(),
-                 outcome.c_str());
+    // a run that ended without a complete result.json crashed, whatever its exit code
+    if (code >= 2 || outcome.rfind("error (", 0) == 0) ++failures;
+    progress.step(r->id + ": " + outcome);
   }
+  progress.finish();
 
   // results.jsonl and the summary cover every run of the sweep whose folder is here (all shards
   // that were copied together)
   std::string lines;
   std::vector<nlohmann::json> rows;
   std::map<std::string, std::map<std::string, int>> groups;  // group -> outcome -> count
-  std::vector<std::string> order;
+  std::vector<std::string> order, missing;
   int present = 0, reached = 0;
   for (const scenarios::SweepRun& r : spec.runs) {
     const nlohmann::json res = finishedResult(out / "runs" / r.id / "result.json");
-    if (res.is_null()) continue;
+    if (res.is_null()) {
+      missing.push_back(r.id);
+      continue;
+    }
     ++present;
     const nlohmann::json row = summaryRow(r, res);
     lines += row.dump() + "\n";
@@ -284,6 +295,8 @@ int executeSweep(const scenarios::SweepSpec& spec, const SweepExecOptions& o) {
     ++groups[r.group][outcome];
     reached += outcome == "reached";
   }
+  // shards of one sweep may finish together in a shared folder: one writes at a time
+  ScopedLock writing(out / ".lock.results");
   writeFileAtomic((out / "results.jsonl").string(), lines);
   writeFileAtomic((out / "results.csv").string(), resultsCsv(rows));
   nlohmann::json summary = {{"sweep", spec.name},
@@ -306,9 +319,14 @@ int executeSweep(const scenarios::SweepSpec& spec, const SweepExecOptions& o) {
   std::printf("reached %d of %d completed runs (%zu in the sweep)\n", reached, present,
               spec.runs.size());
   writeFileAtomic((out / "summary.json").string(), summary.dump(2) + "\n");
+  if (o.merge)
+    reportMissing(o.what + std::string(" ") + spec.name + ": " + std::to_string(missing.size()) +
+                      " of " + std::to_string(spec.runs.size()) + " runs missing:",
+                  missing, out / "missing.txt");
   if (failures) return kExitInternal;
-  return reached == present && present == static_cast<int>(spec.runs.size()) ? kExitOk
-                                                                             : kExitOutcome;
+  if (o.merge && !missing.empty()) return kExitOutcome;
+  if (o.strict) return reached == present && missing.empty() ? kExitOk : kExitOutcome;
+  return kExitOk;
 }
 
 namespace {
@@ -317,10 +335,10 @@ int runSweep(const SweepOptions& o) {
   const scenarios::SweepSpec spec = scenarios::loadSweep(o.file);
   SweepExecOptions e;
   e.out = o.out.empty() ? fs::path("runs") / ("sweep-" + spec.name) : fs::path(o.out);
-  e.jobs = o.jobs;
-  e.shard = o.shard;
-  e.render = o.render;
-  e.force = o.force;
+  copyBatchOptions(o, e);
+  e.command = {selfExe(), "sweep", fs::absolute(o.file).string(), "--out",
+               fs::absolute(e.out).string()};
+  if (o.render) e.command.push_back("--render");
   return executeSweep(spec, e);
 }
 
