@@ -23,6 +23,7 @@
 #include <optional>
 #include <thread>
 
+#include "apps/hapsim/batch.h"
 #include "apps/hapsim/commands.h"
 #include "apps/hapsim/process.h"
 #include "engine/input_error.h"
@@ -40,18 +41,24 @@ namespace {
 // edges per chunk: the unit of resume and of the split between workers (~2 s of the default
 // script each; small, so even a tiny validation spreads over several workers)
 constexpr int kChunkEdges = 4;
-// the parent reports progress at most this often (s)
+// the parent reports progress at most this often (s): in a log, and on a terminal
 constexpr double kProgressEveryS = 15.0;
+constexpr double kProgressTtyEveryS = 1.0;
 // the parent polls its workers this often
 constexpr auto kPollInterval = std::chrono::milliseconds(200);
 constexpr double kRadToDeg = 180.0 / M_PI;
 
 struct ValidateOptions {
   std::string file;
-  std::string out;     // default runs/validate-<name>
-  int jobs = 0;        // 0 = the number of cores
-  std::string worker;  // internal: "I/N"
+  std::string out;            // default runs/validate-<name>
+  int jobs = 0;               // 0 = the number of cores
+  std::string worker;         // internal: "I/N"
+  std::string shard = "1/1";  // I/N or env: chunks I, I+N, ... only, no merge (N > 1)
   bool json = false;
+  bool strict = false;     // exit 1 without a recommendation or after a closed-loop tip-over
+  bool merge = false;      // run no edge trial: merge the chunks present, or list the missing
+  bool plan_only = false;  // write plan.json and stop
+  int emit_sbatch = 0;     // > 0: write Slurm scripts for this many shards, run nothing
 };
 
 std::pair<int, int> parseWorker(const std::string& s) {
@@ -86,11 +93,20 @@ int chunkCount(const scenarios::EdgePlan& plan) {
 
 // --- worker ------------------------------------------------------------------------------------
 
+// the chunks of shard I/N: I-1, I-1+N, ...
+std::vector<int> shardChunks(const scenarios::EdgePlan& plan, int si, int sn) {
+  std::vector<int> v;
+  for (int c = si - 1; c < chunkCount(plan); c += sn) v.push_back(c);
+  return v;
+}
+
+// worker wi of wn takes every wn-th chunk of shard si/sn
 int runWorker(const scenarios::ValidateSpec& spec, const scenarios::EdgePlan& plan,
-              const fs::path& out, int wi, int wn) {
+              const fs::path& out, int si, int sn, int wi, int wn) {
   std::optional<std::pair<int, scenarios::ValidationTerrain>> terrain;
-  const int chunks = chunkCount(plan);
-  for (int c = wi - 1; c < chunks; c += wn) {
+  const std::vector<int> mine = shardChunks(plan, si, sn);
+  for (size_t m = static_cast<size_t>(wi - 1); m < mine.size(); m += static_cast<size_t>(wn)) {
+    const int c = mine[m];
     if (fs::exists(chunkPath(out, c))) continue;
     const auto t0 = std::chrono::steady_clock::now();
     json trials = json::array();
@@ -201,6 +217,8 @@ json closedLoop(const scenarios::ValidateSpec& spec, const json& rec, const fs::
 
 scenarios::EdgePlan makeOrLoadPlan(const scenarios::ValidateSpec& spec, const fs::path& out) {
   const fs::path file = out / "plan.json";
+  // shards started together in one shared folder: one draws the plan, the others read it
+  ScopedLock planning(out / ".lock.plan");
   if (!fs::exists(file)) {
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<scenarios::ValidationTerrain> built;
@@ -222,26 +240,40 @@ scenarios::EdgePlan makeOrLoadPlan(const scenarios::ValidateSpec& spec, const fs
   return scenarios::edgePlanFromJson(j);
 }
 
-// runs workers for the chunks not done yet; returns an exit code
+// runs workers for the chunks of shard si/sn not done yet; returns an exit code
 int runWorkers(const ValidateOptions& o, const scenarios::EdgePlan& plan, const fs::path& out,
-               int jobs) {
-  const int chunks = chunkCount(plan);
-  int missing = 0;
-  for (int c = 0; c < chunks; ++c) missing += !fs::exists(chunkPath(out, c));
-  std::fprintf(stderr, "edges: %zu in %d chunks, %d to run, %d jobs\n", plan.edges.size(), chunks,
-               missing, std::min(jobs, std::max(missing, 1)));
+               int jobs, int si, int sn) {
+  const std::vector<int> chunks = shardChunks(plan, si, sn);
+  auto countDone = [&] {
+    int done = 0;
+    for (int c : chunks) done += fs::exists(chunkPath(out, c));
+    return done;
+  };
+  const int missing = static_cast<int>(chunks.size()) - countDone();
+  if (sn > 1)
+    std::fprintf(stderr, "edges: %zu in %d chunks, shard %d/%d has %zu, %d to run, %d jobs\n",
+                 plan.edges.size(), chunkCount(plan), si, sn, chunks.size(), missing,
+                 std::min(jobs, std::max(missing, 1)));
+  else
+    std::fprintf(stderr, "edges: %zu in %d chunks, %d to run, %d jobs\n", plan.edges.size(),
+                 chunkCount(plan), missing, std::min(jobs, std::max(missing, 1)));
   if (missing == 0) return kExitOk;
   const int n = std::min(jobs, missing);
   const std::string exe = selfExe();
+  const std::string shard = std::to_string(si) + "/" + std::to_string(sn);
   std::map<pid_t, int> active;
   for (int i = 1; i <= n; ++i) {
     const std::string w = std::to_string(i) + "/" + std::to_string(n);
-    active[spawnLogged({exe, "validate", o.file, "--out", out.string(), "--worker", w},
-                       (out / "logs" / ("worker-" + std::to_string(i) + ".log")).string())] = i;
+    active[spawnLogged(
+        {exe, "validate", o.file, "--out", out.string(), "--shard", shard, "--worker", w},
+        (out / "logs" / ("worker-" + std::to_string(i) + ".log")).string())] = i;
   }
   int worst = kExitOk;
   auto last = std::chrono::steady_clock::now();
   const auto t0 = last;
+  const bool tty = ::isatty(STDERR_FILENO) == 1;
+  const int done0 = static_cast<int>(chunks.size()) - missing;
+  Progress progress(static_cast<size_t>(missing));
   while (!active.empty()) {
     int status = 0;
     const pid_t pid = waitpid(-1, &status, WNOHANG);
@@ -258,14 +290,19 @@ int runWorkers(const ValidateOptions& o, const scenarios::EdgePlan& plan, const 
     if (pid < 0) break;
     std::this_thread::sleep_for(kPollInterval);
     const auto now = std::chrono::steady_clock::now();
-    if (std::chrono::duration<double>(now - last).count() >= kProgressEveryS) {
+    if (std::chrono::duration<double>(now - last).count() >=
+        (tty ? kProgressTtyEveryS : kProgressEveryS)) {
       last = now;
-      int done = 0;
-      for (int c = 0; c < chunks; ++c) done += fs::exists(chunkPath(out, c));
-      std::fprintf(stderr, "chunks done: %d/%d (%.0f s)\n", done, chunks,
-                   std::chrono::duration<double>(now - t0).count());
+      const int done = countDone();
+      if (tty)
+        progress.set(static_cast<size_t>(done - done0));
+      else
+        std::fprintf(stderr, "chunks done: %d/%zu (%.0f s)\n", done, chunks.size(),
+                     std::chrono::duration<double>(now - t0).count());
     }
   }
+  progress.set(static_cast<size_t>(countDone() - done0));
+  progress.finish();
   return worst;
 }
 
@@ -305,14 +342,38 @@ int runValidate(const ValidateOptions& o) {
       o.out.empty() ? fs::path("runs") / ("validate-" + spec.name) : fs::path(o.out);
   if (!o.worker.empty()) {
     const auto [wi, wn] = parseWorker(o.worker);
+    const auto [si, sn] = parseShard(o.shard);
     const json j = readJson(out / "plan.json");
     if (j.value("script_hash", "") != spec.hash())
       throw InputError((out / "plan.json").string() + ": belongs to another script or seed");
-    return runWorker(spec, scenarios::edgePlanFromJson(j), out, wi, wn);
+    return runWorker(spec, scenarios::edgePlanFromJson(j), out, si, sn, wi, wn);
   }
+  const int jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+  if (o.emit_sbatch) {
+    fs::create_directories(out);
+    SbatchJob job;
+    job.name = "hapsim-validate-" + spec.name;
+    job.out = out;
+    job.command = {selfExe(), "validate", fs::absolute(o.file).string(), "--out",
+                   fs::absolute(out).string()};
+    job.before = job.command;
+    job.before.push_back("--plan-only");
+    job.tasks = o.emit_sbatch;
+    job.cpus = o.jobs > 0 ? o.jobs : 1;
+    job.merge_cpus = job.cpus;  // the merge runs the closed-loop scenarios
+    const fs::path submit = writeSbatch(job);
+    std::printf("%s\n", submit.string().c_str());
+    std::fprintf(stderr, "validate %s: %d shards; submit with: bash %s [sbatch options]\n",
+                 spec.name.c_str(), o.emit_sbatch, submit.string().c_str());
+    return kExitOk;
+  }
+  const auto [si, sn] = o.merge ? std::pair{1, 1} : parseShard(o.shard);
+  if (o.merge && !fs::exists(out / "plan.json"))
+    throw InputError("--out " + out.string() +
+                     ": no plan.json to merge (expected the folder the shards wrote; "
+                     "--plan-only makes the plan)");
   fs::create_directories(out / "parts");
   fs::create_directories(out / "logs");
-  const int jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
   std::fprintf(stderr,
                "validate %s: %d edges x %zu vehicle(s) x %zu speed(s), %zu terrains -> %s/\n",
                spec.name.c_str(), spec.count, spec.vehicles.size(), spec.speeds.size(),
@@ -323,6 +384,26 @@ int runValidate(const ValidateOptions& o) {
                      ": no edge fits the terrains (expected room for the edge and its "
                      "sensing poses inside edges.margin, and strata that some edge "
                      "falls in)");
+  if (o.plan_only) {
+    std::fprintf(stderr, "plan: %zu edges in %d chunks -> %s\n", plan.edges.size(),
+                 chunkCount(plan), (out / "plan.json").string().c_str());
+    return kExitOk;
+  }
+  if (sn > 1) {  // a shard: its chunks only; the merge (--merge) does the rest
+    const int code = runWorkers(o, plan, out, jobs, si, sn);
+    if (code == kExitOk)
+      std::fprintf(stderr, "shard %d/%d done; merge the shards with --merge\n", si, sn);
+    return code;
+  }
+  if (o.merge) {
+    std::vector<std::string> missing;
+    for (int c = 0; c < chunkCount(plan); ++c)
+      if (!fs::exists(chunkPath(out, c))) missing.push_back(fs::path(chunkPath(out, c)).stem());
+    reportMissing("validate " + spec.name + ": " + std::to_string(missing.size()) + " of " +
+                      std::to_string(chunkCount(plan)) + " chunks missing:",
+                  missing, out / "missing.txt");
+    if (!missing.empty()) return kExitOutcome;
+  }
   // the rigs (a few seconds per vehicle) run beside the workers
   auto rigs_job = std::async(std::launch::async, [&spec] {
     std::vector<json> r;
@@ -330,7 +411,8 @@ int runValidate(const ValidateOptions& o) {
       r.push_back(scenarios::rigsJson(spec, v));
     return r;
   });
-  if (const int code = runWorkers(o, plan, out, jobs); code != kExitOk) return code;
+  if (!o.merge)
+    if (const int code = runWorkers(o, plan, out, jobs, 1, 1); code != kExitOk) return code;
   const std::vector<json> rig = rigs_job.get();
 
   // merge, in edge order
@@ -443,7 +525,7 @@ int runValidate(const ValidateOptions& o) {
     for (const json& v : vehicles) brief["recommended"].push_back(v["recommended"]);
     std::cout << brief.dump(2) << "\n";
   }
-  return ok ? kExitOk : kExitOutcome;
+  return ok || !o.strict ? kExitOk : kExitOutcome;
 }
 
 }  // namespace
@@ -461,6 +543,22 @@ void addValidateCommand(CLI::App& parent, Runner& run) {
   cmd->add_option("--jobs", o->jobs, "Worker processes (default: the number of cores)")
       ->check(CLI::Range(1, 1024));
   cmd->add_flag("--json", o->json, "Print the recommendation as one JSON object");
+  cmd->add_option("--shard", o->shard,
+                  "Run only the chunks of shard I of N (1-based), e.g. 2/4, and no merge; env: "
+                  "from the scheduler's variables (docs/cluster.md)")
+      ->capture_default_str();
+  cmd->add_flag("--plan-only", o->plan_only, "Draw the edge sample (plan.json) and stop");
+  cmd->add_flag("--merge", o->merge,
+                "Run no edge trial: merge the chunks present into validation.json (with the rigs "
+                "and the closed-loop runs), or list the missing ones (exit 1)");
+  cmd->add_flag("--strict", o->strict,
+                "Exit 1 when a vehicle has no recommendation or a closed-loop run tipped "
+                "(default: 0 once the validation completed)");
+  cmd->add_option("--emit-sbatch", o->emit_sbatch,
+                  "Write a Slurm array script of N shards, a merge job (afterany) and submit.sh "
+                  "into <out>/slurm/, and run nothing")
+      ->check(CLI::Range(1, 100000));
+  cmd->get_option("--merge")->excludes("--emit-sbatch")->excludes("--plan-only");
   cmd->add_option("--worker", o->worker, "internal: run chunks I, I+N, ... of the plan")->group("");
   cmd->callback([o, &run] { run = [o] { return runValidate(*o); }; });
 }
