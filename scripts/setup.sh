@@ -16,6 +16,7 @@ packages=(
   clang-format
   clang libclang-rt-dev
   lintian chromium python3
+  slurm-wlm munge parallel
 )
 
 missing=()

@@ -67,3 +67,12 @@ set_tests_properties(install_prefix install_deb PROPERTIES LABELS install)
 add_test(NAME browser_pages COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/check.sh
                                     $<TARGET_FILE:hapsim> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(browser_pages PROPERTIES LABELS browser)
+
+# A real one-node Slurm cluster (munged, slurmctld, slurmd on 127.0.0.1, as root): a sweep and a
+# validate split into array jobs with --shard env and merged by an afterany job, and GNU parallel
+# shards, each equal to a one-machine run (scripts/slurm-smoke.sh, docs/cluster.md).
+add_test(NAME cluster_slurm_smoke
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/slurm-smoke.sh $<TARGET_FILE:hapsim>
+                 ${CMAKE_BINARY_DIR}/test-tmp/slurm-smoke)
+set_tests_properties(cluster_slurm_smoke PROPERTIES LABELS "cluster;slurm" TIMEOUT 420
+                     PROCESSORS 2)

@@ -61,13 +61,16 @@ class Progress {
 
 /// What `--emit-sbatch N` writes for one batch command.
 struct SbatchJob {
-  std::string name;                  // job name: hapsim-<command>-<name>
-  std::filesystem::path out;         // the batch folder; the scripts go to <out>/slurm/
-  std::vector<std::string> command;  // the full command without --jobs and --shard
-  int tasks = 1;                     // array tasks (shards)
-  int cpus = 1;                      // per task: --cpus-per-task and --jobs
-  int merge_cpus = 1;                // for the merge job
-  std::vector<std::string> before;   // run by submit.sh before submitting (or empty)
+  std::string name;           // job name: hapsim-<command>-<name>
+  std::filesystem::path out;  // the batch folder; the scripts go to <out>/slurm/
+  // the full command without --jobs and --shard, its paths as the user gave them: the scripts
+  // cd to this process's folder first, and the runs record those paths (scenario, script), so
+  // a shard's results equal a local run's
+  std::vector<std::string> command;
+  int tasks = 1;                    // array tasks (shards)
+  int cpus = 1;                     // per task: --cpus-per-task and --jobs
+  int merge_cpus = 1;               // for the merge job
+  std::vector<std::string> before;  // run by submit.sh before submitting (or empty)
 };
 
 /// Writes <out>/slurm/array.sbatch (one shard per array task, `--shard env`), merge.sbatch (the

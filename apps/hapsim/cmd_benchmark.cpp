@@ -217,8 +217,7 @@ int runBenchmark(const BenchmarkOptions& o) {
   e.out = o.out.empty() ? fs::path("runs") / ("benchmark-" + spec.name) : fs::path(o.out);
   copyBatchOptions(o, e);
   e.what = "benchmark";
-  e.command = {selfExe(), "benchmark", fs::absolute(o.file).string(), "--out",
-               fs::absolute(e.out).string()};
+  e.command = {selfExe(), "benchmark", o.file, "--out", e.out.string()};
   if (!o.planners.empty()) e.command.insert(e.command.end(), {"--planners", o.planners});
   if (o.render) e.command.push_back("--render");
   const int code = executeSweep(spec.sweep, e);

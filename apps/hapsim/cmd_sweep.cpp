@@ -336,8 +336,7 @@ int runSweep(const SweepOptions& o) {
   SweepExecOptions e;
   e.out = o.out.empty() ? fs::path("runs") / ("sweep-" + spec.name) : fs::path(o.out);
   copyBatchOptions(o, e);
-  e.command = {selfExe(), "sweep", fs::absolute(o.file).string(), "--out",
-               fs::absolute(e.out).string()};
+  e.command = {selfExe(), "sweep", o.file, "--out", e.out.string()};
   if (o.render) e.command.push_back("--render");
   return executeSweep(spec, e);
 }

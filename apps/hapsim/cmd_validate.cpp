@@ -354,8 +354,7 @@ int runValidate(const ValidateOptions& o) {
     SbatchJob job;
     job.name = "hapsim-validate-" + spec.name;
     job.out = out;
-    job.command = {selfExe(), "validate", fs::absolute(o.file).string(), "--out",
-                   fs::absolute(out).string()};
+    job.command = {selfExe(), "validate", o.file, "--out", out.string()};
     job.before = job.command;
     job.before.push_back("--plan-only");
     job.tasks = o.emit_sbatch;
