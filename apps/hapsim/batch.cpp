@@ -130,7 +130,7 @@ void lockFile(const fs::path& path, bool shared, bool wait, const std::string& w
     char pid[32] = {0};
     const ssize_t n = ::pread(fd, pid, sizeof pid - 1, 0);
     ::close(fd);
-    throw InputError(what + ": another hapsim process (pid " +
+    throw InputError(what + ": another hapsim sweep (pid " +
                      (n > 0 ? std::string(pid, static_cast<size_t>(n)) : "?") +
                      ") is writing this folder; wait for it or stop it first");
   }

@@ -66,7 +66,8 @@ TEST(Sweep, TwoShardsTogetherCoverTheSweepOnce) {
   fs::remove_all(out);
   const std::string base =
       "sweep '" + (d / "sweep.lua").string() + "' --out '" + out.string() + "' --jobs 1 ";
-  EXPECT_EQ(runHapsim(base + "--shard 1/2").exit_code, 1);  // only half the sweep is there yet
+  EXPECT_EQ(runHapsim(base + "--shard 1/2").exit_code, 0);           // its runs completed
+  EXPECT_EQ(runHapsim(base + "--shard 1/2 --strict").exit_code, 1);  // half the sweep is missing
   EXPECT_EQ(results(out).size(), 2u);
   EXPECT_EQ(runHapsim(base + "--shard 2/2").exit_code, 0);
   EXPECT_EQ(results(out).size(), 4u);
