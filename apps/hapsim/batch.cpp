@@ -176,6 +176,8 @@ void Progress::draw(const std::string& text) {
 
 void Progress::step(const std::string& text) {
   ++done_;
+  last_ = text;
+  last_draw_ = std::chrono::steady_clock::now();
   if (tty_)
     draw(text);
   else
@@ -189,7 +191,7 @@ void Progress::set(size_t done) {
     return;
   last_draw_ = now;
   done_ = done;
-  draw("");
+  draw(last_);
 }
 
 void Progress::finish() {

@@ -47,6 +47,8 @@ class Progress {
   /// `done` of the total finished (for work that is polled, not reported item by item); prints
   /// only on a terminal.
   void set(size_t done);
+  /// Redraws the terminal line (the elapsed time moves on) at most once a second.
+  void tick() { set(done_); }
   /// Ends the terminal line.
   void finish();
 
@@ -54,6 +56,7 @@ class Progress {
   void draw(const std::string& text);
 
   size_t total_, done_ = 0;
+  std::string last_;  // what the last finished item said
   bool tty_;
   bool drawn_ = false;
   std::chrono::steady_clock::time_point t0_, last_draw_;

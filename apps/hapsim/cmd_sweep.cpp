@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 
 #include <cstdio>
 #include <cstring>
@@ -36,6 +37,9 @@ namespace hapsim::cli {
 namespace fs = std::filesystem;
 
 namespace {
+
+// the sweep polls its runs this often (and redraws a terminal's progress line)
+constexpr auto kPollInterval = std::chrono::milliseconds(200);
 
 struct SweepOptions {
   std::string file;
@@ -257,7 +261,11 @@ int executeSweep(const scenarios::SweepSpec& spec, const SweepExecOptions& o) {
       ++next;
     }
     int status = 0;
-    const pid_t pid = waitpid(-1, &status, 0);
+    pid_t pid = 0;
+    while ((pid = waitpid(-1, &status, WNOHANG)) == 0) {
+      progress.tick();
+      std::this_thread::sleep_for(kPollInterval);
+    }
     if (pid < 0) break;
     const scenarios::SweepRun* r = active[pid];
     active.erase(pid);
