@@ -175,6 +175,25 @@ TEST(Cluster, EmitSbatchWritesAnArrayAndAnAfteranyMerge) {
   EXPECT_EQ(runHapsim(sweepCmd(d, out) + "--emit-sbatch 2 --merge").exit_code, 2);
 }
 
+TEST(Cluster, ATerminalGetsAProgressLineWithAnEtaALogPlainLines) {
+  const fs::path d = sweepDir(), tty = d / "out_tty", log = d / "out_log";
+  fs::remove_all(tty);
+  fs::remove_all(log);
+  // script(1) gives the sweep a terminal; its output (stdout and stderr) lands in a file
+  const fs::path typed = d / "tty.txt";
+  const std::string cmd = "'" HAPSIM_BINARY "' " + sweepCmd(d, tty) + "--shard 1/4";
+  ASSERT_EQ(
+      std::system(("script -qec \"" + cmd + "\" /dev/null >'" + typed.string() + "'").c_str()), 0);
+  const std::string screen = slurp(typed);
+  EXPECT_NE(screen.find("\r\033[K[1/1] 100%"), std::string::npos) << screen;
+  EXPECT_NE(screen.find("elapsed, done  last: east-s1: reached"), std::string::npos) << screen;
+  const auto plain = runHapsim(sweepCmd(d, log) + "--shard 1/4");
+  EXPECT_EQ(plain.exit_code, 0);
+  EXPECT_NE(plain.err.find("\n[1/1] east-s1: reached\n"), std::string::npos) << plain.err;
+  EXPECT_EQ(plain.err.find("ETA"), std::string::npos) << plain.err;
+  EXPECT_EQ(plain.err.find('\r'), std::string::npos) << plain.err;
+}
+
 // the validate test's tiny script (tests/scenarios/validate_test.cpp), rigs off
 constexpr const char* kTinyValidate = R"(return {
   name = "tiny", seed = 7,
