@@ -130,15 +130,16 @@ void lockFile(const fs::path& path, bool shared, bool wait, const std::string& w
     char pid[32] = {0};
     const ssize_t n = ::pread(fd, pid, sizeof pid - 1, 0);
     ::close(fd);
-    throw InputError(what + ": another hapsim sweep (pid " +
-                     (n > 0 ? std::string(pid, static_cast<size_t>(n)) : "?") +
-                     ") is writing this folder; wait for it or stop it first");
+    throw InputError(what + ": another hapsim sweep " +
+                     (n > 0 ? "(pid " + std::string(pid, static_cast<size_t>(n)) + ")"
+                            : std::string("or its shards")) +
+                     " is writing this folder; wait for it or stop it first");
   }
-  if (!shared) {
-    const std::string me = std::to_string(::getpid());
-    if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, me.data(), me.size(), 0) < 0) {
-      // the pid is only for the message of a second process; the lock itself holds
-    }
+  // an exclusive holder leaves its pid for the message of a second process; shared holders
+  // (shards) clear it, so that message never names a sweep that has ended
+  const std::string me = shared ? "" : std::to_string(::getpid());
+  if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, me.data(), me.size(), 0) < 0) {
+    // only the message depends on it; the lock itself holds
   }
   // fd stays open (and the lock held) until the process ends
 }

@@ -140,7 +140,7 @@ TEST(Cluster, MergeStartsNothingAndListsWhatIsMissing) {
   EXPECT_EQ(rows, 4);
 }
 
-TEST(Cluster, ShardsShareAFolderButAWholeSweepWaitsForThem) {
+TEST(Cluster, ShardsShareAFolderAWholeSweepIsRefusedBesideThem) {
   const fs::path d = sweepDir(), out = d / "out_shared";
   fs::remove_all(out);
   fs::create_directories(out);
