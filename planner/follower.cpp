@@ -18,8 +18,6 @@ constexpr double kStraight = 1e-6;
 // many times
 constexpr int kArcChords = 3;
 constexpr int kArcTries = 2;
-// spokes of the in-place turn's disc checked (8: 45 deg apart, the strips overlap at 0.6 m)
-constexpr int kTurnSpokes = 8;
 
 FollowerParams validated(const FollowerParams& p) {
   p.validate();
@@ -182,18 +180,6 @@ bool Follower::arcClear(const MapView& map, const Pose2& pose, double kappa, dou
   return true;
 }
 
-bool Follower::turnClear(const MapView& map, const Eigen::Vector2d& c) const {
-  if (!discKnown(map, c, p_.turn_check_radius)) return false;
-  if (!edge_params_ || !p_.sweep_check) return true;
-  for (int k = 0; k < kTurnSpokes; ++k) {
-    const double a = 2.0 * kPi * k / kTurnSpokes;
-    const Eigen::Vector2d tip =
-        c + p_.turn_check_radius * Eigen::Vector2d(std::cos(a), std::sin(a));
-    if (!checkEdge(map, c, tip, *edge_params_).ok()) return false;
-  }
-  return true;
-}
-
 Command Follower::turnInPlace(double alpha, const Pose2& pose, double dt, const MapView* map) {
   // a turn sweeps the body's half diagonal: where that disc holds unknown cells (the unseen side
   // of a rim), back up until it is known, then turn. Behind the robot lies ground it came over,
@@ -209,7 +195,7 @@ Command Follower::turnInPlace(double alpha, const Pose2& pose, double dt, const 
     const double back = p_.max_reverse - reversed_ + p_.turn_check_radius;
     return checkEdge(*map, pose.xy, pose.xy - heading * back, *edge_params_).ok();
   };
-  if (check && !turnClear(*map, pose.xy) && backClear()) {
+  if (check && !discKnown(*map, pose.xy, p_.turn_check_radius) && backClear()) {
     const Command c = limit(-p_.reverse_speed, 0.0, dt, false, true);
     reversed_ += std::fabs(c.v) * dt;
     return c;

@@ -56,15 +56,13 @@ class Follower {
  private:
   Command limit(double v_target, double kappa_or_omega, double dt, bool is_curvature = false,
                 bool reverse = false);
-  // the in-place turn, or backing up first where the turn's disc is not known, or with the sweep
-  // check not feasible (see FollowerParams::turn_check_radius, sweep_check)
+  // the in-place turn, or backing up first where the turn's disc is not known (see
+  // FollowerParams::turn_check_radius)
   Command turnInPlace(double alpha, const Pose2& pose, double dt, const MapView* map);
 
   // the arc of curvature kappa from the pose, as long as the look-ahead chord, passes the edge
   // check chord by chord (FollowerParams::sweep_check)
   bool arcClear(const MapView& map, const Pose2& pose, double kappa, double chord) const;
-  // the turn's disc is known and, with the sweep check, its spokes pass the edge check
-  bool turnClear(const MapView& map, const Eigen::Vector2d& c) const;
   FollowerParams p_;
   double last_v_ = 0.0;  // previous command (m/s, rad/s)
   double last_omega_ = 0.0;

@@ -213,13 +213,11 @@ struct FollowerParams {
   double reverse_speed = 0.2;
   /// ... for at most this far per turn (m), [0, 10]; then it turns anyway.
   double max_reverse = 1.0;
-  /// With the planner's edge check (Follower::setEdgeCheck): the body's sweep must pass it too.
-  /// Pure pursuit cuts inside the path's corners, and an in-place turn swings the body's corners
-  /// out to turn_check_radius: beside a pit either puts a wheel over the rim though every path
-  /// edge passed. The arc to the look-ahead point is checked chord by chord, and is shortened
-  /// (the look-ahead halved, twice) until it passes, else the robot turns in place; the turn's
-  /// disc is checked on spokes, and where it fails the robot first backs up as for an unknown
-  /// disc. false = arcs and turns as planned.
+  /// With the planner's edge check (Follower::setEdgeCheck), the arc the follower drives must
+  /// pass it too: pure pursuit cuts inside the path's corners, and beside a pit that puts a wheel
+  /// over the rim though every path edge passed. The arc to the look-ahead point is checked chord
+  /// by chord; where it fails, the look-ahead is halved (twice) until an arc passes, else the arc
+  /// stays as it was. false = the arc as pure pursuit makes it.
   bool sweep_check = true;
 
   void validate() const;
