@@ -1,6 +1,7 @@
 # The hapsim command-line tool: a thin layer over the libraries. Each command lives in its own file.
 add_executable(hapsim
   hapsim/assets.cpp
+  hapsim/bullet_zones.cpp
   hapsim/cmd_bench_lidar.cpp
   hapsim/cmd_benchmark.cpp
   hapsim/cmd_bench_loop.cpp

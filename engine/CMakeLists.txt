@@ -20,6 +20,7 @@ add_library(hapsim_engine STATIC
   vehicle.cpp
   vehicle_sim.cpp
   version.cpp
+  wheel_contact.cpp
   world.cpp
 )
 add_library(hapsim::engine ALIAS hapsim_engine)

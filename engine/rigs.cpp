@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "engine/monitor.h"
+#include "engine/terrain_gen.h"
 #include "engine/vehicle.h"
 
 namespace hapsim::engine {
@@ -15,10 +16,30 @@ constexpr double kPlateHalf = 20.0;  // the plate: 40 x 40 m
 constexpr double kPlateThickness = 0.5;
 constexpr double kChockGap = 0.002;  // chock rail clearance from the wheel (m)
 constexpr double kSettleS = 1.0;     // standing still before the tilt starts (s)
+// the triangle plate: a flat square this wide (m; the incline rig drives ~3 m) of 0.1 m cells
+constexpr double kTrianglePlateSize = 16.0;
+constexpr double kTrianglePlateCell = 0.1;
+
+WorldDef rigWorld(const RigGround& g) {
+  WorldDef w;
+  w.wheel_contact = g.wheel_contact;
+  return w;
+}
 
 struct Rig {
+  Terrain plate_terrain;  // the triangle plate, when used (outlives the world)
   World world;
-  explicit Rig(double friction) {
+  Rig(double friction, const RigGround& ground) : world(rigWorld(ground)) {
+    if (ground.triangles) {
+      TerrainGenOptions flat;
+      flat.kind = "flat";
+      flat.size = kTrianglePlateSize;
+      flat.resolution = kTrianglePlateCell;
+      plate_terrain = generateTerrain(flat);
+      plate_terrain.friction = friction;
+      world.setTerrain(plate_terrain);
+      return;
+    }
     Eigen::Isometry3d plate = Eigen::Isometry3d::Identity();
     plate.translation() = Eigen::Vector3d(0, 0, -kPlateThickness);
     world.addStaticBox({kPlateHalf, kPlateHalf, kPlateThickness}, plate, friction);
@@ -43,7 +64,7 @@ Eigen::Vector3d tiltedGravity(int axis, double deg) {
 }
 
 TiltResult tilt(const VehicleDef& vdef, const TiltTableDef& def, int axis) {
-  Rig rig(def.table_friction);
+  Rig rig(def.table_friction, def.ground);
   const double r = vdef.wheel_radius, h = def.chock_height;
   if (vdef.wheel_shape == WheelShape::kSphere) {
     // no chock: a rail would touch the sphere above the ground and move the tip axis outwards;
@@ -100,7 +121,7 @@ TiltResult tiltPitch(const VehicleDef& vehicle, const TiltTableDef& def) {
 }
 
 bool climbs(const VehicleDef& vdef, double mu, double grade_deg, const InclineDef& def) {
-  Rig rig(def.ground_friction);
+  Rig rig(def.ground_friction, def.ground);
   VehicleDef d = vdef;
   d.wheel_friction = mu;
   d.accel_max = def.command_accel;

@@ -9,8 +9,17 @@
 #include <vector>
 
 #include "engine/vehicle_def.h"
+#include "engine/world.h"
 
 namespace hapsim::engine {
+
+/// The ground a rig's vehicle stands on.
+struct RigGround {
+  // false: a static box; true: a flat heightfield of 0.1 m triangles, met by the wheels as they
+  // meet terrain (so `wheel_contact` applies)
+  bool triangles = false;
+  WheelContact wheel_contact = WorldDef{}.wheel_contact;
+};
 
 struct TiltTableDef {
   double fast_rate_deg_s = 5.0;  // tilt rate up to start_slow_deg (deg/s)
@@ -21,6 +30,7 @@ struct TiltTableDef {
   double chock_height = 0.03;    // rail against the downhill wheels (m); none for sphere wheels
   double lift_load_fraction = 0.002;  // lifted when the uphill wheels carry less than this x m g
   double tipped_roll_deg = 5;         // tipped when the vehicle has rotated this far off the plate
+  RigGround ground;
 };
 
 struct TiltResult {
@@ -44,6 +54,7 @@ struct InclineDef {
   double ground_friction = 1.0;  // plate μ; the tyre μ is the swept variable
   double resolution_deg = 0.15;  // bisection stops at this bracket width
   double max_deg = 60.0;
+  RigGround ground;
 };
 
 /// True if the vehicle climbs a grade of `grade_deg` with tyre μ = `mu`.

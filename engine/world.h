@@ -16,10 +16,19 @@ struct Terrain;
 struct TerrainCollisionOptions;
 class TerrainCollision;
 
+struct WheelContactFuncs;
+
+/// How cylinder wheels meet ground triangles (heightfield and mesh).
+enum class WheelContact {
+  kGjk,       // Bullet's general convex-triangle algorithm (GJK), one point per triangle
+  kAnalytic,  // engine/wheel_contact.h: the tread line clipped to the triangle, closed form
+};
+
 struct WorldDef {
   double dt = 1.0 / 240.0;                   // fixed physics step (s)
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};  // (m/s^2)
   int solver_iterations = 10;                // sequential-impulse iterations per step
+  WheelContact wheel_contact = WheelContact::kGjk;
 };
 
 class World {
@@ -71,7 +80,8 @@ class World {
   std::unique_ptr<btBroadphaseInterface> broadphase_;
   std::unique_ptr<btSequentialImpulseConstraintSolver> solver_;
   std::unique_ptr<btDiscreteDynamicsWorld> dynamics_;
-  std::vector<std::shared_ptr<void>> owned_;  // destroyed after the dynamics world
+  std::unique_ptr<WheelContactFuncs> wheel_contact_;  // registered on dispatcher_ when analytic
+  std::vector<std::shared_ptr<void>> owned_;          // destroyed after the dynamics world
   std::unique_ptr<TerrainCollision> terrain_collision_;
   const Terrain* terrain_ = nullptr;
 };

@@ -107,6 +107,21 @@ double threadCpuMs() {
   return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
 }
 
+// adds the calling thread's CPU time over the scope to `*slot` (s); nothing when slot is null
+class CpuScope {
+ public:
+  explicit CpuScope(double* slot) : slot_(slot), t0_ms_(slot ? threadCpuMs() : 0.0) {}
+  ~CpuScope() {
+    if (slot_) *slot_ += (threadCpuMs() - t0_ms_) * 1e-3;
+  }
+  CpuScope(const CpuScope&) = delete;
+  CpuScope& operator=(const CpuScope&) = delete;
+
+ private:
+  double* slot_;
+  double t0_ms_;
+};
+
 // a number, or null when it is not defined for the run
 nlohmann::json numberOrNull(bool defined, double v) {
   return defined && std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
@@ -219,6 +234,10 @@ class Loop {
   void logSample();
   void event(const std::string& type, const nlohmann::json& fields);
   void callback(int ref, int extra_args);
+  // the profile field `m` when profiling, else null (for CpuScope)
+  double* prof(double LoopProfile::*m) const {
+    return obs_.profile ? &(obs_.profile->*m) : nullptr;
+  }
   RunView view() const {
     return {spec_, sc_.terrain,        sim_,          sensing_.map(), *planner_,
             plan_, record_.trajectory, control_.goal, outcome_};
@@ -258,7 +277,12 @@ class Loop {
 };
 
 void Loop::sense(const Eigen::Isometry3d& base, planner::GridMap& out) {
-  sensing_.sense(caster_, base, &rng_, out);
+  {
+    CpuScope timer(prof(&LoopProfile::lidar_s));
+    sensing_.scan(caster_, base, &rng_);
+  }
+  CpuScope timer(prof(&LoopProfile::map_s));
+  sensing_.update(base, out);
   next_known_ = sensing_.map().knownCells();
   next_explored_ = sensing_.map().exploredFraction();
 }
@@ -269,6 +293,7 @@ void Loop::tick(const planner::GridMap& view, const planner::Pose2& pose,
   const double cpu0 = threadCpuMs();                 // and CPU time for planner_cpu_ms
   next_plan_ = planner_->tick(view, pose, goal, spec_.planner.budget, rng_);
   next_cpu_ms_ = threadCpuMs() - cpu0;
+  if (obs_.profile) obs_.profile->planner_s += next_cpu_ms_ * 1e-3, ++obs_.profile->ticks;
   next_ms_ =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -298,7 +323,13 @@ void Loop::adopt() {
 
 void Loop::joinWorker() {
   if (!worker_.posted()) return;
-  worker_.wait();
+  {
+    const auto w0 = std::chrono::steady_clock::now();
+    worker_.wait();
+    if (obs_.profile)
+      obs_.profile->wait_s +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+  }
   std::swap(planner_map_, back_map_);
   adopt();
 }
@@ -352,6 +383,7 @@ void Loop::callback(int ref, int extra_args) {
 
 RunRecord Loop::run() {
   const auto wall0 = std::chrono::steady_clock::now();
+  CpuScope main_cpu(prof(&LoopProfile::main_cpu_s));
   const double dt = sim_.world().dt();
   const long sense_every = stepsPer(1.0 / spec_.lidar.rate_hz, dt);
   const long plan_every = stepsPer(rates_.planner_period, dt);
@@ -375,7 +407,10 @@ RunRecord Loop::run() {
 
   sim_.vehicle().brake();
   const long settle_steps = std::lround(kSettleS / dt);
-  for (long i = 0; i < settle_steps; ++i) sim_.step();
+  for (long i = 0; i < settle_steps; ++i) {
+    CpuScope timer(prof(&LoopProfile::physics_s));
+    sim_.step();
+  }
   next_follow = sim_.time();
 
   if (sc_.on_start >= 0) callback(sc_.on_start, 0);
@@ -414,6 +449,7 @@ RunRecord Loop::run() {
       }
     }
     if (t + 1e-9 >= next_follow) {
+      CpuScope timer(prof(&LoopProfile::follower_s));
       // the follower's acceleration limit works from the speed being commanded, not the measured
       // one: on a slope the vehicle lags its command, and limiting against the measured speed
       // would keep the command from ever growing
@@ -422,15 +458,24 @@ RunRecord Loop::run() {
       sim_.vehicle().setCommand({c.v, c.omega});
       next_follow += rates_.follower_period;
     }
-    if (step % log_every == 0) logSample();
-    if (sc_.on_tick >= 0 && step % tick_every == 0) {
-      lua_pushnumber(sc_.lua->L(), t);
-      callback(sc_.on_tick, 1);
+    {
+      CpuScope timer(prof(&LoopProfile::logging_s));
+      if (step % log_every == 0) logSample();
+      if (sc_.on_tick >= 0 && step % tick_every == 0) {
+        lua_pushnumber(sc_.lua->L(), t);
+        callback(sc_.on_tick, 1);
+      }
     }
     if (!pipelined) frameIfDue(t);
-    if (progress_every && step % progress_every == 0 && obs_.progress) obs_.progress(view());
+    if (progress_every && step % progress_every == 0 && obs_.progress) {
+      CpuScope timer(prof(&LoopProfile::logging_s));
+      obs_.progress(view());
+    }
 
-    sim_.step();
+    {
+      CpuScope timer(prof(&LoopProfile::physics_s));
+      sim_.step();
+    }
     const engine::VehicleSample& s = sim_.monitor().last();
     path_length_ += (s.position.head<2>() - last_xy).norm();
     last_xy = s.position.head<2>();
@@ -461,6 +506,7 @@ RunRecord Loop::run() {
     }
   }
   joinWorker();
+  if (obs_.profile) obs_.profile->steps = sim_.world().steps();
   logSample();
   event("outcome", {{"outcome", outcome_}, {"reason", outcome_reason_}});
   if (obs_.frame) obs_.frame(view(), true);

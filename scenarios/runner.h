@@ -53,6 +53,21 @@ struct RunView {
   std::string outcome;  // "" while running
 };
 
+/// Thread CPU time (s) a run spent in each phase, filled when RunObserver::profile is set. Timing
+/// only: nothing in the run reads it, so its state and trajectory_hash are the same either way.
+struct LoopProfile {
+  double physics_s = 0;   // VehicleSim::step: Bullet step and monitor (main thread)
+  double follower_s = 0;  // Follower::command (main thread)
+  double logging_s = 0;   // trajectory samples, events, Lua callbacks, progress (main thread)
+  double lidar_s = 0;     // LiDAR scans (the worker thread when sensing is pipelined)
+  double map_s = 0;       // elevation map update and the planner's view
+  double planner_s = 0;   // Planner::tick
+  double main_cpu_s = 0;  // the main thread over the whole loop, settling included
+  double wait_s = 0;      // wall time the main thread waited for the worker
+  long steps = 0;         // physics steps
+  long ticks = 0;         // planner ticks
+};
+
 /// Hooks into a run; all optional.
 struct RunObserver {
   /// Called every `frame_every_s` of sim time (0 = never; at the first planner tick at or after
@@ -63,6 +78,8 @@ struct RunObserver {
   /// Called every progress_every_s of sim time.
   double progress_every_s = 0;
   std::function<void(const RunView&)> progress;
+  /// When set, the run adds its per-phase thread CPU times here.
+  LoopProfile* profile = nullptr;
 };
 
 /// Everything a run produced; write() puts it in a run folder (DESIGN §6).

@@ -89,7 +89,16 @@ Sensing::Sensing(const engine::LidarDef& lidar, const engine::ElevationMapDef& m
 
 void Sensing::sense(const engine::RayCaster& caster, const Eigen::Isometry3d& base,
                     planner::Rng* rng, planner::GridMap& out) {
+  scan(caster, base, rng);
+  update(base, out);
+}
+
+void Sensing::scan(const engine::RayCaster& caster, const Eigen::Isometry3d& base,
+                   planner::Rng* rng) {
   lidar_.scan(caster, lidar_.sensorPose(base), scan_, rng, mapRange(map_def_));
+}
+
+void Sensing::update(const Eigen::Isometry3d& base, planner::GridMap& out) {
   map_.move(base.translation().head<2>());
   map_.integrate(scan_.points);
   // proprioception: the robot stands on the ground under its footprint, which the LiDAR cannot

@@ -43,6 +43,10 @@ class Sensing {
   /// elevation map; then the planner's view into `out`. Noise and dropout draw from `rng`.
   void sense(const engine::RayCaster& caster, const Eigen::Isometry3d& base, planner::Rng* rng,
              planner::GridMap& out);
+  /// sense() in its two halves, for callers that time them apart: the LiDAR scan ...
+  void scan(const engine::RayCaster& caster, const Eigen::Isometry3d& base, planner::Rng* rng);
+  /// ... and the map update from the last scan, then the planner's view into `out`.
+  void update(const Eigen::Isometry3d& base, planner::GridMap& out);
 
   const engine::ElevationMap& map() const { return map_; }
 

@@ -5,12 +5,14 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "apps/hapsim/assets.h"
+#include "apps/hapsim/bullet_zones.h"
 #include "apps/hapsim/commands.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
@@ -30,7 +32,15 @@ int runBenchLoop(const BenchLoopOptions& o) {
   std::string path = o.scenario;
   if (path.empty()) path = scenarioPath("hills.lua");
   scenarios::Scenario sc = scenarios::loadScenario(path);
-  const scenarios::RunRecord rec = scenarios::runScenario(sc);
+  // per-phase thread CPU time: the runner's phases, and Bullet's contact and solver zones inside
+  // the physics step (both on the main thread)
+  scenarios::LoopProfile prof;
+  scenarios::RunObserver observer;
+  observer.profile = &prof;
+  BulletZoneTimer zones;
+  const scenarios::RunRecord rec = scenarios::runScenario(sc, observer);
+  const BulletZoneTimes loop_zones = zones.times();
+  zones.reset();
   const double loop_sim = rec.result["sim_time_s"].get<double>();
   const double loop_wall = rec.result["wall_time_s"].get<double>();
 
@@ -50,6 +60,38 @@ int runBenchLoop(const BenchLoopOptions& o) {
   const double phys_wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double rtf_loop = loop_sim / loop_wall, rtf_physics = sim.time() / phys_wall;
+  const BulletZoneTimes phys_zones = zones.times();
+  const double oracle_s = rec.result["oracle_wall_time_s"].get<double>();
+  const double main_accounted = prof.physics_s + prof.follower_s + prof.logging_s;
+  const double worker = prof.lidar_s + prof.map_s + prof.planner_s;
+  auto perStepUs = [&](double s) { return prof.steps > 0 ? s / prof.steps * 1e6 : 0.0; };
+  const nlohmann::json phases = {
+      {"physics_s", prof.physics_s},
+      {"physics_contacts_s", loop_zones.contacts_s},
+      {"physics_solver_s", loop_zones.solver_s},
+      {"physics_other_s", prof.physics_s - loop_zones.contacts_s - loop_zones.solver_s},
+      {"follower_s", prof.follower_s},
+      {"logging_s", prof.logging_s},
+      {"main_other_s", prof.main_cpu_s - main_accounted},
+      {"main_cpu_s", prof.main_cpu_s},
+      {"lidar_s", prof.lidar_s},
+      {"map_s", prof.map_s},
+      {"planner_s", prof.planner_s},
+      {"worker_cpu_s", worker},
+      {"main_wait_for_worker_wall_s", prof.wait_s},
+      {"steps", prof.steps},
+      {"ticks", prof.ticks},
+      {"physics_us_per_step", perStepUs(prof.physics_s)},
+      {"contacts_us_per_step", perStepUs(loop_zones.contacts_s)},
+      {"planner_ms_per_tick", prof.ticks > 0 ? prof.planner_s / prof.ticks * 1e3 : 0.0},
+  };
+  if (!o.json) {
+    std::fprintf(stderr,
+                 "thread CPU (s): physics %.2f (contacts %.2f, solver %.2f)  follower %.3f"
+                 "  logging %.3f  | worker: lidar %.2f  map %.2f  planner %.2f\n",
+                 prof.physics_s, loop_zones.contacts_s, loop_zones.solver_s, prof.follower_s,
+                 prof.logging_s, prof.lidar_s, prof.map_s, prof.planner_s);
+  }
   const nlohmann::json j = {{"bench", "loop"},
                             {"scenario", sc.spec.name},
                             {"outcome", rec.outcome},
@@ -60,6 +102,10 @@ int runBenchLoop(const BenchLoopOptions& o) {
                             {"physics_outcome", engine::toString(sim.monitor().outcome())},
                             {"rtf_loop", rtf_loop},
                             {"rtf_physics", rtf_physics},
+                            {"oracle_wall_s", oracle_s},
+                            {"phases_cpu", phases},
+                            {"physics_pass_contacts_s", phys_zones.contacts_s},
+                            {"physics_pass_solver_s", phys_zones.solver_s},
                             {"ratio", rtf_loop / rtf_physics},
                             {"target_ratio", kTargetRatio},
                             {"planner_tick_ms_p50", rec.result["planner_tick_ms_p50"]},

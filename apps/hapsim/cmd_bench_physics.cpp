@@ -1,5 +1,6 @@
 // hapsim bench physics: Bullet steps per second and real-time factor of the vehicle on a terrain,
-// side by side: heightfield vs BVH mesh ground, and the vehicle variants.
+// side by side: heightfield vs BVH mesh ground, GJK vs analytic wheel contact
+// (engine/wheel_contact.h) and the vehicle variants.
 
 #include <algorithm>
 #include <chrono>
@@ -30,6 +31,7 @@ struct Case {
   bool mesh;
   engine::Axle axle;
   engine::WheelShape wheels;
+  engine::WheelContact contact;
 };
 
 struct CaseResult {
@@ -52,7 +54,9 @@ CaseResult runCase(const engine::Terrain& terrain, const Case& c, double sim_s) 
   for (const auto& p : xy)
     lo = lo.cwiseMin(p.head<2>().cast<double>()), hi = hi.cwiseMax(p.head<2>().cast<double>());
   const Eigen::Vector2d centre = 0.5 * (lo + hi);
-  engine::VehicleSim sim(terrain, v, {centre.x(), centre.y(), 0.0}, {}, col);
+  engine::WorldDef world;
+  world.wheel_contact = c.contact;
+  engine::VehicleSim sim(terrain, v, {centre.x(), centre.y(), 0.0}, world, col);
   const long n = std::lround(sim_s / sim.world().dt());
   const auto t0 = std::chrono::steady_clock::now();
   long steps = 0;
@@ -67,16 +71,27 @@ CaseResult runCase(const engine::Terrain& terrain, const Case& c, double sim_s) 
 int runBenchPhysics(const BenchPhysicsOptions& o) {
   const std::string path = o.terrain.empty() ? assetPath("terrain/hills.ply") : o.terrain;
   const engine::Terrain terrain = engine::loadTerrain(path);
+  using engine::Axle;
+  using engine::WheelContact;
+  using engine::WheelShape;
+  // the first two are the default vehicle with today's (GJK) and the analytic wheel contact
   const Case cases[] = {
-      {"heightfield_rigid_cylinder", false, engine::Axle::kRigid, engine::WheelShape::kCylinder},
-      {"mesh_rigid_cylinder", true, engine::Axle::kRigid, engine::WheelShape::kCylinder},
-      {"heightfield_suspended_cylinder", false, engine::Axle::kSuspended,
-       engine::WheelShape::kCylinder},
-      {"heightfield_rigid_sphere", false, engine::Axle::kRigid, engine::WheelShape::kSphere},
+      {"heightfield_rigid_cylinder_gjk", false, Axle::kRigid, WheelShape::kCylinder,
+       WheelContact::kGjk},
+      {"heightfield_rigid_cylinder_analytic", false, Axle::kRigid, WheelShape::kCylinder,
+       WheelContact::kAnalytic},
+      {"mesh_rigid_cylinder_gjk", true, Axle::kRigid, WheelShape::kCylinder, WheelContact::kGjk},
+      {"mesh_rigid_cylinder_analytic", true, Axle::kRigid, WheelShape::kCylinder,
+       WheelContact::kAnalytic},
+      {"heightfield_suspended_cylinder_gjk", false, Axle::kSuspended, WheelShape::kCylinder,
+       WheelContact::kGjk},
+      {"heightfield_suspended_cylinder_analytic", false, Axle::kSuspended, WheelShape::kCylinder,
+       WheelContact::kAnalytic},
+      {"heightfield_rigid_sphere", false, Axle::kRigid, WheelShape::kSphere, WheelContact::kGjk},
   };
   const double dt = engine::WorldDef{}.dt;
   nlohmann::json results = nlohmann::json::array();
-  double default_sps = 0, mesh_sps = 0;
+  double gjk_sps = 0, analytic_sps = 0, mesh_sps = 0;
   for (const Case& c : cases) {
     std::vector<double> sps;
     CaseResult r;
@@ -86,13 +101,15 @@ int runBenchPhysics(const BenchPhysicsOptions& o) {
     }
     std::sort(sps.begin(), sps.end());
     const double median = sps[sps.size() / 2];
-    if (c.name == cases[0].name) default_sps = median;
-    if (c.mesh) mesh_sps = median;
+    if (&c == &cases[0]) gjk_sps = median;
+    if (&c == &cases[1]) analytic_sps = median;
+    if (&c == &cases[3]) mesh_sps = median;
     results.push_back(
         {{"name", c.name},
          {"ground", c.mesh ? "bvh_mesh" : "heightfield"},
          {"axle", c.axle == engine::Axle::kRigid ? "rigid" : "suspended"},
          {"wheels", c.wheels == engine::WheelShape::kCylinder ? "cylinder" : "sphere"},
+         {"wheel_contact", c.contact == WheelContact::kGjk ? "gjk" : "analytic"},
          {"steps", r.steps},
          {"steps_per_s", median},
          {"rtf", median * dt},
@@ -101,16 +118,22 @@ int runBenchPhysics(const BenchPhysicsOptions& o) {
       std::fprintf(stderr, "%-32s %9.0f steps/s  RTF %6.1f  (%ld steps, %s)\n", c.name, median,
                    median * dt, r.steps, r.outcome.c_str());
   }
-  const nlohmann::json j = {{"bench", "physics"},
-                            {"terrain", path},
-                            {"triangles", terrain.ground.triangles.size()},
-                            {"dt", dt},
-                            {"sim_s", o.sim_s},
-                            {"repeats", o.repeats},
-                            {"cases", results},
-                            {"rtf_default", default_sps * dt},
-                            {"heightfield_over_mesh", mesh_sps > 0 ? default_sps / mesh_sps : 0.0},
-                            {"target_rtf", 40.0}};
+  const nlohmann::json j = {
+      {"bench", "physics"},
+      {"terrain", path},
+      {"triangles", terrain.ground.triangles.size()},
+      {"dt", dt},
+      {"sim_s", o.sim_s},
+      {"repeats", o.repeats},
+      {"cases", results},
+      {"default_wheel_contact",
+       engine::WorldDef{}.wheel_contact == WheelContact::kGjk ? "gjk" : "analytic"},
+      {"rtf_gjk", gjk_sps * dt},
+      {"rtf_analytic", analytic_sps * dt},
+      {"analytic_over_gjk", gjk_sps > 0 ? analytic_sps / gjk_sps : 0.0},
+      {"target_analytic_over_gjk", 3.0},
+      {"heightfield_over_mesh", mesh_sps > 0 ? analytic_sps / mesh_sps : 0.0},
+      {"target_rtf", 40.0}};
   std::cout << j.dump(o.json ? 2 : -1) << "\n";
   return kExitOk;
 }

@@ -18,6 +18,8 @@ struct TiltOptions {
   std::string vehicle_file;
   bool json = false;
   std::vector<double> mus{0.3, 0.5, 0.7};
+  std::string ground = "box";  // box | triangles
+  std::string wheel_contact;   // gjk | analytic; empty: the world's default
 };
 
 constexpr double kRadToDeg = 180.0 / M_PI;
@@ -26,11 +28,20 @@ int runTilt(const TiltOptions& o) {
   const engine::VehicleDef d =
       o.vehicle_file.empty() ? engine::defaultScout2() : scenarios::loadVehicleFile(o.vehicle_file);
   const engine::VehicleStatics st = engine::computeStatics(d);
-  const engine::TiltResult lat = engine::tiltLateral(d);
-  const engine::TiltResult pitch = engine::tiltPitch(d);
+  engine::RigGround ground;
+  ground.triangles = o.ground == "triangles";
+  if (!o.wheel_contact.empty())
+    ground.wheel_contact =
+        o.wheel_contact == "gjk" ? engine::WheelContact::kGjk : engine::WheelContact::kAnalytic;
+  engine::TiltTableDef table;
+  table.ground = ground;
+  engine::InclineDef incline;
+  incline.ground = ground;
+  const engine::TiltResult lat = engine::tiltLateral(d, table);
+  const engine::TiltResult pitch = engine::tiltPitch(d, table);
   nlohmann::json climb = nlohmann::json::array();
   for (double mu : o.mus) {
-    const double measured = engine::maxClimbDeg(d, mu);
+    const double measured = engine::maxClimbDeg(d, mu, incline);
     // traction limit atan(μ - f_r) with no rolling resistance in the model (f_r = 0), capped by
     // the torque limit
     const double analytic = std::min(std::atan(mu) * kRadToDeg, st.torque_climb_deg);
@@ -51,6 +62,8 @@ int runTilt(const TiltOptions& o) {
       // the formulas hold the chassis rigid on its wheels; a suspended one leans on its springs
       {"analytic_model", "rigid body on rigid axles"},
       {"climb", climb},
+      {"ground", o.ground},
+      {"wheel_contact", ground.wheel_contact == engine::WheelContact::kGjk ? "gjk" : "analytic"},
       {"vehicle", scenarios::toJson(d)},
   };
   if (!lat.tipped || !pitch.tipped) j["warning"] = "did not tip before the rig's max angle";
@@ -58,10 +71,11 @@ int runTilt(const TiltOptions& o) {
     std::cout << j.dump(2) << "\n";
     return kExitOk;
   }
-  std::printf("vehicle %s: %s axle, %s wheels, %.1f kg, CoM height %.3f m\n", d.name.c_str(),
-              d.axle == engine::Axle::kRigid ? "rigid" : "suspended",
-              d.wheel_shape == engine::WheelShape::kCylinder ? "cylinder" : "sphere", d.mass,
-              d.com_height);
+  std::printf(
+      "vehicle %s: %s axle, %s wheels, %.1f kg, CoM height %.3f m; ground %s, %s wheel contact\n",
+      d.name.c_str(), d.axle == engine::Axle::kRigid ? "rigid" : "suspended",
+      d.wheel_shape == engine::WheelShape::kCylinder ? "cylinder" : "sphere", d.mass, d.com_height,
+      o.ground.c_str(), ground.wheel_contact == engine::WheelContact::kGjk ? "gjk" : "analytic");
   std::printf("%-16s %10s %12s   %s\n", "rig", "measured", "analytic", "formula");
   std::printf("%-16s %8.2f deg %8.2f deg   atan(lever %.3f m / H %.3f m); wheel lift at %.2f deg\n",
               "lateral tip", lat.tip_deg, st.tip_deg, st.lateral_lever, d.com_height, lat.lift_deg);
@@ -94,6 +108,13 @@ void addTiltCommand(CLI::App& parent, Runner& run) {
   cmd->add_option("--vehicle", o->vehicle_file, "Vehicle definition (Lua file returning a table)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--mu", o->mus, "Tyre friction values for the incline rig")->delimiter(',');
+  cmd->add_option("--ground", o->ground,
+                  "Plate: a static box, or a flat heightfield of 0.1 m triangles (as terrain)")
+      ->check(CLI::IsMember({"box", "triangles"}));
+  cmd->add_option("--wheel-contact", o->wheel_contact,
+                  "Cylinder wheel vs triangles: Bullet's GJK or the analytic tread contact "
+                  "(default: analytic); only the triangle plate uses it")
+      ->check(CLI::IsMember({"gjk", "analytic"}));
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->callback([o, &run] { run = [o] { return runTilt(*o); }; });
 }

@@ -3,6 +3,7 @@ hapsim_add_test(engine_tests
   rigs_test.cpp
   vehicle_sim_test.cpp
   vehicle_test.cpp
+  wheel_contact_test.cpp
 )
 target_link_libraries(engine_tests PRIVATE hapsim::engine)
 
