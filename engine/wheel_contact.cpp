@@ -20,6 +20,9 @@ constexpr double kMinSin2 = 1e-6;
 constexpr double kSamePoint = 1e-9;
 // an edge closer than this to the axle line is deep inside the wheel (m)
 constexpr double kMinRadial = 1e-9;
+// a clip point inside the tread counts as a crease when it is this much deeper than the other end
+// of its interval (m); on a plane the tread line's extreme points are its ends
+constexpr double kCreaseTol = 1e-5;
 
 void add(WheelContacts& out, const Eigen::Vector3d& p, const Eigen::Vector3d& n, double d) {
   if (out.count < 2) out.points[out.count++] = {p, n, d};
@@ -98,19 +101,26 @@ WheelContacts wheelTriangleContacts(const WheelGeometry& w,
     }
   }
   if (t0 <= t1) {
-    // face contacts at the ends of the tread line's part over the triangle
-    for (double t : {t0, t1}) {
-      if (t == t1 && t1 - t0 < kSamePoint) break;
-      const double d = distance(t);
-      if (d <= threshold) add(out, base + t * w.axis - d * n, n, d);
-    }
+    // face contacts at the ends of the tread line's part over the triangle: a tread end always,
+    // a point where the line leaves the triangle only when deeper than the other end (a crease).
+    // On a level plane a wheel then has two contacts, its tread ends, whatever triangles lie
+    // under it, and Bullet's four-point manifold keeps them from step to step
+    const double d0 = distance(t0), d1 = distance(t1);
+    const bool single = t1 - t0 < kSamePoint;
+    if (d0 <= threshold && (t0 == -w.half_width || d0 < d1 - kCreaseTol || single))
+      add(out, base + t0 * w.axis - d0 * n, n, d0);
+    if (!single && d1 <= threshold && (t1 == w.half_width || d1 < d0 - kCreaseTol))
+      add(out, base + t1 * w.axis - d1 * n, n, d1);
     return out;
   }
-  // the tread line is not over the triangle: its edges may still dent the tread (a crest)
+  // the tread line is not over the triangle: its edges may still dent the tread (a crest). Only
+  // penetrating edges count: the faces beside the tread line on a plane would otherwise add
+  // near-miss points that churn the manifold
   WheelContactPoint best;
   bool found = false;
+  const double edge_threshold = std::min(threshold, 0.0);
   for (int i = 0; i < 3; ++i)
-    edgeContact(w, tri[i], tri[(i + 1) % 3], threshold, best, found, out.unsupported);
+    edgeContact(w, tri[i], tri[(i + 1) % 3], edge_threshold, best, found, out.unsupported);
   if (out.unsupported) return out;
   if (found) add(out, best.on_ground, best.normal, best.distance);
   return out;

@@ -6,6 +6,10 @@
 
 namespace hapsim::engine {
 
+// Bullet's GJK stays the default until the analytic contact has matched it on the ground-truth
+// rigs and the robustness sweep (docs/performance.md)
+WheelContact defaultWheelContact() { return WheelContact::kGjk; }
+
 World::World(const WorldDef& def) : def_(def) {
   config_ = std::make_unique<btDefaultCollisionConfiguration>();
   dispatcher_ = std::make_unique<btCollisionDispatcher>(config_.get());

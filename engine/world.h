@@ -24,11 +24,14 @@ enum class WheelContact {
   kAnalytic,  // engine/wheel_contact.h: the tread line clipped to the triangle, closed form
 };
 
+/// The wheel contact a WorldDef starts with (docs/performance.md says why).
+WheelContact defaultWheelContact();
+
 struct WorldDef {
   double dt = 1.0 / 240.0;                   // fixed physics step (s)
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};  // (m/s^2)
   int solver_iterations = 10;                // sequential-impulse iterations per step
-  WheelContact wheel_contact = WheelContact::kGjk;
+  WheelContact wheel_contact = defaultWheelContact();
 };
 
 class World {

@@ -182,13 +182,13 @@ nlohmann::json paramsJson(const ScenarioSpec& s) {
 // one run's mutable state
 class Loop {
  public:
-  Loop(Scenario& sc, const RunObserver& obs, const LoopRates& rates)
+  Loop(Scenario& sc, const RunObserver& obs, const LoopRates& rates, const engine::WorldDef& world)
       : sc_(sc),
         spec_(sc.spec),
         obs_(obs),
         rates_(rates),
-        sim_(sc.terrain, spec_.vehicle, spec_.start, engine::WorldDef{},
-             engine::TerrainCollisionOptions{}, spec_.limits.monitor),
+        sim_(sc.terrain, spec_.vehicle, spec_.start, world, engine::TerrainCollisionOptions{},
+             spec_.limits.monitor),
         caster_(sc.terrain, kRayThreads),
         sensing_(spec_.lidar, spec_.map, spec_.vehicle, terrainFence(sc.terrain),
                  {spec_.start.x, spec_.start.y}, exploredBox(sc.terrain)),
@@ -578,9 +578,10 @@ RunRecord Loop::run() {
 
 }  // namespace
 
-RunRecord runScenario(Scenario& scenario, const RunObserver& observer, const LoopRates& rates) {
+RunRecord runScenario(Scenario& scenario, const RunObserver& observer, const LoopRates& rates,
+                      const engine::WorldDef& world) {
   engine::pinFloatingPoint();
-  Loop loop(scenario, observer, rates);
+  Loop loop(scenario, observer, rates, world);
   return loop.run();
 }
 

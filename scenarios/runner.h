@@ -102,8 +102,9 @@ struct RunRecord {
 };
 
 /// Runs a loaded scenario to an outcome. Script errors in callbacks throw InputError.
+/// `world` sets the physics world (its time step and wheel contact; benchmarks compare them).
 RunRecord runScenario(Scenario& scenario, const RunObserver& observer = {},
-                      const LoopRates& rates = {});
+                      const LoopRates& rates = {}, const engine::WorldDef& world = {});
 
 /// Writes trajectory.csv, planner.csv, events.jsonl, scenario.lua and the modules it required
 /// (lib/<name>.lua) into `dir` (created), each through a temporary name and a rename.

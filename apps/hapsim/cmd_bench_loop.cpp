@@ -10,6 +10,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "apps/hapsim/assets.h"
 #include "apps/hapsim/bullet_zones.h"
@@ -24,21 +25,27 @@ namespace {
 struct BenchLoopOptions {
   std::string scenario;  // default: the shipped hills scenario
   bool json = false;
+  std::string wheel_contact = "both";  // gjk | analytic | both (side by side)
 };
 
 constexpr double kTargetRatio = 0.66;
 
-int runBenchLoop(const BenchLoopOptions& o) {
-  std::string path = o.scenario;
-  if (path.empty()) path = scenarioPath("hills.lua");
+const char* contactName(engine::WheelContact c) {
+  return c == engine::WheelContact::kGjk ? "gjk" : "analytic";
+}
+
+// one closed-loop run and its physics-only replay with the wheel contact `contact`
+nlohmann::json measure(const std::string& path, engine::WheelContact contact, bool quiet) {
   scenarios::Scenario sc = scenarios::loadScenario(path);
+  engine::WorldDef world;
+  world.wheel_contact = contact;
   // per-phase thread CPU time: the runner's phases, and Bullet's contact and solver zones inside
   // the physics step (both on the main thread)
   scenarios::LoopProfile prof;
   scenarios::RunObserver observer;
   observer.profile = &prof;
   BulletZoneTimer zones;
-  const scenarios::RunRecord rec = scenarios::runScenario(sc, observer);
+  const scenarios::RunRecord rec = scenarios::runScenario(sc, observer, {}, world);
   const BulletZoneTimes loop_zones = zones.times();
   zones.reset();
   const double loop_sim = rec.result["sim_time_s"].get<double>();
@@ -47,7 +54,7 @@ int runBenchLoop(const BenchLoopOptions& o) {
   // physics alone: replay the loop's measured (v, omega) samples as commands. Open loop the
   // replay drifts off the driven path; it stops at the first monitor outcome, because a vehicle
   // that has left the terrain (or lies tipped) steps far faster than one driving on it
-  engine::VehicleSim sim(sc.terrain, sc.spec.vehicle, sc.spec.start, engine::WorldDef{},
+  engine::VehicleSim sim(sc.terrain, sc.spec.vehicle, sc.spec.start, world,
                          engine::TerrainCollisionOptions{}, sc.spec.limits.monitor);
   const auto& traj = rec.trajectory;
   const auto t0 = std::chrono::steady_clock::now();
@@ -85,31 +92,54 @@ int runBenchLoop(const BenchLoopOptions& o) {
       {"contacts_us_per_step", perStepUs(loop_zones.contacts_s)},
       {"planner_ms_per_tick", prof.ticks > 0 ? prof.planner_s / prof.ticks * 1e3 : 0.0},
   };
-  if (!o.json) {
+  if (!quiet) {
     std::fprintf(stderr,
-                 "thread CPU (s): physics %.2f (contacts %.2f, solver %.2f)  follower %.3f"
+                 "%s: rtf_loop %.1f, rtf_physics %.1f; thread CPU (s): physics %.2f (contacts "
+                 "%.2f, solver %.2f)  follower %.3f"
                  "  logging %.3f  | worker: lidar %.2f  map %.2f  planner %.2f\n",
-                 prof.physics_s, loop_zones.contacts_s, loop_zones.solver_s, prof.follower_s,
-                 prof.logging_s, prof.lidar_s, prof.map_s, prof.planner_s);
+                 contactName(contact), rtf_loop, rtf_physics, prof.physics_s, loop_zones.contacts_s,
+                 loop_zones.solver_s, prof.follower_s, prof.logging_s, prof.lidar_s, prof.map_s,
+                 prof.planner_s);
   }
-  const nlohmann::json j = {{"bench", "loop"},
-                            {"scenario", sc.spec.name},
-                            {"outcome", rec.outcome},
-                            {"sim_time_s", loop_sim},
-                            {"loop_wall_s", loop_wall},
-                            {"physics_wall_s", phys_wall},
-                            {"physics_sim_s", sim.time()},
-                            {"physics_outcome", engine::toString(sim.monitor().outcome())},
-                            {"rtf_loop", rtf_loop},
-                            {"rtf_physics", rtf_physics},
-                            {"oracle_wall_s", oracle_s},
-                            {"phases_cpu", phases},
-                            {"physics_pass_contacts_s", phys_zones.contacts_s},
-                            {"physics_pass_solver_s", phys_zones.solver_s},
-                            {"ratio", rtf_loop / rtf_physics},
-                            {"target_ratio", kTargetRatio},
-                            {"planner_tick_ms_p50", rec.result["planner_tick_ms_p50"]},
-                            {"planner_tick_ms_p99", rec.result["planner_tick_ms_p99"]}};
+  return {{"wheel_contact", contactName(contact)},
+          {"scenario", sc.spec.name},
+          {"outcome", rec.outcome},
+          {"sim_time_s", loop_sim},
+          {"loop_wall_s", loop_wall},
+          {"physics_wall_s", phys_wall},
+          {"physics_sim_s", sim.time()},
+          {"physics_outcome", engine::toString(sim.monitor().outcome())},
+          {"rtf_loop", rtf_loop},
+          {"rtf_physics", rtf_physics},
+          {"oracle_wall_s", oracle_s},
+          {"phases_cpu", phases},
+          {"physics_pass_contacts_s", phys_zones.contacts_s},
+          {"physics_pass_solver_s", phys_zones.solver_s},
+          {"ratio", rtf_loop / rtf_physics},
+          {"target_ratio", kTargetRatio},
+          {"planner_tick_ms_p50", rec.result["planner_tick_ms_p50"]},
+          {"planner_tick_ms_p99", rec.result["planner_tick_ms_p99"]},
+          {"planner_cpu_ms_p99", rec.result["planner_cpu_ms_p99"]},
+          {"trajectory_hash", rec.result["trajectory_hash"]}};
+}
+
+int runBenchLoop(const BenchLoopOptions& o) {
+  std::string path = o.scenario;
+  if (path.empty()) path = scenarioPath("hills.lua");
+  std::vector<engine::WheelContact> contacts;
+  if (o.wheel_contact != "analytic") contacts.push_back(engine::WheelContact::kGjk);
+  if (o.wheel_contact != "gjk") contacts.push_back(engine::WheelContact::kAnalytic);
+  nlohmann::json runs = nlohmann::json::array();
+  for (engine::WheelContact c : contacts) runs.push_back(measure(path, c, o.json));
+  // the top-level fields are the first run's (today's GJK contact unless only analytic ran)
+  nlohmann::json j = runs.front();
+  j["bench"] = "loop";
+  j["runs"] = runs;
+  if (runs.size() == 2) {
+    j["rtf_loop_analytic_over_gjk"] =
+        runs[1]["rtf_loop"].get<double>() / runs[0]["rtf_loop"].get<double>();
+    j["target_rtf_loop_analytic_over_gjk"] = 2.5;
+  }
   std::cout << j.dump(o.json ? 2 : -1) << "\n";
   return kExitOk;
 }
@@ -123,6 +153,9 @@ void addBenchLoopCommand(CLI::App& bench, Runner& run) {
                                    "(default: hills), rendering off");
   cmd->add_option("--scenario", o->scenario, "Scenario script (default: the shipped hills.lua)")
       ->check(CLI::ExistingFile);
+  cmd->add_option("--wheel-contact", o->wheel_contact,
+                  "Wheel-ground contact: gjk (Bullet's), analytic, or both side by side")
+      ->check(CLI::IsMember({"gjk", "analytic", "both"}));
   cmd->add_flag("--json", o->json, "Print one JSON object (pretty)");
   cmd->callback([o, &run] { run = [o] { return runBenchLoop(*o); }; });
 }

@@ -24,6 +24,7 @@ struct BenchPhysicsOptions {
   double sim_s = 20.0;  // simulated seconds per case
   int repeats = 3;      // median of this many runs per case
   bool json = false;
+  std::string only;  // run only the cases whose name contains this (profiling one case)
 };
 
 struct Case {
@@ -93,6 +94,7 @@ int runBenchPhysics(const BenchPhysicsOptions& o) {
   nlohmann::json results = nlohmann::json::array();
   double gjk_sps = 0, analytic_sps = 0, mesh_sps = 0;
   for (const Case& c : cases) {
+    if (!o.only.empty() && std::string(c.name).find(o.only) == std::string::npos) continue;
     std::vector<double> sps;
     CaseResult r;
     for (int i = 0; i < o.repeats; ++i) {
@@ -150,6 +152,7 @@ void addBenchPhysicsCommand(CLI::App& bench, Runner& run) {
       ->check(CLI::Range(0.1, 3600.0));
   cmd->add_option("--repeats", o->repeats, "Runs per case (median reported)")
       ->check(CLI::Range(1, 100));
+  cmd->add_option("--only", o->only, "Run only the cases whose name contains this text");
   cmd->add_flag("--json", o->json, "Print one JSON object (pretty) and no progress lines");
   cmd->callback([o, &run] { run = [o] { return runBenchPhysics(*o); }; });
 }

@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "engine/terrain_gen.h"
 #include "engine/vehicle_sim.h"
@@ -54,6 +56,46 @@ TEST(WheelContact, ARolledWheelTouchesAtItsLowerTreadEdgeOnly) {
 TEST(WheelContact, AWheelAboveThePlaneHasNoContact) {
   EXPECT_EQ(wheelTriangleContacts(wheelAt(kR + 0.01), flatTriangle(), 0.005).count, 0);
   EXPECT_EQ(wheelTriangleContacts(wheelAt(kR + 0.004), flatTriangle(), 0.005).count, 2);
+}
+
+// the contacts of `w` with every triangle of `tris`, within `threshold`
+std::vector<WheelContactPoint> allContacts(const WheelGeometry& w,
+                                           const std::vector<std::array<Eigen::Vector3d, 3>>& tris,
+                                           double threshold) {
+  std::vector<WheelContactPoint> out;
+  for (const auto& t : tris) {
+    const WheelContacts c = wheelTriangleContacts(w, t, threshold);
+    for (int i = 0; i < c.count; ++i) out.push_back(c.points[i]);
+  }
+  return out;
+}
+
+TEST(WheelContact, ALevelWheelAcrossTwoTrianglesOfAPlaneKeepsItsTwoTreadEnds) {
+  // the plane z = 0 cut along y = 0.02, under the tread
+  const std::vector<std::array<Eigen::Vector3d, 3>> tris = {
+      {Eigen::Vector3d(-2, 0.02, 0), Eigen::Vector3d(2, 0.02, 0), Eigen::Vector3d(0, -2, 0)},
+      {Eigen::Vector3d(-2, 0.02, 0), Eigen::Vector3d(2, 0.02, 0), Eigen::Vector3d(0, 2, 0)}};
+  const auto c = allContacts(wheelAt(kR - 0.001), tris, 0.005);
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_NEAR(c[0].on_ground.y(), -kH, 1e-12);
+  EXPECT_NEAR(c[1].on_ground.y(), kH, 1e-12);
+}
+
+TEST(WheelContact, ARidgeUnderTheTreadMiddleIsAContact) {
+  // two faces falling 10 % away from a ridge along x at y = 0, z = 0
+  const std::vector<std::array<Eigen::Vector3d, 3>> tris = {
+      {Eigen::Vector3d(-2, 0, 0), Eigen::Vector3d(2, 0, 0), Eigen::Vector3d(0, -2, -0.2)},
+      {Eigen::Vector3d(-2, 0, 0), Eigen::Vector3d(2, 0, 0), Eigen::Vector3d(0, 2, -0.2)}};
+  const auto c = allContacts(wheelAt(kR - 0.001), tris, 0.0);
+  ASSERT_FALSE(c.empty());
+  double deepest = 1;
+  for (const auto& p : c) deepest = std::min(deepest, p.distance);
+  // the ridge point is the deepest, 1 mm into the wheel along each face's normal (the clip point
+  // lies 0.1 mm past the ridge, where the tread line, 1 mm down, leaves the face's prism)
+  EXPECT_NEAR(deepest, -0.001 / std::sqrt(1.01), 2e-5);
+  bool at_ridge = false;
+  for (const auto& p : c) at_ridge |= std::abs(p.on_ground.y()) < 1e-3 && p.distance < -5e-4;
+  EXPECT_TRUE(at_ridge);
 }
 
 TEST(WheelContact, ACrestEdgeBesideTheTreadLineDentsTheCurvedTread) {
