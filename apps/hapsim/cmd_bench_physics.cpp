@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/hapsim/assets.h"
+#include "apps/hapsim/bullet_zones.h"
 #include "apps/hapsim/commands.h"
 #include "engine/terrain_io.h"
 #include "engine/vehicle_sim.h"
@@ -39,6 +40,7 @@ struct CaseResult {
   long steps = 0;
   double steps_per_s = 0;
   std::string outcome;
+  double contacts_us = 0, solver_us = 0;  // thread CPU per step in Bullet's zones
 };
 
 // the drive: a slow weave from the terrain centre, the same in every case
@@ -59,6 +61,7 @@ CaseResult runCase(const engine::Terrain& terrain, const Case& c, double sim_s) 
   world.wheel_contact = c.contact;
   engine::VehicleSim sim(terrain, v, {centre.x(), centre.y(), 0.0}, world, col);
   const long n = std::lround(sim_s / sim.world().dt());
+  BulletZoneTimer zones;
   const auto t0 = std::chrono::steady_clock::now();
   long steps = 0;
   for (; steps < n && sim.monitor().outcome() == engine::Outcome::kNone; ++steps) {
@@ -66,7 +69,10 @@ CaseResult runCase(const engine::Terrain& terrain, const Case& c, double sim_s) 
     sim.step();
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return {steps, steps / wall, engine::toString(sim.monitor().outcome())};
+  const BulletZoneTimes z = zones.times();
+  const double per = steps > 0 ? 1e6 / static_cast<double>(steps) : 0.0;
+  return {steps, steps / wall, engine::toString(sim.monitor().outcome()), z.contacts_s * per,
+          z.solver_s * per};
 }
 
 int runBenchPhysics(const BenchPhysicsOptions& o) {
@@ -114,11 +120,16 @@ int runBenchPhysics(const BenchPhysicsOptions& o) {
          {"wheel_contact", c.contact == WheelContact::kGjk ? "gjk" : "analytic"},
          {"steps", r.steps},
          {"steps_per_s", median},
+         {"contacts_us_per_step", r.contacts_us},
+         {"solver_us_per_step", r.solver_us},
          {"rtf", median * dt},
          {"outcome", r.outcome}});
     if (!o.json)
-      std::fprintf(stderr, "%-32s %9.0f steps/s  RTF %6.1f  (%ld steps, %s)\n", c.name, median,
-                   median * dt, r.steps, r.outcome.c_str());
+      std::fprintf(stderr,
+                   "%-40s %9.0f steps/s  RTF %6.1f  contacts %5.1f us, solver %5.1f us per step  "
+                   "(%ld steps, %s)\n",
+                   c.name, median, median * dt, r.contacts_us, r.solver_us, r.steps,
+                   r.outcome.c_str());
   }
   const nlohmann::json j = {
       {"bench", "physics"},
