@@ -3,6 +3,7 @@
 // the commands the loop's vehicle actually followed (replayed at 10 Hz), so the two differ only by
 // sensing, mapping, planning and following.
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -111,6 +112,10 @@ nlohmann::json measure(const std::string& path, engine::WheelContact contact, bo
           {"physics_outcome", engine::toString(sim.monitor().outcome())},
           {"rtf_loop", rtf_loop},
           {"rtf_physics", rtf_physics},
+          // the loop's pace with a core per thread: sim time over the busier thread's CPU time
+          // (what wall time reads on an idle 2-core machine, whatever else runs now)
+          {"rtf_loop_cpu",
+           loop_sim / std::max(prof.main_cpu_s, prof.lidar_s + prof.map_s + prof.planner_s)},
           {"oracle_wall_s", oracle_s},
           {"phases_cpu", phases},
           {"physics_pass_contacts_s", phys_zones.contacts_s},
@@ -138,6 +143,8 @@ int runBenchLoop(const BenchLoopOptions& o) {
   if (runs.size() == 2) {
     j["rtf_loop_analytic_over_gjk"] =
         runs[1]["rtf_loop"].get<double>() / runs[0]["rtf_loop"].get<double>();
+    j["rtf_loop_cpu_analytic_over_gjk"] =
+        runs[1]["rtf_loop_cpu"].get<double>() / runs[0]["rtf_loop_cpu"].get<double>();
     j["target_rtf_loop_analytic_over_gjk"] = 2.5;
   }
   std::cout << j.dump(o.json ? 2 : -1) << "\n";
