@@ -44,8 +44,17 @@ TEST(CliBenchPhysics, PrintsStepsPerSecondAndRatios) {
   const auto r = runHapsim("bench physics --json --sim-s 0.5 --repeats 1");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j["cases"].size(), 4u);
-  EXPECT_GT(j["rtf_default"].get<double>(), 0.0);
+  EXPECT_EQ(j["cases"].size(), 7u);
+  EXPECT_GT(j["rtf_gjk"].get<double>(), 0.0);
+  EXPECT_GT(j["rtf_analytic"].get<double>(), 0.0);
+  EXPECT_NEAR(j["analytic_over_gjk"].get<double>(),
+              j["rtf_analytic"].get<double>() / j["rtf_gjk"].get<double>(), 1e-9);
   EXPECT_GT(j["heightfield_over_mesh"].get<double>(), 0.0);
-  for (const auto& c : j["cases"]) EXPECT_EQ(c["steps"].get<long>(), 120) << c["name"];
+  for (const auto& c : j["cases"]) {
+    EXPECT_EQ(c["steps"].get<long>(), 120) << c["name"];
+    // contact generation is part of every step
+    EXPECT_GT(c["contacts_us_per_step"].get<double>(), 0.0) << c["name"];
+  }
+  EXPECT_EQ(j["cases"][0]["wheel_contact"], "gjk");
+  EXPECT_EQ(j["cases"][1]["wheel_contact"], "analytic");
 }

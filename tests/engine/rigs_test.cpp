@@ -62,3 +62,25 @@ TEST(Rigs, ALowTorqueLimitCapsTheGrade) {
 
 }  // namespace
 }  // namespace hapsim::engine
+
+namespace hapsim::engine {
+namespace {
+
+// the rigs on a flat heightfield of 0.1 m triangles, where the wheels meet the ground as they meet
+// terrain: the analytic wheel contact must match the rigid-body statics there too
+TEST(Rigs, OnATrianglePlateTheAnalyticWheelContactTipsPitchesAndClimbsWithinOneDegree) {
+  const VehicleDef d = defaultScout2();
+  TiltTableDef table;
+  table.ground.triangles = true;
+  table.ground.wheel_contact = WheelContact::kAnalytic;
+  const TiltResult lat = tiltLateral(d, table), pitch = tiltPitch(d, table);
+  ASSERT_TRUE(lat.tipped && pitch.tipped);
+  EXPECT_NEAR(lat.tip_deg, computeStatics(d).tip_deg, 1.0);
+  EXPECT_NEAR(pitch.tip_deg, computeStatics(d).pitch_over_deg, 1.0);
+  InclineDef incline;
+  incline.ground = table.ground;
+  EXPECT_NEAR(maxClimbDeg(d, 0.5, incline), std::atan(0.5) * 180 / M_PI, 1.0);
+}
+
+}  // namespace
+}  // namespace hapsim::engine

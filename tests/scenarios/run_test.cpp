@@ -187,6 +187,21 @@ return {
   EXPECT_NEAR(j["ratio"].get<double>(),
               j["rtf_loop"].get<double>() / j["rtf_physics"].get<double>(), 1e-9);
   EXPECT_EQ(j["outcome"], "reached");
+  // both wheel contacts, each with its per-phase CPU breakdown
+  ASSERT_EQ(j["runs"].size(), 2u);
+  for (const auto& run : j["runs"]) {
+    const auto& p = run["phases_cpu"];
+    EXPECT_GT(p["physics_s"].get<double>(), 0.0) << run["wheel_contact"];
+    EXPECT_GT(p["lidar_s"].get<double>(), 0.0) << run["wheel_contact"];
+    EXPECT_GT(p["planner_s"].get<double>(), 0.0) << run["wheel_contact"];
+    EXPECT_LE(p["physics_contacts_s"].get<double>() + p["physics_solver_s"].get<double>(),
+              p["physics_s"].get<double>())
+        << run["wheel_contact"];
+    EXPECT_GT(p["ticks"].get<long>(), 0) << run["wheel_contact"];
+    EXPECT_EQ(run["outcome"], "reached") << run["wheel_contact"];
+  }
+  EXPECT_EQ(j["runs"][0]["wheel_contact"], "gjk");
+  EXPECT_EQ(j["runs"][1]["wheel_contact"], "analytic");
 }
 
 }  // namespace
