@@ -113,7 +113,7 @@ void addTiltCommand(CLI::App& parent, Runner& run) {
       ->check(CLI::IsMember({"box", "triangles"}));
   cmd->add_option("--wheel-contact", o->wheel_contact,
                   "Cylinder wheel vs triangles: Bullet's GJK or the analytic tread contact "
-                  "(default: analytic); only the triangle plate uses it")
+                  "(default: the world's, gjk); only the triangle plate uses it")
       ->check(CLI::IsMember({"gjk", "analytic"}));
   cmd->add_flag("--json", o->json, "Print one JSON object");
   cmd->callback([o, &run] { run = [o] { return runTilt(*o); }; });
