@@ -2,6 +2,7 @@
 add_executable(hapsim
   hapsim/assets.cpp
   hapsim/batch.cpp
+  hapsim/bullet_zones.cpp
   hapsim/cmd_bench_lidar.cpp
   hapsim/cmd_benchmark.cpp
   hapsim/cmd_bench_loop.cpp

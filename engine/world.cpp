@@ -2,12 +2,19 @@
 
 #include "engine/terrain.h"
 #include "engine/terrain_shape.h"
+#include "engine/wheel_contact.h"
 
 namespace hapsim::engine {
+
+// Bullet's GJK stays the default until the analytic contact has matched it on the ground-truth
+// rigs and the robustness sweep (docs/performance.md)
+WheelContact defaultWheelContact() { return WheelContact::kGjk; }
 
 World::World(const WorldDef& def) : def_(def) {
   config_ = std::make_unique<btDefaultCollisionConfiguration>();
   dispatcher_ = std::make_unique<btCollisionDispatcher>(config_.get());
+  if (def_.wheel_contact == WheelContact::kAnalytic)
+    wheel_contact_ = useAnalyticWheelContact(*dispatcher_, *config_);
   broadphase_ = std::make_unique<btDbvtBroadphase>();
   solver_ = std::make_unique<btSequentialImpulseConstraintSolver>();
   dynamics_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(),

@@ -1,5 +1,6 @@
 // hapsim bench physics: Bullet steps per second and real-time factor of the vehicle on a terrain,
-// side by side: heightfield vs BVH mesh ground, and the vehicle variants.
+// side by side: heightfield vs BVH mesh ground, GJK vs analytic wheel contact
+// (engine/wheel_contact.h) and the vehicle variants.
 
 #include <algorithm>
 #include <chrono>
@@ -10,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/hapsim/assets.h"
+#include "apps/hapsim/bullet_zones.h"
 #include "apps/hapsim/commands.h"
 #include "engine/terrain_io.h"
 #include "engine/vehicle_sim.h"
@@ -23,6 +25,7 @@ struct BenchPhysicsOptions {
   double sim_s = 20.0;  // simulated seconds per case
   int repeats = 3;      // median of this many runs per case
   bool json = false;
+  std::string only;  // run only the cases whose name contains this (profiling one case)
 };
 
 struct Case {
@@ -30,12 +33,14 @@ struct Case {
   bool mesh;
   engine::Axle axle;
   engine::WheelShape wheels;
+  engine::WheelContact contact;
 };
 
 struct CaseResult {
   long steps = 0;
   double steps_per_s = 0;
   std::string outcome;
+  double contacts_us = 0, solver_us = 0;  // thread CPU per step in Bullet's zones
 };
 
 // the drive: a slow weave from the terrain centre, the same in every case
@@ -52,8 +57,11 @@ CaseResult runCase(const engine::Terrain& terrain, const Case& c, double sim_s) 
   for (const auto& p : xy)
     lo = lo.cwiseMin(p.head<2>().cast<double>()), hi = hi.cwiseMax(p.head<2>().cast<double>());
   const Eigen::Vector2d centre = 0.5 * (lo + hi);
-  engine::VehicleSim sim(terrain, v, {centre.x(), centre.y(), 0.0}, {}, col);
+  engine::WorldDef world;
+  world.wheel_contact = c.contact;
+  engine::VehicleSim sim(terrain, v, {centre.x(), centre.y(), 0.0}, world, col);
   const long n = std::lround(sim_s / sim.world().dt());
+  BulletZoneTimer zones;
   const auto t0 = std::chrono::steady_clock::now();
   long steps = 0;
   for (; steps < n && sim.monitor().outcome() == engine::Outcome::kNone; ++steps) {
@@ -61,23 +69,38 @@ CaseResult runCase(const engine::Terrain& terrain, const Case& c, double sim_s) 
     sim.step();
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return {steps, steps / wall, engine::toString(sim.monitor().outcome())};
+  const BulletZoneTimes z = zones.times();
+  const double per = steps > 0 ? 1e6 / static_cast<double>(steps) : 0.0;
+  return {steps, steps / wall, engine::toString(sim.monitor().outcome()), z.contacts_s * per,
+          z.solver_s * per};
 }
 
 int runBenchPhysics(const BenchPhysicsOptions& o) {
   const std::string path = o.terrain.empty() ? assetPath("terrain/hills.ply") : o.terrain;
   const engine::Terrain terrain = engine::loadTerrain(path);
+  using engine::Axle;
+  using engine::WheelContact;
+  using engine::WheelShape;
+  // the first two are the default vehicle with today's (GJK) and the analytic wheel contact
   const Case cases[] = {
-      {"heightfield_rigid_cylinder", false, engine::Axle::kRigid, engine::WheelShape::kCylinder},
-      {"mesh_rigid_cylinder", true, engine::Axle::kRigid, engine::WheelShape::kCylinder},
-      {"heightfield_suspended_cylinder", false, engine::Axle::kSuspended,
-       engine::WheelShape::kCylinder},
-      {"heightfield_rigid_sphere", false, engine::Axle::kRigid, engine::WheelShape::kSphere},
+      {"heightfield_rigid_cylinder_gjk", false, Axle::kRigid, WheelShape::kCylinder,
+       WheelContact::kGjk},
+      {"heightfield_rigid_cylinder_analytic", false, Axle::kRigid, WheelShape::kCylinder,
+       WheelContact::kAnalytic},
+      {"mesh_rigid_cylinder_gjk", true, Axle::kRigid, WheelShape::kCylinder, WheelContact::kGjk},
+      {"mesh_rigid_cylinder_analytic", true, Axle::kRigid, WheelShape::kCylinder,
+       WheelContact::kAnalytic},
+      {"heightfield_suspended_cylinder_gjk", false, Axle::kSuspended, WheelShape::kCylinder,
+       WheelContact::kGjk},
+      {"heightfield_suspended_cylinder_analytic", false, Axle::kSuspended, WheelShape::kCylinder,
+       WheelContact::kAnalytic},
+      {"heightfield_rigid_sphere", false, Axle::kRigid, WheelShape::kSphere, WheelContact::kGjk},
   };
   const double dt = engine::WorldDef{}.dt;
   nlohmann::json results = nlohmann::json::array();
-  double default_sps = 0, mesh_sps = 0;
+  double gjk_sps = 0, analytic_sps = 0, mesh_sps = 0;
   for (const Case& c : cases) {
+    if (!o.only.empty() && std::string(c.name).find(o.only) == std::string::npos) continue;
     std::vector<double> sps;
     CaseResult r;
     for (int i = 0; i < o.repeats; ++i) {
@@ -86,31 +109,44 @@ int runBenchPhysics(const BenchPhysicsOptions& o) {
     }
     std::sort(sps.begin(), sps.end());
     const double median = sps[sps.size() / 2];
-    if (c.name == cases[0].name) default_sps = median;
-    if (c.mesh) mesh_sps = median;
+    if (&c == &cases[0]) gjk_sps = median;
+    if (&c == &cases[1]) analytic_sps = median;
+    if (&c == &cases[3]) mesh_sps = median;
     results.push_back(
         {{"name", c.name},
          {"ground", c.mesh ? "bvh_mesh" : "heightfield"},
          {"axle", c.axle == engine::Axle::kRigid ? "rigid" : "suspended"},
          {"wheels", c.wheels == engine::WheelShape::kCylinder ? "cylinder" : "sphere"},
+         {"wheel_contact", c.contact == WheelContact::kGjk ? "gjk" : "analytic"},
          {"steps", r.steps},
          {"steps_per_s", median},
+         {"contacts_us_per_step", r.contacts_us},
+         {"solver_us_per_step", r.solver_us},
          {"rtf", median * dt},
          {"outcome", r.outcome}});
     if (!o.json)
-      std::fprintf(stderr, "%-32s %9.0f steps/s  RTF %6.1f  (%ld steps, %s)\n", c.name, median,
-                   median * dt, r.steps, r.outcome.c_str());
+      std::fprintf(stderr,
+                   "%-40s %9.0f steps/s  RTF %6.1f  contacts %5.1f us, solver %5.1f us per step  "
+                   "(%ld steps, %s)\n",
+                   c.name, median, median * dt, r.contacts_us, r.solver_us, r.steps,
+                   r.outcome.c_str());
   }
-  const nlohmann::json j = {{"bench", "physics"},
-                            {"terrain", path},
-                            {"triangles", terrain.ground.triangles.size()},
-                            {"dt", dt},
-                            {"sim_s", o.sim_s},
-                            {"repeats", o.repeats},
-                            {"cases", results},
-                            {"rtf_default", default_sps * dt},
-                            {"heightfield_over_mesh", mesh_sps > 0 ? default_sps / mesh_sps : 0.0},
-                            {"target_rtf", 40.0}};
+  const nlohmann::json j = {
+      {"bench", "physics"},
+      {"terrain", path},
+      {"triangles", terrain.ground.triangles.size()},
+      {"dt", dt},
+      {"sim_s", o.sim_s},
+      {"repeats", o.repeats},
+      {"cases", results},
+      {"default_wheel_contact",
+       engine::WorldDef{}.wheel_contact == WheelContact::kGjk ? "gjk" : "analytic"},
+      {"rtf_gjk", gjk_sps * dt},
+      {"rtf_analytic", analytic_sps * dt},
+      {"analytic_over_gjk", gjk_sps > 0 ? analytic_sps / gjk_sps : 0.0},
+      {"target_analytic_over_gjk", 3.0},
+      {"heightfield_over_mesh", mesh_sps > 0 ? analytic_sps / mesh_sps : 0.0},
+      {"target_rtf", 40.0}};
   std::cout << j.dump(o.json ? 2 : -1) << "\n";
   return kExitOk;
 }
@@ -127,6 +163,7 @@ void addBenchPhysicsCommand(CLI::App& bench, Runner& run) {
       ->check(CLI::Range(0.1, 3600.0));
   cmd->add_option("--repeats", o->repeats, "Runs per case (median reported)")
       ->check(CLI::Range(1, 100));
+  cmd->add_option("--only", o->only, "Run only the cases whose name contains this text");
   cmd->add_flag("--json", o->json, "Print one JSON object (pretty) and no progress lines");
   cmd->callback([o, &run] { run = [o] { return runBenchPhysics(*o); }; });
 }
