@@ -217,8 +217,10 @@ struct FollowerParams {
   /// pass it too: pure pursuit cuts inside the path's corners, and beside a pit that puts a wheel
   /// over the rim though every path edge passed. The arc to the look-ahead point is checked chord
   /// by chord; where it fails, the look-ahead is halved (twice) until an arc passes, else the arc
-  /// stays as it was. false = the arc as pure pursuit makes it.
-  bool sweep_check = true;
+  /// stays as it was. false (the default) = the arc as pure pursuit makes it: on, the hazard
+  /// suite's pit-corner falls went, but the robustness sweep fell from 53/60 to 48/60 (more
+  /// `stuck` on hills slopes), not yet diagnosed (docs/planner.md "Hazards").
+  bool sweep_check = false;
 
   void validate() const;
 };

@@ -145,7 +145,7 @@ TEST(Follower, BacksUpBeforeTurningWhereTheTurnDiscIsUnknown) {
 // so the robot turns where it stands.
 // a left turn whose inside is a 2 m pit 0.4 m from both legs: every path edge's strip passes the
 // edge check, but pure pursuit's arc cuts the corner over the pit (the hazard suite's pits world:
-// the Scout fell in at a pit's corner). With the sweep check the arc hugs the corner.
+// the Scout fell in at a pit's corner). With the sweep check on the arc hugs the corner.
 TEST(Follower, TheArcsSweepPassesTheEdgeCheckAtACornerBesideAPit) {
   GridMap map = test::flatGrid(100, 100, 0.1, {-5.0, -5.0});
   for (int iy = 0; iy < map.rows(); ++iy)
@@ -171,14 +171,14 @@ TEST(Follower, TheArcsSweepPassesTheEdgeCheckAtACornerBesideAPit) {
   };
   HapParams scout;  // the strip as the runner sets it for the Scout
   scout.footprint_half_width = 0.35;
-  Follower plain(FollowerParams{});
-  plain.setEdgeCheck(scout);
-  FollowerParams off;
-  off.sweep_check = false;
-  Follower unchecked(off);
+  FollowerParams on;
+  on.sweep_check = true;
+  Follower checked(on);
+  checked.setEdgeCheck(scout);
+  Follower unchecked(FollowerParams{});  // the default: off
   unchecked.setEdgeCheck(scout);
   EXPECT_LT(closest(unchecked), 0.3);  // a wheel over the rim
-  EXPECT_GT(closest(plain), 0.35);
+  EXPECT_GT(closest(checked), 0.35);
 }
 
 TEST(Follower, BacksUpOnlyAlongAFeasibleLine) {
