@@ -104,7 +104,7 @@ Command Follower::command(const std::vector<Eigen::Vector3d>& path, const Pose2&
   if (remaining <= p_.stop_distance && (end - pose.xy).norm() <= p_.stop_distance)
     return limit(0.0, 0.0, dt);
 
-  double look = p_.lookahead_min + p_.lookahead_gain * std::fabs(speed_now);
+  const double look = p_.lookahead_min + p_.lookahead_gain * std::fabs(speed_now);
   Eigen::Vector2d target = pointAt(path, s_proj + look);
   double ld = 0.0, alpha = 0.0;
   auto aim = [&](const Eigen::Vector2d& t, double& dist, double& heading_error) {
