@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "tests/apps/cli_runner.h"
+#include "tests/scenarios/tiny_inputs.h"
 
 namespace fs = std::filesystem;
 using hapsim::test::runHapsim;
@@ -18,13 +19,7 @@ namespace {
 fs::path suiteDir() {
   const fs::path d = fs::path(testing::TempDir()) / "benchmark_case";
   fs::create_directories(d);
-  std::ofstream(d / "flat.lua") << R"(
-return {
-  terrain = { generate = { kind = "flat", size = 12 } },
-  start = { x = -2, y = 0 }, goal = { x = 2, y = 0 },
-  limits = { sim_time_s = 20 },
-}
-)";
+  hapsim::test::writeFlatScenario(d / "flat.lua");
   std::ofstream(d / "suite.lua") << R"(
 return {
   name = "tiny",

@@ -10,9 +10,11 @@
 #include <sstream>
 
 #include "tests/apps/cli_runner.h"
+#include "tests/scenarios/tiny_inputs.h"
 
 namespace fs = std::filesystem;
 using hapsim::test::runHapsim;
+using hapsim::test::slurp;
 
 namespace {
 
@@ -22,24 +24,11 @@ constexpr const char* kNoScheduler =
     "-u SLURM_ARRAY_TASK_STEP -u JOB_COMPLETION_INDEX -u HAPSIM_SHARD_COUNT "
     "-u AWS_BATCH_JOB_ARRAY_INDEX -u AWS_BATCH_JOB_ARRAY_SIZE";
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 // four runs, one of which times out (an outcome, not a failure)
 fs::path sweepDir() {
   const fs::path d = fs::path(testing::TempDir()) / "cluster_case";
   fs::create_directories(d);
-  std::ofstream(d / "flat.lua") << R"(
-return {
-  terrain = { generate = { kind = "flat", size = 12 } },
-  start = { x = -2, y = 0 }, goal = { x = 2, y = 0 },
-  limits = { sim_time_s = 20 },
-}
-)";
+  hapsim::test::writeFlatScenario(d / "flat.lua");
   std::ofstream(d / "sweep.lua") << R"(
 return {
   name = "cluster",
@@ -194,27 +183,11 @@ TEST(Cluster, ATerminalGetsAProgressLineWithAnEtaALogPlainLines) {
   EXPECT_EQ(plain.err.find('\r'), std::string::npos) << plain.err;
 }
 
-// the validate test's tiny script (tests/scenarios/validate_test.cpp), rigs off
-constexpr const char* kTinyValidate = R"(return {
-  name = "tiny", seed = 7,
-  terrains = {
-    { name = "flat", generate = { kind = "flat", size = 10 } },
-    { name = "plate50", generate = { kind = "tilt_table", size = 10, angle_deg = 50 } },
-  },
-  edges = { count = 10, headings = 2, speeds = { 0.5 }, slope_bins_deg = { 0, 5, 60 },
-            roughness_bins = { 0, 1 }, margin = 1.5 },
-  sense = { from = 2, to = 1, step = 0.5 },
-  grid = { slope_max_deg = { 15, 60 }, slope_sum_max = { 2.4, 100 } },
-  rigs = false,
-  max_false_accept = 0.7,
-}
-)";
-
 TEST(Cluster, ValidateShardsAndMergeGiveTheOneMachineBytes) {
   const fs::path d = sweepDir(), one = d / "v_one", split = d / "v_split";
   fs::remove_all(one);
   fs::remove_all(split);
-  std::ofstream(d / "tiny.lua") << kTinyValidate;
+  std::ofstream(d / "tiny.lua") << hapsim::test::tinyValidateScript(false);
   const std::string base = "validate '" + (d / "tiny.lua").string() + "' --out '";
   ASSERT_EQ(runHapsim(base + one.string() + "' --jobs 2").exit_code, 0);
   const std::string cmd = base + split.string() + "' --jobs 1 ";

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/apps/cli_runner.h"
+#include "tests/scenarios/tiny_inputs.h"
 
 namespace fs = std::filesystem;
 using hapsim::test::runHapsim;
@@ -16,13 +17,7 @@ namespace {
 fs::path sweepDir() {
   const fs::path d = fs::path(testing::TempDir()) / "sweep_case";
   fs::create_directories(d);
-  std::ofstream(d / "flat.lua") << R"(
-return {
-  terrain = { generate = { kind = "flat", size = 12 } },
-  start = { x = -2, y = 0 }, goal = { x = 2, y = 0 },
-  limits = { sim_time_s = 20 },
-}
-)";
+  hapsim::test::writeFlatScenario(d / "flat.lua");
   std::ofstream(d / "sweep.lua") << R"(
 return {
   name = "tiny",

@@ -12,36 +12,15 @@
 #include "engine/input_error.h"
 #include "scenarios/validate.h"
 #include "tests/apps/cli_runner.h"
+#include "tests/scenarios/tiny_inputs.h"
 
 namespace fs = std::filesystem;
 using hapsim::test::runHapsim;
+using hapsim::test::slurp;
 using nlohmann::json;
 namespace sc = hapsim::scenarios;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// a flat plate (every edge traversable) and a 50° plate (no edge is: the vehicle slides off,
-// μ = 1 gives 45°, and cannot climb it), edges of 0.5 m driven at one speed
-constexpr const char* kTinyScript = R"(return {
-  name = "tiny", seed = 7,
-  terrains = {
-    { name = "flat", generate = { kind = "flat", size = 10 } },
-    { name = "plate50", generate = { kind = "tilt_table", size = 10, angle_deg = 50 } },
-  },
-  edges = { count = 10, headings = 2, speeds = { 0.5 }, slope_bins_deg = { 0, 5, 60 },
-            roughness_bins = { 0, 1 }, margin = 1.5 },
-  sense = { from = 2, to = 1, step = 0.5 },
-  grid = { slope_max_deg = { 15, 60 }, slope_sum_max = { 2.4, 100 } },
-  max_false_accept = 0.7,
-}
-)";
 
 fs::path writeScript(const std::string& name, const std::string& text) {
   const fs::path d = fs::path(testing::TempDir()) / "validate_case";
@@ -164,7 +143,7 @@ TEST(ValidateCli, BadScriptIsOneLineAndExitTwo) {
 }
 
 TEST(ValidateCli, TooHighSlopeMaxAcceptsEdgesTheVehicleCannotDrive) {
-  const fs::path f = writeScript("tiny.lua", kTinyScript);
+  const fs::path f = writeScript("tiny.lua", hapsim::test::tinyValidateScript());
   const fs::path out = fs::path(testing::TempDir()) / "validate_tiny_a";
   fs::remove_all(out);
   const auto r = runHapsim("validate '" + f.string() + "' --out '" + out.string() + "' --jobs 2");
@@ -200,8 +179,7 @@ TEST(ValidateCli, TooHighSlopeMaxAcceptsEdgesTheVehicleCannotDrive) {
 
 TEST(ValidateCli, SameSeedSameFilesWhateverTheSplitAndAfterAResume) {
   // the rigs are the same program whatever the split; off here to keep the test short
-  std::string script = kTinyScript;
-  script.replace(script.find("max_false_accept"), 0, "rigs = false,\n  ");
+  const std::string script = hapsim::test::tinyValidateScript(false);
   const fs::path f = writeScript("tiny_norigs.lua", script);
   const fs::path a = fs::path(testing::TempDir()) / "validate_tiny_b1";
   const fs::path b = fs::path(testing::TempDir()) / "validate_tiny_b2";
