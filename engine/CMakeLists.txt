@@ -2,8 +2,10 @@
 # Depends on Bullet, assimp, Eigen, GDAL (rasters) and the planner's MapView interface; never on Lua
 # or GL.
 add_library(hapsim_engine STATIC
+  bounded_io.cpp
   elevation_map.cpp
   fp_env.cpp
+  isolated.cpp
   convex_solid.cpp
   lidar.cpp
   map_fill.cpp

@@ -10,11 +10,15 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <sstream>
 
+#include "engine/bounded_io.h"
 #include "engine/input_error.h"
+#include "engine/isolated.h"
 #include "engine/scene_check.h"
 #include "engine/terrain_raster.h"
 #include "engine/text.h"
@@ -333,6 +337,201 @@ bool formatIsYUp(const std::string& ext) {
   return ext == ".dae" || ext == ".gltf" || ext == ".glb";
 }
 
+// Terrain <-> bytes, for the way back from the child process that runs importMesh: plain
+// fields in this machine's byte order (the bytes never leave the process pair)
+class Writer {
+ public:
+  template <class T>
+  void pod(const T& v) {
+    out.append(reinterpret_cast<const char*>(&v), sizeof v);
+  }
+  template <class T>
+  void vec(const std::vector<T>& v) {
+    pod(static_cast<uint64_t>(v.size()));
+    out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+  }
+  void str(const std::string& v) {
+    pod(static_cast<uint64_t>(v.size()));
+    out.append(v);
+  }
+  void mesh(const TriangleMesh& m) {
+    vec(m.vertices);
+    vec(m.triangles);
+  }
+  std::string out;
+};
+
+class Reader {
+ public:
+  explicit Reader(const std::string& in) : in_(in) {}
+  template <class T>
+  T pod() {
+    T v;
+    take(&v, sizeof v);
+    return v;
+  }
+  template <class T>
+  std::vector<T> vec() {
+    std::vector<T> v(pod<uint64_t>());
+    take(v.data(), v.size() * sizeof(T));
+    return v;
+  }
+  std::string str() {
+    std::string v(pod<uint64_t>(), '\0');
+    take(v.data(), v.size());
+    return v;
+  }
+  TriangleMesh mesh() {
+    TriangleMesh m;
+    m.vertices = vec<Eigen::Vector3f>();
+    m.triangles = vec<std::array<uint32_t, 3>>();
+    return m;
+  }
+
+ private:
+  void take(void* to, size_t n) {
+    if (n > in_.size() - at_) throw std::runtime_error("short terrain record from the mesh reader");
+    std::memcpy(to, in_.data() + at_, n);
+    at_ += n;
+  }
+  const std::string& in_;
+  size_t at_ = 0;
+};
+
+std::string encodeTerrain(const Terrain& t) {
+  Writer w;
+  w.str(t.source);
+  w.mesh(t.ground);
+  w.pod(static_cast<uint64_t>(t.obstacles.size()));
+  for (const Obstacle& ob : t.obstacles) {
+    w.str(ob.name);
+    w.mesh(ob.mesh);
+    w.pod(ob.pose.matrix());
+  }
+  w.pod(t.friction);
+  w.pod(t.dropped_degenerate);
+  w.pod(static_cast<uint64_t>(t.warnings.size()));
+  for (const std::string& line : t.warnings) w.str(line);
+  return std::move(w.out);
+}
+
+Terrain decodeTerrain(const std::string& bytes) {
+  Reader r(bytes);
+  Terrain t;
+  t.source = r.str();
+  t.ground = r.mesh();
+  t.obstacles.resize(r.pod<uint64_t>());
+  for (Obstacle& ob : t.obstacles) {
+    ob.name = r.str();
+    ob.mesh = r.mesh();
+    ob.pose.matrix() = r.pod<Eigen::Matrix4d>();
+  }
+  t.friction = r.pod<double>();
+  t.dropped_degenerate = r.pod<int>();
+  t.warnings.resize(r.pod<uint64_t>());
+  for (std::string& line : t.warnings) line = r.str();
+  return t;
+}
+
+// the child's limits: the defaults, or HAPSIM_MESH_CPU_S / HAPSIM_MESH_MEMORY_MB
+IsolationLimits meshImportLimits() {
+  IsolationLimits limits;
+  auto read = [](const char* name, double& value) {
+    const char* text = std::getenv(name);
+    if (!text || !*text) return;
+    char* end = nullptr;
+    const double v = std::strtod(text, &end);
+    if (*end != '\0' || !std::isfinite(v) || v <= 0)
+      throw InputError(std::string(name) + "='" + text + "'; expected a number > 0");
+    value = v;
+  };
+  read("HAPSIM_MESH_CPU_S", limits.cpu_s);
+  read("HAPSIM_MESH_MEMORY_MB", limits.memory_mb);
+  return limits;
+}
+
+// assimp's part of loadTerrain, run in a child process (engine/isolated.h): read the file, check
+// what the reader built, and split it into ground and obstacles; everything but the grid
+Terrain importMesh(const std::string& path, const std::string& ext, const TerrainLoadOptions& opt) {
+  Assimp::Importer importer;
+  // drop what terrain does not need, so identical positions join across faces (STL normals)
+  importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
+                              aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
+                                  aiComponent_COLORS | aiComponent_TEXCOORDS |
+                                  aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
+                                  aiComponent_TEXTURES | aiComponent_LIGHTS | aiComponent_CAMERAS);
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_USE_COLLADA_NAMES, true);
+  if (opt.up_axis != UpAxis::kAuto)
+    importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
+  // vertices are checked before they are joined: joining treats NaN as equal to anything
+  auto* io = new BoundedIOSystem(path);  // the importer owns it
+  importer.SetIOHandler(io);
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_RemoveComponent | aiProcess_ValidateDataStructure);
+  if (!io->overrun().empty())
+    fail(path, "cannot read: " + io->overrun() + "; expected counts and sizes that fit the file");
+  if (!scene || !scene->mRootNode)
+    fail(path, "cannot read (" + oneLine(importer.GetErrorString()) + "); expected a valid " +
+                   ext.substr(1) + " file");
+  // faces are checked before triangulating: assimp's validation lets a face without indices
+  // through when the reader left the mesh's primitive types unset (PLY), and its triangulation
+  // then aborts the process on an assert
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) checkFaces(*scene->mMeshes[m], path);
+  scene = importer.ApplyPostProcessing(aiProcess_Triangulate);
+  if (!scene) fail(path, "cannot read (" + oneLine(importer.GetErrorString()) + ")");
+  // the walks below recurse per level: bound them whatever the reader built (not counting the
+  // root assimp adds above the file's own nodes)
+  if (const int depth = nodeDepth(*scene->mRootNode) - 1; depth > kMaxSceneDepth)
+    fail(path, "scene graph " + std::to_string(depth) + " nodes deep; expected at most " +
+                   std::to_string(kMaxSceneDepth));
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) checkFinite(*scene->mMeshes[m], path);
+  scene = importer.ApplyPostProcessing(aiProcess_JoinIdenticalVertices);
+  if (!scene) fail(path, "cannot read (" + oneLine(importer.GetErrorString()) + ")");
+
+  // file coordinates -> hapsim's frame: axis, then scale, then offset
+  const bool y_up = opt.up_axis == UpAxis::kAuto ? formatIsYUp(ext) : opt.up_axis == UpAxis::kY;
+  const Eigen::Matrix3d axes = y_up ? yUpToZUp() : Eigen::Matrix3d::Identity();
+  Mat4 base = Mat4::Identity();
+  base.block<3, 3>(0, 0) = opt.scale * axes;
+  base.block<3, 1>(0, 3) = opt.offset;
+
+  checkPatternsMatch(*scene, opt, path);
+  SceneCollector collect(*scene, path, axes, opt);
+  collect.walk(*scene->mRootNode, base, true);
+
+  Terrain t;
+  t.source = path;
+  t.ground = std::move(collect.ground);
+  t.obstacles = std::move(collect.obstacles);
+  t.dropped_degenerate = collect.dropped_degenerate;
+  if (collect.faces_seen == 0) fail(path, "no triangles (empty mesh); expected a terrain surface");
+  if (t.ground.triangles.empty() && t.obstacles.empty() && collect.dropped_degenerate > 0)
+    fail(path, "all " + std::to_string(collect.dropped_degenerate) +
+                   " triangles are degenerate (zero area); expected a surface");
+  if (t.ground.triangles.empty())
+    fail(path, "no ground triangles (" + std::to_string(t.obstacles.size()) +
+                   " obstacle meshes named tree*/rock*/obstacle*" +
+                   (opt.obstacle_names.empty() ? "" : " or by obstacle_names") + ", " +
+                   std::to_string(collect.ignored_primitives) +
+                   " points/lines); expected at least one other triangle mesh as ground (or "
+                   "ground_names naming the ground's meshes)");
+
+  compact(t.ground);
+  for (auto& ob : t.obstacles) compact(ob.mesh);
+  checkTerrainLike(t, path);
+
+  if (t.dropped_degenerate > 0)
+    t.warnings.push_back("dropped " + std::to_string(t.dropped_degenerate) +
+                         " degenerate triangles");
+  if (collect.ignored_primitives > 0)
+    t.warnings.push_back("ignored " + std::to_string(collect.ignored_primitives) +
+                         " point/line primitives");
+  if (const int turned = windUpward(t.ground); turned > 0)
+    t.warnings.push_back("turned " + std::to_string(turned) +
+                         " downward-facing ground triangles to face up");
+  return t;
+}
+
 }  // namespace
 
 bool globMatch(std::string_view pattern, std::string_view name) {
@@ -399,78 +598,20 @@ Terrain loadTerrain(const std::string& path, const TerrainLoadOptions& opt) {
 
   // before assimp: its readers recurse per node level and expand instances (scene_check.h)
   checkSceneStructure(path, ext);
-  Assimp::Importer importer;
-  // drop what terrain does not need, so identical positions join across faces (STL normals)
-  importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
-                              aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
-                                  aiComponent_COLORS | aiComponent_TEXCOORDS |
-                                  aiComponent_BONEWEIGHTS | aiComponent_ANIMATIONS |
-                                  aiComponent_TEXTURES | aiComponent_LIGHTS | aiComponent_CAMERAS);
-  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_USE_COLLADA_NAMES, true);
-  if (opt.up_axis != UpAxis::kAuto)
-    importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-  // vertices are checked before they are joined: joining treats NaN as equal to anything
-  const aiScene* scene =
-      importer.ReadFile(path, aiProcess_RemoveComponent | aiProcess_ValidateDataStructure);
-  if (!scene || !scene->mRootNode)
-    fail(path, "cannot read (" + oneLine(importer.GetErrorString()) + "); expected a valid " +
-                   ext.substr(1) + " file");
-  // faces are checked before triangulating: assimp's validation lets a face without indices
-  // through when the reader left the mesh's primitive types unset (PLY), and its triangulation
-  // then aborts the process on an assert
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m) checkFaces(*scene->mMeshes[m], path);
-  scene = importer.ApplyPostProcessing(aiProcess_Triangulate);
-  if (!scene) fail(path, "cannot read (" + oneLine(importer.GetErrorString()) + ")");
-  // the walks below recurse per level: bound them whatever the reader built (not counting the
-  // root assimp adds above the file's own nodes)
-  if (const int depth = nodeDepth(*scene->mRootNode) - 1; depth > kMaxSceneDepth)
-    fail(path, "scene graph " + std::to_string(depth) + " nodes deep; expected at most " +
-                   std::to_string(kMaxSceneDepth));
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m) checkFinite(*scene->mMeshes[m], path);
-  scene = importer.ApplyPostProcessing(aiProcess_JoinIdenticalVertices);
-  if (!scene) fail(path, "cannot read (" + oneLine(importer.GetErrorString()) + ")");
-
-  // file coordinates -> hapsim's frame: axis, then scale, then offset
-  const bool y_up = opt.up_axis == UpAxis::kAuto ? formatIsYUp(ext) : opt.up_axis == UpAxis::kY;
-  const Eigen::Matrix3d axes = y_up ? yUpToZUp() : Eigen::Matrix3d::Identity();
-  Mat4 base = Mat4::Identity();
-  base.block<3, 3>(0, 0) = opt.scale * axes;
-  base.block<3, 1>(0, 3) = opt.offset;
-
-  checkPatternsMatch(*scene, opt, path);
-  SceneCollector collect(*scene, path, axes, opt);
-  collect.walk(*scene->mRootNode, base, true);
-
+  const IsolationLimits limits = meshImportLimits();
   Terrain t;
-  t.source = path;
-  t.ground = std::move(collect.ground);
-  t.obstacles = std::move(collect.obstacles);
-  t.dropped_degenerate = collect.dropped_degenerate;
-  if (collect.faces_seen == 0) fail(path, "no triangles (empty mesh); expected a terrain surface");
-  if (t.ground.triangles.empty() && t.obstacles.empty() && collect.dropped_degenerate > 0)
-    fail(path, "all " + std::to_string(collect.dropped_degenerate) +
-                   " triangles are degenerate (zero area); expected a surface");
-  if (t.ground.triangles.empty())
-    fail(path, "no ground triangles (" + std::to_string(t.obstacles.size()) +
-                   " obstacle meshes named tree*/rock*/obstacle*" +
-                   (opt.obstacle_names.empty() ? "" : " or by obstacle_names") + ", " +
-                   std::to_string(collect.ignored_primitives) +
-                   " points/lines); expected at least one other triangle mesh as ground (or "
-                   "ground_names naming the ground's meshes)");
-
-  compact(t.ground);
-  for (auto& ob : t.obstacles) compact(ob.mesh);
-  checkTerrainLike(t, path);
-
-  if (t.dropped_degenerate > 0)
-    t.warnings.push_back("dropped " + std::to_string(t.dropped_degenerate) +
-                         " degenerate triangles");
-  if (collect.ignored_primitives > 0)
-    t.warnings.push_back("ignored " + std::to_string(collect.ignored_primitives) +
-                         " point/line primitives");
-  if (const int turned = windUpward(t.ground); turned > 0)
-    t.warnings.push_back("turned " + std::to_string(turned) +
-                         " downward-facing ground triangles to face up");
+  try {
+    t = decodeTerrain(
+        runIsolated([&] { return encodeTerrain(importMesh(path, ext, opt)); }, limits));
+  } catch (const IsolationFailure& e) {
+    using Kind = IsolationFailure::Kind;
+    if (e.kind == Kind::kInputError) throw InputError(e.what());
+    const bool limit = e.kind == Kind::kMemory || e.kind == Kind::kCpu;
+    fail(path,
+         std::string("cannot read: the mesh reader ") + e.what() + "; expected a valid " +
+             ext.substr(1) + " file" +
+             (limit ? " (HAPSIM_MESH_CPU_S and HAPSIM_MESH_MEMORY_MB raise the limits)" : ""));
+  }
   t.grid = detectGrid(t.ground);
   return t;
 }

@@ -1,5 +1,6 @@
 hapsim_add_test(engine_tests
   hash_test.cpp
+  isolated_test.cpp
   rigs_test.cpp
   vehicle_sim_test.cpp
   vehicle_test.cpp
@@ -10,6 +11,7 @@ target_link_libraries(engine_tests PRIVATE hapsim::engine)
 # Terrain: loaders (meshes, rasters), generator, Bullet shapes (own executable, so it builds apart
 # from the vehicle's).
 hapsim_add_test(terrain_tests
+  bounded_io_test.cpp
   terrain_gen_test.cpp
   terrain_io_test.cpp
   terrain_raster_test.cpp

@@ -770,3 +770,60 @@ TEST(TerrainLoadLimits, PlyListCountsMustFitTheFile) {
       "fine_list.ply", "ply\nformat ascii 1.0\n" + header + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
   EXPECT_NO_THROW(hapsim::engine::loadTerrain(fine));
 }
+
+// assimp reads a mesh in a child process with CPU and memory limits (engine/isolated.h): a file
+// that makes it allocate without end is an error, not the machine's memory. This one (found by
+// the mesh fuzzer) has a control character in a COLLADA index list; assimp took 14 GB and 86 s.
+TEST(TerrainLoadLimits, AReaderThatAllocatesWithoutEndStopsAtItsMemoryLimit) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer maps terabytes up front: the address space is not limited";
+#else
+  HeightGrid g;
+  g.nx = g.ny = 4;
+  g.dx = g.dy = 1;
+  g.z.assign(16, 0.0f);
+  Terrain flat;
+  flat.ground = gridMesh(g);
+  const std::string good = (scratchDir() / "to_break.dae").string();
+  writeTerrain(flat, good);
+  std::string text = hapsim::test::readBytes(good);
+  const size_t p = text.find("<p>");
+  ASSERT_NE(p, std::string::npos);
+  const size_t tenth = text.find(' ', text.find(' ', p + 20) + 1);  // a few indices in
+  text.insert(tenth, "\x1c");
+  const std::string bad = writeScratch("control_char.dae", text);
+  setenv("HAPSIM_MESH_MEMORY_MB", "256", 1);
+  const std::string error = loadError(bad);
+  unsetenv("HAPSIM_MESH_MEMORY_MB");
+  EXPECT_EQ(error, bad +
+                       ": cannot read: the mesh reader needed more than its limit of 256 MB; "
+                       "expected a valid dae file (HAPSIM_MESH_CPU_S and HAPSIM_MESH_MEMORY_MB "
+                       "raise the limits)");
+  EXPECT_NO_THROW(loadTerrain(good));
+#endif
+}
+
+// a PLY file the header checks let through, whose reader then asked for the next value of a list
+// 10^9 times at the end of the file: the file system assimp reads through stops it
+TEST(TerrainLoadLimits, AReaderThatReadsOnPastTheEndOfItsFileIsStopped) {
+  const std::string corpus = hapsim::test::readBytes(
+      std::string(HAPSIM_SOURCE_DIR) + "/tests/fuzz/corpus/mesh/regress_ply_reads_past_the_end");
+  ASSERT_FALSE(corpus.empty());
+  const std::string ply = writeScratch("past_the_end.ply", corpus.substr(1));
+  EXPECT_EQ(loadError(ply), ply +
+                                ": cannot read: the reader asked for data past the end of the "
+                                "file 4097 times; expected counts and sizes that fit the file");
+}
+
+TEST(TerrainLoadLimits, TheReadersLimitsComeFromTheEnvironmentAndAreChecked) {
+  const std::string ply =
+      writeScratch("limits.ply",
+                   "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                   "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                   "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  setenv("HAPSIM_MESH_CPU_S", "-1", 1);
+  EXPECT_EQ(loadError(ply), "HAPSIM_MESH_CPU_S='-1'; expected a number > 0");
+  setenv("HAPSIM_MESH_CPU_S", "30", 1);
+  EXPECT_EQ(loadError(ply), "(loaded)");
+  unsetenv("HAPSIM_MESH_CPU_S");
+}

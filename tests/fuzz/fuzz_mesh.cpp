@@ -4,6 +4,7 @@
 // end in hapsim::InputError, nothing else.
 
 #include <cstdint>
+#include <cstdlib>
 #include <string>
 
 #include "engine/input_error.h"
@@ -25,6 +26,13 @@ std::string extensionFor(uint8_t selector) {
 }
 
 }  // namespace
+
+// the reader's child process gets less CPU time than libFuzzer's -timeout (20 s in
+// scripts/fuzz.sh), so an input that makes assimp loop ends as the product ends it: InputError
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  setenv("HAPSIM_MESH_CPU_S", "8", 0);
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size < 1) return 0;
