@@ -16,7 +16,7 @@
 namespace hapsim::engine {
 
 /// A reader may ask for data at the end of a file this many times in one import.
-inline constexpr long kMaxEndOfFileReads = 4096;
+inline constexpr long kMaxEndOfFileReads = 64;
 /// A reader may read this many times a file's size (plus kReadSlackBytes) from it.
 inline constexpr long kMaxReadsPerByte = 64;
 inline constexpr size_t kReadSlackBytes = size_t{1} << 20;

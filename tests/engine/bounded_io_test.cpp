@@ -25,7 +25,7 @@ TEST(BoundedIO, ReadsAtTheEndOfTheFileAreCountedAndStopped) {
   for (long i = 0; i < kMaxEndOfFileReads; ++i) ASSERT_EQ(f->Read(buf, 1, 1), 0u);
   EXPECT_TRUE(io.overrun().empty());
   EXPECT_THROW(f->Read(buf, 1, 1), std::runtime_error);
-  EXPECT_EQ(io.overrun(), "the reader asked for data past the end of the file 4097 times");
+  EXPECT_EQ(io.overrun(), "the reader asked for data past the end of the file 65 times");
   // once stopped, every further call stops too: a reader that swallows one exception cannot go on
   EXPECT_THROW(f->Seek(0, aiOrigin_SET), std::runtime_error);
   EXPECT_THROW(f->Read(buf, 1, 1), std::runtime_error);

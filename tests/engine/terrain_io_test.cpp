@@ -812,7 +812,7 @@ TEST(TerrainLoadLimits, AReaderThatReadsOnPastTheEndOfItsFileIsStopped) {
   const std::string ply = writeScratch("past_the_end.ply", corpus.substr(1));
   EXPECT_EQ(loadError(ply), ply +
                                 ": cannot read: the reader asked for data past the end of the "
-                                "file 4097 times; expected counts and sizes that fit the file");
+                                "file 65 times; expected counts and sizes that fit the file");
 }
 
 TEST(TerrainLoadLimits, TheReadersLimitsComeFromTheEnvironmentAndAreChecked) {

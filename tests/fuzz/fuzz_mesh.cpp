@@ -30,7 +30,7 @@ std::string extensionFor(uint8_t selector) {
 // the reader's child process gets less CPU time than libFuzzer's -timeout (20 s in
 // scripts/fuzz.sh), so an input that makes assimp loop ends as the product ends it: InputError
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  setenv("HAPSIM_MESH_CPU_S", "8", 0);
+  setenv("HAPSIM_MESH_CPU_S", "4", 0);
   return 0;
 }
 
