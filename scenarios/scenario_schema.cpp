@@ -418,9 +418,11 @@ void applyOverride(const LuaState& lua, const Override& o) {
     }
     lua_remove(L, -2);
   }
+  // a number is a finite one: "inf" and "nan" stay words, as a script would write them ("inf"
+  // is how map.overhang_clearance says off)
   char* end = nullptr;
   const double num = std::strtod(o.value.c_str(), &end);
-  if (!o.value.empty() && end && *end == '\0') {
+  if (!o.value.empty() && end && *end == '\0' && std::isfinite(num)) {
     if (std::floor(num) == num && std::abs(num) < 9e15)
       lua_pushinteger(L, static_cast<lua_Integer>(num));
     else

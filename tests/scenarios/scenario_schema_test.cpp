@@ -4,6 +4,7 @@
 #include "scenarios/scenario.h"
 
 #include <gtest/gtest.h>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -47,6 +48,13 @@ TEST(ScenarioSchema, OverridesReachNestedKeysAndParseValues) {
   EXPECT_EQ(sc.spec.lidar.beams, 32);
   EXPECT_EQ(sc.spec.planner.budget.iterations, 77);
   EXPECT_THROW(parseOverride("novalue"), InputError);
+  // "inf" is a word, as in a script: the overhang band's way of saying off
+  const Scenario off = loadScenarioString(kMinimal, "minimal.lua", ".",
+                                          {parseOverride("map.overhang_clearance=inf")});
+  EXPECT_TRUE(std::isinf(off.spec.map.overhang_clearance));
+  EXPECT_THROW(loadScenarioString(kMinimal, "minimal.lua", ".",
+                                  {parseOverride("planner.slope_max_deg=nan")}),
+               InputError);
 }
 
 TEST(ScenarioSchema, ABadValueFromAModuleNamesTheModulesLine) {
