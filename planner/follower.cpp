@@ -80,7 +80,8 @@ Command Follower::limit(double v_target, double kappa_or_omega, double dt, bool 
 }
 
 Command Follower::command(const std::vector<Eigen::Vector3d>& path, const Pose2& pose,
-                          double speed_now, double dt, const MapView* map) {
+                          double speed_now, double dt, const MapView* map,
+                          const Eigen::Vector3d* up_body) {
   if (path.size() < 2) {
     rotating_ = false;
     reversed_ = 0.0;
@@ -153,8 +154,30 @@ Command Follower::command(const std::vector<Eigen::Vector3d>& path, const Pose2&
     const double f = std::min(1.0, slope / p_.slope_full_slow);
     v *= 1.0 - (1.0 - p_.slope_speed_min_ratio) * f;
   }
+  if (tip_ && up_body && p_.energy_speed_ratio > 0.0)
+    v = std::min(v, p_.energy_speed_ratio * energySpeed(*tip_, *up_body));
   v = std::min(v, std::sqrt(2.0 * p_.max_decel * remaining));  // stop at the end
   return limit(v, kappa, dt, true);
+}
+
+double Follower::energySpeed(const TipGeometry& g, const Eigen::Vector3d& up_body) {
+  const Eigen::Vector3d up = up_body.normalized();
+  // one support edge, in the plane across it (u: away from the vehicle, w: the vehicle's up): the
+  // centre of mass sits at (-lever, com_height) from the edge, the world's up at (up_u, up_w)
+  auto edge = [&](double lever, double up_u, double up_w) {
+    const double across = std::hypot(up_u, up_w);  // gravity's share across this edge
+    if (across <= 0.0) return 0.0;
+    const double reach = std::hypot(lever, g.com_height);
+    // angle from the vertical through the edge to the centre of mass, positive while inside
+    const double phi =
+        std::atan2(up_u * g.com_height + up_w * lever, up_w * g.com_height - up_u * lever);
+    if (phi <= 0.0) return 0.0;
+    return 2.0 * g.gravity * across * reach * (1.0 - std::cos(phi));
+  };
+  const double e =
+      std::min({edge(g.front_lever, up.x(), up.z()), edge(g.rear_lever, -up.x(), up.z()),
+                edge(g.lateral_lever, up.y(), up.z()), edge(g.lateral_lever, -up.y(), up.z())});
+  return std::sqrt(std::max(0.0, e));
 }
 
 bool Follower::arcClear(const MapView& map, const Pose2& pose, double kappa, double chord) const {

@@ -18,6 +18,15 @@ struct Command {
   double omega = 0.0;
 };
 
+/// Where a rigid vehicle tips: its centre of mass above the contact plane and its horizontal
+/// distances to the four support edges (the axles' contact lines, the outer treads), in metres;
+/// for the energy-stability speed (FollowerParams::energy_speed_ratio).
+struct TipGeometry {
+  double com_height = 0;
+  double front_lever = 0, rear_lever = 0, lateral_lever = 0;
+  double gravity = 9.81;  // m/s^2
+};
+
 class Follower {
  public:
   /// Validates `params` (throws std::invalid_argument).
@@ -29,8 +38,11 @@ class Follower {
   /// one-point path brings the robot to a stop. The acceleration and turn-rate limits work from
   /// the follower's own previous command, never from a measured speed: on a slope the vehicle
   /// trails its command, and limiting against the measurement keeps the command from growing.
+  /// `up_body`: the world's up direction in the vehicle's frame (x forward, y left, z up; an
+  /// IMU's gravity reading), for the energy-stability speed.
   Command command(const std::vector<Eigen::Vector3d>& path, const Pose2& pose, double speed_now,
-                  double dt, const MapView* map = nullptr);
+                  double dt, const MapView* map = nullptr,
+                  const Eigen::Vector3d* up_body = nullptr);
 
   /// Forgets the last command (speed and turn-rate limiting start from 0) and any in-place turn.
   void reset() {
@@ -45,6 +57,14 @@ class Follower {
   /// backs up only along a line the planner would accept as an edge. Without it (the default) a
   /// back-up needs only known ground behind.
   void setEdgeCheck(const HapParams& p) { edge_params_ = p; }
+  /// The vehicle's tip geometry, for FollowerParams::energy_speed_ratio.
+  void setTipGeometry(const TipGeometry& g) { tip_ = g; }
+  /// The speed (m/s) whose kinetic energy, per unit mass, equals the least work that tips a
+  /// vehicle of geometry `g` standing with the world's up at `up_body` (its frame) over one of
+  /// its support edges: sqrt(2 g_i L (1 - cos phi)), L the centre of mass's distance from the
+  /// edge, phi its angle from the vertical through the edge, g_i gravity across the edge. 0 once
+  /// the centre of mass is past an edge.
+  static double energySpeed(const TipGeometry& g, const Eigen::Vector3d& up_body);
 
   /// Slope ratio |Δh|/Δl ahead of `from` toward `to` over `probe` m, 0 if unknown.
   static double slopeAhead(const MapView& map, const Eigen::Vector2d& from,
@@ -69,6 +89,7 @@ class Follower {
   bool rotating_ = false;                 // in an in-place turn (hysteresis, see command())
   double reversed_ = 0.0;                 // backed up so far before this turn (m)
   std::optional<HapParams> edge_params_;  // see setEdgeCheck
+  std::optional<TipGeometry> tip_;        // see setTipGeometry
 };
 
 }  // namespace hapsim::planner

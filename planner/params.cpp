@@ -86,6 +86,7 @@ void FollowerParams::validate() const {
   closed("turn_check_radius", turn_check_radius, 0.0, 5.0);
   openLo("reverse_speed", reverse_speed, 0.0, 10.0);
   closed("max_reverse", max_reverse, 0.0, 10.0);
+  closed("energy_speed_ratio", energy_speed_ratio, 0.0, 10.0);
 }
 
 const char* toString(Mode m) { return m == Mode::hap ? "hap" : "full_tree"; }

@@ -221,6 +221,13 @@ struct FollowerParams {
   /// suite's pit-corner falls went, but the robustness sweep fell from 53/60 to 48/60 (more
   /// `stuck` on hills slopes), not yet diagnosed (docs/planner.md "Hazards").
   bool sweep_check = false;
+  /// With the vehicle's tip geometry (Follower::setTipGeometry) and its attitude, speed is held
+  /// to this fraction of the energy-stability speed: the speed whose kinetic energy equals the
+  /// least energy that would tip the vehicle over one of its four support edges as it stands now
+  /// (Messuri and Klein's energy stability margin). Nose down on a slope, or rolled on a side
+  /// slope, that speed falls, and with it what a sudden stop can throw over an edge. [0, 10];
+  /// 0 = off.
+  double energy_speed_ratio = 0.0;
 
   void validate() const;
 };
@@ -298,6 +305,7 @@ void visitFollowerFields(P& p, V&& v) {
   v("reverse_speed", p.reverse_speed);
   v("max_reverse", p.max_reverse);
   v("sweep_check", p.sweep_check);
+  v("energy_speed_ratio", p.energy_speed_ratio);
 }
 
 /// Parses an enum from its toString() name; false (value untouched) if the name is unknown.

@@ -47,6 +47,7 @@ void readFollower(TableReader& t, planner::FollowerParams& f) {
   t.number("reverse_speed", f.reverse_speed, 0, 10, "m/s");
   t.number("max_reverse", f.max_reverse, 0, 10, "m");
   t.boolean("sweep_check", f.sweep_check);
+  t.number("energy_speed_ratio", f.energy_speed_ratio, 0, 10);
   t.finish();
 }
 

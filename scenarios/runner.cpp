@@ -200,6 +200,7 @@ class Loop {
     const Fence fence = terrainFence(sc.terrain);  // failures on its wall mark no hazards
     planner_->setOperatingArea({fence.area.min(), fence.area.max()});
     follower_.setEdgeCheck(spec_.planner.params);
+    follower_.setTipGeometry(tipGeometry(spec_.vehicle));
     record_.planner_csv =
         "t,tree_nodes,tree_nodes_created,graph_vertices,graph_edges,hazards,planner_bytes,tick_"
         "ms\n";
@@ -453,8 +454,9 @@ RunRecord Loop::run() {
       // the follower's acceleration limit works from the speed being commanded, not the measured
       // one: on a slope the vehicle lags its command, and limiting against the measured speed
       // would keep the command from ever growing
+      const Eigen::Vector3d up = upInBody(sim_.vehicle().basePose());
       const planner::Command c = follower_.command(plan_.path, pose2(), sim_.vehicle().applied().v,
-                                                   rates_.follower_period, &planner_map_);
+                                                   rates_.follower_period, &planner_map_, &up);
       sim_.vehicle().setCommand({c.v, c.omega});
       next_follow += rates_.follower_period;
     }

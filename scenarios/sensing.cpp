@@ -68,6 +68,19 @@ engine::Footing footing(const Eigen::Isometry3d& base) {
 
 }  // namespace
 
+planner::TipGeometry tipGeometry(const engine::VehicleDef& vehicle) {
+  planner::TipGeometry g;
+  g.com_height = vehicle.com_height;
+  g.front_lever = vehicle.wheelbase / 2 - vehicle.com_x;
+  g.rear_lever = vehicle.wheelbase / 2 + vehicle.com_x;
+  g.lateral_lever = engine::computeStatics(vehicle).lateral_lever;
+  return g;
+}
+
+Eigen::Vector3d upInBody(const Eigen::Isometry3d& pose) {
+  return pose.linear().transpose() * Eigen::Vector3d::UnitZ();
+}
+
 Fence terrainFence(const engine::Terrain& terrain) {
   const engine::TerrainStats st = engine::terrainStats(terrain);
   return {Eigen::AlignedBox2d(st.min_xy + Eigen::Vector2d::Constant(kFenceInset),

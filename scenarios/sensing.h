@@ -16,6 +16,7 @@
 #include "engine/ray_caster.h"
 #include "engine/terrain.h"
 #include "engine/vehicle_def.h"
+#include "planner/follower.h"
 #include "planner/grid_map.h"
 #include "planner/rng.h"
 
@@ -30,6 +31,13 @@ struct Fence {
 /// The fence of a terrain: its extent inset by about half a vehicle length, the wall well above
 /// its highest point.
 Fence terrainFence(const engine::Terrain& terrain);
+
+/// The vehicle's tip geometry (its support edges and centre of mass), for the follower's
+/// energy-stability speed.
+planner::TipGeometry tipGeometry(const engine::VehicleDef& vehicle);
+
+/// The world's up direction in the frame of a body at `pose` (what an IMU at rest reads).
+Eigen::Vector3d upInBody(const Eigen::Isometry3d& pose);
 
 class Sensing {
  public:

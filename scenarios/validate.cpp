@@ -421,6 +421,7 @@ DriveResult drive(const ValidateSpec& spec, const engine::Terrain& patch,
   planner::FollowerParams fp = spec.planner.follower;
   fp.max_speed = std::min(speed, 10.0);
   planner::Follower follower(fp);
+  follower.setTipGeometry(tipGeometry(vehicle));
   const std::vector<Eigen::Vector3d> path = {{e.a.x(), e.a.y(), 0.0}, {e.b.x(), e.b.y(), 0.0}};
   const double dt = sim.world().dt();
   const long settle_steps = std::lround(spec.settle_s / dt);
@@ -475,8 +476,10 @@ DriveResult drive(const ValidateSpec& spec, const engine::Terrain& patch,
     const double t = sim.time();
     if (arrived_at < 0 && t + 1e-9 >= next_follow) {
       const engine::VehicleSample& s = sim.monitor().last();
-      const planner::Command c = follower.command(
-          path, {s.position.head<2>(), s.yaw}, sim.vehicle().applied().v, kFollowerPeriod, &view);
+      const Eigen::Vector3d up = upInBody(sim.vehicle().basePose());
+      const planner::Command c =
+          follower.command(path, {s.position.head<2>(), s.yaw}, sim.vehicle().applied().v,
+                           kFollowerPeriod, &view, &up);
       sim.vehicle().setCommand({c.v, c.omega});
       next_follow += kFollowerPeriod;
     }

@@ -162,8 +162,7 @@ TEST(Follower, TheArcsSweepPassesTheEdgeCheckAtACornerBesideAPit) {
       v = c.v;
       pose.yaw += c.omega * 0.02;
       pose.xy += v * 0.02 * Eigen::Vector2d(std::cos(pose.yaw), std::sin(pose.yaw));
-      const Eigen::Vector2d out(std::max(0.0, pose.xy.x() + 0.4),
-                                std::max(0.0, 0.4 - pose.xy.y()));
+      const Eigen::Vector2d out(std::max(0.0, pose.xy.x() + 0.4), std::max(0.0, 0.4 - pose.xy.y()));
       nearest = std::min(nearest, out.norm());
     }
     EXPECT_GT(pose.xy.y(), 2.0);  // around the corner
@@ -199,6 +198,67 @@ TEST(Follower, BacksUpOnlyAlongAFeasibleLine) {
   drive(checked, back, b, 1.5, &map);
   EXPECT_NEAR(b.xy.x(), 0.0, 1e-9);  // turning where it stands
   EXPECT_GT(std::fabs(b.yaw), 0.5);
+}
+
+}  // namespace
+}  // namespace hapsim::planner
+
+namespace hapsim::planner {
+namespace {
+
+// the Scout's tip geometry: a 0.498 m wheelbase, outer treads 0.35 m out, CoM 0.25 m up
+TipGeometry scout() {
+  TipGeometry g;
+  g.com_height = 0.25;
+  g.front_lever = g.rear_lever = 0.249;
+  g.lateral_lever = 0.3495;
+  return g;
+}
+
+Eigen::Vector3d upPitchedNoseDown(double deg) {
+  const double a = deg * kPi / 180.0;
+  return {-std::sin(a), 0.0, std::cos(a)};  // the world's up leans back in a nose-down frame
+}
+
+TEST(Follower, EnergySpeedIsTheSpeedWhoseEnergyTipsTheVehicle) {
+  const TipGeometry g = scout();
+  // level: the pitch edges are the nearer ones, reach 0.3528 m at 44.9 deg from the vertical
+  const double reach = std::hypot(0.249, 0.25), phi = std::atan2(0.249, 0.25);
+  const double level = std::sqrt(2 * 9.81 * reach * (1 - std::cos(phi)));
+  EXPECT_NEAR(Follower::energySpeed(g, Eigen::Vector3d::UnitZ()), level, 1e-12);
+  EXPECT_NEAR(level, 1.42, 0.01);
+  // nose down 20 deg: the front edge is 20 deg nearer, gravity fully across it
+  const double down20 = std::sqrt(2 * 9.81 * reach * (1 - std::cos(phi - 20 * kPi / 180)));
+  EXPECT_NEAR(Follower::energySpeed(g, upPitchedNoseDown(20)), down20, 1e-12);
+  EXPECT_NEAR(down20, 0.80, 0.01);
+  // nose up 20 deg is the same for the rear edge; past the pitch-over angle nothing is left
+  EXPECT_NEAR(Follower::energySpeed(g, upPitchedNoseDown(-20)), down20, 1e-12);
+  EXPECT_EQ(Follower::energySpeed(g, upPitchedNoseDown(50)), 0.0);
+  // rolled 30 deg: the downhill tread's edge (54.4 - 30 deg from the vertical) is the nearest,
+  // 0.87 m/s
+  const double a = 30 * kPi / 180;
+  const double rolled = Follower::energySpeed(g, {0.0, std::sin(a), std::cos(a)});
+  EXPECT_LT(rolled, level);
+  EXPECT_GT(rolled, down20);
+}
+
+TEST(Follower, EnergySpeedRatioHoldsTheSpeedNoseDown) {
+  FollowerParams p;
+  p.energy_speed_ratio = 0.5;
+  Follower on(p), off(FollowerParams{}), blind(p);
+  on.setTipGeometry(scout());
+  off.setTipGeometry(scout());
+  const Eigen::Vector3d up = upPitchedNoseDown(20);
+  double v_on = 0, v_off = 0, v_blind = 0;
+  Pose2 pose;
+  for (int i = 0; i < 300; ++i) {
+    v_on = on.command(straight(50.0), pose, v_on, 0.02, nullptr, &up).v;
+    v_off = off.command(straight(50.0), pose, v_off, 0.02, nullptr, &up).v;
+    v_blind = blind.command(straight(50.0), pose, v_blind, 0.02, nullptr, &up).v;  // no geometry
+  }
+  EXPECT_NEAR(v_on, 0.5 * Follower::energySpeed(scout(), up), 1e-9);
+  EXPECT_NEAR(v_off, 1.0, 1e-9);
+  EXPECT_NEAR(v_blind, 1.0, 1e-9);
 }
 
 }  // namespace
