@@ -226,8 +226,8 @@ struct FollowerParams {
   /// least energy that would tip the vehicle over one of its four support edges as it stands now
   /// (Messuri and Klein's energy stability margin). Nose down on a slope, or rolled on a side
   /// slope, that speed falls, and with it what a sudden stop can throw over an edge. [0, 10];
-  /// 0 = off.
-  double energy_speed_ratio = 0.0;
+  /// 0 = off. At 1 the Scout keeps its 1 m/s cruise up to about 13 deg nose down.
+  double energy_speed_ratio = 1.0;
 
   void validate() const;
 };
