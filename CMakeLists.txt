@@ -47,6 +47,7 @@ target_include_directories(hapsim_bullet SYSTEM INTERFACE ${BULLET_INCLUDE_DIRS}
 target_link_libraries(hapsim_bullet INTERFACE ${BULLET_LIBRARIES})
 add_library(hapsim::bullet ALIAS hapsim_bullet)
 
+add_subdirectory(core)
 add_subdirectory(planner)
 add_subdirectory(engine)
 add_subdirectory(scenarios)

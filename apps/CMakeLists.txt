@@ -29,4 +29,4 @@ file(RELATIVE_PATH hapsim_data_from_bin ${CMAKE_INSTALL_FULL_BINDIR}
 target_compile_definitions(hapsim PRIVATE HAPSIM_DEFAULT_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
                                           HAPSIM_DEFAULT_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/scenarios"
                                           HAPSIM_DATA_FROM_BIN="${hapsim_data_from_bin}")
-target_link_libraries(hapsim PRIVATE hapsim::scenarios hapsim::engine hapsim::planner hapsim::planner_testing hapsim::render CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(hapsim PRIVATE hapsim::core hapsim::scenarios hapsim::engine hapsim::planner hapsim::planner_testing hapsim::render CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -2,31 +2,35 @@
 # Debian package (`cpack -G DEB` in the build folder). docs/install.md has the layout.
 #
 # P/bin/hapsim finds its data in P/share/hapsim (apps/hapsim/assets.h). The libraries are
-# static; their headers go to P/include/hapsim/{planner,engine,scenarios}, included as
-# "planner/hap.h". find_package(hapsim COMPONENTS planner) needs Eigen only.
+# static; their headers go to P/include/hapsim/{core,planner,engine,scenarios}, included as
+# "planner/hap.h". find_package(hapsim COMPONENTS planner) needs Eigen only (and gives hapsim::core,
+# which the planner links).
 
 include(CMakePackageConfigHelpers)
 
 set(HAPSIM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/hapsim)
 set(HAPSIM_DATA_DIR ${CMAKE_INSTALL_DATADIR}/hapsim)
 
+set_target_properties(hapsim_core PROPERTIES EXPORT_NAME core)
 set_target_properties(hapsim_planner PROPERTIES EXPORT_NAME planner)
 set_target_properties(hapsim_bullet PROPERTIES EXPORT_NAME bullet)
 set_target_properties(hapsim_engine PROPERTIES EXPORT_NAME engine)
 set_target_properties(hapsim_scenarios PROPERTIES EXPORT_NAME scenarios)
 
 # one export set per component, so that the planner's users need nothing beyond Eigen
+install(TARGETS hapsim_core EXPORT hapsimCoreTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
 install(TARGETS hapsim_planner EXPORT hapsimPlannerTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
 install(TARGETS hapsim_bullet hapsim_engine EXPORT hapsimEngineTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
 install(TARGETS hapsim_scenarios EXPORT hapsimScenariosTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
-foreach(part Planner Engine Scenarios)
+foreach(part Core Planner Engine Scenarios)
   install(EXPORT hapsim${part}Targets NAMESPACE hapsim:: DESTINATION ${HAPSIM_CMAKE_DIR}
           COMPONENT dev)
 endforeach()
-foreach(dir planner engine scenarios)
+foreach(dir core planner engine scenarios)
   install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hapsim/${dir} COMPONENT dev
           FILES_MATCHING PATTERN "*.h" PATTERN testing EXCLUDE PATTERN hazards EXCLUDE
           PATTERN lib EXCLUDE)

@@ -5,21 +5,9 @@
 #include <numeric>
 #include <vector>
 
+#include "core/stats.h"
+
 namespace hapsim::engine {
-namespace {
-
-// area-weighted quantile q in [0, 1] of values sorted ascending
-double weightedQuantile(const std::vector<std::pair<double, double>>& sorted_value_weight,
-                        double total, double q) {
-  double acc = 0;
-  for (const auto& [value, weight] : sorted_value_weight) {
-    acc += weight;
-    if (acc >= q * total) return value;
-  }
-  return sorted_value_weight.empty() ? 0.0 : sorted_value_weight.back().first;
-}
-
-}  // namespace
 
 TerrainStats terrainStats(const Terrain& t) {
   TerrainStats s;

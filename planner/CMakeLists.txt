@@ -1,4 +1,5 @@
-# hapsim::planner — the History-Aware Planner. Depends on Eigen only (never Bullet, Lua, GL, engine).
+# hapsim::planner — the History-Aware Planner. Depends on Eigen and hapsim::core only (never Bullet,
+# Lua, GL, engine).
 add_library(hapsim_planner STATIC
   costs.cpp
   draw_list.cpp
@@ -19,7 +20,7 @@ add_library(hapsim_planner STATIC
 )
 add_library(hapsim::planner ALIAS hapsim_planner)
 hapsim_target_defaults(hapsim_planner)
-target_link_libraries(hapsim_planner PUBLIC Eigen3::Eigen)
+target_link_libraries(hapsim_planner PUBLIC hapsim::core Eigen3::Eigen)
 
 # Hand-made worlds and a kinematic closed loop for the planner's scenario tests and benchmark.
 add_library(hapsim_planner_testing STATIC

@@ -22,4 +22,4 @@ add_library(hapsim_scenarios STATIC
 add_library(hapsim::scenarios ALIAS hapsim_scenarios)
 hapsim_target_defaults(hapsim_scenarios)
 target_include_directories(hapsim_scenarios SYSTEM PUBLIC ${LUA_INCLUDE_DIR})
-target_link_libraries(hapsim_scenarios PUBLIC hapsim::engine hapsim::planner ${LUA_LIBRARIES} nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(hapsim_scenarios PUBLIC hapsim::core hapsim::engine hapsim::planner ${LUA_LIBRARIES} nlohmann_json::nlohmann_json Threads::Threads)

@@ -12,6 +12,7 @@
 #include <limits>
 #include <utility>
 
+#include "core/stats.h"
 #include "engine/fp_env.h"
 #include "engine/hash.h"
 #include "engine/input_error.h"
@@ -136,12 +137,6 @@ double spl(bool reached, double oracle_m, double path_m) {
 
 // steps of `dt` in `period`, at least 1
 long stepsPer(double period, double dt) { return std::max(1L, std::lround(period / dt)); }
-
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size())))];
-}
 
 // what a reproduction of the run needs (engine/version.h), and the Lua that ran the scenario
 nlohmann::json provenanceJson() {
@@ -547,8 +542,8 @@ RunRecord Loop::run() {
       {"graph_edges", st.graph_edges},
       {"hazards", st.hazards},
       {"planner_bytes_peak", peak_bytes_},
-      {"planner_tick_ms_p50", percentile(tick_ms_, 0.5)},
-      {"planner_tick_ms_p99", percentile(tick_ms_, 0.99)},
+      {"planner_tick_ms_p50", quantileAtIndex(tick_ms_, 0.5)},
+      {"planner_tick_ms_p99", quantileAtIndex(tick_ms_, 0.99)},
       {"planner", spec_.planner.name},
       {"ground_truth", planner_->usesGroundTruth()},
       {"oracle_found", oracle.found},
@@ -558,8 +553,8 @@ RunRecord Loop::run() {
       {"spl", numberOrNull(oracle.found, spl(reached, oracle.length_m, path_length_))},
       {"time_to_goal_s", numberOrNull(reached, sim_.time())},
       {"tip_overs", outcome_ == "tipped" ? 1 : 0},
-      {"planner_cpu_ms_p50", percentile(tick_cpu_ms_, 0.5)},
-      {"planner_cpu_ms_p99", percentile(tick_cpu_ms_, 0.99)},
+      {"planner_cpu_ms_p50", quantileAtIndex(tick_cpu_ms_, 0.5)},
+      {"planner_cpu_ms_p99", quantileAtIndex(tick_cpu_ms_, 0.99)},
       {"explored_fraction", map.exploredFraction()},
       {"goals_reached", goal_index_},
       {"trajectory_hash", traj_hash_.hex()},

@@ -11,6 +11,7 @@
 #include <set>
 #include <tuple>
 
+#include "core/stats.h"
 #include "engine/hash.h"
 #include "engine/input_error.h"
 #include "engine/rigs.h"
@@ -510,59 +511,6 @@ DriveResult drive(const ValidateSpec& spec, const engine::Terrain& patch,
 
 // --- statistics --------------------------------------------------------------------------------
 
-// continued fraction for the incomplete beta function (modified Lentz)
-double betaContinuedFraction(double a, double b, double x) {
-  constexpr int kMaxIterations = 1000;
-  constexpr double kEps = 1e-16, kTiny = 1e-300;
-  const double qab = a + b, qap = a + 1, qam = a - 1;
-  double c = 1, d = 1 - qab * x / qap;
-  if (std::fabs(d) < kTiny) d = kTiny;
-  d = 1 / d;
-  double h = d;
-  for (int m = 1; m <= kMaxIterations; ++m) {
-    const int m2 = 2 * m;
-    double aa = m * (b - m) * x / ((qam + m2) * (a + m2));
-    d = 1 + aa * d;
-    if (std::fabs(d) < kTiny) d = kTiny;
-    c = 1 + aa / c;
-    if (std::fabs(c) < kTiny) c = kTiny;
-    d = 1 / d;
-    h *= d * c;
-    aa = -(a + m) * (qab + m) * x / ((a + m2) * (qap + m2));
-    d = 1 + aa * d;
-    if (std::fabs(d) < kTiny) d = kTiny;
-    c = 1 + aa / c;
-    if (std::fabs(c) < kTiny) c = kTiny;
-    d = 1 / d;
-    const double del = d * c;
-    h *= del;
-    if (std::fabs(del - 1) < kEps) break;
-  }
-  return h;
-}
-
-// regularized incomplete beta I_x(a, b)
-double incompleteBeta(double a, double b, double x) {
-  if (x <= 0) return 0;
-  if (x >= 1) return 1;
-  const double ln =
-      std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x);
-  const double front = std::exp(ln);
-  if (x < (a + 1) / (a + b + 2)) return front * betaContinuedFraction(a, b, x) / a;
-  return 1 - front * betaContinuedFraction(b, a, 1 - x) / b;
-}
-
-// x with I_x(a, b) = q, by bisection (monotone in x)
-double betaQuantile(double q, double a, double b) {
-  constexpr int kBisections = 200;
-  double lo = 0, hi = 1;
-  for (int i = 0; i < kBisections && hi - lo > 1e-15; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (incompleteBeta(a, b, mid) < q ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
-}
-
 // k / n, or null when n = 0
 nlohmann::json ratio(long k, long n) {
   if (n <= 0) return nullptr;
@@ -894,24 +842,6 @@ nlohmann::json rigsJson(const ValidateSpec& spec, int vehicle) {
           {"traction_deg", traction},
           {"torque_climb_deg", st.torque_climb_deg},
           {"limit_deg", limit}};
-}
-
-std::pair<double, double> clopperPearson(long k, long n, double confidence) {
-  if (n <= 0) return {0.0, 1.0};
-  const double a = 1 - confidence;
-  const double lo =
-      k == 0 ? 0.0 : betaQuantile(a / 2, static_cast<double>(k), static_cast<double>(n - k + 1));
-  const double hi =
-      k == n ? 1.0
-             : betaQuantile(1 - a / 2, static_cast<double>(k + 1), static_cast<double>(n - k));
-  return {lo, hi};
-}
-
-double clopperPearsonUpper(long k, long n, double confidence) {
-  if (n <= 0) return 1.0;
-  if (k == 0) return 1 - std::pow(1 - confidence, 1.0 / static_cast<double>(n));
-  if (k >= n) return 1.0;
-  return betaQuantile(confidence, static_cast<double>(k + 1), static_cast<double>(n - k));
 }
 
 nlohmann::json summarize(const ValidateSpec& spec, const std::vector<EdgeTrial>& trials,

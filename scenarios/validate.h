@@ -186,12 +186,6 @@ EdgeTrial runEdgeTrial(const ValidateSpec& spec, const ValidationTerrain& terrai
 /// {"skipped": true} when spec.rigs is off.
 nlohmann::json rigsJson(const ValidateSpec& spec, int vehicle);
 
-/// Exact (Clopper-Pearson) two-sided interval for k successes in n at `confidence`; n = 0 gives
-/// [0, 1].
-std::pair<double, double> clopperPearson(long k, long n, double confidence);
-/// Exact one-sided upper bound for k in n at `confidence`.
-double clopperPearsonUpper(long k, long n, double confidence);
-
 /// The summary for one vehicle: per grid cell and map (sensed, true) the counts, the
 /// false-accept rate (failures among accepted edges) and false-reject rate (rejected among
 /// traversable edges) with Clopper-Pearson intervals, and the recommendation. `rigs` is

@@ -13,13 +13,15 @@ function(hapsim_add_test name)
                        PROPERTIES ENVIRONMENT "TEST_TMPDIR=${CMAKE_BINARY_DIR}/test-tmp/")
 endfunction()
 
+add_subdirectory(core)
 add_subdirectory(planner)
 add_subdirectory(engine)
 add_subdirectory(render)
 add_subdirectory(apps)
 add_subdirectory(scenarios)
 
-# Layering: planner/ sees Eigen only; engine/ never sees Lua or GL (DESIGN §2).
+# Layering: core/ sees no other module; planner/ sees Eigen and core only; engine/ never sees Lua
+# or GL (DESIGN §2).
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
 

@@ -13,6 +13,7 @@
 
 #include "apps/hapsim/assets.h"
 #include "apps/hapsim/commands.h"
+#include "core/stats.h"
 #include "engine/elevation_map.h"
 #include "engine/lidar.h"
 #include "engine/terrain_io.h"
@@ -68,10 +69,7 @@ struct Timer {
   double wallMs() const { return ms(wall0, Clock::now()); }
 };
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
+double median(std::vector<double> v) { return quantileAtIndex(std::move(v), 0.5); }
 
 bool insideObstacle(const engine::Terrain& t, const Eigen::Vector3d& p) {
   for (const auto& ob : t.obstacles) {

@@ -13,6 +13,7 @@
 #include "apps/hapsim/assets.h"
 #include "apps/hapsim/bullet_zones.h"
 #include "apps/hapsim/commands.h"
+#include "core/stats.h"
 #include "engine/terrain_io.h"
 #include "engine/vehicle_sim.h"
 
@@ -107,8 +108,7 @@ int runBenchPhysics(const BenchPhysicsOptions& o) {
       r = runCase(terrain, c, o.sim_s);
       sps.push_back(r.steps_per_s);
     }
-    std::sort(sps.begin(), sps.end());
-    const double median = sps[sps.size() / 2];
+    const double median = quantileAtIndex(std::move(sps), 0.5);
     if (&c == &cases[0]) gjk_sps = median;
     if (&c == &cases[1]) analytic_sps = median;
     if (&c == &cases[3]) mesh_sps = median;

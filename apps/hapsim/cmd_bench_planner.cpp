@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "apps/hapsim/commands.h"
+#include "core/stats.h"
 #include "planner/hap.h"
 #include "planner/testing/worlds.h"
 
@@ -61,14 +62,8 @@ Pose2 poseAt(double s, const planner::testing::World& w) {
   return {{w.start.x() + s, y}, std::atan(dy)};
 }
 
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t i = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size()))) - 1;
-  return v[std::min(i, v.size() - 1)];
-}
-
-double median(std::vector<double> v) { return percentile(std::move(v), 0.5); }
+double percentile(std::vector<double> v, double q) { return quantileNearestRank(std::move(v), q); }
+double median(std::vector<double> v) { return quantileNearestRank(std::move(v), 0.5); }
 
 Drive drive(const planner::testing::World& world, Mode mode, const BenchPlannerOptions& o) {
   HapParams p;

@@ -27,6 +27,7 @@
 #include "apps/hapsim/assets.h"
 #include "apps/hapsim/commands.h"
 #include "apps/hapsim/render_run.h"
+#include "core/stats.h"
 #include "engine/terrain_io.h"
 #include "engine/vehicle_sim.h"
 #include "render/output.h"
@@ -104,10 +105,8 @@ bool pinRunThreads(const std::vector<int>& cpus) {
   return ok;
 }
 double ms(Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? NAN : v[v.size() / 2];
-}
+// the upper median, NaN for none
+double median(std::vector<double> v) { return quantileAtIndex(std::move(v), 0.5, NAN); }
 
 // the drive: the demo's diagonal with a gentle weave
 engine::DriveCommand drive(double t) { return {0.8, 0.3 * std::sin(0.4 * t)}; }

@@ -17,6 +17,7 @@
 #include "apps/hapsim/commands.h"
 #include "apps/hapsim/process.h"
 #include "apps/hapsim/sweep_exec.h"
+#include "core/stats.h"
 #include "engine/input_error.h"
 #include "planner/registry.h"
 #include "scenarios/atomic_file.h"
@@ -55,22 +56,6 @@ std::vector<std::string> splitList(const std::string& s) {
   return out;
 }
 
-// Wilson score interval of k successes in n trials
-std::pair<double, double> wilson(int k, int n) {
-  if (n == 0) return {0.0, 1.0};
-  const double p = static_cast<double>(k) / n, z2 = kZ95 * kZ95;
-  const double centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
-  const double half = kZ95 * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n)) / (1.0 + z2 / n);
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const size_t m = v.size() / 2;
-  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
-}
-
 nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
 // what one planner (or one planner on one task) scored over its runs
@@ -97,7 +82,7 @@ struct Tally {
   }
 
   nlohmann::json json() const {
-    const auto [lo, hi] = wilson(reached, runs);
+    const auto [lo, hi] = wilsonInterval(reached, runs, kZ95);
     double mean = NAN, half = NAN;
     if (!spl.empty()) {
       double s = 0, s2 = 0;
@@ -116,9 +101,9 @@ struct Tally {
                                                                std::min(1.0, mean + half)})
                                              : nlohmann::json()},
             {"spl_runs", spl.size()},
-            {"path_ratio_median", num(median(path_ratio))},
-            {"time_to_goal_s_median", num(median(time_to_goal))},
-            {"planner_cpu_ms_p99_median", num(median(cpu_p99))},
+            {"path_ratio_median", num(medianMidpoint(path_ratio))},
+            {"time_to_goal_s_median", num(medianMidpoint(time_to_goal))},
+            {"planner_cpu_ms_p99_median", num(medianMidpoint(cpu_p99))},
             {"planner_cpu_ms_p99_max",
              cpu_p99.empty() ? nlohmann::json()
                              : nlohmann::json(*std::max_element(cpu_p99.begin(), cpu_p99.end()))},

@@ -11,7 +11,8 @@ mkdir -p "$scratch"
 prefix=$scratch/prefix
 cmake --install "$build" --prefix "$prefix" >"$scratch/install.log"
 
-for f in bin/hapsim lib/libhapsim_planner.a include/hapsim/planner/hap.h \
+for f in bin/hapsim lib/libhapsim_core.a lib/libhapsim_planner.a include/hapsim/core/stats.h \
+  include/hapsim/planner/hap.h \
   lib/cmake/hapsim/hapsimConfig.cmake lib/cmake/hapsim/hapsimConfigVersion.cmake \
   share/hapsim/assets/terrain/hills.ply share/hapsim/scenarios/demo.lua \
   share/hapsim/scenarios/lib/validation.lua share/hapsim/docs/cli.md; do

@@ -37,26 +37,6 @@ const json& cell(const json& v, double alpha_deg, double beta) {
   throw std::runtime_error("no such cell");
 }
 
-TEST(ClopperPearson, MatchesTabulatedValues) {
-  // k = 0: the upper bound is 1 - (alpha/2)^(1/n); n = 10 at 95% gives 0.3085
-  auto [lo0, hi0] = sc::clopperPearson(0, 10, 0.95);
-  EXPECT_EQ(lo0, 0.0);
-  EXPECT_NEAR(hi0, 0.30850, 1e-4);
-  // 5 of 10: [0.1871, 0.8129] (the usual tables)
-  auto [lo5, hi5] = sc::clopperPearson(5, 10, 0.95);
-  EXPECT_NEAR(lo5, 0.18709, 1e-4);
-  EXPECT_NEAR(hi5, 0.81291, 1e-4);
-  // 1 of 20: [0.00127, 0.2487]
-  auto [lo1, hi1] = sc::clopperPearson(1, 20, 0.95);
-  EXPECT_NEAR(lo1, 0.001265, 1e-5);
-  EXPECT_NEAR(hi1, 0.24873, 1e-4);
-  // the rule of three: no failure in 299 edges bounds the rate by 1% at 95% (one-sided)
-  EXPECT_LT(sc::clopperPearsonUpper(0, 299, 0.95), 0.01);
-  EXPECT_GT(sc::clopperPearsonUpper(0, 298, 0.95), 0.01);
-  // one-sided 95% upper for 2 of 50: 0.1206
-  EXPECT_NEAR(sc::clopperPearsonUpper(2, 50, 0.95), 0.12061, 1e-4);
-}
-
 TEST(ValidateSchema, UnknownKeysAndWrongTypesNameTheLine) {
   const std::string base = "return {\n  terrains = { { generate = { kind = \"flat\" } } },\n";
   try {

@@ -2,7 +2,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(hapsim_consumer LANGUAGES C CXX)
 find_package(hapsim 0.1 REQUIRED)
-foreach(t hapsim::planner hapsim::engine hapsim::scenarios)
+foreach(t hapsim::core hapsim::planner hapsim::engine hapsim::scenarios)
   if(NOT TARGET ${t})
     message(FATAL_ERROR "find_package(hapsim) did not define ${t}")
   endif()

@@ -1,0 +1,9 @@
+# hapsim::core — helpers every layer shares: hashing, units, statistics, child processes, InputError.
+# Depends on Eigen, the C++ standard library and POSIX only (never Bullet, assimp, Lua, GL, GDAL or
+# another hapsim module).
+add_library(hapsim_core STATIC
+  stats.cpp
+)
+add_library(hapsim::core ALIAS hapsim_core)
+hapsim_target_defaults(hapsim_core)
+target_link_libraries(hapsim_core PUBLIC Eigen3::Eigen)

@@ -1,0 +1,4 @@
+hapsim_add_test(core_tests
+  stats_test.cpp
+)
+target_link_libraries(core_tests PRIVATE hapsim::core)
