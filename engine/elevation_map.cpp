@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "engine/hash.h"
+#include "core/hash.h"
 #include "engine/input_error.h"
 
 namespace hapsim::engine {

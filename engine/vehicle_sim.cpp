@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/hash.h"
+#include "core/hash.h"
 #include "engine/input_error.h"
 #include "engine/terrain_stats.h"
 

@@ -12,6 +12,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "core/hash.h"
 #include "render/colormap.h"
 #include "render/egl_context.h"
 #include "render/font.h"
@@ -316,21 +317,6 @@ uint8_t toByte(double v) {
   return static_cast<uint8_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255));
 }
 
-// FNV-1a over 8-byte words (then the tail bytes): tells whether a cached texture or base layer
-// still matches its input; word-wise so a 2048² raster hashes in a few ms, not tens
-uint64_t hashBytes(const void* data, size_t n, uint64_t h = 1469598103934665603ull) {
-  constexpr uint64_t kPrime = 1099511628211ull;
-  const auto* p = static_cast<const uint8_t*>(data);
-  size_t i = 0;
-  for (; i + 8 <= n; i += 8) {
-    uint64_t w;
-    std::memcpy(&w, p + i, 8);
-    h = (h ^ w) * kPrime;
-  }
-  for (; i < n; ++i) h = (h ^ p[i]) * kPrime;
-  return h;
-}
-
 // what a run's pictures are drawn in: everything, or for frames four parts, each over the one
 // before: what stays the same from frame to frame (background, terrain, obstacles, the margins
 // around the map with the legend and the header band), the explored mask (which only grows, so it
@@ -595,9 +581,9 @@ struct Renderer::Impl {
   }
 
   static uint64_t terrainKey(const HeightRaster& r, const Vec2& z_range) {
-    uint64_t key = hashBytes(r.z.data(), r.z.size() * sizeof(float));
+    uint64_t key = fnv1aWords(r.z.data(), r.z.size() * sizeof(float));
     const double meta[] = {double(r.nx), double(r.ny), r.dx, r.dy, z_range.x(), z_range.y()};
-    return hashBytes(meta, sizeof meta, key);
+    return fnv1aWords(meta, sizeof meta, key);
   }
 
   GLuint terrainTexture(const HeightRaster& r, const Vec2& z_range, uint64_t key) {
@@ -613,7 +599,7 @@ struct Renderer::Impl {
   // changes every frame, so its texture is updated in place while its size stays the same
   GLuint exploredTexture(const MaskRaster& m) {
     const uint64_t key =
-        hashBytes(m.value.data(), m.value.size(), hashBytes(&m.nx, sizeof m.nx) ^ uint64_t(m.ny));
+        fnv1aWords(m.value.data(), m.value.size(), fnv1aWords(&m.nx, sizeof m.nx) ^ uint64_t(m.ny));
     if (explored_tex && key == explored_key) return explored_tex;
     explored_texels.resize(m.value.size());
     for (size_t i = 0; i < m.value.size(); ++i) explored_texels[i] = m.value[i] == 0 ? 255 : 0;
@@ -722,7 +708,7 @@ void Renderer::Impl::updateExploredLayer(const Scene& s, const Layout& L, const 
                                          uint64_t terrain_hash) {
   const MaskRaster& m = s.explored;
   const double placement[] = {m.origin.x(), m.origin.y(), m.dx, m.dy, double(m.nx), double(m.ny)};
-  const uint64_t key = hashBytes(placement, sizeof placement, base_key) | 1;
+  const uint64_t key = fnv1aWords(placement, sizeof placement, base_key) | 1;
   bool whole = key != explored_layer_key || explored_drawn.size() != m.value.size();
   // tiles holding a cell that became explored (a cell that went back to unknown: all of them)
   const int tx = (o.width + kExploredTilePx - 1) / kExploredTilePx,
@@ -1081,8 +1067,8 @@ void Renderer::render(const Scene& scene, const RenderOptions& o, Image& img) {
   };
   if (m.fbo_base) {
     // frames (no multisampling): the base layer is drawn once per terrain, layout and layer set
-    uint64_t key = hashBytes(scene.obstacles.data(), scene.obstacles.size() * sizeof(ObstacleMark),
-                             terrain_hash);
+    uint64_t key = fnv1aWords(scene.obstacles.data(), scene.obstacles.size() * sizeof(ObstacleMark),
+                              terrain_hash);
     const double layout[] = {L.view[0],
                              L.view[1],
                              L.view[2],
@@ -1096,8 +1082,8 @@ void Renderer::render(const Scene& scene, const RenderOptions& o, Image& img) {
                              double(o.layers.has("obstacles")),
                              double(o.layers.has("legend")),
                              double(o.layers.has("header"))};
-    key = hashBytes(layout, sizeof layout, key);
-    key = hashBytes(scene.header.scenario.data(), scene.header.scenario.size(), key) | 1;  // not 0
+    key = fnv1aWords(layout, sizeof layout, key);
+    key = fnv1aWords(scene.header.scenario.data(), scene.header.scenario.size(), key) | 1;  // not 0
     if (key != m.base_key) {
       glBindFramebuffer(GL_FRAMEBUFFER, m.fbo_base);
       glClear(GL_COLOR_BUFFER_BIT);

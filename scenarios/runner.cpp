@@ -14,7 +14,7 @@
 
 #include "core/stats.h"
 #include "engine/fp_env.h"
-#include "engine/hash.h"
+#include "core/hash.h"
 #include "engine/input_error.h"
 #include "engine/lidar.h"
 #include "engine/ray_caster.h"

@@ -12,7 +12,7 @@
 #include <tuple>
 
 #include "core/stats.h"
-#include "engine/hash.h"
+#include "core/hash.h"
 #include "engine/input_error.h"
 #include "engine/rigs.h"
 #include "engine/terrain_io.h"

@@ -1,4 +1,5 @@
 hapsim_add_test(core_tests
+  hash_test.cpp
   stats_test.cpp
 )
 target_link_libraries(core_tests PRIVATE hapsim::core)

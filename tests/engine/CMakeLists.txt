@@ -1,5 +1,4 @@
 hapsim_add_test(engine_tests
-  hash_test.cpp
   isolated_test.cpp
   rigs_test.cpp
   vehicle_sim_test.cpp

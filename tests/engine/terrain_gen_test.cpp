@@ -7,7 +7,7 @@
 #include <cmath>
 #include <functional>
 
-#include "engine/hash.h"
+#include "core/hash.h"
 #include "engine/input_error.h"
 #include "engine/terrain_gen.h"
 #include "engine/terrain_io.h"
