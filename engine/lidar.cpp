@@ -6,14 +6,13 @@
 #include <functional>
 #include <thread>
 
+#include "core/units.h"
 #include "engine/fp_env.h"
 #include "engine/input_error.h"
 
 namespace hapsim::engine {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegToRad = kPi / 180.0;
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 // the obstacle cull's height test is widened by this much against rounding (m)
 constexpr double kCullMargin = 0.01;

@@ -3,11 +3,12 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/units.h"
+
 namespace hapsim::engine {
 
 namespace {
 
-constexpr double kRadToDeg = 180.0 / M_PI;
 // a contact point counts when it is closer than this (m); Bullet keeps points up to its
 // breaking threshold (~2 cm) in a manifold
 constexpr double kTouchDistance = 1e-3;

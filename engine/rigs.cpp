@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/units.h"
 #include "engine/monitor.h"
 #include "engine/terrain_gen.h"
 #include "engine/vehicle.h"
@@ -10,7 +11,6 @@ namespace hapsim::engine {
 
 namespace {
 
-constexpr double kDegToRad = M_PI / 180.0;
 constexpr double kGravity = 9.81;
 constexpr double kPlateHalf = 20.0;  // the plate: 40 x 40 m
 constexpr double kPlateThickness = 0.5;

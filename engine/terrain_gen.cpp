@@ -5,6 +5,7 @@
 #include <iterator>
 #include <sstream>
 
+#include "core/units.h"
 #include "engine/input_error.h"
 #include "engine/terrain_io.h"
 #include "engine/terrain_shape.h"
@@ -326,7 +327,7 @@ int countOf(const TerrainGenOptions& o) { return o.count.value_or(o.kind == "bou
 double resolutionOf(const TerrainGenOptions& o) {
   return o.resolution.value_or(o.kind == "forest" ? kForestResolution : kDefaultResolution);
 }
-double tanDeg(double deg) { return std::tan(deg * M_PI / 180.0); }
+double tanDeg(double deg) { return std::tan(degToRad(deg)); }
 
 // grid samples the kind will allocate (double: no overflow before the limit is checked)
 double gridSamples(const TerrainGenOptions& o) {
@@ -554,7 +555,7 @@ std::optional<TerrainGenProblem> checkTerrainGen(const TerrainGenOptions& o) {
     if (o.ramp_deg > 0) {
       c.require(o.pit_size > kPitRampWidth, "pit_size", o.pit_size,
                 "more than the 2 m ramp's width with ramp_deg > 0");
-      const double least = std::atan((o.depth + o.amplitude) / o.pit_size) * 180 / M_PI;
+      const double least = radToDeg(std::atan((o.depth + o.amplitude) / o.pit_size));
       c.require(o.ramp_deg >= least, "ramp_deg", o.ramp_deg,
                 "0 (no ramp) or at least " + fmt(least) +
                     " deg, so the ramp reaches the floor within pit_size");

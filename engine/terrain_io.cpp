@@ -16,6 +16,7 @@
 #include <memory>
 #include <sstream>
 
+#include "core/units.h"
 #include "engine/bounded_io.h"
 #include "engine/input_error.h"
 #include "engine/isolated.h"
@@ -318,7 +319,7 @@ void checkTerrainLike(const Terrain& t, const std::string& path) {
                    " m; expected at most " + fmt(kMaxTerrainExtentM) +
                    " m per axis (wrong units? try --scale)");
   double total = 0, vertical = 0;
-  const double cos_vertical = std::cos(kVerticalSlopeDeg * M_PI / 180.0);
+  const double cos_vertical = std::cos(degToRad(kVerticalSlopeDeg));
   for (const auto& tri : t.ground.triangles) {
     const Eigen::Vector3d n = triNormal(t.ground, tri);
     const double area = 0.5 * n.norm();

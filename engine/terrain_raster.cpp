@@ -16,13 +16,13 @@
 #include <queue>
 #include <sstream>
 
+#include "core/units.h"
 #include "engine/input_error.h"
 #include "engine/text.h"
 
 namespace hapsim::engine {
 namespace {
 
-constexpr double kDegToRad = M_PI / 180.0;
 // a region edge this close (in samples) to a sample keeps it
 constexpr double kEdgeSlack = 1e-6;
 // values at or beyond this magnitude are never heights (float max sentinels, overflow)

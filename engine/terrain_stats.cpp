@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/stats.h"
+#include "core/units.h"
 
 namespace hapsim::engine {
 
@@ -44,7 +45,7 @@ TerrainStats terrainStats(const Terrain& t) {
         (m.vertices[tri[1]].cast<double>() - a).cross(m.vertices[tri[2]].cast<double>() - a);
     const double len = n.norm();
     if (len <= 0) continue;
-    const double slope = std::acos(std::min(1.0, std::abs(n.z()) / len)) * 180.0 / M_PI;
+    const double slope = radToDeg(std::acos(std::min(1.0, std::abs(n.z()) / len)));
     const double area = 0.5 * len;
     slopes.emplace_back(slope, area);
     s.area_m2 += area;

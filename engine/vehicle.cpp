@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/units.h"
 #include "engine/input_error.h"
 
 namespace hapsim::engine {
@@ -78,11 +79,11 @@ VehicleStatics computeStatics(const VehicleDef& d, double g) {
   // a cylinder tips about its outer tread edge, a sphere about the point under its centre
   s.lateral_lever =
       d.track / 2 + (d.wheel_shape == WheelShape::kCylinder ? d.wheel_width / 2 : 0.0);
-  s.tip_deg = std::atan(s.lateral_lever / d.com_height) * 180 / M_PI;
+  s.tip_deg = radToDeg(std::atan(s.lateral_lever / d.com_height));
   s.rear_lever = d.wheelbase / 2 + d.com_x;
-  s.pitch_over_deg = std::atan(s.rear_lever / d.com_height) * 180 / M_PI;
+  s.pitch_over_deg = radToDeg(std::atan(s.rear_lever / d.com_height));
   const double ratio = 4 * d.motor_torque_max / (d.wheel_radius * d.mass * g);
-  s.torque_climb_deg = ratio >= 1 ? 90.0 : std::asin(ratio) * 180 / M_PI;
+  s.torque_climb_deg = ratio >= 1 ? 90.0 : radToDeg(std::asin(ratio));
   return s;
 }
 

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <cstdint>
 
-namespace hapsim::planner {
+#include "core/units.h"
 
-inline constexpr double kPi = 3.14159265358979323846;
+namespace hapsim::planner {
 
 /// Planar robot pose: position (m, world xy) and heading (rad, from world +x, counter-clockwise).
 struct Pose2 {
@@ -39,7 +39,7 @@ inline int sectorIndex(double angle, SectorRule rule = SectorRule::paper_round) 
   // the code works in degrees in atan2's [-180, 180] range, intervals closed at the top:
   // map (0, 360] and take ceil(theta / 45) - 1; exactly -180 falls in no interval
   const double a = (angle < -kPi || angle > kPi) ? wrapAngle(angle) : angle;
-  const double deg = a * 180.0 / kPi;
+  const double deg = radToDeg(a);
   if (deg == -180.0) return -1;
   // snap away the last-bit noise of the rad/deg round trip so 45 degrees stays on its boundary
   const double theta = std::round((deg > 0.0 ? deg : deg + 360.0) * 1e9) / 1e9;

@@ -176,7 +176,7 @@ struct HapParams {
 };
 
 /// tan(deg): a slope ratio from an angle in degrees.
-inline double slopeFromDeg(double deg) { return std::tan(deg * kPi / 180.0); }
+inline double slopeFromDeg(double deg) { return std::tan(degToRad(deg)); }
 
 /// Parameters of the path follower (pure pursuit for skid steer).
 struct FollowerParams {

@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "core/hash.h"
+#include "core/units.h"
 #include "render/colormap.h"
 #include "render/egl_context.h"
 #include "render/font.h"
@@ -338,7 +339,7 @@ constexpr int kExploredTilePx = 32;
 // Hillshaded, elevation-coloured RGBA texels, one per raster sample (alpha 0 where z is NaN).
 std::vector<uint8_t> terrainTexels(const HeightRaster& r, const Vec2& z_range) {
   std::vector<uint8_t> out(4u * static_cast<size_t>(r.nx) * r.ny, 0);
-  const double az = kLightAzimuthDeg * M_PI / 180, alt = kLightAltitudeDeg * M_PI / 180;
+  const double az = degToRad(kLightAzimuthDeg), alt = degToRad(kLightAltitudeDeg);
   // azimuth is clockwise from north (+y)
   const Eigen::Vector3d light(std::sin(az) * std::cos(alt), std::cos(az) * std::cos(alt),
                               std::sin(alt));

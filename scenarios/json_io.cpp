@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/units.h"
+
 namespace hapsim::scenarios {
 
 nlohmann::json toJson(const engine::VehicleDef& d) {
@@ -76,7 +78,7 @@ nlohmann::json toJson(const PlannerSpec& s) {
       {"goal_bias", p.goal_bias},
       {"sample_retries", p.sample_retries},
       {"slope_max", p.slope_max},
-      {"slope_max_deg", std::atan(p.slope_max) * 180 / M_PI},
+      {"slope_max_deg", radToDeg(std::atan(p.slope_max))},
       {"slope_sum_max", beta},
       {"meta_segments", p.meta_segments},
       {"meta_segment_length", p.meta_segment_length},

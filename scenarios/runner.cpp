@@ -12,9 +12,10 @@
 #include <limits>
 #include <utility>
 
-#include "core/stats.h"
-#include "engine/fp_env.h"
 #include "core/hash.h"
+#include "core/stats.h"
+#include "core/units.h"
+#include "engine/fp_env.h"
 #include "engine/input_error.h"
 #include "engine/lidar.h"
 #include "engine/ray_caster.h"
@@ -33,7 +34,6 @@ namespace hapsim::scenarios {
 
 namespace {
 
-constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // the vehicle is dropped onto the terrain and settles, brakes on, for this long before sensing,
 // planning and callbacks start (s); it is part of the run's sim time

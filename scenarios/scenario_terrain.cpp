@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <string>
 
+#include "core/units.h"
 #include "engine/input_error.h"
 #include "engine/terrain_shape.h"
 #include "engine/terrain_stats.h"
@@ -202,11 +203,11 @@ namespace {
 // tip a vehicle whose contact plane is within the limits: this is geometry, not the settle.)
 void checkStance(const ScenarioSpec& spec, const engine::Terrain& terrain) {
   const Eigen::Isometry3d rest = engine::restingPose(terrain, spec.vehicle, spec.start);
-  const double pitch = std::asin(std::clamp(rest.linear()(2, 0), -1.0, 1.0)) * 180.0 / M_PI;
-  const double roll = std::asin(std::clamp(rest.linear()(2, 1), -1.0, 1.0)) * 180.0 / M_PI;
+  const double pitch = radToDeg(std::asin(std::clamp(rest.linear()(2, 0), -1.0, 1.0)));
+  const double roll = radToDeg(std::asin(std::clamp(rest.linear()(2, 1), -1.0, 1.0)));
   const engine::VehicleStatics st = engine::computeStatics(spec.vehicle);
   const engine::VehicleDef& v = spec.vehicle;
-  const double nose_down_deg = std::atan((v.wheelbase / 2 - v.com_x) / v.com_height) * 180.0 / M_PI;
+  const double nose_down_deg = radToDeg(std::atan((v.wheelbase / 2 - v.com_x) / v.com_height));
   std::string why;
   char buf[160];
   if (pitch >= st.pitch_over_deg) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/units.h"
 #include "engine/map_fill.h"
 #include "engine/terrain_stats.h"
 
@@ -29,7 +30,7 @@ double firstRingRange(const engine::LidarDef& lidar) {
   double lowest = lidar.vertical_min_deg;
   if (!lidar.vertical_deg.empty())
     lowest = *std::min_element(lidar.vertical_deg.begin(), lidar.vertical_deg.end());
-  const double down = std::tan(-lowest * M_PI / 180.0);
+  const double down = std::tan(degToRad(-lowest));
   const double z = lidar.mount.translation().z();
   return down > 0.0 && z > 0.0 ? z / down : kBlindZoneRadius;
 }

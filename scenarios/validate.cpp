@@ -11,8 +11,9 @@
 #include <set>
 #include <tuple>
 
-#include "core/stats.h"
 #include "core/hash.h"
+#include "core/stats.h"
+#include "core/units.h"
 #include "engine/input_error.h"
 #include "engine/rigs.h"
 #include "engine/terrain_io.h"
@@ -32,7 +33,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // α for "no slope limit" when the check is asked for its numbers only (ratio; HapParams' range)
 constexpr double kNoSlopeLimit = 100.0;

@@ -14,6 +14,7 @@
 #include "apps/hapsim/assets.h"
 #include "apps/hapsim/commands.h"
 #include "core/stats.h"
+#include "core/units.h"
 #include "engine/elevation_map.h"
 #include "engine/lidar.h"
 #include "engine/terrain_io.h"
@@ -97,7 +98,7 @@ std::vector<Eigen::Isometry3d> sensorPoses(const engine::Terrain& t) {
       p.x() += kNudgeM;
     }
     const double yaw = 2.0 * M_PI * k / std::size(kPositions);
-    const double tilt = kTiltDeg * M_PI / 180.0 * (k % 2 ? 1 : -1);
+    const double tilt = degToRad(kTiltDeg) * (k % 2 ? 1 : -1);
     Eigen::Isometry3d pose = Eigen::Translation3d(p) *
                              Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
                              Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitY()) *

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "apps/hapsim/commands.h"
+#include "core/units.h"
 #include "engine/rigs.h"
 #include "scenarios/json_io.h"
 #include "scenarios/vehicle_schema.h"
@@ -21,8 +22,6 @@ struct TiltOptions {
   std::string ground = "box";  // box | triangles
   std::string wheel_contact;   // gjk | analytic; empty: the world's default
 };
-
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 int runTilt(const TiltOptions& o) {
   const engine::VehicleDef d =

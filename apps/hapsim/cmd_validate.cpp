@@ -26,6 +26,7 @@
 #include "apps/hapsim/batch.h"
 #include "apps/hapsim/commands.h"
 #include "apps/hapsim/process.h"
+#include "core/units.h"
 #include "engine/input_error.h"
 #include "render/validation_report.h"
 #include "scenarios/atomic_file.h"
@@ -46,7 +47,6 @@ constexpr double kProgressEveryS = 15.0;
 constexpr double kProgressTtyEveryS = 1.0;
 // the parent polls its workers this often
 constexpr auto kPollInterval = std::chrono::milliseconds(200);
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 struct ValidateOptions {
   std::string file;

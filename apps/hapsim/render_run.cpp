@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "apps/hapsim/commands.h"
+#include "core/units.h"
 #include "engine/input_error.h"
 #include "engine/monitor.h"
 #include "render/egl_context.h"
@@ -20,7 +21,6 @@ namespace hapsim::cli {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr double kDegToRad = M_PI / 180.0;
 constexpr double kMinFrameEvery = 0.05;  // s of sim: below it frames, not the run, take the time
 constexpr double kDefaultVideoFrameEvery =
     1.0;  // s of sim time between frames when only --video is asked

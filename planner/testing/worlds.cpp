@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/units.h"
 #include "planner/hap_planner.h"
 
 namespace hapsim::planner::testing {
@@ -60,7 +61,7 @@ World flatWorld() {
 
 World rampWorld() {
   World w("ramp", 240, 120, kRes);
-  const double slope = std::tan(12.0 * kPi / 180.0);
+  const double slope = std::tan(degToRad(12.0));
   w.truth.fill([&](const Eigen::Vector2d& p) {
     return std::clamp(p.x() - 8.0, 0.0, 6.0) * slope;  // ramp from x = 8 to 14 m
   });

@@ -10,6 +10,7 @@
 #include <map>
 #include <set>
 
+#include "core/units.h"
 #include "engine/elevation_map.h"
 #include "engine/input_error.h"
 #include "engine/lidar.h"
@@ -42,7 +43,7 @@ TEST(ElevationMap, FlatGroundIsFlatAndMatchesTheFootprint) {
   // where a level VLP-16 meets the plane z = 0: rings of radius h / tan(-e), 1800 points each
   std::set<std::pair<int, int>> expected;
   for (int b = 0; b < 16; ++b) {
-    const double e = (-15.0 + 2.0 * b) * M_PI / 180.0;
+    const double e = degToRad(-15.0 + 2.0 * b);
     if (e >= 0) continue;
     const double r = kMount / std::tan(-e);
     for (int a = 0; a < 1800; ++a) {
@@ -54,7 +55,7 @@ TEST(ElevationMap, FlatGroundIsFlatAndMatchesTheFootprint) {
     }
   }
   int known = 0, both = 0;
-  const double blind = kMount / std::tan(15.0 * M_PI / 180.0);  // ~1.68 m
+  const double blind = kMount / std::tan(degToRad(15.0));  // ~1.68 m
   for (int iy = 0; iy < map.rows(); ++iy)
     for (int ix = 0; ix < map.cols(); ++ix) {
       if (!map.known(ix, iy)) continue;
@@ -75,7 +76,7 @@ TEST(ElevationMap, RampSlopeFitsWithinHalfADegree) {
   const double x = 5.03, y = 0.02;
   // the sensor on a vehicle standing on the incline, pitched nose-up with it
   const Eigen::Isometry3d base = Eigen::Translation3d(x, y, groundHeight(terrain, x, y)) *
-                                 Eigen::AngleAxisd(-15.0 * M_PI / 180.0, Eigen::Vector3d::UnitY()) *
+                                 Eigen::AngleAxisd(degToRad(-15.0), Eigen::Vector3d::UnitY()) *
                                  Eigen::Isometry3d::Identity();
   const Lidar lidar;
   const ElevationMap map = scanInto(terrain, lidar.sensorPose(base));
@@ -94,7 +95,7 @@ TEST(ElevationMap, RampSlopeFitsWithinHalfADegree) {
   Eigen::VectorXd z(rows.size());
   for (size_t i = 0; i < rows.size(); ++i) a.row(i) = rows[i].transpose(), z(i) = zs[i];
   const Eigen::Vector3d coef = a.colPivHouseholderQr().solve(z);
-  const double slope_deg = std::atan(std::hypot(coef(1), coef(2))) * 180.0 / M_PI;
+  const double slope_deg = radToDeg(std::atan(std::hypot(coef(1), coef(2))));
   EXPECT_NEAR(slope_deg, 15.0, 0.5);
   EXPECT_NEAR(coef(2), 0.0, 0.01);  // no cross slope
 }

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "core/units.h"
 #include "engine/input_error.h"
 #include "engine/lidar.h"
 #include "engine/terrain_gen.h"
@@ -22,7 +23,7 @@ constexpr double kAgreeFraction = 0.999;
 Eigen::Isometry3d poseAt(const Terrain& t, double x, double y, double yaw, double tilt_deg) {
   const double z = groundHeight(t, x, y) + 0.45;
   return Eigen::Translation3d(x, y, z) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
-         Eigen::AngleAxisd(tilt_deg * M_PI / 180.0, Eigen::Vector3d::UnitY()) *
+         Eigen::AngleAxisd(degToRad(tilt_deg), Eigen::Vector3d::UnitY()) *
          Eigen::Isometry3d::Identity();
 }
 

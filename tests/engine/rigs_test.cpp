@@ -1,6 +1,7 @@
 // The vehicle against rigid-body statics: tilt-table tip angle, pitch-over and climbable grade.
 
 #include "engine/rigs.h"
+#include "core/units.h"
 
 #include <gtest/gtest.h>
 
@@ -8,8 +9,6 @@
 
 namespace hapsim::engine {
 namespace {
-
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 TEST(Rigs, LateralTipAngleOfTheRigidAxleVehicleIsWithinOneDegreeOfAnalytic) {
   const VehicleDef d = defaultScout2();
@@ -79,7 +78,7 @@ TEST(Rigs, OnATrianglePlateTheAnalyticWheelContactTipsPitchesAndClimbsWithinOneD
   EXPECT_NEAR(pitch.tip_deg, computeStatics(d).pitch_over_deg, 1.0);
   InclineDef incline;
   incline.ground = table.ground;
-  EXPECT_NEAR(maxClimbDeg(d, 0.5, incline), std::atan(0.5) * 180 / M_PI, 1.0);
+  EXPECT_NEAR(maxClimbDeg(d, 0.5, incline), radToDeg(std::atan(0.5)), 1.0);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <functional>
 
 #include "core/hash.h"
+#include "core/units.h"
 #include "engine/input_error.h"
 #include "engine/terrain_gen.h"
 #include "engine/terrain_io.h"
@@ -16,6 +17,8 @@
 #include "tests/engine/terrain_test_util.h"
 
 using namespace hapsim::engine;
+using hapsim::degToRad;
+using hapsim::radToDeg;
 using hapsim::test::readBytes;
 using hapsim::test::scratchDir;
 
@@ -128,7 +131,7 @@ TEST(TerrainGen, RampTiltTableAndFlat) {
   o.width = 3;
   TerrainStats s = terrainStats(generateTerrain(o));
   EXPECT_NEAR(s.slope_max_deg, 25.0, 1e-3);
-  EXPECT_NEAR(s.z_max - s.z_min, 6 * std::tan(25 * M_PI / 180), 1e-4);
+  EXPECT_NEAR(s.z_max - s.z_min, 6 * std::tan(degToRad(25)), 1e-4);
   EXPECT_NEAR(s.size().y(), 3.0, 1e-9);
   EXPECT_TRUE(s.grid);
 
@@ -196,7 +199,7 @@ double triangleSlope(const Terrain& t, size_t i) {
   const Eigen::Vector3d n = (t.ground.vertices[tri[1]].cast<double>() - a)
                                 .cross(t.ground.vertices[tri[2]].cast<double>() - a)
                                 .normalized();
-  return std::acos(std::abs(n.z())) * 180 / M_PI;
+  return radToDeg(std::acos(std::abs(n.z())));
 }
 
 // connected groups (8-neighbours) of samples more than `above` over z = 0: the boulders on a
@@ -287,7 +290,7 @@ TEST(TerrainGenHazards, PitRampRunsDownTheWestWallFromTheSouthRim) {
   o.ramp_deg = 30;
   const Terrain t = generateTerrain(o);
   const HeightGrid& g = *t.grid;
-  const double tan30 = std::tan(30 * M_PI / 180);
+  const double tan30 = std::tan(degToRad(30));
   // the ramp: x in [-2.5, -0.5], from the rim at y = -2.5 down to the floor at
   // y = -2.5 + depth / tan(ramp_deg) = 0.964
   for (double x : {-2.5, -1.5, -0.5}) {
@@ -363,7 +366,7 @@ TEST(TerrainGenHazards, TerraceRampStripIsASmoothInclineThroughTheFlatsCentres) 
   EXPECT_NEAR(at(g, 12, 12), 0.0, 1e-6);
   EXPECT_EQ(at(g, 3, 10.9), 1.0);  // the steps again
   // the strip's slope: atan(step_height / flat width) = atan(0.5 / 6) = 4.76 deg
-  const double ramp = std::atan(0.5 / 6) * 180 / M_PI;
+  const double ramp = radToDeg(std::atan(0.5 / 6));
   double steepest = 0;
   for (size_t i = 0; i < t.ground.triangles.size(); ++i) {
     bool in_strip = true;
@@ -376,9 +379,9 @@ TEST(TerrainGenHazards, TerraceRampStripIsASmoothInclineThroughTheFlatsCentres) 
 TEST(TerrainGenHazards, KnifeRidgeFlanksCrestAndPass) {
   const Terrain t = generateTerrain(kindOpts("knife_ridge"));
   const HeightGrid& g = *t.grid;
-  const double run = 3 / std::tan(50 * M_PI / 180);  // 2.517 m from crest to foot
+  const double run = 3 / std::tan(degToRad(50));  // 2.517 m from crest to foot
   EXPECT_NEAR(at(g, 0, 0), 3.0, 1e-6);
-  EXPECT_NEAR(at(g, 1.0, 7), 3 - std::tan(50 * M_PI / 180), 1e-5);
+  EXPECT_NEAR(at(g, 1.0, 7), 3 - std::tan(degToRad(50)), 1e-5);
   EXPECT_EQ(at(g, run + 0.1, 0), 0.0);
   EXPECT_EQ(at(g, -run - 0.1, -14), 0.0);
   const TerrainStats s = terrainStats(t);
@@ -393,7 +396,7 @@ TEST(TerrainGenHazards, KnifeRidgeFlanksCrestAndPass) {
   const Terrain p = generateTerrain(o);
   const HeightGrid& pg = *p.grid;
   // the pass: ground level for |y| <= 2, full ridge from |y| = 2 + 2.5 * 2 / tan 35 = 9.14 on
-  const double rise = 2.5 * 2 / std::tan(35 * M_PI / 180);
+  const double rise = 2.5 * 2 / std::tan(degToRad(35));
   EXPECT_EQ(at(pg, 0, 0), 0.0);
   EXPECT_EQ(at(pg, 0.3, 2.0), 0.0);
   EXPECT_EQ(at(pg, 0, -2.0), 0.0);

@@ -1,6 +1,7 @@
 // The vehicle on generated terrain: placement, drops, determinism.
 
 #include "engine/vehicle_sim.h"
+#include "core/units.h"
 
 #include <gtest/gtest.h>
 
@@ -76,7 +77,7 @@ TEST(VehicleSim, ARestingPoseOnASideSlopeSettlesInPlace) {
   const Terrain plate = generateTerrain(o);
   const Eigen::Isometry3d base = restingPose(plate, defaultScout2(), {0.0, 0.0, 0.0});
   // tilted with the plate (a side slope for a vehicle facing +x), heading kept
-  const double tilt = std::acos(base.linear().col(2).z()) * 180 / M_PI;
+  const double tilt = radToDeg(std::acos(base.linear().col(2).z()));
   EXPECT_NEAR(tilt, 25.0, 0.01);
   EXPECT_NEAR(base.linear().col(0).z(), 0.0, 1e-9);
   EXPECT_NEAR(base.translation().z(), groundHeight(plate, 0.0, 0.0), 1e-6);
@@ -86,7 +87,7 @@ TEST(VehicleSim, ARestingPoseOnASideSlopeSettlesInPlace) {
   EXPECT_EQ(sim.monitor().outcome(), Outcome::kNone);
   // braked on μ = 1 at 25°: it lands from the spawn drop and stays (no fall onto the slope)
   EXPECT_LT((sim.monitor().last().position - base.translation()).norm(), 0.03);
-  EXPECT_NEAR(std::fabs(sim.monitor().last().roll) * 180 / M_PI, 25.0, 1.5);
+  EXPECT_NEAR(radToDeg(std::fabs(sim.monitor().last().roll)), 25.0, 1.5);
   EXPECT_THROW(restingPose(plate, defaultScout2(), {100.0, 0.0, 0.0}), InputError);
 }
 

@@ -4,13 +4,12 @@
 
 #include <cmath>
 
+#include "core/units.h"
 #include "engine/monitor.h"
 #include "engine/vehicle.h"
 
 namespace hapsim::engine {
 namespace {
-
-constexpr double kDegToRad = M_PI / 180.0;
 
 // a world with a large flat static box whose top face is z = 0
 struct FlatWorld {

@@ -2,6 +2,7 @@
 // Bullet's GJK contact.
 
 #include "engine/wheel_contact.h"
+#include "core/units.h"
 
 #include <gtest/gtest.h>
 
@@ -44,7 +45,7 @@ TEST(WheelContact, ALevelWheelOnAPlaneTouchesAtBothTreadEdges) {
 }
 
 TEST(WheelContact, ARolledWheelTouchesAtItsLowerTreadEdgeOnly) {
-  const double roll = 5 * M_PI / 180;
+  const double roll = degToRad(5);
   const double z = kR * std::cos(roll) + kH * std::sin(roll) - 0.001;  // lower edge 1 mm deep
   const WheelContacts c = wheelTriangleContacts(wheelAt(z, roll), flatTriangle(), 0.0);
   ASSERT_EQ(c.count, 1);
@@ -138,7 +139,7 @@ Drive drive(WheelContact contact) {
   }
   EXPECT_EQ(sim.monitor().outcome(), Outcome::kNone) << sim.monitor().reason();
   return {rest_z, (sim.vehicle().basePose().translation() - p0).head<2>().norm(),
-          sim.monitor().maxAbsRoll() * 180 / M_PI};
+          radToDeg(sim.monitor().maxAbsRoll())};
 }
 
 TEST(WheelContact, TheVehicleRestsAndDrivesOnHillsAsWithGjk) {

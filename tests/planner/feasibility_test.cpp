@@ -19,7 +19,7 @@ HapParams lineParams() {
 }
 
 FunctionMap ramp(double deg_slope) {
-  const double s = std::tan(deg_slope * kPi / 180.0);
+  const double s = std::tan(degToRad(deg_slope));
   return FunctionMap(100, 100, 0.1, {0.0, 0.0},
                      [s](const Eigen::Vector2d& p) { return s * p.x(); });
 }
@@ -31,11 +31,11 @@ TEST(Feasibility, RampAgainstSlopeMax) {
   p.slope_max = slopeFromDeg(13.0);
   const EdgeCheck up13 = checkEdge(map, {2.0, 5.0}, {2.5, 5.0}, p);
   EXPECT_EQ(up13.result, EdgeResult::too_steep);
-  EXPECT_NEAR(up13.max_slope, std::tan(15.0 * kPi / 180.0), 1e-9);
+  EXPECT_NEAR(up13.max_slope, std::tan(degToRad(15.0)), 1e-9);
   p.slope_max = slopeFromDeg(20.0);
   const EdgeCheck up20 = checkEdge(map, {2.0, 5.0}, {2.5, 5.0}, p);
   EXPECT_TRUE(up20.ok());
-  EXPECT_NEAR(up20.mean_slope, std::tan(15.0 * kPi / 180.0), 1e-9);
+  EXPECT_NEAR(up20.mean_slope, std::tan(degToRad(15.0)), 1e-9);
   // across the ramp (along y) it is flat: fine even at 13°
   p.slope_max = slopeFromDeg(13.0);
   EXPECT_TRUE(checkEdge(map, {2.0, 5.0}, {2.0, 5.5}, p).ok());

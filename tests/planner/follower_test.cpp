@@ -45,7 +45,7 @@ TEST(Follower, AcceleratesWithinLimitsAndStopsAtTheEnd) {
 }
 
 TEST(Follower, SlowsOnASlope) {
-  const double s = std::tan(15.0 * kPi / 180.0);
+  const double s = std::tan(degToRad(15.0));
   test::FunctionMap ramp(200, 100, 0.1, {-1.0, -5.0},
                          [s](const Eigen::Vector2d& p) { return s * p.x(); });
   const GridMap flat = test::flatGrid(200, 100, 0.1, {-1.0, -5.0});
@@ -162,8 +162,7 @@ TEST(Follower, TheArcsSweepPassesTheEdgeCheckAtACornerBesideAPit) {
       v = c.v;
       pose.yaw += c.omega * 0.02;
       pose.xy += v * 0.02 * Eigen::Vector2d(std::cos(pose.yaw), std::sin(pose.yaw));
-      const Eigen::Vector2d out(std::max(0.0, pose.xy.x() + 0.4),
-                                std::max(0.0, 0.4 - pose.xy.y()));
+      const Eigen::Vector2d out(std::max(0.0, pose.xy.x() + 0.4), std::max(0.0, 0.4 - pose.xy.y()));
       nearest = std::min(nearest, out.norm());
     }
     EXPECT_GT(pose.xy.y(), 2.0);  // around the corner

@@ -10,7 +10,7 @@
 namespace hapsim::planner {
 namespace {
 
-double deg(double d) { return d * kPi / 180.0; }
+double deg(double d) { return degToRad(d); }
 
 TEST(SectorIndex, PaperRoundingTable) {
   // k = round(angle / 45°) mod 8

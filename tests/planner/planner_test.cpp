@@ -146,7 +146,7 @@ TEST(Oracle, TheSteeperAlphaDecides) {
   // a 15° ramp across the way (rise along x between x = 10 and 20 m)
   GridMap map = flat();
   map.fill([](const Eigen::Vector2d& c) {
-    return std::tan(15.0 * kPi / 180.0) * std::clamp(c.x() - 10.0, 0.0, 10.0);
+    return std::tan(degToRad(15.0)) * std::clamp(c.x() - 10.0, 0.0, 10.0);
   });
   HapParams p = params();
   p.slope_sum_max = std::numeric_limits<double>::infinity();

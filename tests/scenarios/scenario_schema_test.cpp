@@ -1,6 +1,7 @@
 // The scenario schema in-process: defaults, presets, overrides, terrain building (obstacles, the
 // canopy, generator fields).
 
+#include "core/units.h"
 #include "scenarios/scenario.h"
 
 #include <gtest/gtest.h>
@@ -42,7 +43,7 @@ TEST(ScenarioSchema, OverridesReachNestedKeysAndParseValues) {
       kMinimal, "minimal.lua", ".",
       {parseOverride("planner.slope_max_deg=15"), parseOverride("planner.mode=full_tree"),
        parseOverride("lidar.preset=os32"), parseOverride("planner.budget.iterations=77")});
-  EXPECT_NEAR(sc.spec.planner.params.slope_max, std::tan(15 * M_PI / 180), 1e-12);
+  EXPECT_NEAR(sc.spec.planner.params.slope_max, std::tan(degToRad(15)), 1e-12);
   EXPECT_EQ(sc.spec.planner.params.mode, planner::Mode::full_tree);
   EXPECT_EQ(sc.spec.lidar.beams, 32);
   EXPECT_EQ(sc.spec.planner.budget.iterations, 77);
@@ -82,7 +83,7 @@ return {
                                    "ramp.lua", ".");
   ASSERT_EQ(sc.terrain.obstacles.size(), 1u);
   // the ramp rises from x = 0 at 10 deg: the cylinder's base sits at about 5 tan 10 deg
-  EXPECT_NEAR(sc.terrain.obstacles[0].pose.translation().z(), 5 * std::tan(10 * M_PI / 180) - 0.05,
+  EXPECT_NEAR(sc.terrain.obstacles[0].pose.translation().z(), 5 * std::tan(degToRad(10)) - 0.05,
               0.05);
 }
 
