@@ -2,6 +2,7 @@
 # Depends on Eigen, the C++ standard library and POSIX only (never Bullet, assimp, Lua, GL, GDAL or
 # another hapsim module).
 add_library(hapsim_core STATIC
+  process.cpp
   stats.cpp
 )
 add_library(hapsim::core ALIAS hapsim_core)

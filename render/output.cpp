@@ -1,9 +1,7 @@
 #include "render/output.h"
 
-#include <spawn.h>
 #include <sys/resource.h>
 #include <sys/syscall.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -14,7 +12,7 @@
 #include <stdexcept>
 #include <vector>
 
-extern char** environ;
+#include "core/process.h"
 
 namespace hapsim::render {
 namespace {
@@ -152,19 +150,13 @@ VideoResult encodeVideo(const std::string& frames_dir, const std::string& out_pa
                                    "-movflags",
                                    "+faststart",
                                    tmp};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  if (posix_spawn(&pid, ffmpeg.c_str(), nullptr, nullptr, argv.data(), environ) != 0)
-    return {false, "video: cannot start " + ffmpeg};
-  int status = 0;
-  waitpid(pid, &status, 0);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+  const pid_t pid = spawnProcess(args);
+  if (pid < 0) return {false, "video: cannot start " + ffmpeg};
+  const ExitStatus status = waitProcess(pid);
+  if (!status.success()) {
     std::filesystem::remove(tmp);
-    return {false, "video: ffmpeg failed (exit " +
-                       std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
-                       ") encoding " + frames_dir + "; frames are kept"};
+    return {false, "video: ffmpeg failed (exit " + std::to_string(status.code) + ") encoding " +
+                       frames_dir + "; frames are kept"};
   }
   std::filesystem::rename(tmp, out_path);
   return {true, "video: wrote " + out_path};

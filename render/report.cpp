@@ -1,10 +1,5 @@
 #include "render/report.h"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -18,11 +13,10 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "core/process.h"
 #include "render/output.h"
 #include "render/plot.h"
 #include "render/run_folder.h"
-
-extern char** environ;
 
 namespace hapsim::render {
 namespace {
@@ -153,23 +147,12 @@ Plot runGnuplot(const std::string& dir, const std::string& rel_svg, const std::s
       "set grid lc rgb '#dddddd'\nset key outside top center horizontal\nset border lc rgb "
       "'#444444'\n";
   writeText(script, pre + body + "unset output\n");
-  std::vector<std::string> args = {gnuplot, script};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, STDERR_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
-                                   0644);
-  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  const int spawn = posix_spawn(&pid, gnuplot.c_str(), &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (spawn != 0) return {"", "Plot missing: cannot start " + gnuplot + "."};
-  int status = 0;
-  waitpid(pid, &status, 0);
-  const bool ok =
-      WIFEXITED(status) && WEXITSTATUS(status) == 0 && fs::exists(svg.string() + ".tmp");
+  ChildStreams streams;
+  streams.stdout_path = "/dev/null";
+  streams.stderr_path = log;
+  const pid_t pid = spawnProcess({gnuplot, script}, streams);
+  if (pid < 0) return {"", "Plot missing: cannot start " + gnuplot + "."};
+  const bool ok = waitProcess(pid).success() && fs::exists(svg.string() + ".tmp");
   const std::string err = readTail(log, 300);
   fs::remove(script);
   fs::remove(log);

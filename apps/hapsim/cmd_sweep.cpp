@@ -25,6 +25,7 @@
 #include "apps/hapsim/commands.h"
 #include "apps/hapsim/process.h"
 #include "apps/hapsim/sweep_exec.h"
+#include "core/process.h"
 #include "engine/input_error.h"
 #include "render/run_folder.h"
 #include "scenarios/atomic_file.h"
@@ -269,7 +270,7 @@ int executeSweep(const scenarios::SweepSpec& spec, const SweepExecOptions& o) {
     if (pid < 0) break;
     const scenarios::SweepRun* r = active[pid];
     active.erase(pid);
-    const int code = exitCodeOf(status);
+    const int code = exitStatus(status).shellCode();
     std::string outcome = "error (exit " + std::to_string(code) + ", see logs/" + r->id + ".log)";
     if (code < 2) {
       const nlohmann::json res = finishedResult(out / "runs" / r->id / "result.json");

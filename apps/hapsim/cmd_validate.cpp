@@ -26,6 +26,7 @@
 #include "apps/hapsim/batch.h"
 #include "apps/hapsim/commands.h"
 #include "apps/hapsim/process.h"
+#include "core/process.h"
 #include "core/units.h"
 #include "engine/input_error.h"
 #include "render/validation_report.h"
@@ -184,9 +185,9 @@ json closedLoop(const scenarios::ValidateSpec& spec, const json& rec, const fs::
     if (pid < 0) break;
     const size_t i = active[pid];
     active.erase(pid);
-    if (exitCodeOf(status) >= kExitBadInput) {
+    if (exitStatus(status).shellCode() >= kExitBadInput) {
       std::fprintf(stderr, "closed loop: %s failed (exit %d, see logs/closed_loop_%s.log)\n",
-                   todo[i].first.c_str(), exitCodeOf(status),
+                   todo[i].first.c_str(), exitStatus(status).shellCode(),
                    todo[i].second.filename().string().c_str());
       failed = true;
     }
@@ -278,7 +279,7 @@ int runWorkers(const ValidateOptions& o, const scenarios::EdgePlan& plan, const 
     int status = 0;
     const pid_t pid = waitpid(-1, &status, WNOHANG);
     if (pid > 0) {
-      const int code = exitCodeOf(status);
+      const int code = exitStatus(status).shellCode();
       if (code != kExitOk) {
         std::fprintf(stderr, "worker %d failed (exit %d, see %s/logs/worker-%d.log)\n", active[pid],
                      code, out.string().c_str(), active[pid]);

@@ -12,7 +12,8 @@ namespace hapsim::cli {
 /// Path of the running hapsim executable.
 std::string selfExe();
 
-/// Starts args[0] with `args`; stdout and stderr go to `log` (truncated), stdin is /dev/null.
+/// Starts args[0] with `args` (core/process.h); stdout and stderr go to `log` (truncated), stdin is
+/// /dev/null.
 /// The child gets HAPSIM_PARENT_PID, so it ends when this process does (endWithParent).
 /// Throws std::runtime_error when it cannot start.
 pid_t spawnLogged(const std::vector<std::string>& args, const std::string& log);
@@ -20,8 +21,5 @@ pid_t spawnLogged(const std::vector<std::string>& args, const std::string& log);
 /// In a child spawnLogged started: asks the kernel to end this process when its parent goes, so
 /// a killed sweep leaves no runs behind. Does nothing in a process started otherwise.
 void endWithParent();
-
-/// A waitpid() status as an exit code: the child's code, or 128 + the signal that ended it.
-int exitCodeOf(int status);
 
 }  // namespace hapsim::cli
