@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "core/hash.h"
-#include "engine/input_error.h"
+#include "core/input_error.h"
 
 namespace hapsim::engine {
 namespace {

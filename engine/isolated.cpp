@@ -15,7 +15,7 @@
 #include <sstream>
 #include <system_error>
 
-#include "engine/input_error.h"
+#include "core/input_error.h"
 
 #if defined(__SANITIZE_ADDRESS__)
 #define HAPSIM_ASAN 1

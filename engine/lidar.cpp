@@ -6,9 +6,9 @@
 #include <functional>
 #include <thread>
 
+#include "core/input_error.h"
 #include "core/units.h"
 #include "engine/fp_env.h"
-#include "engine/input_error.h"
 
 namespace hapsim::engine {
 namespace {

@@ -16,7 +16,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "engine/input_error.h"
+#include "core/input_error.h"
 
 namespace hapsim::engine {
 namespace {

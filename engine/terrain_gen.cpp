@@ -5,8 +5,8 @@
 #include <iterator>
 #include <sstream>
 
+#include "core/input_error.h"
 #include "core/units.h"
-#include "engine/input_error.h"
 #include "engine/terrain_io.h"
 #include "engine/terrain_shape.h"
 

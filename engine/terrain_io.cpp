@@ -16,9 +16,9 @@
 #include <memory>
 #include <sstream>
 
+#include "core/input_error.h"
 #include "core/units.h"
 #include "engine/bounded_io.h"
-#include "engine/input_error.h"
 #include "engine/isolated.h"
 #include "engine/scene_check.h"
 #include "engine/terrain_raster.h"

@@ -16,8 +16,8 @@
 #include <queue>
 #include <sstream>
 
+#include "core/input_error.h"
 #include "core/units.h"
-#include "engine/input_error.h"
 #include "engine/text.h"
 
 namespace hapsim::engine {

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/input_error.h"
 #include "core/units.h"
-#include "engine/input_error.h"
 
 namespace hapsim::engine {
 

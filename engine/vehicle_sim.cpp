@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "core/hash.h"
-#include "engine/input_error.h"
+#include "core/input_error.h"
 #include "engine/terrain_stats.h"
 
 namespace hapsim::engine {

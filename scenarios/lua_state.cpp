@@ -20,7 +20,7 @@
 #include <thread>
 #include <utility>
 
-#include "engine/input_error.h"
+#include "core/input_error.h"
 #include "scenarios/fatal_exit.h"
 
 namespace hapsim::scenarios {

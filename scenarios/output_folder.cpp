@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "engine/input_error.h"
+#include "core/input_error.h"
 #include "scenarios/fatal_exit.h"
 
 namespace hapsim {

@@ -13,10 +13,10 @@
 #include <utility>
 
 #include "core/hash.h"
+#include "core/input_error.h"
 #include "core/stats.h"
 #include "core/units.h"
 #include "engine/fp_env.h"
-#include "engine/input_error.h"
 #include "engine/lidar.h"
 #include "engine/ray_caster.h"
 #include "engine/terrain_stats.h"

@@ -9,7 +9,7 @@
 #include <limits>
 #include <sstream>
 
-#include "engine/input_error.h"
+#include "core/input_error.h"
 #include "engine/terrain_raster.h"
 #include "engine/terrain_shape.h"
 #include "engine/terrain_stats.h"

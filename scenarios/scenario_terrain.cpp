@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <string>
 
+#include "core/input_error.h"
 #include "core/units.h"
-#include "engine/input_error.h"
 #include "engine/terrain_shape.h"
 #include "engine/terrain_stats.h"
 #include "engine/vehicle_sim.h"

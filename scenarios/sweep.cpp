@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <set>
 
-#include "engine/input_error.h"
+#include "core/input_error.h"
 #include "planner/registry.h"
 #include "scenarios/lua_state.h"
 #include "scenarios/table_reader.h"

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "engine/input_error.h"
+#include "core/input_error.h"
 #include "engine/text.h"
 #include "scenarios/lua_state.h"
 

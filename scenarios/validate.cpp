@@ -12,9 +12,9 @@
 #include <tuple>
 
 #include "core/hash.h"
+#include "core/input_error.h"
 #include "core/stats.h"
 #include "core/units.h"
-#include "engine/input_error.h"
 #include "engine/rigs.h"
 #include "engine/terrain_io.h"
 #include "engine/terrain_stats.h"

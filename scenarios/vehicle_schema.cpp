@@ -2,7 +2,7 @@
 
 #include <lua.hpp>
 
-#include "engine/input_error.h"
+#include "core/input_error.h"
 #include "scenarios/lua_state.h"
 #include "scenarios/table_reader.h"
 

@@ -11,7 +11,7 @@
 #include <cstring>
 #include <fstream>
 
-#include "engine/input_error.h"
+#include "core/input_error.h"
 #include "scenarios/atomic_file.h"
 
 namespace hapsim::cli {

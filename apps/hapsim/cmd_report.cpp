@@ -9,7 +9,7 @@
 
 #include "apps/hapsim/commands.h"
 #include "apps/hapsim/render_run.h"
-#include "engine/input_error.h"
+#include "core/input_error.h"
 #include "render/report.h"
 #include "render/run_folder.h"
 

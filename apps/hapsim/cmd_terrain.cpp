@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "apps/hapsim/commands.h"
-#include "engine/input_error.h"
+#include "core/input_error.h"
 #include "engine/terrain_gen.h"
 #include "engine/terrain_io.h"
 #include "engine/terrain_stats.h"

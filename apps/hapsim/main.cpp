@@ -9,7 +9,7 @@
 
 #include "apps/hapsim/commands.h"
 #include "apps/hapsim/process.h"
-#include "engine/input_error.h"
+#include "core/input_error.h"
 #include "engine/version.h"
 #include "render/egl_context.h"
 

@@ -8,8 +8,8 @@
 #include <limits>
 
 #include "apps/hapsim/commands.h"
+#include "core/input_error.h"
 #include "core/units.h"
-#include "engine/input_error.h"
 #include "engine/monitor.h"
 #include "render/egl_context.h"
 #include "render/output.h"

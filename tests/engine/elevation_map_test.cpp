@@ -10,9 +10,9 @@
 #include <map>
 #include <set>
 
+#include "core/input_error.h"
 #include "core/units.h"
 #include "engine/elevation_map.h"
-#include "engine/input_error.h"
 #include "engine/lidar.h"
 #include "engine/terrain_gen.h"
 #include "engine/terrain_shape.h"

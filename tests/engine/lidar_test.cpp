@@ -5,8 +5,8 @@
 
 #include <cmath>
 
+#include "core/input_error.h"
 #include "core/units.h"
-#include "engine/input_error.h"
 #include "engine/lidar.h"
 #include "engine/terrain_gen.h"
 #include "engine/terrain_shape.h"

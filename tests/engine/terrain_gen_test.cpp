@@ -8,8 +8,8 @@
 #include <functional>
 
 #include "core/hash.h"
+#include "core/input_error.h"
 #include "core/units.h"
-#include "engine/input_error.h"
 #include "engine/terrain_gen.h"
 #include "engine/terrain_io.h"
 #include "engine/terrain_shape.h"

@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "engine/input_error.h"
+#include "core/input_error.h"
 #include "engine/terrain_gen.h"
 #include "engine/terrain_io.h"
 #include "engine/terrain_stats.h"

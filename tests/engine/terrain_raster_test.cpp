@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "engine/input_error.h"
+#include "core/input_error.h"
 #include "engine/terrain_io.h"
 #include "engine/terrain_raster.h"
 #include "engine/terrain_shape.h"

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/input_error.h"
+#include "core/input_error.h"
 #include "engine/terrain_gen.h"
 #include "engine/terrain_shape.h"
 

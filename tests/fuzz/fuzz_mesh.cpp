@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "engine/input_error.h"
+#include "core/input_error.h"
 #include "engine/terrain_io.h"
 #include "engine/terrain_shape.h"
 #include "tests/fuzz/fuzz_input.h"

@@ -6,7 +6,7 @@
 #include <iterator>
 #include <string>
 
-#include "engine/input_error.h"
+#include "core/input_error.h"
 #include "engine/terrain_io.h"
 #include "engine/terrain_raster.h"
 #include "tests/fuzz/fuzz_input.h"

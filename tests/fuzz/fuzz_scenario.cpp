@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 
-#include "engine/input_error.h"
+#include "core/input_error.h"
 #include "scenarios/scenario.h"
 
 namespace {

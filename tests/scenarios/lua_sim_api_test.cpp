@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 #include <lua.hpp>
 
-#include "engine/input_error.h"
+#include "core/input_error.h"
 #include "scenarios/lua_state.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "engine/input_error.h"
+#include "core/input_error.h"
 
 namespace fs = std::filesystem;
 

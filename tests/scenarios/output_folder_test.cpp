@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "engine/input_error.h"
+#include "core/input_error.h"
 #include "scenarios/atomic_file.h"
 #include "tests/apps/cli_runner.h"
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/input_error.h"
+#include "core/input_error.h"
 #include "engine/ray_caster.h"
 #include "engine/terrain_shape.h"
 #include "engine/vehicle.h"

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "engine/input_error.h"
+#include "core/input_error.h"
 #include "scenarios/validate.h"
 #include "tests/apps/cli_runner.h"
 #include "tests/scenarios/tiny_inputs.h"
