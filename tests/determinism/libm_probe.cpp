@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <cstring>
 
+#include "core/hash.h"
 #include "engine/portable_libm.h"
 
 namespace {
@@ -21,12 +21,10 @@ double uniform() {
   return static_cast<double>(state >> 11) * 0x1.0p-53;
 }
 
-uint64_t hash = 1469598103934665603ull;
+hapsim::Fnv1a hash;
 template <typename T>
 void mix(T v) {
-  unsigned char b[sizeof(T)];
-  std::memcpy(b, &v, sizeof(T));
-  for (unsigned char c : b) hash = (hash ^ c) * 1099511628211ull;
+  hash.value(v);
 }
 
 }  // namespace
@@ -50,6 +48,6 @@ int main() {
         mix(std::log(af + 101));
     mix(std::pow(static_cast<float>(10 * x), static_cast<float>(4 * y - 2))), mix(sf2), mix(cf2);
   }
-  std::printf("%016llx %s\n", static_cast<unsigned long long>(hash), hapsim_portable_libm());
+  std::printf("%s %s\n", hash.hex().c_str(), hapsim_portable_libm());
   return 0;
 }
