@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "engine/hash.h"
-#include "engine/input_error.h"
+#include "core/hash.h"
+#include "core/input_error.h"
 
 namespace hapsim::engine {
 namespace {

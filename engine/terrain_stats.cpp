@@ -5,21 +5,10 @@
 #include <numeric>
 #include <vector>
 
+#include "core/stats.h"
+#include "core/units.h"
+
 namespace hapsim::engine {
-namespace {
-
-// area-weighted quantile q in [0, 1] of values sorted ascending
-double weightedQuantile(const std::vector<std::pair<double, double>>& sorted_value_weight,
-                        double total, double q) {
-  double acc = 0;
-  for (const auto& [value, weight] : sorted_value_weight) {
-    acc += weight;
-    if (acc >= q * total) return value;
-  }
-  return sorted_value_weight.empty() ? 0.0 : sorted_value_weight.back().first;
-}
-
-}  // namespace
 
 TerrainStats terrainStats(const Terrain& t) {
   TerrainStats s;
@@ -56,7 +45,7 @@ TerrainStats terrainStats(const Terrain& t) {
         (m.vertices[tri[1]].cast<double>() - a).cross(m.vertices[tri[2]].cast<double>() - a);
     const double len = n.norm();
     if (len <= 0) continue;
-    const double slope = std::acos(std::min(1.0, std::abs(n.z()) / len)) * 180.0 / M_PI;
+    const double slope = radToDeg(std::acos(std::min(1.0, std::abs(n.z()) / len)));
     const double area = 0.5 * len;
     slopes.emplace_back(slope, area);
     s.area_m2 += area;

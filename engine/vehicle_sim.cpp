@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/hash.h"
-#include "engine/input_error.h"
+#include "core/hash.h"
+#include "core/input_error.h"
 #include "engine/terrain_stats.h"
 
 namespace hapsim::engine {

@@ -45,7 +45,7 @@ TEST(Follower, AcceleratesWithinLimitsAndStopsAtTheEnd) {
 }
 
 TEST(Follower, SlowsOnASlope) {
-  const double s = std::tan(15.0 * kPi / 180.0);
+  const double s = std::tan(degToRad(15.0));
   test::FunctionMap ramp(200, 100, 0.1, {-1.0, -5.0},
                          [s](const Eigen::Vector2d& p) { return s * p.x(); });
   const GridMap flat = test::flatGrid(200, 100, 0.1, {-1.0, -5.0});
