@@ -14,7 +14,7 @@ namespace hapsim::engine {
 
 struct IsolationLimits {
   double cpu_s = 120;       // CPU seconds the child may use
-  double memory_mb = 4096;  // memory the child may add to what the caller had mapped (MB)
+  double memory_mb = 2048;  // memory the child may add to what the caller had mapped (MB)
 };
 
 /// Why isolated work produced nothing; what() is one line for a user.
