@@ -243,9 +243,10 @@ TEST(Follower, EnergySpeedIsTheSpeedWhoseEnergyTipsTheVehicle) {
 }
 
 TEST(Follower, EnergySpeedRatioHoldsTheSpeedNoseDown) {
-  FollowerParams p;
+  FollowerParams p, no_limit;
   p.energy_speed_ratio = 0.5;
-  Follower on(p), off(FollowerParams{}), blind(p);
+  no_limit.energy_speed_ratio = 0.0;
+  Follower on(p), off(no_limit), blind(p);
   on.setTipGeometry(scout());
   off.setTipGeometry(scout());
   const Eigen::Vector3d up = upPitchedNoseDown(20);

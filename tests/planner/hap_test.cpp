@@ -75,7 +75,7 @@ TEST(HapParams, FieldTableCoversEveryFieldOnce) {
   FollowerParams f;
   int n = 0;
   visitFollowerFields(f, [&](const char*, auto&) { ++n; });
-  EXPECT_EQ(n, 16);
+  EXPECT_EQ(n, 17);
   Mode m = Mode::hap;
   EXPECT_TRUE(parse("full_tree", m));
   EXPECT_EQ(m, Mode::full_tree);
