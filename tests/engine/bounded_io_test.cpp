@@ -15,10 +15,22 @@ namespace {
 using hapsim::engine::BoundedIOSystem;
 using hapsim::engine::kMaxEndOfFileReads;
 
+// a scratch file holding `text`, open for reading through a BoundedIOSystem of its own
+struct Opened {
+  Opened(const std::string& name, const std::string& text)
+      : path(hapsim::test::writeScratch(name, text)), io(path), f(io.Open(path.c_str(), "rb")) {}
+  ~Opened() {
+    if (f) io.Close(f);
+  }
+  std::string path;
+  BoundedIOSystem io;
+  Assimp::IOStream* f;
+};
+
 TEST(BoundedIO, ReadsAtTheEndOfTheFileAreCountedAndStopped) {
-  const std::string path = hapsim::test::writeScratch("bounded.txt", "twelve bytes");
-  BoundedIOSystem io(path);
-  Assimp::IOStream* f = io.Open(path.c_str(), "rb");
+  Opened file("bounded.txt", "twelve bytes");
+  BoundedIOSystem& io = file.io;
+  Assimp::IOStream* f = file.f;
   ASSERT_NE(f, nullptr);
   char buf[16];
   EXPECT_EQ(f->Read(buf, 1, sizeof buf), 12u);  // a short read is not at the end yet
@@ -29,13 +41,12 @@ TEST(BoundedIO, ReadsAtTheEndOfTheFileAreCountedAndStopped) {
   // once stopped, every further call stops too: a reader that swallows one exception cannot go on
   EXPECT_THROW(f->Seek(0, aiOrigin_SET), std::runtime_error);
   EXPECT_THROW(f->Read(buf, 1, 1), std::runtime_error);
-  io.Close(f);
 }
 
 TEST(BoundedIO, AFileReadOverAndOverIsStopped) {
-  const std::string path = hapsim::test::writeScratch("bounded_again.txt", "abc");
-  BoundedIOSystem io(path);
-  Assimp::IOStream* f = io.Open(path.c_str(), "rb");
+  Opened file("bounded_again.txt", "abc");
+  BoundedIOSystem& io = file.io;
+  Assimp::IOStream* f = file.f;
   ASSERT_NE(f, nullptr);
   char buf[4];
   EXPECT_THROW(
@@ -45,7 +56,6 @@ TEST(BoundedIO, AFileReadOverAndOverIsStopped) {
       },
       std::runtime_error);
   EXPECT_NE(io.overrun().find("over 64 times its size"), std::string::npos) << io.overrun();
-  io.Close(f);
 }
 
 }  // namespace
