@@ -599,6 +599,8 @@ Terrain loadTerrain(const std::string& path, const TerrainLoadOptions& opt) {
 
   // before assimp: its readers recurse per node level and expand instances (scene_check.h)
   checkSceneStructure(path, ext);
+  // assimp runs in a child process with CPU and memory limits (engine/isolated.h): a file that
+  // makes it loop, allocate without end or crash is one line, not the run
   const IsolationLimits limits = meshImportLimits();
   Terrain t;
   try {
