@@ -12,18 +12,10 @@
 #include <cstdio>
 #include <cstring>
 #include <new>
-#include <sstream>
 #include <system_error>
 
 #include "core/input_error.h"
-
-#if defined(__SANITIZE_ADDRESS__)
-#define HAPSIM_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define HAPSIM_ASAN 1
-#endif
-#endif
+#include "engine/text.h"
 
 namespace hapsim::engine {
 namespace {
@@ -31,7 +23,6 @@ namespace {
 // what the child writes first: how the work ended
 constexpr char kOk = 'o', kThrew = 'e', kInputError = 'i', kOutOfMemory = 'm';
 
-#ifndef HAPSIM_ASAN
 // bytes of address space this process has mapped now (/proc/self/statm, in pages)
 double mappedBytes() {
   FILE* f = std::fopen("/proc/self/statm", "r");
@@ -41,17 +32,10 @@ double mappedBytes() {
   std::fclose(f);
   return n == 1 ? static_cast<double>(pages) * static_cast<double>(sysconf(_SC_PAGESIZE)) : 0;
 }
-#endif
 
 // set in the child when operator new found no memory: readers that catch std::bad_alloc and
 // report a parse error (assimp does) still end as "out of memory"
 bool g_out_of_memory = false;
-
-std::string fmt(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
 
 double cpuSeconds(const rusage& u) {
   return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
@@ -76,11 +60,11 @@ bool writeAll(int fd, const char* data, size_t size) {
   const auto cpu = static_cast<rlim_t>(std::ceil(limits.cpu_s));
   const rlimit cpu_limit{cpu, cpu + 1};  // SIGXCPU at the soft limit, SIGKILL a second later
   setrlimit(RLIMIT_CPU, &cpu_limit);
-#ifndef HAPSIM_ASAN
-  const auto as = static_cast<rlim_t>(mappedBytes() + limits.memory_mb * 1024.0 * 1024.0);
-  const rlimit as_limit{as, as};
-  setrlimit(RLIMIT_AS, &as_limit);
-#endif
+  if (kMemoryLimitHolds) {
+    const auto as = static_cast<rlim_t>(mappedBytes() + limits.memory_mb * 1024.0 * 1024.0);
+    const rlimit as_limit{as, as};
+    setrlimit(RLIMIT_AS, &as_limit);
+  }
   std::set_new_handler([] {
     g_out_of_memory = true;
     throw std::bad_alloc();

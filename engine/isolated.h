@@ -12,6 +12,21 @@
 
 namespace hapsim::engine {
 
+#if defined(__SANITIZE_ADDRESS__)
+#define HAPSIM_ISOLATED_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define HAPSIM_ISOLATED_ASAN 1
+#endif
+#endif
+/// Whether IsolationLimits::memory_mb is enforced in this build: not under AddressSanitizer,
+/// which maps terabytes up front, so no address-space limit leaves it room.
+#ifdef HAPSIM_ISOLATED_ASAN
+inline constexpr bool kMemoryLimitHolds = false;
+#else
+inline constexpr bool kMemoryLimitHolds = true;
+#endif
+
 struct IsolationLimits {
   double cpu_s = 120;       // CPU seconds the child may use
   double memory_mb = 2048;  // memory the child may add to what the caller had mapped (MB)
@@ -32,8 +47,8 @@ class IsolationFailure : public std::runtime_error {
 };
 
 /// Runs `work` in a child process within `limits` and returns the bytes it returned. Throws
-/// IsolationFailure when it threw, ran past a limit or died. The memory limit holds where the
-/// address space can be limited (not under AddressSanitizer, which maps terabytes up front).
+/// IsolationFailure when it threw, ran past a limit or died. The memory limit holds where
+/// kMemoryLimitHolds.
 std::string runIsolated(const std::function<std::string()>& work, const IsolationLimits& limits);
 
 }  // namespace hapsim::engine

@@ -9,6 +9,7 @@
 #include "core/units.h"
 #include "engine/terrain_io.h"
 #include "engine/terrain_shape.h"
+#include "engine/text.h"
 
 namespace hapsim::engine {
 namespace {
@@ -338,12 +339,6 @@ double gridSamples(const TerrainGenOptions& o) {
   if (o.kind == "ramp")
     return samples(o.length + kRampApproach + kRampTop, res) * samples(o.width, res);
   return samples(sizeOf(o), res) * samples(sizeOf(o), res);
-}
-
-std::string fmt(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
 }
 
 // collects the first failed check

@@ -41,12 +41,6 @@ using Mat4 = Eigen::Matrix4d;
   throw InputError(path + ": " + what);
 }
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
 bool isObstacleName(const std::string& name) {
   const std::string n = lower(name);
   for (const char* p : kObstaclePrefixes)

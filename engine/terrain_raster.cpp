@@ -44,13 +44,6 @@ constexpr double kMaxBlockExpansion = 64;
   throw InputError(path + ": " + what);
 }
 
-std::string fmt(double v, int precision = 6) {
-  std::ostringstream os;
-  os.precision(precision);
-  os << v;
-  return os.str();
-}
-
 std::string range(double a, double b) { return fmt(a) + ".." + fmt(b); }
 
 // GDAL's messages while it lives: failures kept for our one-line errors, warnings passed on

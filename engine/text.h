@@ -3,9 +3,18 @@
 // messages folded onto the one line an InputError may hold.
 
 #include <cctype>
+#include <sstream>
 #include <string>
 
 namespace hapsim::engine {
+
+/// `v` as a message shows it: `precision` significant digits, as a stream writes it.
+inline std::string fmt(double v, int precision = 6) {
+  std::ostringstream os;
+  os.precision(precision);
+  os << v;
+  return os.str();
+}
 
 /// `s` in ASCII lower case.
 inline std::string lower(std::string s) {

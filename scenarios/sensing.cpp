@@ -70,11 +70,12 @@ engine::Footing footing(const Eigen::Isometry3d& base) {
 }  // namespace
 
 planner::TipGeometry tipGeometry(const engine::VehicleDef& vehicle) {
+  const engine::VehicleStatics statics = engine::computeStatics(vehicle);
   planner::TipGeometry g;
   g.com_height = vehicle.com_height;
-  g.front_lever = vehicle.wheelbase / 2 - vehicle.com_x;
-  g.rear_lever = vehicle.wheelbase / 2 + vehicle.com_x;
-  g.lateral_lever = engine::computeStatics(vehicle).lateral_lever;
+  g.front_lever = vehicle.wheelbase / 2 - vehicle.com_x;  // statics has the rear one only
+  g.rear_lever = statics.rear_lever;
+  g.lateral_lever = statics.lateral_lever;
   return g;
 }
 

@@ -78,18 +78,9 @@ TEST(Isolated, WorkThatRunsPastItsCpuTimeIsStopped) {
   EXPECT_STREQ(e.what(), "ran past its limit of 1 s of CPU time");
 }
 
-#if defined(__SANITIZE_ADDRESS__)
-#define HAPSIM_TEST_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define HAPSIM_TEST_ASAN 1
-#endif
-#endif
-
 TEST(Isolated, WorkThatAllocatesPastItsMemoryIsStopped) {
-#ifdef HAPSIM_TEST_ASAN
-  GTEST_SKIP() << "AddressSanitizer maps terabytes up front: the address space is not limited";
-#else
+  if (!hapsim::engine::kMemoryLimitHolds)
+    GTEST_SKIP() << "AddressSanitizer maps terabytes up front: the address space is not limited";
   IsolationLimits limits;
   limits.memory_mb = 64;
   const IsolationFailure e = failureOf(
@@ -101,7 +92,6 @@ TEST(Isolated, WorkThatAllocatesPastItsMemoryIsStopped) {
       limits);
   EXPECT_EQ(e.kind, Kind::kMemory);
   EXPECT_STREQ(e.what(), "needed more than its limit of 64 MB");
-#endif
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/input_error.h"
+#include "engine/isolated.h"
 #include "engine/terrain_gen.h"
 #include "engine/terrain_io.h"
 #include "engine/terrain_stats.h"
@@ -775,9 +776,8 @@ TEST(TerrainLoadLimits, PlyListCountsMustFitTheFile) {
 // that makes it allocate without end is an error, not the machine's memory. This one (found by
 // the mesh fuzzer) has a control character in a COLLADA index list; assimp took 14 GB and 86 s.
 TEST(TerrainLoadLimits, AReaderThatAllocatesWithoutEndStopsAtItsMemoryLimit) {
-#if defined(__SANITIZE_ADDRESS__)
-  GTEST_SKIP() << "AddressSanitizer maps terabytes up front: the address space is not limited";
-#else
+  if (!kMemoryLimitHolds)
+    GTEST_SKIP() << "AddressSanitizer maps terabytes up front: the address space is not limited";
   HeightGrid g;
   g.nx = g.ny = 4;
   g.dx = g.dy = 1;
@@ -800,7 +800,6 @@ TEST(TerrainLoadLimits, AReaderThatAllocatesWithoutEndStopsAtItsMemoryLimit) {
                        "expected a valid dae file (HAPSIM_MESH_CPU_S and HAPSIM_MESH_MEMORY_MB "
                        "raise the limits)");
   EXPECT_NO_THROW(loadTerrain(good));
-#endif
 }
 
 // a PLY file the header checks let through, whose reader then asked for the next value of a list
