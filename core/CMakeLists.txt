@@ -1,7 +1,9 @@
-# hapsim::core — helpers every layer shares: hashing, units, statistics, child processes, InputError.
+# hapsim::core — helpers every layer shares: hashing, units, statistics, child processes, InputError,
+# the outcome names.
 # Depends on Eigen, the C++ standard library and POSIX only (never Bullet, assimp, Lua, GL, GDAL or
 # another hapsim module).
 add_library(hapsim_core STATIC
+  outcome.cpp
   process.cpp
   stats.cpp
 )

@@ -36,22 +36,6 @@ bool heldFor(bool cond, double t, double hold, double& since) {
 
 }  // namespace
 
-const char* toString(Outcome o) {
-  switch (o) {
-    case Outcome::kNone:
-      return "none";
-    case Outcome::kTipped:
-      return "tipped";
-    case Outcome::kStuck:
-      return "stuck";
-    case Outcome::kFellOff:
-      return "fell_off";
-    case Outcome::kPhysicsError:
-      return "physics_error";
-  }
-  return "none";
-}
-
 const VehicleSample& Monitor::update(const World& world, const Vehicle& vehicle) {
   VehicleSample s;
   s.t = world.time();
@@ -106,7 +90,7 @@ const VehicleSample& Monitor::update(const World& world, const Vehicle& vehicle)
   last_ = s;
   history_.push_back({s.t, s.position.x(), s.position.y(), std::abs(vehicle.applied().v)});
   while (!history_.empty() && history_.front().t < s.t - def_.stuck_window_s) history_.pop_front();
-  if (outcome_ == Outcome::kNone) decide(vehicle);
+  if (!outcome_) decide(vehicle);
   return last_;
 }
 
@@ -115,20 +99,20 @@ void Monitor::decide(const Vehicle& vehicle) {
   // physics error: NaN or runaway
   const Eigen::Vector3d v = vehicle.linearVelocity(), w = vehicle.angularVelocity();
   if (!s.position.allFinite() || !v.allFinite() || !w.allFinite()) {
-    setOutcome(Outcome::kPhysicsError, "non-finite vehicle state");
+    setOutcome(Outcome::physics_error, "non-finite vehicle state");
     return;
   }
   if (v.norm() > def_.max_linear_speed || w.norm() > def_.max_angular_speed) {
-    setOutcome(Outcome::kPhysicsError, "runaway velocity");
+    setOutcome(Outcome::physics_error, "runaway velocity");
     return;
   }
   // rule 1: attitude beyond limits
   const double roll = std::abs(s.roll) * kRadToDeg, pitch = std::abs(s.pitch) * kRadToDeg;
   const bool tilted = roll > def_.roll_limit_deg || pitch > def_.pitch_limit_deg;
   if (heldFor(tilted, s.t, def_.tilt_hold_s, tilt_since_)) {
-    setOutcome(Outcome::kTipped, roll > def_.roll_limit_deg
-                                     ? fmt("roll", roll, def_.roll_limit_deg, def_.tilt_hold_s)
-                                     : fmt("pitch", pitch, def_.pitch_limit_deg, def_.tilt_hold_s));
+    setOutcome(Outcome::tipped, roll > def_.roll_limit_deg
+                                    ? fmt("roll", roll, def_.roll_limit_deg, def_.tilt_hold_s)
+                                    : fmt("pitch", pitch, def_.pitch_limit_deg, def_.tilt_hold_s));
     return;
   }
   // rule 2: two wheels of a side or an end unloaded while tilted
@@ -139,15 +123,15 @@ void Monitor::decide(const Vehicle& vehicle) {
   const bool lifted = any_contact && ((side_lift && roll > def_.lift_min_tilt_deg) ||
                                       (end_lift && pitch > def_.lift_min_tilt_deg));
   if (heldFor(lifted, s.t, def_.lift_hold_s, lift_since_)) {
-    setOutcome(Outcome::kTipped, side_lift ? fmt("side wheels lifted at roll", roll,
-                                                 def_.lift_min_tilt_deg, def_.lift_hold_s)
-                                           : fmt("end wheels lifted at pitch", pitch,
-                                                 def_.lift_min_tilt_deg, def_.lift_hold_s));
+    setOutcome(Outcome::tipped, side_lift ? fmt("side wheels lifted at roll", roll,
+                                                def_.lift_min_tilt_deg, def_.lift_hold_s)
+                                          : fmt("end wheels lifted at pitch", pitch,
+                                                def_.lift_min_tilt_deg, def_.lift_hold_s));
     return;
   }
   // rule 3: chassis on its side or roof
   if (heldFor(s.chassis_upset, s.t, def_.chassis_hold_s, upset_since_)) {
-    setOutcome(Outcome::kTipped, "chassis side/roof contact with the ground");
+    setOutcome(Outcome::tipped, "chassis side/roof contact with the ground");
     return;
   }
   // fell off the terrain
@@ -156,7 +140,7 @@ void Monitor::decide(const Vehicle& vehicle) {
     const Eigen::Vector3d p = s.position;
     if (p.x() < lo.x() || p.y() < lo.y() || p.x() > hi.x() || p.y() > hi.y() ||
         p.z() < lo.z() - def_.fall_margin_m) {
-      setOutcome(Outcome::kFellOff, "left the terrain bounds");
+      setOutcome(Outcome::fell_off, "left the terrain bounds");
       return;
     }
   }
@@ -177,7 +161,7 @@ void Monitor::decide(const Vehicle& vehicle) {
       r.precision(3);
       r << "got no farther than " << moved << " m in " << def_.stuck_window_s
         << " s while commanded " << cmd << " m/s";
-      setOutcome(Outcome::kStuck, r.str());
+      setOutcome(Outcome::stuck, r.str());
     }
   }
 }

@@ -21,14 +21,10 @@
 #include <optional>
 #include <string>
 
+#include "core/outcome.h"
 #include "engine/vehicle.h"
 
 namespace hapsim::engine {
-
-enum class Outcome { kNone, kTipped, kStuck, kFellOff, kPhysicsError };
-
-/// "none", "tipped", "stuck", "fell_off", "physics_error".
-const char* toString(Outcome o);
 
 struct MonitorDef {
   double roll_limit_deg = 60;            // rule 1
@@ -68,8 +64,9 @@ class Monitor {
   const VehicleSample& update(const World& world, const Vehicle& vehicle);
 
   const VehicleSample& last() const { return last_; }
-  /// The first outcome detected (kNone while the run is fine).
-  Outcome outcome() const { return outcome_; }
+  /// The first outcome detected: tipped, stuck, fell_off or physics_error (core/outcome.h);
+  /// none while the run is fine.
+  std::optional<Outcome> outcome() const { return outcome_; }
   /// Human-readable reason for the outcome ("roll 63.1 deg > 60 for 0.30 s", …).
   const std::string& reason() const { return reason_; }
   double outcomeTime() const { return outcome_time_; }
@@ -87,7 +84,7 @@ class Monitor {
 
   MonitorDef def_;
   VehicleSample last_;
-  Outcome outcome_ = Outcome::kNone;
+  std::optional<Outcome> outcome_;
   std::string reason_;
   double outcome_time_ = 0;
   double max_roll_ = 0, max_pitch_ = 0, max_ltr_ = 0;

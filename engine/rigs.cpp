@@ -136,7 +136,7 @@ bool climbs(const VehicleDef& vdef, double mu, double grade_deg, const InclineDe
       x_from = v.basePose().translation().x();
     rig.step(v);
     monitor.update(rig.world, v);
-    if (monitor.outcome() != Outcome::kNone) return false;  // flipped over
+    if (monitor.outcome()) return false;  // flipped over
   }
   const double speed =
       (v.basePose().translation().x() - x_from) / (def.measure_to_s - def.measure_from_s);

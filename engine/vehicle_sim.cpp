@@ -112,7 +112,7 @@ void VehicleSim::step() {
 
 void VehicleSim::run(double seconds) {
   const long n = std::lround(seconds / world_.dt());
-  for (long i = 0; i < n && monitor_.outcome() == Outcome::kNone; ++i) step();
+  for (long i = 0; i < n && !monitor_.outcome(); ++i) step();
 }
 
 uint64_t VehicleSim::stateHash() const {

@@ -23,9 +23,9 @@ struct FrameState {
   double t = 0;                             ///< sim time shown in the header (s)
   std::vector<TrajectoryPoint> trajectory;  ///< the path driven so far
   std::optional<Footprint> vehicle;
-  planner::DrawList overlays;  ///< the planner's state at `t` (tree, graph, hazards, path, …)
-  MaskRaster explored;         ///< the explored mask at `t`
-  std::string outcome;         ///< "" while the run goes on
+  planner::DrawList overlays;      ///< the planner's state at `t` (tree, graph, hazards, path, …)
+  MaskRaster explored;             ///< the explored mask at `t`
+  std::optional<Outcome> outcome;  ///< none while the run goes on
 };
 
 /// Puts a frame's state into `scene` (trajectory, vehicle, overlays, explored mask, header time

@@ -1024,7 +1024,8 @@ void Renderer::Impl::headerText(const Scene& s, const Layout& L, const LayerSet&
     std::snprintf(t, sizeof t, "t = %.1f s", h.time_s);
     part(t, kHeaderDim, true);
   }
-  part(h.outcome, h.outcome == "reached" ? kOutcomeGood : kOutcomeBad, true);
+  if (h.outcome)
+    part(toString(*h.outcome), *h.outcome == Outcome::reached ? kOutcomeGood : kOutcomeBad, true);
   part(h.extra, kHeaderDim, true);
 }
 

@@ -8,11 +8,13 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
 
+#include "core/outcome.h"
 #include "core/process.h"
 #include "render/output.h"
 #include "render/plot.h"
@@ -288,7 +290,10 @@ std::string page(const std::string& title, const std::string& body) {
 
 namespace {
 
-std::string outcomeClass(const std::string& o) { return o == "reached" ? "reached" : "other"; }
+// the CSS class of an outcome: reached in green, everything else (or none) in red
+std::string outcomeClass(const std::optional<Outcome>& o) {
+  return o == Outcome::reached ? "reached" : "other";
+}
 
 // --- several runs ---
 
@@ -390,10 +395,10 @@ bool gnuplotAvailable() { return !findProgram("gnuplot").empty(); }
 std::string writeRunReport(const std::string& dir, const ReportLimits& limits,
                            const std::string& note, const nlohmann::json* result) {
   const RunFolder run = loadRunFolder(dir, result);
-  const std::string outcome = run.outcome();
+  const std::string outcome = run.outcomeName();
   std::string h;
   h += "<h1>" + htmlEscape(run.scenario()) + "</h1>\n";
-  h += "<section id=\"outcome\"><h2>Outcome</h2>\n<p class=\"outcome " + outcomeClass(outcome) +
+  h += "<section id=\"outcome\"><h2>Outcome</h2>\n<p class=\"outcome " + outcomeClass(run.outcome) +
        "\">" + htmlEscape(outcome) + "</p>\n";
   if (run.result.contains("outcome_reason") && run.result["outcome_reason"].is_string())
     h += "<p>" + htmlEscape(run.result["outcome_reason"].get<std::string>()) + "</p>\n";
@@ -491,12 +496,12 @@ std::string writeComparisonReport(const std::vector<std::string>& dirs,
   for (const auto& r : runs) {
     Tally& t = tally[{r.scenario(), r.mode()}];
     t.runs++;
-    if (r.outcome() == "reached") {
+    if (r.outcome == Outcome::reached) {
       t.reached++;
       t.path_sum += r.number("path_length_m", 0);
       t.time_sum += r.number("sim_time_s", 0);
     } else {
-      t.other[r.outcome()]++;
+      t.other[r.outcomeName()]++;
     }
   }
   h += "<section "
@@ -525,7 +530,7 @@ std::string writeComparisonReport(const std::vector<std::string>& dirs,
     const RunFolder& r = runs[i];
     const std::string seed = r.result.contains("seed") ? r.result["seed"].dump() : "-";
     const std::string caption = r.scenario() + (r.mode().empty() ? "" : " · " + r.mode()) +
-                                " · seed " + seed + " · " + r.outcome();
+                                " · seed " + seed + " · " + r.outcomeName();
     h += "<figure>";
     if (r.has_final_png) {
       char name[48];  // room for any size_t: gcc checks it under -Wformat-truncation
@@ -550,8 +555,8 @@ std::string writeComparisonReport(const std::vector<std::string>& dirs,
         fs::relative(fs::absolute(r.dir) / "report.html", fs::absolute(out_dir)).string();
     h += "<tr><td class=\"n\">" + std::to_string(i) + "</td><td><a href=\"" + htmlEscape(rel) +
          "\">" + htmlEscape(r.dir) + "</a></td><td>" + htmlEscape(r.scenario()) + "</td><td>" +
-         htmlEscape(r.mode()) + "</td><td class=\"" + outcomeClass(r.outcome()) + "\">" +
-         htmlEscape(r.outcome()) + "</td><td class=\"n\">" + num(r.number("sim_time_s"), 4) +
+         htmlEscape(r.mode()) + "</td><td class=\"" + outcomeClass(r.outcome) + "\">" +
+         htmlEscape(r.outcomeName()) + "</td><td class=\"n\">" + num(r.number("sim_time_s"), 4) +
          "</td><td class=\"n\">" + num(r.number("path_length_m"), 4) + "</td><td class=\"n\">" +
          num(r.number("tree_nodes_peak")) + "</td><td class=\"n\">" +
          num(r.number("planner_bytes_peak")) + "</td></tr>\n";

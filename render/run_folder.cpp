@@ -89,10 +89,7 @@ std::string RunFolder::scenario() const {
   return fs::path(dir).filename().string();
 }
 
-std::string RunFolder::outcome() const {
-  if (result.contains("outcome") && result["outcome"].is_string()) return result["outcome"];
-  return "unknown";
-}
+std::string RunFolder::outcomeName() const { return outcome ? toString(*outcome) : "unknown"; }
 
 std::string RunFolder::mode() const {
   auto str = [](const nlohmann::json& j, const char* key) -> std::string {
@@ -191,6 +188,14 @@ RunFolder loadRunFolder(const std::string& dir, const nlohmann::json* result) {
     r.result = readJsonFile(result_path);
   }
   if (!r.result.is_object()) throw RunFolderError(result_path + ": expected a JSON object");
+  if (r.result.contains("outcome")) {
+    const nlohmann::json& o = r.result["outcome"];
+    Outcome parsed{};
+    if (!o.is_string() || !parse(o.get<std::string>(), parsed) || !isRunOutcome(parsed))
+      throw RunFolderError(result_path + ": outcome = " + o.dump() + ": expected one of " +
+                           outcomeNames(true));
+    r.outcome = parsed;
+  }
   if (present(dir + "/trajectory.csv")) {
     r.trajectory = readCsv(dir + "/trajectory.csv");
     requireColumns(*r.trajectory, kTrajectoryColumns);

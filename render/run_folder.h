@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "core/outcome.h"
+
 namespace hapsim::render {
 
 /// Bad or missing run-folder content; the message is one line naming file[:line], the value and
@@ -45,13 +47,14 @@ inline const std::vector<std::string> kPlannerColumns = {
 struct RunFolder {
   std::string dir;
   nlohmann::json result;               ///< result.json
+  std::optional<Outcome> outcome;      ///< result.outcome; none when result.json has none
   std::optional<Table> trajectory;     ///< trajectory.csv, when present
   std::optional<Table> planner;        ///< planner.csv, when present
   std::vector<nlohmann::json> events;  ///< events.jsonl lines, when present
   bool has_final_png = false;
 
-  std::string scenario() const;  ///< result.scenario or the folder name
-  std::string outcome() const;   ///< result.outcome or "unknown"
+  std::string scenario() const;     ///< result.scenario or the folder name
+  std::string outcomeName() const;  ///< result.outcome or "unknown"
   /// The planner mode ("hap", "full_tree", …): result.params.mode, result.params.planner.mode,
   /// result.mode, else "".
   std::string mode() const;
@@ -59,9 +62,10 @@ struct RunFolder {
                 double fallback = NAN) const;  ///< a top-level number of result.json
 };
 
-/// Loads `dir`; throws RunFolderError when result.json is missing or malformed, or a present CSV
-/// lacks a required column. With `result`, that is result.json and the file is not read (a run
-/// writes its result.json last, after its report).
+/// Loads `dir`; throws RunFolderError when result.json is missing or malformed (an outcome that is
+/// not one of core/outcome.h's names included), or a present CSV lacks a required column. With
+/// `result`, that is result.json and the file is not read (a run writes its result.json last, after
+/// its report).
 RunFolder loadRunFolder(const std::string& dir, const nlohmann::json* result = nullptr);
 
 /// Reads a JSON file of at most `max_bytes` nested at most kMaxJsonDepth deep; throws

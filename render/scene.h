@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/outcome.h"
 #include "planner/draw_list.h"
 
 namespace hapsim::render {
@@ -56,9 +57,9 @@ struct ObstacleMark {
 /// The text header at the top of the picture.
 struct Header {
   std::string scenario;
-  double time_s = -1;   ///< sim time shown; < 0 hides it
-  std::string outcome;  ///< empty hides it
-  std::string extra;    ///< anything else, e.g. "seed 3"
+  double time_s = -1;              ///< sim time shown; < 0 hides it
+  std::optional<Outcome> outcome;  ///< none hides it
+  std::string extra;               ///< anything else, e.g. "seed 3"
 };
 
 /// What one picture shows. Every part is optional; `layers` in RenderOptions picks what is drawn.

@@ -36,7 +36,7 @@ std::string listText(const json& v) {
   return s;
 }
 
-// "slid 4, tipped 1" for a JSON object of counts
+// "fell_off 4, tipped 1" for a JSON object of counts
 std::string countsText(const json& v) {
   if (!v.is_object()) return cellText(v);
   std::string s;

@@ -117,22 +117,16 @@ int simLog(lua_State* L) {
 }
 
 int simStop(lua_State* L) {
-  const char* outcome = luaL_checkstring(L, 1);
-  if (!isOutcomeName(outcome))
-    return luaL_argerror(
-        L, 1, "expected reached, tipped, stuck, fell_off, timeout, unreachable or physics_error");
+  // static: luaL_argerror does not return, and may not run a destructor on its way out
+  static const std::string kExpected = "expected one of " + outcomeNames(true);
+  Outcome outcome{};
+  if (!parse(luaL_checkstring(L, 1), outcome) || !isRunOutcome(outcome))
+    return luaL_argerror(L, 1, kExpected.c_str());
   control(L).stop_outcome = outcome;
   return 0;
 }
 
 }  // namespace
-
-bool isOutcomeName(const std::string& n) {
-  for (const char* o :
-       {"reached", "tipped", "stuck", "fell_off", "timeout", "unreachable", "physics_error"})
-    if (n == o) return true;
-  return false;
-}
 
 void pushSimTable(lua_State* L, SimControl* c) {
   static const luaL_Reg kFunctions[] = {

@@ -10,14 +10,17 @@
 //   sim.push(fx, fy, fz [, dz])  an impulse on the chassis (N s, world frame), applied dz m
 //                         above its centre of mass (default 0)
 //   sim.log(key, value)   records a number, string or boolean into result.json's "log"
-//   sim.stop(outcome)     ends the run with an outcome ("reached", "stuck", "timeout", ...)
+//   sim.stop(outcome)     ends the run with a run outcome's name (core/outcome.h: "reached",
+//                         "stuck", "timeout", ...)
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 struct lua_State;
 
+#include "core/outcome.h"
 #include "planner/hap.h"
 
 namespace hapsim::engine {
@@ -36,11 +39,8 @@ struct SimControl {
   Eigen::Vector2d goal{0, 0};
   bool goal_changed = false;
   nlohmann::json log = nlohmann::json::object();
-  std::string stop_outcome;  // set by sim.stop()
+  std::optional<Outcome> stop_outcome;  // set by sim.stop()
 };
-
-/// Outcomes a script may pass to sim.stop().
-bool isOutcomeName(const std::string& name);
 
 /// Pushes a new `sim` table bound to `control`, which must live until releaseSimTables().
 void pushSimTable(lua_State* L, SimControl* control);

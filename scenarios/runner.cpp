@@ -257,7 +257,8 @@ class Loop {
   planner::Plan plan_;
   SimControl control_;
   RunRecord record_;
-  std::string outcome_, outcome_reason_;
+  std::optional<Outcome> outcome_;  // none while the run goes on
+  std::string outcome_reason_;
   size_t goal_index_ = 0;
   Fnv1a traj_hash_;
   double path_length_ = 0;
@@ -423,7 +424,7 @@ RunRecord Loop::run() {
     obs_.frame(view(), false);
     while (next_frame_t <= t + 1e-9) next_frame_t += obs_.frame_every_s;
   };
-  for (long step = 0; outcome_.empty(); ++step) {
+  for (long step = 0; !outcome_; ++step) {
     const double t = sim_.time();
     if (pipelined && step % plan_every == 0) {
       joinWorker();
@@ -479,10 +480,10 @@ RunRecord Loop::run() {
     closest_approach_ = std::min(closest_approach_, (last_xy - control_.goal).norm());
 
     // outcomes, most specific first
-    if (sim_.monitor().outcome() != engine::Outcome::kNone) {
-      outcome_ = engine::toString(sim_.monitor().outcome());
+    if (sim_.monitor().outcome()) {
+      outcome_ = sim_.monitor().outcome();
       outcome_reason_ = sim_.monitor().reason();
-    } else if (!control_.stop_outcome.empty()) {
+    } else if (control_.stop_outcome) {
       outcome_ = control_.stop_outcome;
       outcome_reason_ = "sim.stop() from the script";
     } else if ((s.position.head<2>() - control_.goal).norm() < spec_.goal_tolerance) {
@@ -491,30 +492,31 @@ RunRecord Loop::run() {
       if (++goal_index_ < spec_.goals.size())
         control_.goal = spec_.goals[goal_index_], closest_approach_ = kInfinity;
       else
-        outcome_ = "reached", outcome_reason_ = "within goal_tolerance of the last goal";
+        outcome_ = Outcome::reached, outcome_reason_ = "within goal_tolerance of the last goal";
     } else if (plan_.status == planner::PlanStatus::unreachable) {
-      outcome_ = "unreachable";
+      outcome_ = Outcome::unreachable;
       outcome_reason_ = planner_->usesGroundTruth()
                             ? "the oracle found no feasible path to the goal on the true terrain"
                             : unreachableReason(plan_, spec_.planner.params, rates_.planner_period);
     } else if (sim_.world().steps() >= max_steps) {
-      outcome_ = "timeout";
+      outcome_ = Outcome::timeout;
       outcome_reason_ = "limits.sim_time_s reached";
     }
   }
   joinWorker();
   if (obs_.profile) obs_.profile->steps = sim_.world().steps();
   logSample();
-  event("outcome", {{"outcome", outcome_}, {"reason", outcome_reason_}});
+  const Outcome outcome = *outcome_;
+  event("outcome", {{"outcome", toString(outcome)}, {"reason", outcome_reason_}});
   if (obs_.frame) obs_.frame(view(), true);
 
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   const engine::Monitor& m = sim_.monitor();
   const planner::PlanStats& st = plan_.stats;
-  record_.outcome = outcome_;
+  record_.outcome = outcome;
   planner_->draw(plan_, record_.overlays, &planner_map_);
-  const bool reached = outcome_ == "reached";
+  const bool reached = outcome == Outcome::reached;
   const bool has_oracle = oracle.found && oracle.length_m > 0.0;
   const engine::ElevationMap& map = sensing_.map();
   record_.explored = map.explored();
@@ -525,10 +527,10 @@ RunRecord Loop::run() {
   record_.result = {
       {"scenario", spec_.name},
       {"seed", spec_.seed},
-      {"outcome", outcome_},
+      {"outcome", toString(outcome)},
       {"outcome_reason", outcome_reason_},
       {"unreachable_reason",
-       outcome_ == "unreachable" ? planner::toString(plan_.unreachable) : "none"},
+       outcome == Outcome::unreachable ? planner::toString(plan_.unreachable) : "none"},
       {"closest_approach_m", closest_approach_},
       {"sim_time_s", sim_.time()},
       {"wall_time_s", wall},
@@ -554,7 +556,7 @@ RunRecord Loop::run() {
       {"path_ratio", numberOrNull(reached && has_oracle, path_length_ / oracle.length_m)},
       {"spl", numberOrNull(oracle.found, spl(reached, oracle.length_m, path_length_))},
       {"time_to_goal_s", numberOrNull(reached, sim_.time())},
-      {"tip_overs", outcome_ == "tipped" ? 1 : 0},
+      {"tip_overs", outcome == Outcome::tipped ? 1 : 0},
       {"planner_cpu_ms_p50", quantileAtIndex(tick_cpu_ms_, 0.5)},
       {"planner_cpu_ms_p99", quantileAtIndex(tick_cpu_ms_, 0.99)},
       {"explored_fraction", map.exploredFraction()},

@@ -16,9 +16,11 @@
 
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "core/outcome.h"
 #include "engine/elevation_map.h"
 #include "engine/vehicle_sim.h"
 #include "planner/draw_list.h"
@@ -50,7 +52,7 @@ struct RunView {
   const planner::Plan& plan;
   const std::vector<TrajectorySample>& trajectory;
   Eigen::Vector2d goal;
-  std::string outcome;  // "" while running
+  std::optional<Outcome> outcome;  // none while running
 };
 
 /// Thread CPU time (s) a run spent in each phase, filled when RunObserver::profile is set. Timing
@@ -88,8 +90,8 @@ struct RunRecord {
   std::vector<TrajectorySample> trajectory;
   std::string planner_csv;   // planner.csv
   std::string events_jsonl;  // events.jsonl
-  std::string
-      outcome;  // reached | tipped | stuck | fell_off | timeout | unreachable | physics_error
+  // how the run ended: any outcome but traversed (core/outcome.h); set by runScenario
+  Outcome outcome = Outcome::physics_error;
   planner::DrawList overlays;  // the planner's state at the end (tree, graph, hazards, path, ...)
   // the explored mask at the end: explored_cols x explored_rows cells of `resolution` m from
   // explored_origin (world xy), 1 = seen
@@ -98,7 +100,7 @@ struct RunRecord {
   double explored_resolution = 0;
   Eigen::Vector2d explored_origin{0, 0};
   /// Exit code per DESIGN §5: 0 reached, 1 anything else.
-  int exitCode() const { return outcome == "reached" ? 0 : 1; }
+  int exitCode() const { return outcome == Outcome::reached ? 0 : 1; }
 };
 
 /// Runs a loaded scenario to an outcome. Script errors in callbacks throw InputError.

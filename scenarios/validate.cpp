@@ -7,7 +7,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iterator>
 #include <limits>
+#include <optional>
 #include <set>
 #include <tuple>
 
@@ -46,7 +48,7 @@ constexpr long long kCandidatesPerEdge = 20;
 constexpr double kPatchMargin = 2.0;
 // arrived: the base is within the follower's stop distance of the edge end plus this (m)
 constexpr double kArriveSlack = 0.05;
-// the drive times out (stalled) after time_factor x the nominal time plus this (s)
+// the drive times out (stuck) after time_factor x the nominal time plus this (s)
 constexpr double kStallGraceS = 1.0;
 // the follower's period, as in the runner (s)
 constexpr double kFollowerPeriod = 0.02;
@@ -428,52 +430,43 @@ DriveResult drive(const ValidateSpec& spec, const engine::Terrain& patch,
   const long settle_steps = std::lround(spec.settle_s / dt);
   const double limit = spec.time_factor * nominalTime(length, speed, fp) + kStallGraceS;
 
-  // the outcome of the step just taken, or "" while the drive goes on
-  auto judge = [&]() -> std::string {
+  // the outcome of the step just taken, or none while the drive goes on
+  auto judge = [&]() -> std::optional<Outcome> {
     const engine::VehicleSample& s = sim.monitor().last();
     const Eigen::Vector2d q = s.position.head<2>() - e.a;
     const double cross = std::fabs(q.dot(n)), back = -q.dot(d);
     r.max_slip = std::max(r.max_slip, std::max(cross, back));
-    switch (sim.monitor().outcome()) {
-      case engine::Outcome::kTipped:
-        r.reason = sim.monitor().reason();
-        return "tipped";
-      case engine::Outcome::kStuck:
-        r.reason = sim.monitor().reason();
-        return "stalled";
-      case engine::Outcome::kFellOff:
-        r.reason = "fell off the terrain patch: " + sim.monitor().reason();
-        return "slid";
-      case engine::Outcome::kPhysicsError:
-        r.reason = sim.monitor().reason();
-        return "error";
-      case engine::Outcome::kNone:
-        break;
+    if (const std::optional<Outcome> o = sim.monitor().outcome()) {
+      // the monitor's outcomes: tipped, stuck, fell_off, physics_error
+      r.reason = *o == Outcome::fell_off ? "fell off the terrain patch: " + sim.monitor().reason()
+                                         : sim.monitor().reason();
+      return o;
     }
     char why[128];
     if (cross > slip_max) {
       std::snprintf(why, sizeof why, "%.3f m off the edge's line > slip_max %.3f m", cross,
                     slip_max);
       r.reason = why;
-      return "slid";
+      return Outcome::fell_off;
     }
     if (back > slip_max) {
       std::snprintf(why, sizeof why, "%.3f m back behind the edge start > slip_max %.3f m", back,
                     slip_max);
       r.reason = why;
-      return "slid";
+      return Outcome::fell_off;
     }
-    return "";
+    return std::nullopt;
   };
 
+  std::optional<Outcome> outcome;
   sim.vehicle().brake();
-  for (long i = 0; i < settle_steps && r.outcome.empty(); ++i) {
+  for (long i = 0; i < settle_steps && !outcome; ++i) {
     sim.step();
-    r.outcome = judge();
+    outcome = judge();
   }
   const double t0 = sim.time();
   double next_follow = t0, arrived_at = -1;
-  while (r.outcome.empty()) {
+  while (!outcome) {
     const double t = sim.time();
     if (arrived_at < 0 && t + 1e-9 >= next_follow) {
       const engine::VehicleSample& s = sim.monitor().last();
@@ -485,8 +478,8 @@ DriveResult drive(const ValidateSpec& spec, const engine::Terrain& patch,
       next_follow += kFollowerPeriod;
     }
     sim.step();
-    r.outcome = judge();
-    if (!r.outcome.empty()) break;
+    outcome = judge();
+    if (outcome) break;
     const double now = sim.time();
     const Eigen::Vector2d xy = sim.monitor().last().position.head<2>();
     if (arrived_at < 0 && (xy - e.b).norm() <= fp.stop_distance + kArriveSlack) {
@@ -494,16 +487,17 @@ DriveResult drive(const ValidateSpec& spec, const engine::Terrain& patch,
       sim.vehicle().setCommand({0.0, 0.0});  // stop under the vehicle's own limits and hold
     }
     if (arrived_at >= 0 && now - arrived_at >= spec.hold_s - 1e-9) {
-      r.outcome = "traversed";
+      outcome = Outcome::traversed;
       r.reason = "reached the edge end and stood";
     } else if (arrived_at < 0 && now - t0 > limit) {
       char why[128];
       std::snprintf(why, sizeof why, "%.2f m short of the edge end after %.1f s", (xy - e.b).norm(),
                     now - t0);
-      r.outcome = "stalled";
+      outcome = Outcome::stuck;
       r.reason = why;
     }
   }
+  r.outcome = *outcome;
   const engine::Monitor& m = sim.monitor();
   r.max_roll_deg = m.maxAbsRoll() * kRadToDeg;
   r.max_pitch_deg = m.maxAbsPitch() * kRadToDeg;
@@ -525,9 +519,23 @@ nlohmann::json rateJson(long k, long n, double confidence) {
   return {{"rate", ratio(k, n)}, {"ci", {lo, hi}}};
 }
 
+// a drive's outcome read back from a chunk; anything else is an InputError naming `where`
+Outcome driveOutcome(const std::string& name, const std::string& where) {
+  Outcome o{};
+  if (parse(name, o) && isDriveOutcome(o)) return o;
+  std::string names = toString(Outcome::traversed);
+  for (Outcome f : kDriveFailures) names += std::string(", ") + toString(f);
+  throw InputError(where + ": outcome '" + name + "' is not one of " + names);
+}
+
 }  // namespace
 
 // --- public ------------------------------------------------------------------------------------
+
+bool isDriveOutcome(Outcome o) {
+  return o == Outcome::traversed || std::find(std::begin(kDriveFailures), std::end(kDriveFailures),
+                                              o) != std::end(kDriveFailures);
+}
 
 double ValidateSpec::slipMax(const engine::VehicleDef& vehicle) const {
   if (slip_max > 0) return slip_max;
@@ -722,17 +730,17 @@ EdgePlan edgePlanFromJson(const nlohmann::json& j) {
   return p;
 }
 
-std::string EdgeTrial::outcome() const {
-  for (const char* worst : {"tipped", "slid", "stalled", "error"})
+Outcome EdgeTrial::outcome() const {
+  for (Outcome worst : kDriveFailures)
     for (const DriveResult& d : drives)
       if (d.outcome == worst) return worst;
-  return "traversed";
+  return Outcome::traversed;
 }
 
 nlohmann::json toJson(const EdgeTrial& t) {
   nlohmann::json drives = nlohmann::json::array();
   for (const DriveResult& d : t.drives)
-    drives.push_back({{"outcome", d.outcome},
+    drives.push_back({{"outcome", toString(d.outcome)},
                       {"reason", d.reason},
                       {"max_roll_deg", d.max_roll_deg},
                       {"max_pitch_deg", d.max_pitch_deg},
@@ -760,7 +768,10 @@ EdgeTrial edgeTrialFromJson(const nlohmann::json& j) {
   t.accept_true = j.at("accept_true").get<std::string>();
   for (const auto& d : j.at("drives")) {
     DriveResult r;
-    r.outcome = d.at("outcome").get<std::string>();
+    r.outcome =
+        driveOutcome(d.at("outcome").get<std::string>(),
+                     "edge " + std::to_string(t.edge) + ", vehicle " + std::to_string(t.vehicle) +
+                         ", drive " + std::to_string(t.drives.size() + 1));
     r.reason = d.at("reason").get<std::string>();
     r.max_roll_deg = d.at("max_roll_deg").get<double>();
     r.max_pitch_deg = d.at("max_pitch_deg").get<double>();
@@ -853,11 +864,11 @@ nlohmann::json summarize(const ValidateSpec& spec, const std::vector<EdgeTrial>&
   for (const EdgeTrial& t : trials)
     if (t.vehicle == vehicle) mine.push_back(&t);
   long failed_total = 0, traversable_total = 0;
-  std::map<std::string, long> outcomes;
+  std::map<std::string, long> outcomes;  // by name: the JSON object's order
   for (const EdgeTrial* t : mine) {
-    const std::string o = t->outcome();
-    ++outcomes[o];
-    (o == "traversed" ? traversable_total : failed_total) += 1;
+    const Outcome o = t->outcome();
+    ++outcomes[toString(o)];
+    (o == Outcome::traversed ? traversable_total : failed_total) += 1;
   }
   const size_t nb = spec.slope_sum_max.size();
   nlohmann::json cells = nlohmann::json::array();
@@ -877,16 +888,16 @@ nlohmann::json summarize(const ValidateSpec& spec, const std::vector<EdgeTrial>&
       for (const char* which : {"sensed", "true"}) {
         const bool use_sensed = which[0] == 's';
         long accepted = 0, failures = 0, rejected_traversable = 0;
-        std::map<std::string, long> kinds = {
-            {"tipped", 0}, {"slid", 0}, {"stalled", 0}, {"error", 0}};
+        std::map<std::string, long> kinds;
+        for (Outcome o : kDriveFailures) kinds[toString(o)] = 0;
         for (const EdgeTrial* t : mine) {
           const std::string& bits = use_sensed ? t->accept_sensed : t->accept_true;
           const bool acc = bit < bits.size() && bits[bit] == '1';
-          const std::string o = t->outcome();
+          const Outcome o = t->outcome();
           if (acc) {
             ++accepted;
-            if (o != "traversed") ++failures, ++kinds[o];
-          } else if (o == "traversed") {
+            if (o != Outcome::traversed) ++failures, ++kinds[toString(o)];
+          } else if (o == Outcome::traversed) {
             ++rejected_traversable;
           }
         }
@@ -1010,8 +1021,8 @@ std::string edgesCsv(const ValidateSpec& spec, const EdgePlan& plan,
           e.a.y(), e.b.x(), e.b.y(), e.heading * kRadToDeg, e.slope_bin, e.roughness_bin,
           std::atan(e.true_max_slope) * kRadToDeg, e.true_slope_sum, e.roughness,
           t.sensed_result.c_str(), std::atan(t.sensed_max_slope) * kRadToDeg, t.sensed_slope_sum,
-          d.outcome.c_str(), t.outcome().c_str(), d.max_roll_deg, d.max_pitch_deg, d.max_abs_ltr,
-          d.max_slip, d.time_s);
+          toString(d.outcome), toString(t.outcome()), d.max_roll_deg, d.max_pitch_deg,
+          d.max_abs_ltr, d.max_slip, d.time_s);
       out += row;
       out += t.accept_sensed;
       out += ',';

@@ -34,6 +34,7 @@
 #include <string>
 #include <vector>
 
+#include "core/outcome.h"
 #include "engine/elevation_map.h"
 #include "engine/lidar.h"
 #include "engine/ray_caster.h"
@@ -84,10 +85,10 @@ struct ValidateSpec {
 
   // --- the drive ---
   double settle_s = 0.5;   // braked at the start before driving (s), as the runner does
-  double slip_max = -1;    // slid: off the edge's line by more than this (m); < 0: the footprint
-                           // strip's margin, planner.footprint_half_width - vehicle width / 2
+  double slip_max = -1;    // fell_off: off the edge's line by more than this (m); < 0: the
+                           // footprint strip's margin, planner.footprint_half_width - width / 2
   double hold_s = 1.0;     // after arriving, stopped this long, still watched (s)
-  double time_factor = 2;  // stalled: not arrived after time_factor x the nominal time
+  double time_factor = 2;  // stuck: not arrived after time_factor x the nominal time
   engine::MonitorDef monitor;
 
   // --- the recommendation ---
@@ -151,14 +152,20 @@ EdgePlan planEdges(const ValidateSpec& spec, const std::vector<const ValidationT
 nlohmann::json toJson(const EdgePlan& plan, const ValidateSpec& spec);
 EdgePlan edgePlanFromJson(const nlohmann::json& j);
 
+/// How a drive can fail, worst first: the order EdgeTrial::outcome() picks in.
+inline constexpr Outcome kDriveFailures[] = {Outcome::tipped, Outcome::fell_off, Outcome::stuck,
+                                             Outcome::physics_error};
+/// traversed or one of kDriveFailures.
+bool isDriveOutcome(Outcome o);
+
 /// What one drive did.
 struct DriveResult {
-  std::string outcome;  // traversed | tipped | slid | stalled | error
+  Outcome outcome = Outcome::traversed;  // traversed, tipped, fell_off, stuck or physics_error
   std::string reason;
   double max_roll_deg = 0, max_pitch_deg = 0, max_abs_ltr = 0;
   double max_slip = 0;  // largest distance off the edge's line (m)
   double time_s = 0;    // from the end of the settle to the end of the drive (s)
-  bool failed() const { return outcome != "traversed"; }
+  bool failed() const { return outcome != Outcome::traversed; }
 };
 
 /// One edge tried by one vehicle: decisions over the grid on the sensed and the true map, and a
@@ -170,11 +177,13 @@ struct EdgeTrial {
   std::string sensed_result;                          // its EdgeResult: ok, unknown, outside, ...
   std::string accept_sensed, accept_true;  // '1'/'0' per grid cell, α-major (α0β0, α0β1, ...)
   std::vector<DriveResult> drives;         // one per spec.speeds
-  /// The worst drive's outcome (traversed only if every speed traversed).
-  std::string outcome() const;
+  /// The worst drive's outcome (traversed only if every speed traversed): tipped, then fell_off,
+  /// stuck, physics_error.
+  Outcome outcome() const;
 };
 
 nlohmann::json toJson(const EdgeTrial& t);
+/// Throws InputError naming the edge and the value for an outcome that is not a drive's.
 EdgeTrial edgeTrialFromJson(const nlohmann::json& j);
 
 /// Runs one edge for one vehicle on its (built) terrain. Deterministic: the same spec and edge

@@ -11,6 +11,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <vector>
 
 #include "apps/hapsim/assets.h"
@@ -60,7 +61,7 @@ nlohmann::json measure(const std::string& path, engine::WheelContact contact, bo
   const auto& traj = rec.trajectory;
   const auto t0 = std::chrono::steady_clock::now();
   size_t k = 0;
-  while (sim.time() < loop_sim && sim.monitor().outcome() == engine::Outcome::kNone) {
+  while (sim.time() < loop_sim && !sim.monitor().outcome()) {
     while (k + 1 < traj.size() && traj[k + 1].t <= sim.time()) ++k;
     if (!traj.empty()) sim.vehicle().setCommand({traj[k].v, traj[k].omega});
     sim.step();
@@ -102,14 +103,15 @@ nlohmann::json measure(const std::string& path, engine::WheelContact contact, bo
                  loop_zones.solver_s, prof.follower_s, prof.logging_s, prof.lidar_s, prof.map_s,
                  prof.planner_s);
   }
+  const std::optional<Outcome> physics_outcome = sim.monitor().outcome();
   return {{"wheel_contact", contactName(contact)},
           {"scenario", sc.spec.name},
-          {"outcome", rec.outcome},
+          {"outcome", toString(rec.outcome)},
           {"sim_time_s", loop_sim},
           {"loop_wall_s", loop_wall},
           {"physics_wall_s", phys_wall},
           {"physics_sim_s", sim.time()},
-          {"physics_outcome", engine::toString(sim.monitor().outcome())},
+          {"physics_outcome", physics_outcome ? toString(*physics_outcome) : "none"},
           {"rtf_loop", rtf_loop},
           {"rtf_physics", rtf_physics},
           // the loop's pace with a core per thread: sim time over the busier thread's CPU time

@@ -9,10 +9,12 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "apps/hapsim/assets.h"
 #include "apps/hapsim/bullet_zones.h"
 #include "apps/hapsim/commands.h"
+#include "core/outcome.h"
 #include "core/stats.h"
 #include "engine/terrain_io.h"
 #include "engine/vehicle_sim.h"
@@ -65,14 +67,15 @@ CaseResult runCase(const engine::Terrain& terrain, const Case& c, double sim_s) 
   BulletZoneTimer zones;
   const auto t0 = std::chrono::steady_clock::now();
   long steps = 0;
-  for (; steps < n && sim.monitor().outcome() == engine::Outcome::kNone; ++steps) {
+  for (; steps < n && !sim.monitor().outcome(); ++steps) {
     sim.vehicle().setCommand(weave(sim.time()));
     sim.step();
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const BulletZoneTimes z = zones.times();
   const double per = steps > 0 ? 1e6 / static_cast<double>(steps) : 0.0;
-  return {steps, steps / wall, engine::toString(sim.monitor().outcome()), z.contacts_s * per,
+  const std::optional<Outcome> outcome = sim.monitor().outcome();
+  return {steps, steps / wall, outcome ? toString(*outcome) : "none", z.contacts_s * per,
           z.solver_s * per};
 }
 

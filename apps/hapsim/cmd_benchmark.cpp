@@ -18,6 +18,7 @@
 #include "apps/hapsim/process.h"
 #include "apps/hapsim/sweep_exec.h"
 #include "core/input_error.h"
+#include "core/outcome.h"
 #include "core/stats.h"
 #include "planner/registry.h"
 #include "scenarios/atomic_file.h"
@@ -67,10 +68,11 @@ struct Tally {
 
   void add(const nlohmann::json& r) {
     ++runs;
-    const std::string outcome = r.value("outcome", "?");
-    ++outcomes[outcome];
-    reached += outcome == "reached";
-    tip_overs += r.value("tip_overs", outcome == "tipped" ? 1 : 0);
+    // finishedRunResult checked the name
+    const Outcome outcome = parseRunOutcome(r["outcome"].get<std::string>(), "result.json");
+    ++outcomes[toString(outcome)];
+    reached += outcome == Outcome::reached;
+    tip_overs += r.value("tip_overs", outcome == Outcome::tipped ? 1 : 0);
     ground_truth = ground_truth || r.value("ground_truth", false);
     auto take = [&](const char* k, std::vector<double>& v) {
       if (r.contains(k) && r[k].is_number()) v.push_back(r[k].get<double>());

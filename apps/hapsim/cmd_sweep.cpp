@@ -26,6 +26,7 @@
 #include "apps/hapsim/process.h"
 #include "apps/hapsim/sweep_exec.h"
 #include "core/input_error.h"
+#include "core/outcome.h"
 #include "core/process.h"
 #include "render/run_folder.h"
 #include "scenarios/atomic_file.h"
@@ -55,12 +56,16 @@ struct SweepOptions {
 };
 
 // result.json of a finished run, or null when there is none or it cannot be read (an
-// interrupted or corrupted run: the sweep runs it again)
+// interrupted or corrupted run: the sweep runs it again); an outcome that is not a run outcome's
+// name (core/outcome.h) is an InputError
 nlohmann::json finishedResult(const fs::path& res) {
   if (!fs::exists(res)) return nullptr;
   try {
     nlohmann::json j = render::readJsonFile(res.string());
-    if (j.is_object() && j.contains("outcome") && j["outcome"].is_string()) return j;
+    if (j.is_object() && j.contains("outcome") && j["outcome"].is_string()) {
+      parseRunOutcome(j["outcome"].get<std::string>(), res.string());
+      return j;
+    }
   } catch (const render::RunFolderError&) {
   }
   std::fprintf(stderr, "sweep: %s is not a complete result; that run is made again\n",
@@ -300,9 +305,9 @@ int executeSweep(const scenarios::SweepSpec& spec, const SweepExecOptions& o) {
     lines += row.dump() + "\n";
     rows.push_back(row);
     if (!groups.count(r.group)) order.push_back(r.group);
-    const std::string outcome = row.value("outcome", "?");
-    ++groups[r.group][outcome];
-    reached += outcome == "reached";
+    const Outcome outcome = parseRunOutcome(res["outcome"].get<std::string>(), "result.json");
+    ++groups[r.group][toString(outcome)];
+    reached += outcome == Outcome::reached;
   }
   // shards of one sweep may finish together in a shared folder: one writes at a time
   ScopedLock writing(out / ".lock.results");
@@ -319,11 +324,12 @@ int executeSweep(const scenarios::SweepSpec& spec, const SweepExecOptions& o) {
     std::string other;
     for (const auto& [k, c] : groups[g]) {
       n += c;
-      if (k != "reached" && k != "tipped") other += k + ":" + std::to_string(c) + " ";
+      if (k != toString(Outcome::reached) && k != toString(Outcome::tipped))
+        other += k + ":" + std::to_string(c) + " ";
     }
     summary["groups"][g] = groups[g];
-    std::printf("%-40s %5d %8d %7d %s\n", g.c_str(), n, groups[g]["reached"], groups[g]["tipped"],
-                other.c_str());
+    std::printf("%-40s %5d %8d %7d %s\n", g.c_str(), n, groups[g][toString(Outcome::reached)],
+                groups[g][toString(Outcome::tipped)], other.c_str());
   }
   std::printf("reached %d of %d completed runs (%zu in the sweep)\n", reached, present,
               spec.runs.size());

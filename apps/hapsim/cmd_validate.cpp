@@ -27,6 +27,7 @@
 #include "apps/hapsim/commands.h"
 #include "apps/hapsim/process.h"
 #include "core/input_error.h"
+#include "core/outcome.h"
 #include "core/process.h"
 #include "core/units.h"
 #include "render/validation_report.h"
@@ -201,8 +202,9 @@ json closedLoop(const scenarios::ValidateSpec& spec, const json& rec, const fs::
     for (const char* k : {"outcome", "outcome_reason", "sim_time_s", "path_length_m",
                           "max_roll_deg", "max_pitch_deg", "max_abs_ltr", "trajectory_hash"})
       if (r.contains(k)) row[k] = r[k];
-    tipped += r.value("outcome", "") == "tipped";
-    reached += r.value("outcome", "") == "reached";
+    const Outcome outcome = parseRunOutcome(r.value("outcome", ""), (dir / "result.json").string());
+    tipped += outcome == Outcome::tipped;
+    reached += outcome == Outcome::reached;
     runs.push_back(row);
   }
   return {{"vehicle", "the scenarios' own"},
@@ -417,9 +419,16 @@ int runValidate(const ValidateOptions& o) {
 
   // merge, in edge order
   std::vector<scenarios::EdgeTrial> trials;
-  for (int c = 0; c < chunkCount(plan); ++c)
-    for (const json& t : readJson(chunkPath(out, c)))
-      trials.push_back(scenarios::edgeTrialFromJson(t));
+  for (int c = 0; c < chunkCount(plan); ++c) {
+    const std::string chunk = chunkPath(out, c);
+    for (const json& t : readJson(chunk)) {
+      try {
+        trials.push_back(scenarios::edgeTrialFromJson(t));
+      } catch (const InputError& e) {
+        throw InputError(chunk + ": " + e.what());
+      }
+    }
+  }
   if (trials.size() != plan.edges.size() * spec.vehicles.size())
     throw std::runtime_error("the chunks hold " + std::to_string(trials.size()) +
                              " trials, expected " +
@@ -450,7 +459,7 @@ int runValidate(const ValidateOptions& o) {
        {{"intervals", "Clopper-Pearson exact, two-sided 95%"},
         {"false_accept_rate",
          "failed / accepted: an accepted edge the vehicle did not traverse "
-         "(tipped, slid or stalled at any speed)"},
+         "(tipped, fell_off, stuck or physics_error at any speed)"},
         {"false_reject_rate",
          "rejected / traversable: an edge traversed at every speed that the "
          "check rejected"},

@@ -298,7 +298,7 @@ int renderRunFolder(const std::string& dir, const RunPicture& pic, const RenderR
     if (!traj.rows.empty()) setTrajectory(scene, traj, traj.rows.size() - 1, pic);
     if (pic.overlays) scene.overlays = *pic.overlays;
     if (pic.explored) scene.explored = *pic.explored;
-    scene.header.outcome = run.outcome();
+    scene.header.outcome = run.outcome;
     scene.header.time_s = run.number("sim_time_s", scene.header.time_s);
     ro.msaa_samples = kFinalMsaa;
     render::writePng(dir + "/final.png", renderer.render(scene, ro));

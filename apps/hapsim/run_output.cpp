@@ -91,7 +91,7 @@ int runAndWrite(scenarios::Scenario& sc, const RunOutputOptions& opts) {
         "%s: %s after %.1f s sim (%.1f s wall, %.1fx real time), %.1f m, %d subgoals, max roll "
         "%.1f deg, "
         "max pitch %.1f deg -> %s/\n",
-        sc.spec.name.c_str(), rec.outcome.c_str(), r["sim_time_s"].get<double>(),
+        sc.spec.name.c_str(), toString(rec.outcome), r["sim_time_s"].get<double>(),
         r["wall_time_s"].get<double>(), r["rtf"].get<double>(), r["path_length_m"].get<double>(),
         r["subgoals"].get<int>(), r["max_roll_deg"].get<double>(), r["max_pitch_deg"].get<double>(),
         o.out_dir.c_str());

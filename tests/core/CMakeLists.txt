@@ -1,5 +1,6 @@
 hapsim_add_test(core_tests
   hash_test.cpp
+  outcome_test.cpp
   process_test.cpp
   stats_test.cpp
 )

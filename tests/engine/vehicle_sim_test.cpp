@@ -47,7 +47,7 @@ TEST(VehicleSim, ADropOntoTheMeshDoesNotTunnel) {
 TEST(VehicleSim, StartsOnTheGroundAndRejectsAStartOffTheTerrain) {
   VehicleSim sim(hills(), defaultScout2(), {0, 0, 0});
   sim.run(1.0);
-  EXPECT_EQ(sim.monitor().outcome(), Outcome::kNone) << sim.monitor().reason();
+  EXPECT_FALSE(sim.monitor().outcome()) << sim.monitor().reason();
   int contacts = 0;
   for (bool c : sim.monitor().last().wheel_contact) contacts += c;
   EXPECT_GE(contacts, 3);
@@ -84,7 +84,7 @@ TEST(VehicleSim, ARestingPoseOnASideSlopeSettlesInPlace) {
   VehicleSim sim(plate, defaultScout2(), base);
   sim.vehicle().brake();
   sim.run(1.0);
-  EXPECT_EQ(sim.monitor().outcome(), Outcome::kNone);
+  EXPECT_FALSE(sim.monitor().outcome());
   // braked on μ = 1 at 25°: it lands from the spawn drop and stays (no fall onto the slope)
   EXPECT_LT((sim.monitor().last().position - base.translation()).norm(), 0.03);
   EXPECT_NEAR(radToDeg(std::fabs(sim.monitor().last().roll)), 25.0, 1.5);
@@ -93,11 +93,11 @@ TEST(VehicleSim, ARestingPoseOnASideSlopeSettlesInPlace) {
 
 TEST(VehicleSim, DrivingOffTheEdgeIsFellOff) {
   VehicleSim sim(hills(), defaultScout2(), {14.0, 0.0, 0.0});
-  for (int i = 0; i < 240 * 20 && sim.monitor().outcome() == Outcome::kNone; ++i) {
+  for (int i = 0; i < 240 * 20 && !sim.monitor().outcome(); ++i) {
     sim.vehicle().setCommand({1.0, 0.0});
     sim.step();
   }
-  EXPECT_EQ(sim.monitor().outcome(), Outcome::kFellOff) << sim.monitor().reason();
+  EXPECT_EQ(sim.monitor().outcome(), Outcome::fell_off) << sim.monitor().reason();
 }
 
 TEST(VehicleSim, CommandingIntoAWallIsStuck) {
@@ -115,11 +115,11 @@ TEST(VehicleSim, CommandingIntoAWallIsStuck) {
                          {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
   flat.obstacles.push_back(wall);
   VehicleSim sim(flat, defaultScout2(), {0, 0, 0});
-  for (int i = 0; i < 240 * 30 && sim.monitor().outcome() == Outcome::kNone; ++i) {
+  for (int i = 0; i < 240 * 30 && !sim.monitor().outcome(); ++i) {
     sim.vehicle().setCommand({0.5, 0.0});
     sim.step();
   }
-  EXPECT_EQ(sim.monitor().outcome(), Outcome::kStuck) << sim.monitor().reason();
+  EXPECT_EQ(sim.monitor().outcome(), Outcome::stuck) << sim.monitor().reason();
 }
 
 TEST(VehicleSim, DrivingAwayAndBackIsNotStuck) {
@@ -134,7 +134,7 @@ TEST(VehicleSim, DrivingAwayAndBackIsNotStuck) {
   VehicleSim sim(flat, defaultScout2(), {0, 0, 0}, WorldDef{}, TerrainCollisionOptions{}, mon);
   const Eigen::Vector2d start = sim.vehicle().basePose().translation().head<2>();
   double farthest = 0;
-  for (int i = 0; i < 240 * 12 && sim.monitor().outcome() == Outcome::kNone; ++i) {
+  for (int i = 0; i < 240 * 12 && !sim.monitor().outcome(); ++i) {
     const Eigen::Vector2d xy = sim.vehicle().basePose().translation().head<2>();
     const double out = (xy - start).x();
     farthest = std::max(farthest, out);
@@ -145,7 +145,7 @@ TEST(VehicleSim, DrivingAwayAndBackIsNotStuck) {
   }
   EXPECT_GE(farthest, 1.0);
   EXPECT_LT((sim.vehicle().basePose().translation().head<2>() - start).norm(), 0.15);
-  EXPECT_EQ(sim.monitor().outcome(), Outcome::kNone) << sim.monitor().reason();
+  EXPECT_FALSE(sim.monitor().outcome()) << sim.monitor().reason();
 }
 
 }  // namespace

@@ -42,7 +42,7 @@ TEST(Vehicle, SettlesOnItsWheelsWithTheStatedCentreOfMass) {
   // a rigid body on four points is statically indeterminate: the solver's split of the load among
   // the wheels is arbitrary within a few percent (cylinder contacts churn), so LTR is near 0 only
   EXPECT_NEAR(m.last().ltr, 0.0, 0.05);
-  EXPECT_EQ(m.outcome(), Outcome::kNone);
+  EXPECT_FALSE(m.outcome());
 }
 
 TEST(Vehicle, DrivesStraightWithLessThanOnePercentDrift) {
@@ -79,7 +79,7 @@ TEST(Vehicle, ParkedOnA20DegreeSideSlopeCreepsLessThanOneMillimetrePerSecond) {
   f.run(v, m, 10.0);
   const Eigen::Vector3d p1 = v.basePose().translation();
   EXPECT_LT((p1 - p0).head<2>().norm() / 10.0, 1e-3);
-  EXPECT_EQ(m.outcome(), Outcome::kNone);
+  EXPECT_FALSE(m.outcome());
 }
 
 TEST(Vehicle, TipsOverOnASteepSideSlopeAndTheMonitorSaysSo) {
@@ -89,7 +89,7 @@ TEST(Vehicle, TipsOverOnASteepSideSlopeAndTheMonitorSaysSo) {
   Vehicle v(f.world, defaultScout2(), Eigen::Isometry3d::Identity());
   Monitor m;
   f.run(v, m, 4.0);
-  EXPECT_EQ(m.outcome(), Outcome::kTipped) << m.reason();
+  EXPECT_EQ(m.outcome(), Outcome::tipped) << m.reason();
 }
 
 TEST(Vehicle, RejectsAnInvalidDefinitionNamingTheField) {

@@ -137,7 +137,7 @@ Drive drive(WheelContact contact) {
     sim.vehicle().setCommand({0.8, 0.2});
     sim.step();
   }
-  EXPECT_EQ(sim.monitor().outcome(), Outcome::kNone) << sim.monitor().reason();
+  EXPECT_FALSE(sim.monitor().outcome()) << sim.monitor().reason();
   return {rest_z, (sim.vehicle().basePose().translation() - p0).head<2>().norm(),
           radToDeg(sim.monitor().maxAbsRoll())};
 }

@@ -154,7 +154,7 @@ TEST(Renderer, HeaderBandCarriesText) {
   Scene s = knownScene();
   s.header.scenario = "test scene";
   s.header.time_s = 12.5;
-  s.header.outcome = "reached";
+  s.header.outcome = Outcome::reached;
   const Image img = renderer().render(s, options("header"));
   const Layout L = Layout::compute(s, kSize, kSize);
   int band = 0, other = 0;

@@ -168,6 +168,25 @@ TEST(RunFolder, BadContentIsOneLineNamingFileAndLine) {
   }
   write(dir + "/trajectory.csv", "t,x,y\n0,0,0\n");
   EXPECT_THROW(loadRunFolder(dir), RunFolderError);
+  fs::remove(dir + "/trajectory.csv");
+  // an outcome is one of the run's names (core/outcome.h), never a word of another version
+  for (const char* o : {"\"slid\"", "\"traversed\"", "3"}) {
+    write(dir + "/result.json", std::string("{\"outcome\": ") + o + "}\n");
+    try {
+      loadRunFolder(dir);
+      FAIL() << "expected RunFolderError for " << o;
+    } catch (const RunFolderError& e) {
+      EXPECT_NE(std::string(e.what()).find("result.json: outcome = " + std::string(o) +
+                                           ": expected one of reached, tipped, stuck"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  write(dir + "/result.json", "{\"outcome\": \"fell_off\"}\n");
+  EXPECT_EQ(loadRunFolder(dir).outcome, Outcome::fell_off);
+  write(dir + "/result.json", "{}\n");
+  EXPECT_FALSE(loadRunFolder(dir).outcome);
+  EXPECT_EQ(loadRunFolder(dir).outcomeName(), "unknown");
   write(dir + "/result.json", "{ not json");
   EXPECT_THROW(loadRunFolder(dir), RunFolderError);
   EXPECT_THROW(loadRunFolder(dir + "/nowhere"), RunFolderError);

@@ -181,6 +181,21 @@ TEST(ValidateCli, SameSeedSameFilesWhateverTheSplitAndAfterAResume) {
   EXPECT_NE(rc.err.find("1 to run"), std::string::npos) << rc.err;
   EXPECT_EQ(ja, slurp(a / "validation.json"));
 
+  // a chunk with an outcome name from another version is an error naming it, exit 2
+  const fs::path chunk = a / "parts" / "chunk-00000.json";
+  std::string text = slurp(chunk);
+  const std::string traversed = "\"outcome\":\"traversed\"";
+  const size_t at = text.find(traversed);
+  ASSERT_NE(at, std::string::npos) << text;
+  text.replace(at, traversed.size(), "\"outcome\":\"stalled\"");
+  std::ofstream(chunk) << text;
+  const auto rm = runHapsim("validate '" + f.string() + "' --out '" + a.string() + "' --merge");
+  EXPECT_EQ(rm.exit_code, 2) << rm.err;
+  EXPECT_NE(rm.err.find("chunk-00000.json: edge 0, vehicle 0, drive 1: outcome 'stalled' is not "
+                        "one of traversed, tipped, fell_off, stuck, physics_error"),
+            std::string::npos)
+      << rm.err;
+
   // another seed in the same folder is refused, not mixed in
   std::string other = script;
   other.replace(other.find("seed = 7"), 8, "seed = 8");
