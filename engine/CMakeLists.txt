@@ -12,6 +12,7 @@ add_library(hapsim_engine STATIC
   monitor.cpp
   portable_libm.c
   ray_caster.cpp
+  terrain_edit.cpp
   terrain_gen.cpp
   terrain_io.cpp
   terrain_raster.cpp

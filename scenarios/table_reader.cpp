@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "core/input_error.h"
@@ -238,6 +239,70 @@ bool TableReader::choice(const char* key, std::string& out,
     list += (list.empty() ? "" : ", ") + std::string(c);
   }
   fail(key, "one of " + list);
+}
+
+bool TableReader::numberList(const char* key, std::vector<double>& out, double lo, double hi,
+                             bool ascending, const char* unit) {
+  if (!pushTable(key)) return false;
+  std::vector<double> v;
+  const int n = static_cast<int>(lua_rawlen(L_, -1));
+  char what[160];
+  std::snprintf(what, sizeof what, "a non-empty list of numbers in [%g, %g]%s%s%s", lo, hi,
+                *unit ? " " : "", unit, ascending ? ", strictly ascending" : "");
+  for (int i = 1; i <= n; ++i) {
+    lua_rawgeti(L_, -1, i);
+    const bool num = lua_type(L_, -1) == LUA_TNUMBER;
+    const double x = num ? lua_tonumber(L_, -1) : 0;
+    lua_pop(L_, 1);
+    if (!num || !std::isfinite(x) || x < lo || x > hi ||
+        (ascending && !v.empty() && x <= v.back())) {
+      lua_pop(L_, 1);
+      fail(key, what);
+    }
+    v.push_back(x);
+  }
+  // a table with other keys is not a list
+  lua_pushnil(L_);
+  int entries = 0;
+  while (lua_next(L_, -2) != 0) {
+    lua_pop(L_, 1);
+    ++entries;
+  }
+  lua_pop(L_, 1);
+  if (v.empty() || entries != n) fail(key, what);
+  out = v;
+  return true;
+}
+
+bool TableReader::stringList(const char* key, std::vector<std::string>& out,
+                             const std::string& expected) {
+  if (!pushTable(key)) return false;
+  std::vector<std::string> v;
+  const int n = static_cast<int>(lua_rawlen(L_, -1));
+  for (int i = 1; i <= n; ++i) {
+    lua_rawgeti(L_, -1, i);
+    if (lua_type(L_, -1) != LUA_TSTRING) {
+      lua_pop(L_, 2);
+      fail(key, expected);
+    }
+    v.emplace_back(lua_tostring(L_, -1));
+    lua_pop(L_, 1);
+  }
+  lua_pop(L_, 1);
+  out = std::move(v);
+  return true;
+}
+
+int TableReader::forEachItem(const char* key, const std::function<void(int)>& f) {
+  if (!pushTable(key)) return -1;
+  const int n = static_cast<int>(lua_rawlen(L_, -1));
+  for (int i = 1; i <= n; ++i) {
+    lua_rawgeti(L_, -1, i);
+    f(i);
+    lua_pop(L_, 1);
+  }
+  lua_pop(L_, 1);
+  return n;
 }
 
 bool TableReader::pushTable(const char* key) {

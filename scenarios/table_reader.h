@@ -8,6 +8,7 @@
 // is reported as that typo. Values are read with metamethods, protected (LuaState::getField). Lines
 // are found by looking for `key =` in the script's text, then in the modules it required.
 
+#include <functional>
 #include <initializer_list>
 #include <set>
 #include <string>
@@ -32,6 +33,16 @@ class TableReader {
   bool string(const char* key, std::string& out);
   /// Optional string that must be one of `choices`.
   bool choice(const char* key, std::string& out, std::initializer_list<const char*> choices);
+  /// Optional non-empty list of numbers, each finite, in [lo, hi] and, when `ascending`, above the
+  /// one before; no holes, no named keys. Returns true and sets `out` when present.
+  bool numberList(const char* key, std::vector<double>& out, double lo, double hi,
+                  bool ascending = false, const char* unit = "");
+  /// Optional list of strings (items 1 to #list); an item of another type fails with `expected`.
+  /// Returns true and sets `out` when present.
+  bool stringList(const char* key, std::vector<std::string>& out, const std::string& expected);
+  /// If `key` is present it must be a table: calls f(i) for i = 1 to #list with item i pushed on
+  /// the Lua stack (popped after), then pops the table; returns #list. -1 when absent.
+  int forEachItem(const char* key, const std::function<void(int)>& f);
   /// True if the key is present (any type) — consumes nothing.
   bool has(const char* key) const;
   /// Lua type of the value (LUA_TNIL when absent) — consumes nothing.

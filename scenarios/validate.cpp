@@ -18,7 +18,7 @@
 #include "core/stats.h"
 #include "core/units.h"
 #include "engine/rigs.h"
-#include "engine/terrain_io.h"
+#include "engine/terrain_edit.h"
 #include "engine/terrain_stats.h"
 #include "engine/vehicle_sim.h"
 #include "planner/feasibility.h"
@@ -59,44 +59,10 @@ constexpr double kTruthRayHeadroom = 1.0;
 
 // --- reading the script ------------------------------------------------------------------------
 
-// a list of numbers at `key` (absent: false); each in [lo, hi], ascending when asked
-bool numberList(TableReader& t, const char* key, std::vector<double>& out, double lo, double hi,
-                bool ascending, const char* unit = "") {
-  if (!t.pushTable(key)) return false;
-  lua_State* L = t.L();
-  std::vector<double> v;
-  const int n = static_cast<int>(lua_rawlen(L, -1));
-  char what[160];
-  std::snprintf(what, sizeof what, "a non-empty list of numbers in [%g, %g]%s%s%s", lo, hi,
-                *unit ? " " : "", unit, ascending ? ", strictly ascending" : "");
-  for (int i = 1; i <= n; ++i) {
-    lua_rawgeti(L, -1, i);
-    const bool num = lua_type(L, -1) == LUA_TNUMBER;
-    const double x = num ? lua_tonumber(L, -1) : 0;
-    lua_pop(L, 1);
-    if (!num || !std::isfinite(x) || x < lo || x > hi ||
-        (ascending && !v.empty() && x <= v.back())) {
-      lua_pop(L, 1);
-      t.fail(key, what);
-    }
-    v.push_back(x);
-  }
-  // a table with other keys is not a list
-  lua_pushnil(L);
-  int entries = 0;
-  while (lua_next(L, -2) != 0) {
-    lua_pop(L, 1);
-    ++entries;
-  }
-  lua_pop(L, 1);
-  if (v.empty() || entries != n) t.fail(key, what);
-  out = v;
-  return true;
-}
-
-engine::VehicleDef readVehicleValue(TableReader& t, const LuaState& lua, const std::string& path,
+// the value on top of the Lua stack: a vehicle preset's name or a vehicle table
+engine::VehicleDef readVehicleValue(const LuaState& lua, const std::string& path,
                                     const std::string& where) {
-  lua_State* L = t.L();
+  lua_State* L = lua.L();
   if (lua_type(L, -1) == LUA_TSTRING) return vehiclePreset(lua_tostring(L, -1), where + path);
   if (!lua_istable(L, -1))
     throw InputError(where + path + ": expected a vehicle preset name or table, got " +
@@ -105,28 +71,21 @@ engine::VehicleDef readVehicleValue(TableReader& t, const LuaState& lua, const s
   return readVehicle(r);
 }
 
-void readVehicles(TableReader& t, const LuaState& lua, ValidateSpec& s) {
-  lua_State* L = t.L();
+void readVehicles(TableReader& t, ValidateSpec& s) {
   if (t.has("vehicle") && t.has("vehicles"))
     t.fail("vehicles", "either vehicle or vehicles, not both");
   if (t.has("vehicle")) {
     t.push("vehicle");
-    s.vehicles = {readVehicleValue(t, lua, "validate.vehicle", t.where("vehicle"))};
-    lua_pop(L, 1);
-  } else if (t.pushTable("vehicles")) {
-    const int n = static_cast<int>(lua_rawlen(L, -1));
-    if (n == 0) {
-      lua_pop(L, 1);
-      t.fail("vehicles", "a non-empty list of vehicle presets or tables");
-    }
-    s.vehicles.clear();
-    for (int i = 1; i <= n; ++i) {
-      lua_rawgeti(L, -1, i);
-      s.vehicles.push_back(readVehicleValue(t, lua, "validate.vehicles[" + std::to_string(i) + "]",
-                                            t.where("vehicles")));
-      lua_pop(L, 1);
-    }
-    lua_pop(L, 1);
+    s.vehicles = {readVehicleValue(t.lua(), "validate.vehicle", t.where("vehicle"))};
+    t.popTable();
+  } else {
+    std::vector<engine::VehicleDef> list;
+    const int n = t.forEachItem("vehicles", [&](int i) {
+      list.push_back(readVehicleValue(t.lua(), "validate.vehicles[" + std::to_string(i) + "]",
+                                      t.where("vehicles")));
+    });
+    if (n == 0) t.fail("vehicles", "a non-empty list of vehicle presets or tables");
+    if (n > 0) s.vehicles = std::move(list);
   }
   std::set<std::string> names;
   for (size_t i = 0; i < s.vehicles.size(); ++i)
@@ -135,19 +94,10 @@ void readVehicles(TableReader& t, const LuaState& lua, ValidateSpec& s) {
                              "\"; set name = ... in the tables)");
 }
 
-void readTerrains(TableReader& t, const LuaState& lua, ValidateSpec& s, const fs::path& dir) {
-  lua_State* L = t.L();
-  if (!t.pushTable("terrains"))
-    t.fail("terrains", "a non-empty list of terrain tables (terrains is required)");
-  const int n = static_cast<int>(lua_rawlen(L, -1));
-  if (n == 0) {
-    lua_pop(L, 1);
-    t.fail("terrains", "a non-empty list of terrain tables");
-  }
+void readTerrains(TableReader& t, ValidateSpec& s, const fs::path& dir) {
   std::set<std::string> names;
-  for (int i = 1; i <= n; ++i) {
-    lua_rawgeti(L, -1, i);
-    TableReader r(lua, -1, "validate.terrains[" + std::to_string(i) + "]");
+  const int n = t.forEachItem("terrains", [&](int i) {
+    TableReader r(t.lua(), -1, "validate.terrains[" + std::to_string(i) + "]");
     ValidateTerrain vt;
     r.string("name", vt.name);
     r.number("z_scale", vt.z_scale, 0.01, 100);
@@ -163,9 +113,9 @@ void readTerrains(TableReader& t, const LuaState& lua, ValidateSpec& s, const fs
     if (!names.insert(vt.name).second)
       r.fail("name", "a name no other terrain has (set name = ...)");
     s.terrains.push_back(std::move(vt));
-    lua_pop(L, 1);
-  }
-  lua_pop(L, 1);
+  });
+  if (n < 0) t.fail("terrains", "a non-empty list of terrain tables (terrains is required)");
+  if (n == 0) t.fail("terrains", "a non-empty list of terrain tables");
 }
 
 ValidateSpec readSpec(LuaState& lua, const fs::path& dir) {
@@ -182,23 +132,19 @@ ValidateSpec readSpec(LuaState& lua, const fs::path& dir) {
   t.string("name", s.name);
   long long v = 0;
   if (t.integer("seed", v, 0, (1LL << 53))) s.seed = static_cast<uint64_t>(v);
-  readVehicles(t, lua, s);
+  readVehicles(t, s);
   readSensing(t, "validate", s.lidar, s.map);
-  if (t.pushTable("planner")) {
-    TableReader r(lua, -1, "validate.planner");
-    s.planner = readPlanner(r);
-    lua_pop(L, 1);
-  }
-  readTerrains(t, lua, s, dir);
+  withTable(t, "planner", [&](TableReader& r) { s.planner = readPlanner(r); });
+  readTerrains(t, s, dir);
 
   s.length = s.planner.params.step;
   withTable(t, "edges", [&](TableReader& r) {
     if (r.integer("count", v, 1, 1'000'000)) s.count = static_cast<int>(v);
     r.number("length", s.length, 0.05, 20, "m");
     if (r.integer("headings", v, 1, 64)) s.headings = static_cast<int>(v);
-    numberList(r, "speeds", s.speeds, 0.01, 10, false, "m/s");
-    numberList(r, "slope_bins_deg", s.slope_bins_deg, 0, 90, true, "deg");
-    numberList(r, "roughness_bins", s.roughness_bins, 0, 10, true, "m");
+    r.numberList("speeds", s.speeds, 0.01, 10, false, "m/s");
+    r.numberList("slope_bins_deg", s.slope_bins_deg, 0, 90, true, "deg");
+    r.numberList("roughness_bins", s.roughness_bins, 0, 10, true, "m");
     r.integer("candidates", s.candidates, 1, 100'000'000);
     r.number("margin", s.margin, 0, 1000, "m");
     if (s.slope_bins_deg.size() < 2) r.fail("slope_bins_deg", "at least two bin edges");
@@ -216,10 +162,10 @@ ValidateSpec readSpec(LuaState& lua, const fs::path& dir) {
     std::vector<double> deg;
     if (r.has("slope_max") && r.has("slope_max_deg"))
       r.fail("slope_max", "either slope_max (ratios) or slope_max_deg, not both");
-    if (numberList(r, "slope_max_deg", deg, 0.1, 89, true, "deg"))
+    if (r.numberList("slope_max_deg", deg, 0.1, 89, true, "deg"))
       for (double d : deg) s.slope_max.push_back(planner::slopeFromDeg(d));
-    numberList(r, "slope_max", s.slope_max, 0.001, kNoSlopeLimit, true);
-    numberList(r, "slope_sum_max", s.slope_sum_max, 0.001, 1e6, true);
+    r.numberList("slope_max", s.slope_max, 0.001, kNoSlopeLimit, true);
+    r.numberList("slope_sum_max", s.slope_sum_max, 0.001, 1e6, true);
   });
   if (s.slope_max.empty())
     for (double d : kDefaultAlphaDeg) s.slope_max.push_back(planner::slopeFromDeg(d));
@@ -237,46 +183,17 @@ ValidateSpec readSpec(LuaState& lua, const fs::path& dir) {
   t.boolean("rigs", s.rigs);
   t.number("confidence", s.confidence, 0.5, 0.9999);
   t.number("max_false_accept", s.max_false_accept, 1e-6, 1);
-  if (t.pushTable("closed_loop")) {
-    const int n = static_cast<int>(lua_rawlen(L, -1));
-    for (int i = 1; i <= n; ++i) {
-      lua_rawgeti(L, -1, i);
-      if (lua_type(L, -1) != LUA_TSTRING) {
-        lua_pop(L, 2);
-        t.fail("closed_loop", "a list of scenario files");
-      }
-      const std::string path = (dir / lua_tostring(L, -1)).lexically_normal().string();
-      lua_pop(L, 1);
-      if (!fs::exists(path)) {
-        lua_pop(L, 1);
-        t.fail("closed_loop", "existing scenario files (" + path + " not found)");
-      }
-      s.closed_loop.push_back(path);
-    }
-    lua_pop(L, 1);
+  std::vector<std::string> scenarios;
+  t.stringList("closed_loop", scenarios, "a list of scenario files");
+  for (const std::string& file : scenarios) {
+    const std::string path = (dir / file).lexically_normal().string();
+    if (!fs::exists(path))
+      t.fail("closed_loop", "existing scenario files (" + path + " not found)");
+    s.closed_loop.push_back(path);
   }
   t.finish();
   lua_pop(L, 1);
   return s;
-}
-
-// --- terrains ----------------------------------------------------------------------------------
-
-void scaleHeights(engine::Terrain& t, double k) {
-  if (k == 1.0) return;
-  const engine::TerrainStats st = engine::terrainStats(t);
-  const double z0 = st.z_min;
-  auto scaled = [&](double z) { return static_cast<float>(z0 + (z - z0) * k); };
-  for (auto& v : t.ground.vertices) v.z() = scaled(v.z());
-  if (t.grid)
-    for (float& z : t.grid->z) z = scaled(z);
-  // obstacles keep their shape and move with the ground under their lowest point
-  for (engine::Obstacle& o : t.obstacles) {
-    double low = kInf;
-    for (const auto& v : o.mesh.vertices) low = std::min(low, (o.pose * v.cast<double>()).z());
-    if (!std::isfinite(low)) continue;
-    o.pose.translation().z() += scaled(low) - low;
-  }
 }
 
 // --- edges -------------------------------------------------------------------------------------
@@ -338,62 +255,6 @@ int binOf(const std::vector<double>& edges, double x) {
   if (!(x >= edges.front()) || x >= edges.back()) return -1;
   const auto it = std::upper_bound(edges.begin(), edges.end(), x);
   return static_cast<int>(it - edges.begin()) - 1;
-}
-
-// a terrain cut to a box: the grid's sub-grid, or the triangles whose box meets it; obstacles
-// whose box meets it
-engine::Terrain cropTerrain(const engine::Terrain& t, const Eigen::AlignedBox2d& box) {
-  engine::Terrain out;
-  out.source = t.source;
-  out.friction = t.friction;
-  if (t.grid) {
-    const engine::HeightGrid& g = *t.grid;
-    auto lo = [](double v, double o, double d, int n) {
-      return std::clamp(static_cast<int>(std::floor((v - o) / d)), 0, n - 2);
-    };
-    auto hi = [](double v, double o, double d, int n) {
-      return std::clamp(static_cast<int>(std::ceil((v - o) / d)), 1, n - 1);
-    };
-    const int x0 = lo(box.min().x(), g.origin.x(), g.dx, g.nx),
-              x1 = std::max(x0 + 1, hi(box.max().x(), g.origin.x(), g.dx, g.nx));
-    const int y0 = lo(box.min().y(), g.origin.y(), g.dy, g.ny),
-              y1 = std::max(y0 + 1, hi(box.max().y(), g.origin.y(), g.dy, g.ny));
-    engine::HeightGrid c;
-    c.nx = x1 - x0 + 1;
-    c.ny = y1 - y0 + 1;
-    c.dx = g.dx;
-    c.dy = g.dy;
-    c.origin = g.origin + Eigen::Vector2d(x0 * g.dx, y0 * g.dy);
-    c.z.reserve(static_cast<size_t>(c.nx) * c.ny);
-    for (int iy = y0; iy <= y1; ++iy)
-      for (int ix = x0; ix <= x1; ++ix) c.z.push_back(g.at(ix, iy));
-    out.ground = engine::gridMesh(c);
-    out.grid = std::move(c);
-  } else {
-    const auto& m = t.ground;
-    std::vector<uint32_t> remap(m.vertices.size(), UINT32_MAX);
-    for (const auto& tri : m.triangles) {
-      Eigen::AlignedBox2d tb;
-      for (uint32_t i : tri) tb.extend(m.vertices[i].head<2>().cast<double>());
-      if (!tb.intersects(box)) continue;
-      std::array<uint32_t, 3> nt{};
-      for (int k = 0; k < 3; ++k) {
-        uint32_t& r = remap[tri[k]];
-        if (r == UINT32_MAX) {
-          r = static_cast<uint32_t>(out.ground.vertices.size());
-          out.ground.vertices.push_back(m.vertices[tri[k]]);
-        }
-        nt[k] = r;
-      }
-      out.ground.triangles.push_back(nt);
-    }
-  }
-  for (const engine::Obstacle& o : t.obstacles) {
-    Eigen::AlignedBox2d ob;
-    for (const auto& v : o.mesh.vertices) ob.extend((o.pose * v.cast<double>()).head<2>());
-    if (ob.intersects(box)) out.obstacles.push_back(o);
-  }
-  return out;
 }
 
 uint64_t trialSeed(uint64_t seed, int edge, int vehicle) {
@@ -583,7 +444,7 @@ ValidationTerrain buildValidationTerrain(const ValidateSpec& spec, size_t index)
   tmp.terrain = vt.terrain;
   ValidationTerrain out;
   out.terrain = buildTerrain(tmp);
-  scaleHeights(out.terrain, vt.z_scale);
+  engine::scaleHeights(out.terrain, vt.z_scale);
   out.caster = std::make_unique<engine::RayCaster>(out.terrain, 1);
   const engine::TerrainStats st = engine::terrainStats(out.terrain);
   out.min_xy = st.min_xy;
@@ -798,7 +659,7 @@ EdgeTrial runEdgeTrial(const ValidateSpec& spec, const ValidationTerrain& terrai
   box.extend(Eigen::Vector2d(e.a - behind * d));
   box.min() -= Eigen::Vector2d::Constant(kPatchMargin);
   box.max() += Eigen::Vector2d::Constant(kPatchMargin);
-  const engine::Terrain patch = cropTerrain(terrain.terrain, box);
+  const engine::Terrain patch = engine::cropTerrain(terrain.terrain, box);
 
   // the planner's view after the scans on the way to the edge start
   planner::Rng rng(trialSeed(spec.seed, e.id, vehicle));

@@ -7,10 +7,11 @@ hapsim_add_test(engine_tests
 )
 target_link_libraries(engine_tests PRIVATE hapsim::engine)
 
-# Terrain: loaders (meshes, rasters), generator, Bullet shapes (own executable, so it builds apart
+# Terrain: loaders (meshes, rasters), generator, crop and scale, Bullet shapes (own executable, so it builds apart
 # from the vehicle's).
 hapsim_add_test(terrain_tests
   bounded_io_test.cpp
+  terrain_edit_test.cpp
   terrain_gen_test.cpp
   terrain_io_test.cpp
   terrain_raster_test.cpp
