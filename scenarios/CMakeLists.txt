@@ -16,8 +16,16 @@ add_library(hapsim_scenarios STATIC
   table_reader.cpp
   tick_worker.cpp
   truth_grid.cpp
-  validate.cpp
   vehicle_schema.cpp
+  # α/β validation (docs/validate.md): the script, the true terrains, the stratified edge sample,
+  # the trials, their files, the rates and the summary
+  validation/spec.cpp
+  validation/terrain.cpp
+  validation/edge_plan.cpp
+  validation/trial.cpp
+  validation/codec.cpp
+  validation/stats.cpp
+  validation/summary.cpp
 )
 add_library(hapsim::scenarios ALIAS hapsim_scenarios)
 hapsim_target_defaults(hapsim_scenarios)

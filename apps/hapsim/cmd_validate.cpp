@@ -32,7 +32,12 @@
 #include "core/units.h"
 #include "render/validation_report.h"
 #include "scenarios/atomic_file.h"
-#include "scenarios/validate.h"
+#include "scenarios/validation/codec.h"
+#include "scenarios/validation/edge_plan.h"
+#include "scenarios/validation/spec.h"
+#include "scenarios/validation/summary.h"
+#include "scenarios/validation/terrain.h"
+#include "scenarios/validation/trial.h"
 
 namespace hapsim::cli {
 

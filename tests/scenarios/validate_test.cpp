@@ -6,11 +6,16 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "core/input_error.h"
-#include "scenarios/validate.h"
+#include "scenarios/validation/codec.h"
+#include "scenarios/validation/spec.h"
+#include "scenarios/validation/stats.h"
 #include "tests/apps/cli_runner.h"
 #include "tests/scenarios/tiny_inputs.h"
 
@@ -109,6 +114,66 @@ TEST(ValidateSchema, RequiredModulesAreHashedAndTheirKeysNamed) {
     EXPECT_EQ(std::string(e.what()).rfind(lib + ":3: unknown key 'validate.edges.cout'", 0), 0u)
         << e.what();
   }
+}
+
+sc::EdgeTrial trial(int edge, const std::string& accept, std::vector<hapsim::Outcome> drives) {
+  sc::EdgeTrial t;
+  t.edge = edge;
+  t.sensed_result = "ok";
+  t.accept_sensed = t.accept_true = accept;
+  for (hapsim::Outcome o : drives) {
+    sc::DriveResult d;
+    d.outcome = o;
+    d.reason = "because";
+    t.drives.push_back(d);
+  }
+  return t;
+}
+
+TEST(ValidateCodec, ATrialRoundTripsAndAnotherVersionsNameIsRefused) {
+  using hapsim::Outcome;
+  const sc::EdgeTrial t = trial(3, "10", {Outcome::traversed, Outcome::fell_off});
+  const json j = sc::toJson(t);
+  EXPECT_EQ(j["drives"][1]["outcome"], "fell_off");
+  const sc::EdgeTrial back = sc::edgeTrialFromJson(j);
+  EXPECT_EQ(back.outcome(), Outcome::fell_off);
+  EXPECT_EQ(sc::toJson(back), j);
+  for (const char* name : {"slid", "reached"}) {
+    json old = j;
+    old["drives"][1]["outcome"] = name;
+    try {
+      sc::edgeTrialFromJson(old);
+      FAIL() << "no error for " << name;
+    } catch (const hapsim::InputError& e) {
+      EXPECT_EQ(std::string(e.what()), "edge 3, vehicle 0, drive 2: outcome '" + std::string(name) +
+                                           "' is not one of traversed, tipped, fell_off, stuck, "
+                                           "physics_error");
+    }
+  }
+}
+
+TEST(ValidateStats, ACellCountsItsAcceptedFailuresAndRejectedTraversableEdges) {
+  using hapsim::Outcome;
+  // two grid cells: the first accepts edges 0 and 1, the second edges 0 and 2
+  const sc::EdgeTrial a = trial(0, "11", {Outcome::traversed});
+  const sc::EdgeTrial b = trial(1, "10", {Outcome::traversed, Outcome::tipped});
+  const sc::EdgeTrial c = trial(2, "01", {Outcome::traversed});
+  const sc::EdgeTrial d = trial(3, "00", {Outcome::stuck, Outcome::fell_off});
+  EXPECT_EQ(d.outcome(), Outcome::fell_off);  // the worse of the two
+  const std::vector<const sc::EdgeTrial*> trials = {&a, &b, &c, &d};
+  const sc::CellCounts first = sc::countCell(trials, 0, true);
+  EXPECT_EQ(first.accepted, 2);
+  EXPECT_EQ(first.failures, 1);
+  EXPECT_EQ(first.rejected_traversable, 1);  // edge 2
+  EXPECT_EQ(first.failures_by_outcome,
+            (std::map<std::string, long>{
+                {"tipped", 1}, {"fell_off", 0}, {"stuck", 0}, {"physics_error", 0}}));
+  const sc::CellCounts second = sc::countCell(trials, 1, false);
+  EXPECT_EQ(second.accepted, 2);
+  EXPECT_EQ(second.failures, 0);
+  EXPECT_EQ(second.rejected_traversable, 0);
+  EXPECT_EQ(sc::ratio(1, 0), nullptr);
+  EXPECT_EQ(sc::rateJson(0, 10, 0.95)["rate"], 0.0);
 }
 
 TEST(ValidateCli, BadScriptIsOneLineAndExitTwo) {

@@ -1,0 +1,224 @@
+#include "scenarios/validation/trial.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <iterator>
+#include <limits>
+#include <optional>
+
+#include "core/hash.h"
+#include "core/units.h"
+#include "engine/terrain_edit.h"
+#include "engine/vehicle_sim.h"
+#include "planner/feasibility.h"
+#include "planner/follower.h"
+#include "planner/rng.h"
+#include "scenarios/sensing.h"
+
+namespace hapsim::scenarios {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// the drive's terrain is the edge's and its sensing poses' box grown by this much (m): the
+// vehicle's half diagonal (0.6 m) plus room to slide before the slip bound ends the drive
+constexpr double kPatchMargin = 2.0;
+// arrived: the base is within the follower's stop distance of the edge end plus this (m)
+constexpr double kArriveSlack = 0.05;
+// the drive times out (stuck) after time_factor x the nominal time plus this (s)
+constexpr double kStallGraceS = 1.0;
+// the follower's period, as in the runner (s)
+constexpr double kFollowerPeriod = 0.02;
+
+// an EdgeResult as sensed_result names it
+const char* resultName(planner::EdgeResult r) {
+  switch (r) {
+    case planner::EdgeResult::ok:
+      return "ok";
+    case planner::EdgeResult::too_steep:
+      return "too_steep";
+    case planner::EdgeResult::too_bumpy:
+      return "too_bumpy";
+    case planner::EdgeResult::unknown:
+      return "unknown";
+    case planner::EdgeResult::outside:
+      return "outside";
+  }
+  return "?";
+}
+
+// one trial's seed (the LiDAR's noise): the same edge scans the same in any process and order
+uint64_t trialSeed(uint64_t seed, int edge, int vehicle) {
+  Fnv1a h;
+  h.value(seed);
+  h.value(edge);
+  h.value(vehicle);
+  return h.digest();
+}
+
+// nominal time (s) to drive `length` from rest at the follower's slowest slope speed
+double nominalTime(double length, double speed, const planner::FollowerParams& f) {
+  const double v = speed * f.slope_speed_min_ratio;
+  const double ramp = v * v / (2 * f.max_accel);
+  return length >= ramp ? length / v + v / (2 * f.max_accel) : std::sqrt(2 * length / f.max_accel);
+}
+
+// one drive from rest along `e` at `speed` on `patch`, the follower slowing on the slopes of
+// `view`; it settles and follows at the runner's rates, with its own copy of them for now
+DriveResult drive(const ValidateSpec& spec, const engine::Terrain& patch,
+                  const engine::VehicleDef& vehicle, const PlannedEdge& e, double speed,
+                  const planner::MapView& view) {
+  DriveResult r;
+  const double length = (e.b - e.a).norm();
+  const Eigen::Vector2d d = (e.b - e.a) / length, n(-d.y(), d.x());
+  const double slip_max = spec.slipMax(vehicle);
+  const Eigen::Isometry3d base = engine::restingPose(patch, vehicle, {e.a.x(), e.a.y(), e.heading});
+  engine::VehicleSim sim(patch, vehicle, base, engine::WorldDef{},
+                         engine::TerrainCollisionOptions{}, spec.monitor);
+  planner::FollowerParams fp = spec.planner.follower;
+  fp.max_speed = std::min(speed, 10.0);
+  planner::Follower follower(fp);
+  follower.setTipGeometry(tipGeometry(vehicle));
+  const std::vector<Eigen::Vector3d> path = {{e.a.x(), e.a.y(), 0.0}, {e.b.x(), e.b.y(), 0.0}};
+  const double dt = sim.world().dt();
+  const long settle_steps = std::lround(spec.settle_s / dt);
+  const double limit = spec.time_factor * nominalTime(length, speed, fp) + kStallGraceS;
+
+  // the outcome of the step just taken, or none while the drive goes on
+  auto judge = [&]() -> std::optional<Outcome> {
+    const engine::VehicleSample& s = sim.monitor().last();
+    const Eigen::Vector2d q = s.position.head<2>() - e.a;
+    const double cross = std::fabs(q.dot(n)), back = -q.dot(d);
+    r.max_slip = std::max(r.max_slip, std::max(cross, back));
+    if (const std::optional<Outcome> o = sim.monitor().outcome()) {
+      // the monitor's outcomes: tipped, stuck, fell_off, physics_error
+      r.reason = *o == Outcome::fell_off ? "fell off the terrain patch: " + sim.monitor().reason()
+                                         : sim.monitor().reason();
+      return o;
+    }
+    char why[128];
+    if (cross > slip_max) {
+      std::snprintf(why, sizeof why, "%.3f m off the edge's line > slip_max %.3f m", cross,
+                    slip_max);
+      r.reason = why;
+      return Outcome::fell_off;
+    }
+    if (back > slip_max) {
+      std::snprintf(why, sizeof why, "%.3f m back behind the edge start > slip_max %.3f m", back,
+                    slip_max);
+      r.reason = why;
+      return Outcome::fell_off;
+    }
+    return std::nullopt;
+  };
+
+  std::optional<Outcome> outcome;
+  sim.vehicle().brake();
+  for (long i = 0; i < settle_steps && !outcome; ++i) {
+    sim.step();
+    outcome = judge();
+  }
+  const double t0 = sim.time();
+  double next_follow = t0, arrived_at = -1;
+  while (!outcome) {
+    const double t = sim.time();
+    if (arrived_at < 0 && t + 1e-9 >= next_follow) {
+      const engine::VehicleSample& s = sim.monitor().last();
+      const Eigen::Vector3d up = upInBody(sim.vehicle().basePose());
+      const planner::Command c =
+          follower.command(path, {s.position.head<2>(), s.yaw}, sim.vehicle().applied().v,
+                           kFollowerPeriod, &view, &up);
+      sim.vehicle().setCommand({c.v, c.omega});
+      next_follow += kFollowerPeriod;
+    }
+    sim.step();
+    outcome = judge();
+    if (outcome) break;
+    const double now = sim.time();
+    const Eigen::Vector2d xy = sim.monitor().last().position.head<2>();
+    if (arrived_at < 0 && (xy - e.b).norm() <= fp.stop_distance + kArriveSlack) {
+      arrived_at = now;
+      sim.vehicle().setCommand({0.0, 0.0});  // stop under the vehicle's own limits and hold
+    }
+    if (arrived_at >= 0 && now - arrived_at >= spec.hold_s - 1e-9) {
+      outcome = Outcome::traversed;
+      r.reason = "reached the edge end and stood";
+    } else if (arrived_at < 0 && now - t0 > limit) {
+      char why[128];
+      std::snprintf(why, sizeof why, "%.2f m short of the edge end after %.1f s", (xy - e.b).norm(),
+                    now - t0);
+      outcome = Outcome::stuck;
+      r.reason = why;
+    }
+  }
+  r.outcome = *outcome;
+  const engine::Monitor& m = sim.monitor();
+  r.max_roll_deg = m.maxAbsRoll() * kRadToDeg;
+  r.max_pitch_deg = m.maxAbsPitch() * kRadToDeg;
+  r.max_abs_ltr = m.maxAbsLtr();
+  r.time_s = sim.time() - t0;
+  return r;
+}
+
+}  // namespace
+
+bool isDriveOutcome(Outcome o) {
+  return o == Outcome::traversed || std::find(std::begin(kDriveFailures), std::end(kDriveFailures),
+                                              o) != std::end(kDriveFailures);
+}
+
+Outcome EdgeTrial::outcome() const {
+  for (Outcome worst : kDriveFailures)
+    for (const DriveResult& d : drives)
+      if (d.outcome == worst) return worst;
+  return Outcome::traversed;
+}
+
+EdgeTrial runEdgeTrial(const ValidateSpec& spec, const ValidationTerrain& terrain,
+                       const PlannedEdge& e, int vehicle) {
+  const engine::VehicleDef& veh = spec.vehicles.at(static_cast<size_t>(vehicle));
+  EdgeTrial t;
+  t.edge = e.id;
+  t.vehicle = vehicle;
+  const Eigen::Vector2d d = (e.b - e.a).normalized();
+  const double behind = spec.sense_from;
+  // the patch the sensing poses and the drive stand on (groundHeight on it is cheap)
+  Eigen::AlignedBox2d box;
+  box.extend(e.a);
+  box.extend(e.b);
+  box.extend(Eigen::Vector2d(e.a - behind * d));
+  box.min() -= Eigen::Vector2d::Constant(kPatchMargin);
+  box.max() += Eigen::Vector2d::Constant(kPatchMargin);
+  const engine::Terrain patch = engine::cropTerrain(terrain.terrain, box);
+
+  // the planner's view after the scans on the way to the edge start
+  planner::Rng rng(trialSeed(spec.seed, e.id, vehicle));
+  const std::vector<double> poses = spec.senseDistances();
+  Sensing sensing(spec.lidar, spec.map, veh, terrainFence(terrain.terrain), e.a - poses[0] * d);
+  planner::GridMap view(1, 1, 1.0, {0, 0});
+  for (double s : poses) {
+    const Eigen::Vector2d p = e.a - s * d;
+    sensing.sense(*terrain.caster, engine::restingPose(patch, veh, {p.x(), p.y(), e.heading}), &rng,
+                  view);
+  }
+
+  // the same check the planner makes, at every (α, β), on the view and on the true map
+  const planner::EdgeCheck open =
+      planner::checkEdge(view, e.a, e.b, withThresholds(spec.planner.params, kNoSlopeLimit, kInf));
+  t.sensed_max_slope = open.max_slope;
+  t.sensed_slope_sum = open.slope_sum;
+  t.sensed_result = resultName(open.result);
+  for (double alpha : spec.slope_max)
+    for (double beta : spec.slope_sum_max) {
+      const planner::HapParams p = withThresholds(spec.planner.params, alpha, beta);
+      t.accept_sensed += planner::checkEdge(view, e.a, e.b, p).ok() ? '1' : '0';
+      t.accept_true += planner::checkEdge(*terrain.truth, e.a, e.b, p).ok() ? '1' : '0';
+    }
+
+  for (double speed : spec.speeds) t.drives.push_back(drive(spec, patch, veh, e, speed, view));
+  return t;
+}
+
+}  // namespace hapsim::scenarios
