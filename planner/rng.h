@@ -38,6 +38,15 @@ class Rng {
   /// Uniform double in [lo, hi).
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
 
+  /// Same state, so the same numbers from here on (a replay checks that a tick drew what the
+  /// recorded one drew).
+  friend bool operator==(const Rng& a, const Rng& b) {
+    for (int i = 0; i < 4; ++i)
+      if (a.s_[i] != b.s_[i]) return false;
+    return true;
+  }
+  friend bool operator!=(const Rng& a, const Rng& b) { return !(a == b); }
+
  private:
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
   static std::uint64_t splitmix64(std::uint64_t& x) {
