@@ -8,6 +8,7 @@ add_library(hapsim_scenarios STATIC
   lua_sim_api.cpp
   lua_state.cpp
   planner_schema.cpp
+  planner_trace.cpp
   scenario_schema.cpp
   runner.cpp
   scenario_terrain.cpp

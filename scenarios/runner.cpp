@@ -193,7 +193,14 @@ class Loop {
     control_.sim = &sim_;
     control_.goal = spec_.goals.front();
     const Fence fence = terrainFence(sc.terrain);  // failures on its wall mark no hazards
-    planner_->setOperatingArea({fence.area.min(), fence.area.max()});
+    const planner::Box2 area{fence.area.min(), fence.area.max()};
+    planner_->setOperatingArea(area);
+    if (PlannerTrace* trace = obs_.planner_trace) {
+      trace->planner = spec_.planner.name;
+      trace->params = spec_.planner.params;
+      trace->operating_area = area;
+      trace->ticks.clear();
+    }
     follower_.setEdgeCheck(spec_.planner.params);
     follower_.setTipGeometry(tipGeometry(spec_.vehicle));
     record_.planner_csv =
@@ -285,6 +292,16 @@ void Loop::sense(const Eigen::Isometry3d& base, planner::GridMap& out) {
 
 void Loop::tick(const planner::GridMap& view, const planner::Pose2& pose,
                 const Eigen::Vector2d& goal) {
+  PlannerTrace* trace = obs_.planner_trace;
+  if (trace) {  // the inputs, copied before the clocks start
+    PlannerTickRecord& r = trace->ticks.emplace_back();
+    r.t = next_t_;
+    r.map = view;
+    r.pose = pose;
+    r.goal = goal;
+    r.budget = spec_.planner.budget;
+    r.rng_before = rng_;
+  }
   const auto t0 = std::chrono::steady_clock::now();  // wall time for the tick_ms statistic only
   const double cpu0 = threadCpuMs();                 // and CPU time for planner_cpu_ms
   next_plan_ = planner_->tick(view, pose, goal, spec_.planner.budget, rng_);
@@ -292,6 +309,13 @@ void Loop::tick(const planner::GridMap& view, const planner::Pose2& pose,
   if (obs_.profile) obs_.profile->planner_s += next_cpu_ms_ * 1e-3, ++obs_.profile->ticks;
   next_ms_ =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  if (trace) {  // what came out, for the replay's check
+    PlannerTickRecord& r = trace->ticks.back();
+    r.rng_after = rng_;
+    r.plan_hash = planHash(next_plan_);
+    r.cpu_ms = next_cpu_ms_;
+    r.wall_ms = next_ms_;
+  }
 }
 
 void Loop::adopt() {
@@ -399,7 +423,10 @@ RunRecord Loop::run() {
                                            spec_.goal_tolerance, spec_.planner.params);
   const double oracle_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - oracle0).count();
-  if (planner_->usesGroundTruth()) planner_->setGroundTruth(truth);
+  if (planner_->usesGroundTruth()) {
+    planner_->setGroundTruth(truth);
+    if (obs_.planner_trace) obs_.planner_trace->ground_truth = truth;
+  }
 
   sim_.vehicle().brake();
   const long settle_steps = std::lround(kSettleS / dt);

@@ -24,6 +24,7 @@
 #include "planner/draw_list.h"
 #include "planner/hap.h"
 #include "planner/planner.h"
+#include "scenarios/planner_trace.h"
 #include "scenarios/scenario.h"
 
 namespace hapsim::scenarios {
@@ -80,6 +81,9 @@ struct RunObserver {
   std::function<void(const RunView&)> progress;
   /// When set, the run adds its per-phase thread CPU times here.
   LoopProfile* profile = nullptr;
+  /// When set, the run records every planner tick's inputs and plan here (scenarios/
+  /// planner_trace.h; ~4 bytes per map cell per tick). Copies only: the run is the same either way.
+  PlannerTrace* planner_trace = nullptr;
 };
 
 /// Everything a run produced; write() puts it in a run folder (DESIGN §6).
