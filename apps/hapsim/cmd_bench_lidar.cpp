@@ -6,13 +6,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "apps/hapsim/assets.h"
 #include "apps/hapsim/commands.h"
+#include "apps/hapsim/thread_cpu.h"
 #include "core/stats.h"
 #include "core/units.h"
 #include "engine/elevation_map.h"
@@ -53,12 +53,6 @@ struct BenchLidarOptions {
 
 double ms(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
-}
-
-double threadCpuMs() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
 }
 
 // times one call twice: this thread's CPU time (what the ratios use: on a shared machine it
