@@ -2,6 +2,11 @@
 // after the same sequence of windows along a scripted drive the length of the paper's scenario 1
 // (~35 m), side by side in one run. The drive is scripted (not planner-driven) so both modes see
 // exactly the same poses and maps; the planner still decides and plans on every tick.
+//
+// With --from-run SCENARIO.lua it instead runs the scenario closed loop once, recording every
+// planner tick's inputs (scenarios/planner_trace.h), and replays those ticks through a fresh
+// planner --repeats times, timing each tick with thread CPU time: the replay's p99 is the loop's
+// own, over the maps and poses the loop really met, next to the p99 the run measured itself.
 
 #include <algorithm>
 #include <chrono>
@@ -10,12 +15,21 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "apps/hapsim/commands.h"
+#include "apps/hapsim/thread_cpu.h"
+#include "core/input_error.h"
 #include "core/stats.h"
+#include "engine/fp_env.h"
 #include "planner/hap.h"
+#include "planner/registry.h"
 #include "planner/testing/worlds.h"
+#include "scenarios/planner_trace.h"
+#include "scenarios/runner.h"
+#include "scenarios/scenario.h"
 
 namespace hapsim::cli {
 namespace {
@@ -39,11 +53,17 @@ constexpr double kWeaveLength = 4.0;   // m per radian
 constexpr double kSensorRadius = 6.0;  // m: about half the 12 m window, like the LiDAR map
 constexpr int kWarmupTicks = 30;       // standing ticks that fill the first window
 constexpr double kSeriesEveryM = 5.0;  // memory samples along the drive
+// --from-run: the slowest ticks listed in the JSON
+constexpr std::size_t kSlowestTicks = 5;
 
 struct BenchPlannerOptions {
   double length = 35.0;  // m
   int repeats = 5;       // replays of the drive per mode (per-tick minimum taken)
   std::uint64_t seed = 1;
+  bool seed_given = false;        // --from-run: --seed replaces the scenario's seed only when given
+  std::string from_run;           // a scenario script: replay its closed-loop run's planner ticks
+  std::vector<std::string> sets;  // --from-run: scenario overrides (key.path=value)
+  std::string planner;            // --from-run: replaces planner.name
   bool json = false;
 };
 
@@ -210,19 +230,204 @@ int runBenchPlanner(const BenchPlannerOptions& o) {
   return kExitOk;
 }
 
+// one replay of every recorded tick: thread CPU time per tick, and the plans' fingerprints
+struct Replay {
+  std::vector<double> cpu_ms;
+  std::vector<std::uint64_t> hashes;
+  std::vector<planner::PlanStats> stats;
+  std::size_t mismatched = 0;  // ticks whose plan or Rng after differ from the recording
+  long first_mismatch = -1;
+};
+
+Replay replayTrace(const scenarios::PlannerTrace& trace) {
+  Replay r;
+  const std::size_t n = trace.ticks.size();
+  r.cpu_ms.reserve(n);
+  r.hashes.reserve(n);
+  r.stats.reserve(n);
+  scenarios::PlannerReplay replay(trace);
+  while (replay.more()) {
+    const std::size_t i = replay.index();
+    const double c0 = threadCpuMs();
+    const Plan plan = replay.next();
+    r.cpu_ms.push_back(threadCpuMs() - c0);
+    r.hashes.push_back(scenarios::planHash(plan));
+    r.stats.push_back(plan.stats);
+    if (r.hashes.back() != trace.ticks[i].plan_hash || !replay.rngMatches()) {
+      ++r.mismatched;
+      if (r.first_mismatch < 0) r.first_mismatch = static_cast<long>(i);
+    }
+  }
+  return r;
+}
+
+int runBenchPlannerFromRun(const BenchPlannerOptions& o) {
+  std::vector<scenarios::Override> overrides;
+  for (const std::string& s : o.sets) overrides.push_back(scenarios::parseOverride(s));
+  if (!o.planner.empty()) {
+    if (!planner::findPlanner(o.planner))
+      throw InputError("--planner " + o.planner + ": expected one of " + planner::plannerNames());
+    overrides.push_back({"planner.name", o.planner});
+  }
+  scenarios::Scenario sc = scenarios::loadScenario(
+      o.from_run, overrides, o.seed_given ? std::optional<std::uint64_t>(o.seed) : std::nullopt);
+
+  // the closed-loop run, rendering off, recording the planner's inputs
+  scenarios::PlannerTrace trace;
+  scenarios::RunObserver observer;
+  observer.planner_trace = &trace;
+  const scenarios::RunRecord rec = scenarios::runScenario(sc, observer);
+  const std::size_t n = trace.ticks.size();
+  if (!o.json)
+    std::fprintf(stderr, "run: %s after %.2f s, %zu planner ticks recorded (%.1f MB)\n",
+                 rec.outcome.c_str(), rec.result["sim_time_s"].get<double>(), n,
+                 static_cast<double>(trace.bytes()) / 1e6);
+
+  // the replays, on this thread, one after another; every tick of every replay counts
+  engine::pinFloatingPoint();
+  std::vector<double> all_ms, replay_p99s;
+  std::vector<std::vector<double>> per_tick(n);
+  std::size_t mismatched = 0;
+  long first_mismatch = -1;
+  bool replays_agree = true;
+  Replay first;
+  for (int k = 0; k < o.repeats; ++k) {
+    Replay r = replayTrace(trace);
+    all_ms.insert(all_ms.end(), r.cpu_ms.begin(), r.cpu_ms.end());
+    for (std::size_t i = 0; i < n; ++i) per_tick[i].push_back(r.cpu_ms[i]);
+    replay_p99s.push_back(quantileAtIndex(r.cpu_ms, 0.99));
+    mismatched += r.mismatched;
+    if (first_mismatch < 0) first_mismatch = r.first_mismatch;
+    if (!o.json)
+      std::fprintf(stderr, "replay %d: tick CPU p99 %.3f ms, %zu ticks differ from the run\n",
+                   k + 1, replay_p99s.back(), r.mismatched);
+    if (k == 0)
+      first = std::move(r);
+    else if (r.hashes != first.hashes)
+      replays_agree = false;
+  }
+  const bool matches = mismatched == 0;
+
+  // the loop's own numbers: the run's result.json quantiles (same definition as ours) and the
+  // recorded ticks
+  std::vector<double> loop_ms;
+  loop_ms.reserve(n);
+  for (const scenarios::PlannerTickRecord& t : trace.ticks) loop_ms.push_back(t.cpu_ms);
+  std::vector<double> tick_medians;
+  for (const std::vector<double>& v : per_tick) tick_medians.push_back(quantileAtIndex(v, 0.5));
+  double cells = 0;
+  for (const scenarios::PlannerTickRecord& t : trace.ticks)
+    cells += static_cast<double>(t.map.cols()) * t.map.rows();
+
+  // the slowest ticks by their median over the replays, with what the planner did in them
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  const std::size_t shown = std::min(kSlowestTicks, n);
+  std::partial_sort(
+      order.begin(), order.begin() + static_cast<long>(shown), order.end(),
+      [&](std::size_t a, std::size_t b) { return tick_medians[a] > tick_medians[b]; });
+  nlohmann::json slowest = nlohmann::json::array();
+  for (std::size_t k = 0; k < shown; ++k) {
+    const std::size_t i = order[k];
+    const planner::PlanStats& st = first.stats[i];
+    slowest.push_back({{"index", i},
+                       {"t", trace.ticks[i].t},
+                       {"cpu_ms_median", tick_medians[i]},
+                       {"loop_cpu_ms", trace.ticks[i].cpu_ms},
+                       {"tree_nodes", st.tree_nodes},
+                       {"iterations", st.iterations},
+                       {"edge_checks", st.edge_checks},
+                       {"rewires", st.rewires}});
+  }
+
+  const double p99 = quantileAtIndex(all_ms, 0.99);
+  const double loop_p99 = rec.result["planner_cpu_ms_p99"].get<double>();
+  const nlohmann::json j = {
+      {"bench", "planner"},
+      {"mode", "from_run"},
+      {"scenario", sc.spec.name},
+      {"scenario_file", o.from_run},
+      {"planner", sc.spec.planner.name},
+      {"seed", sc.spec.seed},
+      {"outcome", rec.outcome},
+      {"sim_time_s", rec.result["sim_time_s"]},
+      {"trajectory_hash", rec.result["trajectory_hash"]},
+      {"ticks", n},
+      {"repeats", o.repeats},
+      {"samples", all_ms.size()},
+      {"window_cells_mean", n > 0 ? cells / static_cast<double>(n) : 0.0},
+      {"trace_bytes", trace.bytes()},
+      {"tick_cpu_ms_p50", quantileAtIndex(all_ms, 0.5)},
+      {"tick_cpu_ms_p99", p99},
+      {"tick_cpu_ms_max", quantileAtIndex(all_ms, 1.0)},
+      {"tick_cpu_ms_p99_per_replay", replay_p99s},
+      {"tick_cpu_ms_p99_of_tick_medians", quantileAtIndex(tick_medians, 0.99)},
+      {"loop_cpu_ms_p50", rec.result["planner_cpu_ms_p50"]},
+      {"loop_cpu_ms_p99", loop_p99},
+      {"loop_cpu_ms_max", quantileAtIndex(loop_ms, 1.0)},
+      {"loop_tick_ms_p50", rec.result["planner_tick_ms_p50"]},
+      {"loop_tick_ms_p99", rec.result["planner_tick_ms_p99"]},
+      {"replay_over_loop_cpu_p99", loop_p99 > 0 ? p99 / loop_p99 : 0.0},
+      {"replay_matches", matches},
+      {"replays_agree", replays_agree},
+      {"mismatched_ticks", mismatched},
+      {"first_mismatch_tick", first_mismatch >= 0 ? nlohmann::json(first_mismatch) : nullptr},
+      {"slowest_ticks", slowest},
+      {"timing",
+       "thread CPU time per tick over every tick of every replay (quantiles at index floor(q*n), "
+       "as result.json's); loop_*: the run's own ticks on its worker thread"},
+      {"target_tick_ms_p99", kTargetTickP99Ms},
+      {"met", {{"tick_ms_p99", p99 <= kTargetTickP99Ms}}}};
+  if (!o.json)
+    std::fprintf(stderr,
+                 "%zu ticks x %d replays: tick CPU p50 %.3f ms p99 %.3f ms max %.3f ms; the loop's "
+                 "own p99 %.3f ms; replay %s the run\n",
+                 n, o.repeats, j["tick_cpu_ms_p50"].get<double>(), p99,
+                 j["tick_cpu_ms_max"].get<double>(), loop_p99,
+                 matches ? "matches" : "DIFFERS from");
+  std::cout << j.dump(o.json ? 2 : -1) << "\n";
+  if (!matches) {
+    // a replay that diverges measures other ticks than the loop's
+    std::fprintf(stderr,
+                 "bench planner: %zu replayed ticks differ from the run (first: tick %ld)%s\n",
+                 mismatched, first_mismatch,
+                 replays_agree ? "" : "; the replays also differ from each other");
+    return kExitInternal;
+  }
+  return kExitOk;
+}
+
 }  // namespace
 
 void addBenchPlannerCommand(CLI::App& bench, Runner& run) {
   auto o = std::make_shared<BenchPlannerOptions>();
   auto* cmd = bench.add_subcommand(
       "planner", "HAP tick time (p50/p99) and HAP vs Full Tree memory over the same drive");
-  cmd->add_option("--length", o->length, "Drive length (m); the paper's scenario 1 is ~35 m")
-      ->check(CLI::Range(5.0, 500.0));
-  cmd->add_option("--repeats", o->repeats, "Replays of the drive per mode (per-tick minimum)")
+  auto* length =
+      cmd->add_option("--length", o->length, "Drive length (m); the paper's scenario 1 is ~35 m")
+          ->check(CLI::Range(5.0, 500.0));
+  cmd->add_option("--repeats", o->repeats,
+                  "Replays of the drive per mode (per-tick minimum); with --from-run, of the "
+                  "recorded ticks (every tick of every replay counts)")
       ->check(CLI::Range(1, 50));
-  cmd->add_option("--seed", o->seed, "Planner RNG seed");
+  cmd->add_option("--seed", o->seed,
+                  "Planner RNG seed; with --from-run it replaces the scenario's seed");
+  auto* from_run = cmd->add_option("--from-run", o->from_run,
+                                   "Scenario script: run it closed loop (rendering off), record "
+                                   "every planner tick's inputs, replay those ticks")
+                       ->check(CLI::ExistingFile)
+                       ->excludes(length);
+  cmd->add_option("--set", o->sets, "With --from-run: override a scenario key (repeatable)")
+      ->needs(from_run);
+  cmd->add_option(
+         "--planner", o->planner,
+         "With --from-run: the planner to run (replaces planner.name): " + planner::plannerNames())
+      ->needs(from_run);
   cmd->add_flag("--json", o->json, "Print one JSON object (pretty) and no progress lines");
-  cmd->callback([o, &run] { run = [o] { return runBenchPlanner(*o); }; });
+  cmd->callback([o, cmd, &run] {
+    o->seed_given = cmd->count("--seed") > 0;
+    run = [o] { return o->from_run.empty() ? runBenchPlanner(*o) : runBenchPlannerFromRun(*o); };
+  });
 }
 
 }  // namespace hapsim::cli
