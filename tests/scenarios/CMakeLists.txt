@@ -6,6 +6,7 @@ hapsim_add_test(scenarios_tests
   lua_sim_api_test.cpp
   lua_state_test.cpp
   output_folder_test.cpp
+  planner_trace_test.cpp
   raster_scenario_test.cpp
   run_test.cpp
   scenario_schema_test.cpp

@@ -204,6 +204,38 @@ return {
   EXPECT_EQ(j["runs"][1]["wheel_contact"], "analytic");
 }
 
+TEST(BenchPlanner, FromRunReplaysTheRunsTicksAndSaysTheyMatch) {
+  const std::string file = writeScenario("bench_planner_flat.lua", R"(
+return {
+  terrain = { generate = { kind = "flat", size = 12 } },
+  start = { x = -2, y = 0 }, goal = { x = 2, y = 0 },
+  limits = { sim_time_s = 20 },
+}
+)");
+  const auto r = runHapsim("bench planner --json --repeats 2 --from-run '" + file + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["mode"], "from_run");
+  EXPECT_EQ(j["outcome"], "reached");
+  const long ticks = j["ticks"].get<long>();
+  EXPECT_GT(ticks, 5);
+  EXPECT_EQ(j["samples"].get<long>(), 2 * ticks);
+  EXPECT_EQ(j["tick_cpu_ms_p99_per_replay"].size(), 2u);
+  EXPECT_EQ(j["replay_matches"], true);
+  EXPECT_EQ(j["replays_agree"], true);
+  EXPECT_EQ(j["mismatched_ticks"].get<long>(), 0);
+  EXPECT_TRUE(j["first_mismatch_tick"].is_null());
+  const double p50 = j["tick_cpu_ms_p50"].get<double>(), p99 = j["tick_cpu_ms_p99"].get<double>();
+  EXPECT_GT(p50, 0.0);
+  EXPECT_LE(p50, p99);
+  EXPECT_LE(p99, j["tick_cpu_ms_max"].get<double>());
+  EXPECT_GT(j["loop_cpu_ms_p99"].get<double>(), 0.0);
+  EXPECT_GE(j["loop_cpu_ms_max"].get<double>(), j["loop_cpu_ms_p99"].get<double>());
+  EXPECT_FALSE(j["slowest_ticks"].empty());
+  // --length belongs to the synthetic drive
+  EXPECT_EQ(runHapsim("bench planner --length 10 --from-run '" + file + "'").exit_code, 2);
+}
+
 }  // namespace
 
 namespace {
