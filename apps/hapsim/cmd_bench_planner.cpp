@@ -402,7 +402,9 @@ int runBenchPlannerFromRun(const BenchPlannerOptions& o) {
 void addBenchPlannerCommand(CLI::App& bench, Runner& run) {
   auto o = std::make_shared<BenchPlannerOptions>();
   auto* cmd = bench.add_subcommand(
-      "planner", "HAP tick time (p50/p99) and HAP vs Full Tree memory over the same drive");
+      "planner",
+      "HAP tick time (p50/p99) and HAP vs Full Tree memory over the same drive; with --from-run, "
+      "a real closed-loop run's ticks replayed");
   auto* length =
       cmd->add_option("--length", o->length, "Drive length (m); the paper's scenario 1 is ~35 m")
           ->check(CLI::Range(5.0, 500.0));
