@@ -280,7 +280,7 @@ int runBenchPlannerFromRun(const BenchPlannerOptions& o) {
   const std::size_t n = trace.ticks.size();
   if (!o.json)
     std::fprintf(stderr, "run: %s after %.2f s, %zu planner ticks recorded (%.1f MB)\n",
-                 rec.outcome.c_str(), rec.result["sim_time_s"].get<double>(), n,
+                 toString(rec.outcome), rec.result["sim_time_s"].get<double>(), n,
                  static_cast<double>(trace.bytes()) / 1e6);
 
   // the replays, on this thread, one after another; every tick of every replay counts
@@ -349,7 +349,7 @@ int runBenchPlannerFromRun(const BenchPlannerOptions& o) {
       {"scenario_file", o.from_run},
       {"planner", sc.spec.planner.name},
       {"seed", sc.spec.seed},
-      {"outcome", rec.outcome},
+      {"outcome", toString(rec.outcome)},
       {"sim_time_s", rec.result["sim_time_s"]},
       {"trajectory_hash", rec.result["trajectory_hash"]},
       {"ticks", n},

@@ -45,7 +45,7 @@ TEST(PlannerTrace, ARecordedRunReplaysWithIdenticalPlansAndTheRunIsUnchanged) {
   RunObserver observer;
   observer.planner_trace = &trace;
   const RunRecord with = runScenario(sc, observer);
-  EXPECT_EQ(with.outcome, "reached");
+  EXPECT_EQ(with.outcome, Outcome::reached);
   // recording copies only: the same trajectory, tick for tick
   EXPECT_EQ(with.result["trajectory_hash"], without.result["trajectory_hash"]);
   EXPECT_EQ(with.result["final_state_hash"], without.result["final_state_hash"]);
