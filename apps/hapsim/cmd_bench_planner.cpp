@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "apps/hapsim/commands.h"
+#include "apps/hapsim/run_output.h"
 #include "apps/hapsim/thread_cpu.h"
 #include "core/input_error.h"
 #include "core/stats.h"
@@ -262,13 +263,7 @@ Replay replayTrace(const scenarios::PlannerTrace& trace) {
 }
 
 int runBenchPlannerFromRun(const BenchPlannerOptions& o) {
-  std::vector<scenarios::Override> overrides;
-  for (const std::string& s : o.sets) overrides.push_back(scenarios::parseOverride(s));
-  if (!o.planner.empty()) {
-    if (!planner::findPlanner(o.planner))
-      throw InputError("--planner " + o.planner + ": expected one of " + planner::plannerNames());
-    overrides.push_back({"planner.name", o.planner});
-  }
+  const std::vector<scenarios::Override> overrides = commandLineOverrides(o.sets, o.planner);
   scenarios::Scenario sc = scenarios::loadScenario(
       o.from_run, overrides, o.seed_given ? std::optional<std::uint64_t>(o.seed) : std::nullopt);
 

@@ -28,13 +28,7 @@ struct RunOptions {
 };
 
 int runRun(const RunOptions& o) {
-  std::vector<scenarios::Override> overrides;
-  for (const std::string& s : o.sets) overrides.push_back(scenarios::parseOverride(s));
-  if (!o.planner.empty()) {
-    if (!planner::findPlanner(o.planner))
-      throw InputError("--planner " + o.planner + ": expected one of " + planner::plannerNames());
-    overrides.push_back({"planner.name", o.planner});
-  }
+  const std::vector<scenarios::Override> overrides = commandLineOverrides(o.sets, o.planner);
   scenarios::Scenario sc = scenarios::loadScenario(o.scenario, overrides, o.seed);
   const std::string out = o.out.empty() ? "runs/" + sc.spec.name : o.out;
   return runAndWrite(sc, {out, o.render, o.quiet, o.force});

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <memory>
 
+#include "core/input_error.h"
+#include "planner/registry.h"
 #include "scenarios/output_folder.h"
 #include "scenarios/runner.h"
 
@@ -97,6 +99,18 @@ int runAndWrite(scenarios::Scenario& sc, const RunOutputOptions& opts) {
         o.out_dir.c_str());
   }
   return rec.exitCode();
+}
+
+std::vector<scenarios::Override> commandLineOverrides(const std::vector<std::string>& sets,
+                                                      const std::string& planner) {
+  std::vector<scenarios::Override> overrides;
+  for (const std::string& s : sets) overrides.push_back(scenarios::parseOverride(s));
+  if (!planner.empty()) {
+    if (!planner::findPlanner(planner))
+      throw InputError("--planner " + planner + ": expected one of " + planner::plannerNames());
+    overrides.push_back({"planner.name", planner});
+  }
+  return overrides;
 }
 
 }  // namespace hapsim::cli

@@ -3,6 +3,7 @@
 // `hapsim demo` and `hapsim sweep` share.
 
 #include <string>
+#include <vector>
 
 #include "apps/hapsim/render_run.h"
 #include "scenarios/scenario.h"
@@ -22,5 +23,10 @@ struct RunOutputOptions {
 /// Progress goes to stderr: one updating line on a terminal, else a plain line every 10 s of sim
 /// time.
 int runAndWrite(scenarios::Scenario& sc, const RunOutputOptions& o);
+
+/// The overrides `--set KEY=VALUE ...` and `--planner NAME` ask for (`hapsim run`, `bench planner
+/// --from-run`); an unknown planner name is an InputError naming the registered ones.
+std::vector<scenarios::Override> commandLineOverrides(const std::vector<std::string>& sets,
+                                                      const std::string& planner);
 
 }  // namespace hapsim::cli
