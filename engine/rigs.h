@@ -1,5 +1,5 @@
 #pragma once
-// Test rigs for the vehicle's stability and gradeability (DESIGN §7 step 1).
+// Test rigs for the vehicle's stability and gradeability (docs/engine.md "Rigs").
 //
 // Every rig tilts *gravity* instead of the ground: the vehicle stands on a flat static plate and
 // the gravity vector rotates, which is the same physics as a tilting table and keeps the plate

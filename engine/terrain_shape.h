@@ -1,5 +1,5 @@
 #pragma once
-// TerrainCollision: a Terrain as static Bullet collision objects (DESIGN §3).
+// TerrainCollision: a Terrain as static Bullet collision objects (docs/engine.md).
 //
 // - Ground that is a regular grid becomes a btHeightfieldTerrainShape (offset for its centred
 //   height range, triangle winding flipped so faces point up, quad diagonal matching our

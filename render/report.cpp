@@ -31,7 +31,7 @@ constexpr int kPlotWidth = 860, kPlotHeight = 340;  // SVG size (px)
 constexpr double kBandStepFraction =
     1.0 / 200;  // comparison curves: ~200 samples over the longest run
 constexpr size_t kMaxEventsShown = 200;
-// result.json keys in the order of DESIGN §6
+// result.json keys in the order docs/cli.md lists them
 constexpr const char* kMetricOrder[] = {"scenario",
                                         "seed",
                                         "outcome",
@@ -406,7 +406,7 @@ std::string writeRunReport(const std::string& dir, const ReportLimits& limits,
 
   h +=
       "<section id=\"metrics\"><h2>Metrics</h2>\n<table>\n<tr><th>metric</th><th>value</th></tr>\n";
-  // DESIGN §6 order first, then anything else the run wrote
+  // that order first, then anything else the run wrote
   std::vector<std::string> keys(std::begin(kMetricOrder), std::end(kMetricOrder));
   for (const auto& [key, value] : run.result.items())
     if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);

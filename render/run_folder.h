@@ -1,5 +1,5 @@
 #pragma once
-// Reading a run folder (DESIGN §6): result.json, trajectory.csv, planner.csv, events.jsonl.
+// Reading a run folder (docs/cli.md, `hapsim run`): result.json, trajectory.csv, planner.csv, events.jsonl.
 // Only result.json is required; the other files are optional (a physics-only demo has no planner).
 
 #include <cstdint>
@@ -35,10 +35,10 @@ struct Table {
 /// with the wrong field count or a field that is not a number.
 Table readCsv(const std::string& path);
 
-/// The trajectory.csv columns (DESIGN §6); roll, pitch, yaw are in degrees.
+/// The trajectory.csv columns (docs/cli.md); roll, pitch, yaw are in degrees.
 inline const std::vector<std::string> kTrajectoryColumns = {"t",     "x",   "y", "z",     "roll",
                                                             "pitch", "yaw", "v", "omega", "ltr"};
-/// The planner.csv columns (DESIGN §6).
+/// The planner.csv columns (docs/cli.md).
 inline const std::vector<std::string> kPlannerColumns = {
     "t",           "tree_nodes", "tree_nodes_created", "graph_vertices",
     "graph_edges", "hazards",    "planner_bytes",      "tick_ms"};

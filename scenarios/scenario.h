@@ -1,5 +1,5 @@
 #pragma once
-// ScenarioSpec: a scenario script turned into a plain struct (DESIGN §4 names), and Scenario:
+// ScenarioSpec: a scenario script turned into a plain struct (the names of docs/lua-api.md), and Scenario:
 // the spec together with the Lua state that keeps the script's callbacks alive.
 //
 // A scenario script returns a table:

@@ -22,7 +22,7 @@ constexpr double kFenceInset = 0.5;
 constexpr double kFenceWallHeight = 2.0;
 
 // the elevation map may hold points out to its window's half diagonal: the LiDAR need not cast
-// further (DESIGN §3: clip rays to what the map can hold)
+// further (docs/sensing.md: rays are clipped to what the map can hold)
 double mapRange(const engine::ElevationMapDef& m) { return 0.5 * std::hypot(m.width, m.height); }
 
 // range (m, from the sensor) at which the LiDAR's lowest beam meets level ground

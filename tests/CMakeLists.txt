@@ -21,7 +21,7 @@ add_subdirectory(apps)
 add_subdirectory(scenarios)
 
 # Layering: core/ sees no other module; planner/ sees Eigen and core only; engine/ never sees Lua
-# or GL (DESIGN §2).
+# or GL (README.md, "Layers").
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
 

@@ -1,4 +1,4 @@
-# Fails if a module includes headers of a layer it must not see (DESIGN §2).
+# Fails if a module includes headers of a layer it must not see (README.md, "Layers").
 function(check_forbidden dir regex what)
   file(GLOB_RECURSE files ${SOURCE_DIR}/${dir}/*.h ${SOURCE_DIR}/${dir}/*.cpp)
   foreach(f ${files})

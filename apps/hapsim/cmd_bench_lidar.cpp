@@ -27,7 +27,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// what DESIGN §3 asks of the LiDAR
+// what docs/sensing.md asks of the LiDAR
 constexpr double kTargetSpeedup = 10.0;
 constexpr double kTargetAgreeFraction = 0.999;
 constexpr double kAgreeToleranceM = 1e-3;

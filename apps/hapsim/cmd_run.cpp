@@ -1,4 +1,4 @@
-// hapsim run: one closed-loop run of a scenario script into a run folder (DESIGN §5, §6).
+// hapsim run: one closed-loop run of a scenario script into a run folder (docs/cli.md).
 
 #include <cmath>
 #include <cstdio>

@@ -1,4 +1,4 @@
-// hapsim validate: α/β validation against simulated tip-over (DESIGN §7, docs/validate.md).
+// hapsim validate: α/β validation against simulated tip-over (docs/validate.md).
 //
 // The parent draws the stratified edge sample once (plan.json), then runs `--jobs` worker
 // processes (this binary with --worker I/N), each trying every N-th chunk of edges and writing

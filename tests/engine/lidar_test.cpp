@@ -17,7 +17,7 @@
 namespace hapsim::engine {
 namespace {
 
-constexpr double kAgreeTolerance = 1e-3;  // m, DESIGN §3
+constexpr double kAgreeTolerance = 1e-3;  // m (docs/sensing.md)
 constexpr double kAgreeFraction = 0.999;
 
 Eigen::Isometry3d poseAt(const Terrain& t, double x, double y, double yaw, double tilt_deg) {
