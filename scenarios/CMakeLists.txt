@@ -10,6 +10,7 @@ add_library(hapsim_scenarios STATIC
   planner_schema.cpp
   planner_trace.cpp
   scenario_schema.cpp
+  drive_session.cpp
   runner.cpp
   scenario_terrain.cpp
   sensing.cpp

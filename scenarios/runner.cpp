@@ -24,6 +24,7 @@
 #include "planner/follower.h"
 #include "planner/registry.h"
 #include "scenarios/atomic_file.h"
+#include "scenarios/drive_session.h"
 #include "scenarios/json_io.h"
 #include "scenarios/lua_sim_api.h"
 #include "scenarios/sensing.h"
@@ -35,9 +36,6 @@ namespace hapsim::scenarios {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-// the vehicle is dropped onto the terrain and settles, brakes on, for this long before sensing,
-// planning and callbacks start (s); it is part of the run's sim time
-constexpr double kSettleS = 0.5;
 // LiDAR ray threads: one, since the loop runs sensing on the second core beside physics
 constexpr int kRayThreads = 1;
 
@@ -135,9 +133,6 @@ double spl(bool reached, double oracle_m, double path_m) {
   return d > 0.0 ? oracle_m / d : 1.0;
 }
 
-// steps of `dt` in `period`, at least 1
-long stepsPer(double period, double dt) { return std::max(1L, std::lround(period / dt)); }
-
 // what a reproduction of the run needs (engine/version.h), and the Lua that ran the scenario
 nlohmann::json provenanceJson() {
   nlohmann::json p = nlohmann::json::object();
@@ -182,15 +177,14 @@ class Loop {
         spec_(sc.spec),
         obs_(obs),
         rates_(rates),
-        sim_(sc.terrain, spec_.vehicle, spec_.start, world, engine::TerrainCollisionOptions{},
-             spec_.limits.monitor),
+        drive_(sc.terrain, spec_.vehicle, spec_.start, spec_.planner.follower, world,
+               spec_.limits.monitor, rates.follower_period),
         caster_(sc.terrain, kRayThreads),
         sensing_(spec_.lidar, spec_.map, spec_.vehicle, terrainFence(sc.terrain),
                  {spec_.start.x, spec_.start.y}, exploredBox(sc.terrain)),
         planner_(planner::makePlanner(spec_.planner.name, spec_.planner.params)),
-        follower_(spec_.planner.follower),
         rng_(spec_.seed) {
-    control_.sim = &sim_;
+    control_.sim = &drive_.sim();
     control_.goal = spec_.goals.front();
     const Fence fence = terrainFence(sc.terrain);  // failures on its wall mark no hazards
     const planner::Box2 area{fence.area.min(), fence.area.max()};
@@ -201,8 +195,7 @@ class Loop {
       trace->operating_area = area;
       trace->ticks.clear();
     }
-    follower_.setEdgeCheck(spec_.planner.params);
-    follower_.setTipGeometry(tipGeometry(spec_.vehicle));
+    drive_.follower().setEdgeCheck(spec_.planner.params);
     record_.planner_csv =
         "t,tree_nodes,tree_nodes_created,graph_vertices,graph_edges,hazards,planner_bytes,tick_"
         "ms\n";
@@ -222,10 +215,8 @@ class Loop {
     const engine::TerrainStats st = engine::terrainStats(t);
     return Eigen::AlignedBox2d(st.min_xy, st.max_xy);
   }
-  planner::Pose2 pose2() const {
-    const auto& s = sim_.monitor().last();
-    return {s.position.head<2>(), s.yaw};
-  }
+  engine::VehicleSim& sim() { return drive_.sim(); }
+  const engine::VehicleSim& sim() const { return drive_.sim(); }
   // sensing into `out` (the planner's view) from the vehicle's base pose at scan time
   void sense(const Eigen::Isometry3d& base, planner::GridMap& out);
   // one planner tick on `view` into next_plan_ (and its wall time into next_ms_)
@@ -242,7 +233,7 @@ class Loop {
     return obs_.profile ? &(obs_.profile->*m) : nullptr;
   }
   RunView view() const {
-    return {spec_, sc_.terrain,        sim_,          sensing_.map(), *planner_,
+    return {spec_, sc_.terrain,        sim(),         sensing_.map(), *planner_,
             plan_, record_.trajectory, control_.goal, outcome_};
   }
 
@@ -250,7 +241,7 @@ class Loop {
   const ScenarioSpec& spec_;
   const RunObserver& obs_;
   LoopRates rates_;
-  engine::VehicleSim sim_;
+  DriveSession drive_;  // physics, the settle and the follower at their rates
   engine::RayCaster caster_;
   Sensing sensing_;                                  // LiDAR -> elevation map -> the planner's view
   planner::GridMap planner_map_{1, 1, 1.0, {0, 0}};  // the map as the planner sees it
@@ -259,7 +250,6 @@ class Loop {
   double next_ms_ = 0, next_t_ = 0;                  // its tick's wall time (ms) and sim time (s)
   double next_cpu_ms_ = 0;                           // its tick's thread CPU time (ms)
   std::unique_ptr<planner::Planner> planner_;
-  planner::Follower follower_;
   planner::Rng rng_;
   planner::Plan plan_;
   SimControl control_;
@@ -356,7 +346,7 @@ void Loop::joinWorker() {
 }
 
 void Loop::logSample() {
-  const engine::VehicleSample& s = sim_.monitor().last();
+  const engine::VehicleSample& s = sim().monitor().last();
   const TrajectorySample row{s.t,
                              s.position.x(),
                              s.position.y(),
@@ -372,7 +362,7 @@ void Loop::logSample() {
 }
 
 void Loop::event(const std::string& type, const nlohmann::json& fields) {
-  nlohmann::json e = {{"t", sim_.time()}, {"type", type}};
+  nlohmann::json e = {{"t", sim().time()}, {"type", type}};
   e.update(fields);
   record_.events_jsonl += e.dump() + "\n";
   if (sc_.on_event < 0) return;
@@ -405,15 +395,14 @@ void Loop::callback(int ref, int extra_args) {
 RunRecord Loop::run() {
   const auto wall0 = std::chrono::steady_clock::now();
   CpuScope main_cpu(prof(&LoopProfile::main_cpu_s));
-  const double dt = sim_.world().dt();
-  const long sense_every = stepsPer(1.0 / spec_.lidar.rate_hz, dt);
-  const long plan_every = stepsPer(rates_.planner_period, dt);
-  const long log_every = stepsPer(rates_.log_period, dt);
-  const long tick_every = stepsPer(spec_.tick_every_s, dt);
+  const long sense_every = drive_.stepsEvery(1.0 / spec_.lidar.rate_hz);
+  const long plan_every = drive_.stepsEvery(rates_.planner_period);
+  const long log_every = drive_.stepsEvery(rates_.log_period);
+  const long tick_every = drive_.stepsEvery(spec_.tick_every_s);
   double next_frame_t = 0;  // sim time of the next frame observer call (s)
-  const long progress_every = obs_.progress_every_s > 0 ? stepsPer(obs_.progress_every_s, dt) : 0;
-  const long max_steps = std::lround(spec_.limits.sim_time_s / dt);
-  double next_follow = 0;
+  const long progress_every =
+      obs_.progress_every_s > 0 ? drive_.stepsEvery(obs_.progress_every_s) : 0;
+  const long max_steps = std::lround(spec_.limits.sim_time_s / drive_.dt());
 
   // the yardstick: the true terrain at the map's resolution, the oracle's shortest feasible path
   // through the goals with the scenario's feasibility check (computed once, before any tick)
@@ -429,16 +418,15 @@ RunRecord Loop::run() {
     if (obs_.planner_trace) obs_.planner_trace->ground_truth = truth;
   }
 
-  sim_.vehicle().brake();
-  const long settle_steps = std::lround(kSettleS / dt);
-  for (long i = 0; i < settle_steps; ++i) {
+  // the vehicle is dropped onto the terrain and settles before sensing, planning and callbacks
+  // start; the settle is part of the run's sim time
+  {
     CpuScope timer(prof(&LoopProfile::physics_s));
-    sim_.step();
+    drive_.settle(kSettleS);
   }
-  next_follow = sim_.time();
 
   if (sc_.on_start >= 0) callback(sc_.on_start, 0);
-  Eigen::Vector2d last_xy = sim_.monitor().last().position.head<2>();
+  Eigen::Vector2d last_xy = sim().monitor().last().position.head<2>();
   // Sensing and planning for the tick at step k run on a worker thread while physics advances to
   // the next tick, whose plan they become (a fixed one-period latency, so runs stay bit-identical
   // whatever the thread timing). With a LiDAR rate other than the planner's, both run in line.
@@ -452,12 +440,12 @@ RunRecord Loop::run() {
     while (next_frame_t <= t + 1e-9) next_frame_t += obs_.frame_every_s;
   };
   for (long step = 0; !outcome_; ++step) {
-    const double t = sim_.time();
+    const double t = sim().time();
     if (pipelined && step % plan_every == 0) {
       joinWorker();
       frameIfDue(t);
-      const Eigen::Isometry3d base = sim_.vehicle().basePose();
-      const planner::Pose2 pose = pose2();
+      const Eigen::Isometry3d base = sim().vehicle().basePose();
+      const planner::Pose2 pose = drive_.pose();
       const Eigen::Vector2d goal = control_.goal;
       next_t_ = t;
       worker_.post([this, base, pose, goal] {
@@ -465,23 +453,16 @@ RunRecord Loop::run() {
         tick(back_map_, pose, goal);
       });
     } else if (!pipelined) {
-      if (step % sense_every == 0) sense(sim_.vehicle().basePose(), planner_map_);
+      if (step % sense_every == 0) sense(sim().vehicle().basePose(), planner_map_);
       if (step % plan_every == 0) {
         next_t_ = t;
-        tick(planner_map_, pose2(), control_.goal);
+        tick(planner_map_, drive_.pose(), control_.goal);
         adopt();
       }
     }
-    if (t + 1e-9 >= next_follow) {
+    if (drive_.followerDue()) {
       CpuScope timer(prof(&LoopProfile::follower_s));
-      // the follower's acceleration limit works from the speed being commanded, not the measured
-      // one: on a slope the vehicle lags its command, and limiting against the measured speed
-      // would keep the command from ever growing
-      const Eigen::Vector3d up = upInBody(sim_.vehicle().basePose());
-      const planner::Command c = follower_.command(plan_.path, pose2(), sim_.vehicle().applied().v,
-                                                   rates_.follower_period, &planner_map_, &up);
-      sim_.vehicle().setCommand({c.v, c.omega});
-      next_follow += rates_.follower_period;
+      drive_.follow(plan_.path, &planner_map_);
     }
     {
       CpuScope timer(prof(&LoopProfile::logging_s));
@@ -499,17 +480,17 @@ RunRecord Loop::run() {
 
     {
       CpuScope timer(prof(&LoopProfile::physics_s));
-      sim_.step();
+      drive_.step();
     }
-    const engine::VehicleSample& s = sim_.monitor().last();
+    const engine::VehicleSample& s = sim().monitor().last();
     path_length_ += (s.position.head<2>() - last_xy).norm();
     last_xy = s.position.head<2>();
     closest_approach_ = std::min(closest_approach_, (last_xy - control_.goal).norm());
 
     // outcomes, most specific first
-    if (sim_.monitor().outcome()) {
-      outcome_ = sim_.monitor().outcome();
-      outcome_reason_ = sim_.monitor().reason();
+    if (sim().monitor().outcome()) {
+      outcome_ = sim().monitor().outcome();
+      outcome_reason_ = sim().monitor().reason();
     } else if (control_.stop_outcome) {
       outcome_ = control_.stop_outcome;
       outcome_reason_ = "sim.stop() from the script";
@@ -525,13 +506,13 @@ RunRecord Loop::run() {
       outcome_reason_ = planner_->usesGroundTruth()
                             ? "the oracle found no feasible path to the goal on the true terrain"
                             : unreachableReason(plan_, spec_.planner.params, rates_.planner_period);
-    } else if (sim_.world().steps() >= max_steps) {
+    } else if (sim().world().steps() >= max_steps) {
       outcome_ = Outcome::timeout;
       outcome_reason_ = "limits.sim_time_s reached";
     }
   }
   joinWorker();
-  if (obs_.profile) obs_.profile->steps = sim_.world().steps();
+  if (obs_.profile) obs_.profile->steps = sim().world().steps();
   logSample();
   const Outcome outcome = *outcome_;
   event("outcome", {{"outcome", toString(outcome)}, {"reason", outcome_reason_}});
@@ -539,7 +520,7 @@ RunRecord Loop::run() {
 
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  const engine::Monitor& m = sim_.monitor();
+  const engine::Monitor& m = sim().monitor();
   const planner::PlanStats& st = plan_.stats;
   record_.outcome = outcome;
   planner_->draw(plan_, record_.overlays, &planner_map_);
@@ -559,9 +540,9 @@ RunRecord Loop::run() {
       {"unreachable_reason",
        outcome == Outcome::unreachable ? planner::toString(plan_.unreachable) : "none"},
       {"closest_approach_m", closest_approach_},
-      {"sim_time_s", sim_.time()},
+      {"sim_time_s", sim().time()},
       {"wall_time_s", wall},
-      {"rtf", sim_.time() / wall},
+      {"rtf", sim().time() / wall},
       {"path_length_m", path_length_},
       {"max_roll_deg", m.maxAbsRoll() * kRadToDeg},
       {"max_pitch_deg", m.maxAbsPitch() * kRadToDeg},
@@ -582,7 +563,7 @@ RunRecord Loop::run() {
       {"oracle_wall_time_s", oracle_s},
       {"path_ratio", numberOrNull(reached && has_oracle, path_length_ / oracle.length_m)},
       {"spl", numberOrNull(oracle.found, spl(reached, oracle.length_m, path_length_))},
-      {"time_to_goal_s", numberOrNull(reached, sim_.time())},
+      {"time_to_goal_s", numberOrNull(reached, sim().time())},
       {"tip_overs", outcome == Outcome::tipped ? 1 : 0},
       {"planner_cpu_ms_p50", quantileAtIndex(tick_cpu_ms_, 0.5)},
       {"planner_cpu_ms_p99", quantileAtIndex(tick_cpu_ms_, 0.99)},
@@ -592,7 +573,7 @@ RunRecord Loop::run() {
       {"final_state_hash",
        [&] {
          Fnv1a h;
-         h.value(sim_.stateHash());
+         h.value(sim().stateHash());
          return h.hex();
        }()},
       {"log", control_.log},

@@ -8,6 +8,9 @@
 //   (the planner named by planner.name, planner/registry.h) every follower period (0.02 s):
 //   Follower::command(plan.path, pose) -> (v, omega)
 //
+// The physical part (the settle, the physics steps, the follower's period) is a DriveSession
+// (scenarios/drive_session.h), the same one validation drives with.
+//
 // Before the loop the true terrain is sampled at the map's resolution (scenarios/truth_grid.h)
 // for oracle_length_m and, only when the planner is the oracle, for the planner.
 //
@@ -26,6 +29,7 @@
 #include "planner/draw_list.h"
 #include "planner/hap.h"
 #include "planner/planner.h"
+#include "scenarios/drive_session.h"
 #include "scenarios/planner_trace.h"
 #include "scenarios/scenario.h"
 
@@ -34,7 +38,7 @@ namespace hapsim::scenarios {
 /// Fixed rates of the loop (s).
 struct LoopRates {
   double planner_period = 0.1;
-  double follower_period = 0.02;
+  double follower_period = kFollowerPeriodS;
   double log_period = 0.1;  // trajectory.csv and planner.csv rows
 };
 

@@ -32,6 +32,7 @@
 #include "engine/monitor.h"
 #include "engine/vehicle_def.h"
 #include "planner/params.h"
+#include "scenarios/drive_session.h"
 #include "scenarios/planner_schema.h"
 #include "scenarios/scenario.h"
 
@@ -75,7 +76,8 @@ struct ValidateSpec {
   std::vector<double> slope_sum_max;  // β values, ascending
 
   // --- the drive ---
-  double settle_s = 0.5;   // braked at the start before driving (s), as the runner does
+  // braked at the start before driving (s); a run's settle (scenarios/drive_session.h)
+  double settle_s = kSettleS;
   double slip_max = -1;    // fell_off: off the edge's line by more than this (m); < 0: the
                            // footprint strip's margin, planner.footprint_half_width - width / 2
   double hold_s = 1.0;     // after arriving, stopped this long, still watched (s)

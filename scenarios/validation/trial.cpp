@@ -15,6 +15,7 @@
 #include "planner/feasibility.h"
 #include "planner/follower.h"
 #include "planner/rng.h"
+#include "scenarios/drive_session.h"
 #include "scenarios/sensing.h"
 
 namespace hapsim::scenarios {
@@ -29,8 +30,6 @@ constexpr double kPatchMargin = 2.0;
 constexpr double kArriveSlack = 0.05;
 // the drive times out (stuck) after time_factor x the nominal time plus this (s)
 constexpr double kStallGraceS = 1.0;
-// the follower's period, as in the runner (s)
-constexpr double kFollowerPeriod = 0.02;
 
 // an EdgeResult as sensed_result names it
 const char* resultName(planner::EdgeResult r) {
@@ -66,7 +65,7 @@ double nominalTime(double length, double speed, const planner::FollowerParams& f
 }
 
 // one drive from rest along `e` at `speed` on `patch`, the follower slowing on the slopes of
-// `view`; it settles and follows at the runner's rates, with its own copy of them for now
+// `view`; the session settles and follows at the runner's rates
 DriveResult drive(const ValidateSpec& spec, const engine::Terrain& patch,
                   const engine::VehicleDef& vehicle, const PlannedEdge& e, double speed,
                   const planner::MapView& view) {
@@ -75,15 +74,11 @@ DriveResult drive(const ValidateSpec& spec, const engine::Terrain& patch,
   const Eigen::Vector2d d = (e.b - e.a) / length, n(-d.y(), d.x());
   const double slip_max = spec.slipMax(vehicle);
   const Eigen::Isometry3d base = engine::restingPose(patch, vehicle, {e.a.x(), e.a.y(), e.heading});
-  engine::VehicleSim sim(patch, vehicle, base, engine::WorldDef{},
-                         engine::TerrainCollisionOptions{}, spec.monitor);
   planner::FollowerParams fp = spec.planner.follower;
   fp.max_speed = std::min(speed, 10.0);
-  planner::Follower follower(fp);
-  follower.setTipGeometry(tipGeometry(vehicle));
+  DriveSession session(patch, vehicle, base, fp, engine::WorldDef{}, spec.monitor);
+  const engine::VehicleSim& sim = session.sim();
   const std::vector<Eigen::Vector3d> path = {{e.a.x(), e.a.y(), 0.0}, {e.b.x(), e.b.y(), 0.0}};
-  const double dt = sim.world().dt();
-  const long settle_steps = std::lround(spec.settle_s / dt);
   const double limit = spec.time_factor * nominalTime(length, speed, fp) + kStallGraceS;
 
   // the outcome of the step just taken, or none while the drive goes on
@@ -115,32 +110,20 @@ DriveResult drive(const ValidateSpec& spec, const engine::Terrain& patch,
   };
 
   std::optional<Outcome> outcome;
-  sim.vehicle().brake();
-  for (long i = 0; i < settle_steps && !outcome; ++i) {
-    sim.step();
-    outcome = judge();
-  }
-  const double t0 = sim.time();
-  double next_follow = t0, arrived_at = -1;
+  session.settle(spec.settle_s, [&] { return (outcome = judge()).has_value(); });
+  const double t0 = session.startTime();
+  double arrived_at = -1;
   while (!outcome) {
-    const double t = sim.time();
-    if (arrived_at < 0 && t + 1e-9 >= next_follow) {
-      const engine::VehicleSample& s = sim.monitor().last();
-      const Eigen::Vector3d up = upInBody(sim.vehicle().basePose());
-      const planner::Command c =
-          follower.command(path, {s.position.head<2>(), s.yaw}, sim.vehicle().applied().v,
-                           kFollowerPeriod, &view, &up);
-      sim.vehicle().setCommand({c.v, c.omega});
-      next_follow += kFollowerPeriod;
-    }
-    sim.step();
+    // after arriving the follower is done: the stop command set then is held
+    if (arrived_at < 0 && session.followerDue()) session.follow(path, &view);
+    session.step();
     outcome = judge();
     if (outcome) break;
     const double now = sim.time();
     const Eigen::Vector2d xy = sim.monitor().last().position.head<2>();
     if (arrived_at < 0 && (xy - e.b).norm() <= fp.stop_distance + kArriveSlack) {
       arrived_at = now;
-      sim.vehicle().setCommand({0.0, 0.0});  // stop under the vehicle's own limits and hold
+      session.sim().vehicle().setCommand({0.0, 0.0});  // stop under the vehicle's own limits
     }
     if (arrived_at >= 0 && now - arrived_at >= spec.hold_s - 1e-9) {
       outcome = Outcome::traversed;
