@@ -4,10 +4,13 @@
 // Each field: unit, default, valid range and a one-line reason. Names follow DESIGN §4 (ours, not
 // the authors' yaml: their alpha/beta/Gamma are sampling thresholds, not the paper's α/β).
 // validate() throws std::invalid_argument with one line naming the field, the value and the range.
+// hapFields() / followerFields() below are the tables of name, unit, range and reason that
+// validation, the Lua schema, JSON and docs/ follow; the comments here say the why at length.
 
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "planner/geometry.h"
 
@@ -232,81 +235,75 @@ struct FollowerParams {
   void validate() const;
 };
 
-/// Calls v(name, field) for every HapParams field, in declaration order, with `field` a
-/// reference of its own type (double, int, bool or one of the enums above). One table for
-/// loaders (set by name; an unknown name is an error) and for writers (all resolved values).
-/// P is HapParams or const HapParams.
-template <class P, class V>
-void visitFields(P& p, V&& v) {
-  v("mode", p.mode);
-  v("window_size", p.window_size);
-  v("step", p.step);
-  v("neighbor_radius", p.neighbor_radius);
-  v("min_node_distance", p.min_node_distance);
-  v("goal_bias", p.goal_bias);
-  v("sample_retries", p.sample_retries);
-  v("slope_max", p.slope_max);
-  v("slope_sum_max", p.slope_sum_max);
-  v("meta_segments", p.meta_segments);
-  v("meta_segment_length", p.meta_segment_length);
-  v("footprint_half_width", p.footprint_half_width);
-  v("node_clearance_ahead", p.node_clearance_ahead);
-  v("turn_clearance_radius", p.turn_clearance_radius);
-  v("unknown_is_infeasible", p.unknown_is_infeasible);
-  v("saturation_sectors", p.saturation_sectors);
-  v("sector_rule", p.sector_rule);
-  v("saturate_leaves_only", p.saturate_leaves_only);
-  v("hazard_mode", p.hazard_mode);
-  v("hazard_radius", p.hazard_radius);
-  v("soft_hazard_radius", p.soft_hazard_radius);
-  v("soft_max_penalty", p.soft_max_penalty);
-  v("soft_regression", p.soft_regression);
-  v("frontier_radius", p.frontier_radius);
-  v("frontier_known_max", p.frontier_known_max);
-  v("min_local_candidates", p.min_local_candidates);
-  v("visited_radius", p.visited_radius);
-  v("cost_model", p.cost_model);
-  v("cost_w_length", p.cost_w_length);
-  v("cost_w_gradient", p.cost_w_gradient);
-  v("cost_lambda", p.cost_lambda);
-  v("decide_on", p.decide_on);
-  v("subgoal_switch_margin", p.subgoal_switch_margin);
-  v("root_change_distance", p.root_change_distance);
-  v("subgoal_tolerance", p.subgoal_tolerance);
-  v("goal_tolerance", p.goal_tolerance);
-  v("no_frontier_patience", p.no_frontier_patience);
-  v("progress_patience", p.progress_patience);
-  v("progress_min_distance", p.progress_min_distance);
-  v("progress_new_ground", p.progress_new_ground);
-  v("stall_patience", p.stall_patience);
-  v("stall_distance", p.stall_distance);
-  v("graph_vertex_spacing", p.graph_vertex_spacing);
-  v("graph_edge_radius", p.graph_edge_radius);
-  v("shortcut_path", p.shortcut_path);
-  v("smooth_passes", p.smooth_passes);
+/// What a field holds: a double, an int, a bool or one of the enums above (by its name).
+enum class FieldKind : std::uint8_t { number, integer, boolean, choice };
+
+/// An interval with open or closed ends. An end named by `lo_field` / `hi_field` is that
+/// field's value ("[step, 20]"); `lo` / `hi` are then unused.
+struct FieldRange {
+  double lo = 0.0;
+  double hi = 0.0;
+  bool lo_open = false;
+  bool hi_open = false;
+  const char* lo_field = nullptr;
+  const char* hi_field = nullptr;
+};
+
+/// Exceptions to a row's ordinary reading and writing, each handled where the row is used.
+enum FieldFlag : unsigned {
+  kFieldNotInLua = 1u,     ///< not a key of the Lua table (goal_tolerance: the scenario's)
+  kFieldNotInJson = 2u,    ///< left out of result.json's planner block (as before the table)
+  kFieldInfString = 4u,    ///< Lua takes the string "inf", JSON writes infinity as "inf"
+  kFieldDegreeAlias = 8u,  ///< Lua also takes <name>_deg in [0, 89] deg, stored as its tangent
+};
+
+/// One parameter of P: the one place its name, member, unit, range and reason are written.
+/// validate(), the Lua schema (scenarios/planner_schema.cpp), the JSON writer
+/// (scenarios/json_io.cpp) and docs/planner.md's tables follow these rows.
+template <class P>
+struct ParamField {
+  const char* name = "";
+  FieldKind kind = FieldKind::number;
+  double P::*number = nullptr;  ///< kind number
+  int P::*integer = nullptr;    ///< kind integer
+  bool P::*boolean = nullptr;   ///< kind boolean
+  /// kind choice: the value's name, and parse() of a name (false if unknown)
+  const char* (*get_choice)(const P&) = nullptr;
+  bool (*set_choice)(P&, const std::string&) = nullptr;
+  const char* choices = "";  ///< kind choice: the names, ", "-separated, as errors list them
+  const char* unit = "";     ///< as errors write it ("m/s^2"); "" for ratios and counts
+  FieldRange valid;          ///< what validate() accepts (numbers and integers)
+  /// The Lua reader's wider closed range, which only keeps wild numbers out; validate() then
+  /// applies `valid`. Integers are read as integers in it.
+  double read_lo = 0.0;
+  double read_hi = 0.0;
+  unsigned flags = 0;
+  const char* doc = "";  ///< one line: why this value
+  /// The number (or integer, as a double) in `p`; 0 for the other kinds.
+  double value(const P& p) const {
+    return kind == FieldKind::number    ? p.*number
+           : kind == FieldKind::integer ? static_cast<double>(p.*integer)
+                                        : 0.0;
+  }
+};
+
+/// HapParams' fields in declaration order.
+const std::vector<ParamField<HapParams>>& hapFields();
+/// FollowerParams' fields in declaration order.
+const std::vector<ParamField<FollowerParams>>& followerFields();
+
+/// The row named `name`, or nullptr.
+template <class P>
+const ParamField<P>* findField(const std::vector<ParamField<P>>& table, const std::string& name) {
+  for (const ParamField<P>& f : table)
+    if (name == f.name) return &f;
+  return nullptr;
 }
 
-/// The same for FollowerParams.
-template <class P, class V>
-void visitFollowerFields(P& p, V&& v) {
-  v("max_speed", p.max_speed);
-  v("max_accel", p.max_accel);
-  v("max_decel", p.max_decel);
-  v("max_yaw_rate", p.max_yaw_rate);
-  v("max_yaw_accel", p.max_yaw_accel);
-  v("lookahead_min", p.lookahead_min);
-  v("lookahead_gain", p.lookahead_gain);
-  v("max_lat_accel", p.max_lat_accel);
-  v("slope_full_slow", p.slope_full_slow);
-  v("slope_speed_min_ratio", p.slope_speed_min_ratio);
-  v("rotate_in_place_angle", p.rotate_in_place_angle);
-  v("stop_distance", p.stop_distance);
-  v("turn_check_radius", p.turn_check_radius);
-  v("reverse_speed", p.reverse_speed);
-  v("max_reverse", p.max_reverse);
-  v("sweep_check", p.sweep_check);
-  v("energy_speed_ratio", p.energy_speed_ratio);
-}
+/// Throws std::invalid_argument("<field> = <value>: expected a value in <range>") for the first
+/// number or integer of `p` outside its row's `valid` range (NaN is always outside).
+template <class P>
+void validateFields(const std::vector<ParamField<P>>& table, const P& p);
 
 /// Parses an enum from its toString() name; false (value untouched) if the name is unknown.
 bool parse(const std::string& s, Mode& out);

@@ -4,11 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 #include <stdexcept>
-#include <type_traits>
+#include <string>
+#include <vector>
 
 #include "planner/draw_list.h"
+#include "planner/params.h"
 #include "tests/planner/test_maps.h"
 
 namespace hapsim::planner {
@@ -62,20 +65,18 @@ TEST(HapParams, FieldTableCoversEveryFieldOnce) {
   HapParams p;
   std::set<std::string> names;
   int doubles = 0;
-  visitFields(p, [&](const char* name, auto& field) {
-    EXPECT_TRUE(names.insert(name).second) << name;
-    if constexpr (std::is_same_v<std::decay_t<decltype(field)>, double>) {
-      field = field + 1.0;  // writable through the table
+  for (const ParamField<HapParams>& f : hapFields()) {
+    EXPECT_TRUE(names.insert(f.name).second) << f.name;
+    EXPECT_NE(*f.doc, '\0') << f.name;
+    if (f.kind == FieldKind::number) {
+      p.*f.number = p.*f.number + 1.0;  // writable through the table
       ++doubles;
     }
-  });
+  }
   EXPECT_EQ(names.size(), 46u);
   EXPECT_NEAR(p.step, HapParams{}.step + 1.0, 1e-12);
   EXPECT_GT(doubles, 20);
-  FollowerParams f;
-  int n = 0;
-  visitFollowerFields(f, [&](const char*, auto&) { ++n; });
-  EXPECT_EQ(n, 17);
+  EXPECT_EQ(followerFields().size(), 17u);
   Mode m = Mode::hap;
   EXPECT_TRUE(parse("full_tree", m));
   EXPECT_EQ(m, Mode::full_tree);
@@ -84,6 +85,44 @@ TEST(HapParams, FieldTableCoversEveryFieldOnce) {
   SectorRule r = SectorRule::paper_round;
   EXPECT_TRUE(parse("code_ceil", r));
   EXPECT_EQ(r, SectorRule::code_ceil);
+}
+
+// every choice's names parse and print back; a row's range ends name existing rows
+template <class P>
+void checkRows(const std::vector<ParamField<P>>& table) {
+  P p;
+  for (const ParamField<P>& f : table) {
+    if (f.kind == FieldKind::choice) {
+      std::string names = f.choices;
+      for (std::size_t at = 0; at < names.size();) {
+        const std::size_t end = std::min(names.find(", ", at), names.size());
+        const std::string name = names.substr(at, end - at);
+        EXPECT_TRUE(f.set_choice(p, name)) << f.name << " " << name;
+        EXPECT_EQ(std::string(f.get_choice(p)), name);
+        at = end + 2;
+      }
+      EXPECT_FALSE(f.set_choice(p, "nope")) << f.name;
+    }
+    if (f.valid.lo_field) {
+      EXPECT_NE(findField(table, f.valid.lo_field), nullptr) << f.name;
+    }
+    if (f.valid.hi_field) {
+      EXPECT_NE(findField(table, f.valid.hi_field), nullptr) << f.name;
+    }
+  }
+}
+
+TEST(HapParams, FieldRowsAreConsistent) {
+  checkRows(hapFields());
+  checkRows(followerFields());
+  HapParams p;
+  p.graph_edge_radius = p.graph_vertex_spacing - 0.25;  // a range end that is another field
+  try {
+    p.validate();
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "graph_edge_radius = 1.25: expected a value in [1.5, 20]");
+  }
 }
 
 TEST(Hap, PruneKeepsEverythingInsideTheWindow) {
