@@ -1,6 +1,7 @@
 #pragma once
-// Reading a run folder (docs/cli.md, `hapsim run`): result.json, trajectory.csv, planner.csv, events.jsonl.
-// Only result.json is required; the other files are optional (a physics-only demo has no planner).
+// Reading a run folder (docs/cli.md, `hapsim run`): result.json, trajectory.csv, planner.csv,
+// events.jsonl. Only result.json is required; the other files are optional (a physics-only demo has
+// no planner).
 
 #include <cstdint>
 #include <nlohmann/json.hpp>

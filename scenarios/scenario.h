@@ -1,6 +1,6 @@
 #pragma once
-// ScenarioSpec: a scenario script turned into a plain struct (the names of docs/lua-api.md), and Scenario:
-// the spec together with the Lua state that keeps the script's callbacks alive.
+// ScenarioSpec: a scenario script turned into a plain struct (the names of docs/lua-api.md), and
+// Scenario: the spec together with the Lua state that keeps the script's callbacks alive.
 //
 // A scenario script returns a table:
 //   return {

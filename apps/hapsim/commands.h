@@ -4,7 +4,8 @@
 // Each command file defines one add*Command(parent, run) function. It declares its subcommand and
 // options on `parent`, and in the subcommand's CLI11 callback sets `run` to the work to do. main()
 // parses the command line, then calls `run` and turns its result and exceptions into exit codes
-// (docs/cli.md): 0 success, 1 a run ended in another outcome, 2 bad input or usage, 3 internal error.
+// (docs/cli.md): 0 success, 1 a run ended in another outcome, 2 bad input or usage, 3 internal
+// error.
 
 #include <CLI/CLI.hpp>
 #include <functional>
