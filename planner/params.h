@@ -1,8 +1,8 @@
 #pragma once
 // planner::HapParams: every parameter of the History-Aware Planner in one place.
 //
-// Each field: unit, default, valid range and a one-line reason. Names follow DESIGN §4 (ours, not
-// the authors' yaml: their alpha/beta/Gamma are sampling thresholds, not the paper's α/β).
+// Each field: unit, default, valid range and a one-line reason. Names are ours (docs/planner.md,
+// not the authors' yaml: their alpha/beta/Gamma are sampling thresholds, not the paper's α/β).
 // validate() throws std::invalid_argument with one line naming the field, the value and the range.
 // hapFields() / followerFields() below are the tables of name, unit, range and reason that
 // validation, the Lua schema, JSON and docs/ follow; the comments here say the why at length.

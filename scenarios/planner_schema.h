@@ -1,6 +1,6 @@
 #pragma once
 // The Lua schema of the `planner` table: which planner (`name`, planner/registry.h), the mode,
-// every HapParams field (names per DESIGN §4), the per-tick iteration budgets and the path
+// every HapParams field (names as in docs/planner.md), the per-tick iteration budgets and the path
 // follower.
 //
 //   planner = { name = "hap", mode = "hap", slope_max_deg = 20, meta_segments = 8,

@@ -1,6 +1,6 @@
 #pragma once
 // The closed-loop runner: physics, sensing and the planner in lockstep on simulated time
-// (DESIGN §1).
+// (docs/lua-api.md, "The run loop").
 //
 //   every physics step (1/240 s): vehicle motors <- command, Bullet step, monitor
 //   every sensor period (1/lidar.rate_hz, 0.1 s): LiDAR scan -> elevation map (moved with the
@@ -92,7 +92,7 @@ struct RunObserver {
   PlannerTrace* planner_trace = nullptr;
 };
 
-/// Everything a run produced; write() puts it in a run folder (DESIGN §6).
+/// Everything a run produced; write() puts it in a run folder (docs/cli.md).
 struct RunRecord {
   nlohmann::json result;  // result.json
   std::vector<TrajectorySample> trajectory;
@@ -107,7 +107,7 @@ struct RunRecord {
   int explored_cols = 0, explored_rows = 0;
   double explored_resolution = 0;
   Eigen::Vector2d explored_origin{0, 0};
-  /// Exit code per DESIGN §5: 0 reached, 1 anything else.
+  /// Exit code (docs/cli.md): 0 reached, 1 anything else.
   int exitCode() const { return outcome == Outcome::reached ? 0 : 1; }
 };
 
