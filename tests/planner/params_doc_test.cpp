@@ -8,7 +8,6 @@
 #include <cmath>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -56,10 +55,64 @@ std::vector<std::string> cells(const std::string& row) {
   return out;
 }
 
-std::vector<std::string> all(const std::string& s, const std::regex& re) {
+// The pieces of a cell, by hand rather than with <regex> (GCC 12 under the sanitizers warns
+// -Wmaybe-uninitialized inside std::regex, and CI builds with -Werror).
+
+// every `name` of lower-case letters and underscores
+std::vector<std::string> backtickedNames(const std::string& s) {
   std::vector<std::string> out;
-  for (auto it = std::sregex_iterator(s.begin(), s.end(), re); it != std::sregex_iterator(); ++it)
-    out.push_back((*it)[1].str());
+  for (std::size_t a = s.find('`'); a != std::string::npos;) {
+    const std::size_t b = s.find('`', a + 1);
+    if (b == std::string::npos) break;
+    const std::string n = s.substr(a + 1, b - a - 1);
+    const bool word = !n.empty() && std::all_of(n.begin(), n.end(), [](char ch) {
+      return (ch >= 'a' && ch <= 'z') || ch == '_';
+    });
+    if (word) {
+      out.push_back(n);
+      a = s.find('`', b + 1);
+    } else {
+      a = b;  // the closing backtick may open the next name
+    }
+  }
+  return out;
+}
+
+// every interval: from a '[' or '(' to the first ']' or ')' after it
+std::vector<std::string> intervals(const std::string& s) {
+  std::vector<std::string> out;
+  for (std::size_t a = s.find_first_of("[("); a != std::string::npos;) {
+    const std::size_t b = s.find_first_of("])", a + 1);
+    if (b == std::string::npos) break;
+    out.push_back(s.substr(a, b - a + 1));
+    a = s.find_first_of("[(", b + 1);
+  }
+  return out;
+}
+
+// every number: -?digits(.digits)?(e digits)?
+std::vector<std::string> numbers(const std::string& s) {
+  auto digit = [&](std::size_t i) { return i < s.size() && s[i] >= '0' && s[i] <= '9'; };
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < s.size();) {
+    std::size_t j = i;
+    if (s[j] == '-' && digit(j + 1)) ++j;
+    if (!digit(j)) {
+      ++i;
+      continue;
+    }
+    while (digit(j)) ++j;
+    if (j < s.size() && s[j] == '.' && digit(j + 1)) {
+      ++j;
+      while (digit(j)) ++j;
+    }
+    if (j < s.size() && s[j] == 'e' && digit(j + 1)) {
+      ++j;
+      while (digit(j)) ++j;
+    }
+    out.push_back(s.substr(i, j - i));
+    i = j;
+  }
   return out;
 }
 
@@ -92,15 +145,13 @@ TEST(HapParamsDoc, TableListsEveryFieldWithItsDefaultAndRange) {
   ASSERT_FALSE(text.empty()) << "no parameter section in docs/planner.md";
   const HapParams defaults;
   std::map<std::string, int> seen;
-  const std::regex name_re("`([a-z_]+)`"), range_re("([\\[(][^\\])]*[\\])])"),
-      number_re("(-?[0-9]+(?:\\.[0-9]+)?(?:e[0-9]+)?)");
   std::istringstream lines(text);
   for (std::string line; std::getline(lines, line);) {
     if (line.rfind("| `", 0) != 0) continue;
     const std::vector<std::string> c = cells(line);
     ASSERT_GE(c.size(), 6u) << line;
-    const std::vector<std::string> names = all(c[1], name_re);
-    const std::vector<std::string> ranges = all(c[4], range_re);
+    const std::vector<std::string> names = backtickedNames(c[1]);
+    const std::vector<std::string> ranges = intervals(c[4]);
     std::vector<std::string> values;  // the default cell, one piece per name
     {
       std::string d = c[3];
@@ -122,7 +173,7 @@ TEST(HapParamsDoc, TableListsEveryFieldWithItsDefaultAndRange) {
           ASSERT_FALSE(ranges.empty()) << name;
           const std::string want = ranges.size() == names.size() ? ranges[i] : ranges[0];
           EXPECT_EQ(want, interval(f->valid)) << name << ": docs/planner.md's range";
-          const std::vector<std::string> nums = all(value, number_re);
+          const std::vector<std::string> nums = numbers(value);
           ASSERT_FALSE(nums.empty()) << name << ": no default in " << c[3];
           const double doc = std::stod(nums.back()), is = f->value(defaults);
           EXPECT_NEAR(doc, is, 1e-3 * std::max(1.0, std::abs(is)))
