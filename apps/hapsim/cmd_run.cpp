@@ -7,7 +7,6 @@
 
 #include "apps/hapsim/commands.h"
 #include "apps/hapsim/run_output.h"
-#include "core/input_error.h"
 #include "planner/registry.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
