@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "core/hash.h"
 #include "core/input_error.h"
@@ -155,7 +156,10 @@ void ElevationMap::clear() {
   std::fill(n_.begin(), n_.end(), uint16_t{0});
 }
 
-void ElevationMap::integrate(std::span<const Eigen::Vector3f> points) {
+void ElevationMap::integrate(std::span<const Eigen::Vector3f> points,
+                             std::span<const float> free_under) {
+  if (!free_under.empty() && free_under.size() != points.size())
+    throw std::invalid_argument("ElevationMap::integrate: free_under needs one value per point");
   const Eigen::Vector2d o = origin();
   const double res = def_.resolution;
   // the cell's slot, or -1 outside the window (the same cell rule as MapView::cellOf)
@@ -164,8 +168,10 @@ void ElevationMap::integrate(std::span<const Eigen::Vector3f> points) {
     if (ix < 0 || iy < 0 || ix >= cols_ || iy >= rows_) return -1;
     return static_cast<long>(slot(ix, iy));
   };
-  // pass 1: the explored mask and the lowest point of this scan per cell
-  for (const Eigen::Vector3f& p : points) {
+  // pass 1: the explored mask and the lowest point of this scan per cell (or the lowest free
+  // space the scan saw over it)
+  for (size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector3f& p = points[i];
     if (!explored_.empty()) {
       const int ex = floorToInt(p.x() / res) - explored_cell0_.x();
       const int ey = floorToInt(p.y() / res) - explored_cell0_.y();
@@ -176,6 +182,7 @@ void ElevationMap::integrate(std::span<const Eigen::Vector3f> points) {
     if (s < 0) continue;
     if (scan_min_[s] == kNoLow) touched_.push_back(static_cast<uint32_t>(s));
     scan_min_[s] = std::min(scan_min_[s], p.z());
+    if (!free_under.empty()) scan_min_[s] = std::min(scan_min_[s], free_under[i]);
   }
   // the overhang band of each touched cell: the local ground (lowest return of this scan or
   // height of the map in the window) plus the clearance

@@ -16,7 +16,9 @@
 //   i.e. a running mean of per-scan maxima, which averages range noise away.
 //   Before binning, returns above the overhang band (ElevationMapDef::overhang_clearance over
 //   the local ground) are dropped, and a cell whose height lies above the band of a scan that
-//   sees lower returns in it takes the scan's height: it held an overhang seen from afar.
+//   sees lower returns in it takes the scan's height: it held an overhang seen from afar. The
+//   local ground is the lowest return nearby, or lower still the lowest ray of the scan that
+//   passed over the cell to return beyond it (the free space under a canopy's rim).
 // - Also a global explored mask (cells with at least one return) over a fixed world box, for
 //   metrics and pictures; the planner never reads it.
 // Heights are world z (m); unknown is NaN.
@@ -48,6 +50,10 @@ struct ElevationMapDef {
   // 0.8 m: the Scout with its LiDAR is 0.5 m tall.
   double overhang_clearance = 0.8;
   int overhang_window = 2;  // half width of the local-ground window (cells), 0-10
+  // the local ground also lies below every ray that passed over a cell to return beyond it
+  // (freeSpaceUnderReturns): a canopy's rim seen from afar, between the LiDAR's rings, has no
+  // ground return near it, and held as a wall it puts hazards round every canopy
+  bool overhang_rays = true;
 };
 
 /// The window holds at most this many cells (width / resolution x height / resolution): the map
@@ -87,8 +93,11 @@ class ElevationMap final : public planner::MapView {
   /// Re-centres the window on `center` (world xy, m), snapped to whole cells.
   void move(const Eigen::Vector2d& center);
   /// Fuses one scan's world-frame points (the rule in the file comment). Points outside the
-  /// window only mark the explored mask.
-  void integrate(std::span<const Eigen::Vector3f> points);
+  /// window only mark the explored mask. `free_under` (empty, or one per point: the lowest height
+  /// at which the scan saw free space over the point, freeSpaceUnderReturns) bounds the local
+  /// ground of the point's cell from above, so a return that hangs over free space is held to the
+  /// overhang band even where no ground return lies near it.
+  void integrate(std::span<const Eigen::Vector3f> points, std::span<const float> free_under = {});
   /// Forgets every cell of the window (the explored mask stays).
   void clear();
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <limits>
 #include <thread>
 
 #include "core/input_error.h"
@@ -133,6 +134,7 @@ void Lidar::scan(const RayCaster& caster, const Eigen::Isometry3d& sensor_pose, 
   castObstacles(caster, sensor_pose, reach);
   caster.castGround(origin, world_dirs_.data(), rays(), reach, hits_.data());
   out.sensor_pose = sensor_pose;
+  out.reach = reach;
   finish(out, rng);
 }
 
@@ -245,6 +247,7 @@ void Lidar::scanBullet(const btCollisionWorld& world, const Eigen::Isometry3d& s
                            : RayHit{std::numeric_limits<float>::infinity(), kNoTarget};
   }
   out.sensor_pose = sensor_pose;
+  out.reach = reach;
   finish(out, nullptr);
 }
 
@@ -253,12 +256,17 @@ void Lidar::finish(LidarScan& out, planner::Rng* rng) const {
   out.range.assign(n, kNaN);
   out.target.assign(n, kNoTarget);
   out.points.clear();
+  out.open.assign(n, 0);
   const bool noisy = def_.range_noise_sigma > 0 || def_.dropout > 0;
   if (noisy && !rng) throw std::invalid_argument("Lidar::scan: noise or dropout needs an rng");
   const Eigen::Vector3f origin = out.sensor_pose.translation().cast<float>();
   const float range_min = static_cast<float>(def_.range_min);
   for (int r = 0; r < n; ++r) {
-    if (hits_[r].target == kNoTarget || hits_[r].range < range_min) continue;  // too close: lost
+    if (hits_[r].target == kNoTarget) {
+      out.open[r] = 1;
+      continue;
+    }
+    if (hits_[r].range < range_min) continue;  // too close: lost
     float range = hits_[r].range;
     if (def_.dropout > 0 && rng->uniform() < def_.dropout) continue;
     if (def_.range_noise_sigma > 0) {
@@ -268,6 +276,66 @@ void Lidar::finish(LidarScan& out, planner::Rng* rng) const {
     out.range[r] = range;
     out.target[r] = hits_[r].target;
     out.points.push_back(origin + range * world_dirs_[r]);
+  }
+}
+
+void freeSpaceUnderReturns(const Lidar& lidar, const LidarScan& scan, double lateral_tolerance,
+                           std::vector<float>& out) {
+  constexpr float kNone = std::numeric_limits<float>::infinity();
+  out.assign(scan.points.size(), kNone);
+  const int rays = lidar.rays(), beams = lidar.def().beams;
+  if (beams <= 1 || static_cast<int>(scan.range.size()) != rays ||
+      static_cast<int>(scan.open.size()) != rays)
+    return;
+  const int steps = rays / beams;
+  // beams from the lowest elevation up (an explicit vertical_deg list may come in any order)
+  std::vector<int> order(beams);
+  for (int b = 0; b < beams; ++b) order[b] = b;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return lidar.beamElevationDeg(a) < lidar.beamElevationDeg(b);
+  });
+  // the index of each ray's point: points are stored in ray order, returns only
+  std::vector<int> point_of(rays, -1);
+  for (int r = 0, i = 0; r < rays; ++r)
+    if (!std::isnan(scan.range[r])) point_of[r] = i++;
+
+  const Eigen::Matrix3d rot = scan.sensor_pose.linear();
+  const Eigen::Vector3d o = scan.sensor_pose.translation();
+  const double tol = lateral_tolerance;
+  // one column's returns: horizontal unit direction, horizontal reach and climb per metre
+  struct Ray {
+    Eigen::Vector2d u;
+    double reach, dz;
+  };
+  std::vector<Ray> below;
+  below.reserve(beams);
+  for (int a = 0; a < steps; ++a) {
+    below.clear();
+    double max_reach = 0;
+    for (int b : order) {
+      const int r = b * steps + a;
+      const bool open = scan.open[r] != 0;
+      if (point_of[r] < 0 && !open) continue;  // lost (dropout, too close): says nothing
+      const Eigen::Vector3d d = rot * lidar.direction(r).cast<double>();
+      const double h = d.head<2>().norm();
+      if (h < 1e-6) continue;  // straight up or down: passes over no other position
+      const double reach = (open ? scan.reach : scan.range[r]) * h;
+      // a lower ray that ended beyond this return's horizontal distance may have passed under it
+      if (!open && max_reach > reach - tol) {
+        const Eigen::Vector3f& p = scan.points[point_of[r]];
+        const Eigen::Vector2d rel = p.head<2>().cast<double>() - o.head<2>();
+        float& low = out[point_of[r]];
+        for (const Ray& q : below) {
+          const double along = rel.dot(q.u);
+          if (along > q.reach - tol || along <= 0) continue;  // it must end beyond the return
+          const double lateral = std::abs(rel.x() * q.u.y() - rel.y() * q.u.x());
+          if (lateral > tol) continue;
+          low = std::min(low, static_cast<float>(o.z() + along * q.dz));
+        }
+      }
+      below.push_back({d.head<2>() / h, reach, d.z() / h});
+      max_reach = std::max(max_reach, reach);
+    }
   }
 }
 

@@ -51,6 +51,8 @@ struct LidarScan {
   std::vector<float> range;             // per ray: distance (m), NaN when there is no return
   std::vector<int16_t> target;          // per ray: kNoTarget, kGroundTarget or obstacle + 1
   std::vector<Eigen::Vector3f> points;  // world-frame points of the returns, in ray order
+  std::vector<uint8_t> open;            // per ray: 1 when it met nothing within `reach`
+  float reach = 0;                      // how far the rays were cast (m)
   int returns() const { return static_cast<int>(points.size()); }
 };
 
@@ -104,6 +106,16 @@ class Lidar {
   mutable std::vector<RayHit> hits_;                 // scratch
   mutable std::vector<int> candidates_;              // scratch: rays that may meet one obstacle
 };
+
+/// Free space under each return: out[i] is the lowest height (world z, m) at which another ray of
+/// the same scan, one that ended farther out, passed over the horizontal position of return i
+/// (points[i]) within `lateral_tolerance` (m); +inf where none did. The ground there lies below
+/// that height, so a return far above it hangs over free space (a canopy's rim seen from afar,
+/// whose ground no return has shown yet). Rays are compared within one azimuth step (the rays a
+/// spinning sensor fires together), each against the beams below it. A ray that met nothing
+/// passed freely up to `reach`; a lost one (dropout, too close) says nothing.
+void freeSpaceUnderReturns(const Lidar& lidar, const LidarScan& scan, double lateral_tolerance,
+                           std::vector<float>& out);
 
 /// How two scans of the same rays compare.
 struct ScanAgreement {

@@ -59,7 +59,8 @@ nlohmann::json toJson(const engine::ElevationMapDef& d) {
           {"overhang_clearance", std::isfinite(d.overhang_clearance)
                                      ? nlohmann::json(d.overhang_clearance)
                                      : nlohmann::json("inf")},
-          {"overhang_window", d.overhang_window}};
+          {"overhang_window", d.overhang_window},
+          {"overhang_rays", d.overhang_rays}};
 }
 
 namespace {

@@ -115,7 +115,12 @@ void Sensing::scan(const engine::RayCaster& caster, const Eigen::Isometry3d& bas
 
 void Sensing::update(const Eigen::Isometry3d& base, planner::GridMap& out) {
   map_.move(base.translation().head<2>());
-  map_.integrate(scan_.points);
+  if (map_def_.overhang_rays && std::isfinite(map_def_.overhang_clearance)) {
+    engine::freeSpaceUnderReturns(lidar_, scan_, 0.5 * map_def_.resolution, free_under_);
+    map_.integrate(scan_.points, free_under_);
+  } else {
+    map_.integrate(scan_.points);
+  }
   // proprioception: the robot stands on the ground under its footprint, which the LiDAR cannot
   // see (its blind zone reaches ~1.7 m out: 0.45 m mount, -15 deg lowest beam)
   patch_.clear();

@@ -63,6 +63,7 @@ class Sensing {
   engine::VehicleDef vehicle_;
   engine::Lidar lidar_;
   engine::LidarScan scan_;
+  std::vector<float> free_under_;       // per return: free space the scan saw over it (scratch)
   std::vector<Eigen::Vector3f> patch_;  // proprioceptive ground points (scratch)
   engine::ElevationMap map_;
   Fence fence_;

@@ -159,6 +159,43 @@ TEST(ElevationMap, CanopyAboveTheBandIsNotAWall) {
   EXPECT_GT(without, 0.5);
 }
 
+// The same canopy seen from farther out, where its rim falls between the VLP-16's rings and no
+// ground return lies near it: the band alone keeps the rim as a wall (the lowest return near
+// it is the rim), while the rays that passed under the rim to the ground beyond bound the local
+// ground, and the rim is dropped. Every known cell under the canopy is judged.
+TEST(ElevationMap, CanopyRimBetweenTheRingsIsNotAWall) {
+  Terrain terrain = test::flatTerrain(30.0);
+  const Eigen::Vector2d canopy(4.0, 0.0);
+  terrain.obstacles.push_back(test::prism(canopy.x(), canopy.y(), 2.5, 1.2, 3.0));
+  const RayCaster caster(terrain);
+  const Lidar lidar;
+  auto wallShare = [&](bool rays) {
+    ElevationMap map(ElevationMapDef{}, Eigen::Vector2d(-2.0, 0.0));
+    LidarScan scan;
+    std::vector<float> free_under;
+    int known = 0, wall = 0;
+    for (double x : {-3.5, -3.0, -2.5, -2.0}) {
+      lidar.scan(caster, Eigen::Isometry3d(Eigen::Translation3d(x, 0.02, kMount)), scan);
+      freeSpaceUnderReturns(lidar, scan, 0.5 * map.resolution(), free_under);
+      map.integrate(scan.points,
+                    rays ? std::span<const float>(free_under) : std::span<const float>());
+      for (int iy = 0; iy < map.rows(); ++iy)
+        for (int ix = 0; ix < map.cols(); ++ix)
+          if (map.known(ix, iy) && (map.cellCenter(ix, iy) - canopy).norm() < 2.5) {
+            ++known;
+            wall += map.height(ix, iy) > 0.5 ? 1 : 0;
+          }
+    }
+    EXPECT_GT(known, 200);
+    return static_cast<double>(wall) / known;
+  };
+  const double with_rays = wallShare(true), band_only = wallShare(false);
+  std::printf("canopy wall share after each scan: %.4f with the rays, %.4f with the band only\n",
+              with_rays, band_only);
+  EXPECT_LT(with_rays, 0.005);
+  EXPECT_GT(band_only, 0.02);
+}
+
 // A cell first seen with only an overhang's returns (nothing lower around yet) holds the
 // overhang; a later scan that sees the ground beside it puts the cell above the band, and the
 // cell is forgotten (its own returns are all overhang) or takes the scan's lower height.

@@ -316,5 +316,68 @@ TEST(Lidar, BadDefinitionNamesTheField) {
   EXPECT_THROW(Lidar{d}, InputError);
 }
 
+// The free space a scan shows under its returns is never below the ground: on hills.ply with a
+// canopy over each pose's slope, the sensor tilted, a return's free space lies above the terrain
+// under it (within what the lateral tolerance allows on these slopes). Bare hills show none: no
+// ray passes under the ground.
+TEST(Lidar, FreeSpaceUnderReturnsIsNeverBelowTheGround) {
+  Terrain terrain = loadTerrain(test::assetFile("terrain/hills.ply"));
+  for (const Eigen::Vector2d& c : {Eigen::Vector2d(3.4, 3.5), Eigen::Vector2d(-9.0, 6.0)}) {
+    const double z = groundHeight(terrain, c.x(), c.y());
+    terrain.obstacles.push_back(test::prism(c.x(), c.y(), 2.0, z + 1.2, z + 2.5));
+  }
+  const RayCaster caster(terrain);
+  const Lidar lidar;
+  LidarScan scan;
+  std::vector<float> free_under;
+  int judged = 0;
+  for (const auto& w : {Eigen::Vector3d(0.37, 0.51, 0.3), Eigen::Vector3d(-6.03, 4.02, 2.0)}) {
+    lidar.scan(caster, poseAt(terrain, w.x(), w.y(), w.z(), 3.0), scan, nullptr, 12.0);
+    freeSpaceUnderReturns(lidar, scan, 0.05, free_under);
+    ASSERT_EQ(free_under.size(), scan.points.size());
+    for (size_t i = 0; i < scan.points.size(); ++i) {
+      if (!std::isfinite(free_under[i])) continue;
+      ++judged;
+      const Eigen::Vector3f& p = scan.points[i];
+      EXPECT_GE(free_under[i], groundHeight(terrain, p.x(), p.y()) - 0.05)
+          << "return " << i << " at (" << p.x() << ", " << p.y() << ")";
+    }
+  }
+  std::printf("returns with free space under them on the hills: %d\n", judged);
+  EXPECT_GT(judged, 100);
+}
+
+// A canopy from 1.2 m up, 3 to 8 m away: the rays that hit its rim have lower rays under them
+// that reach the ground beyond, so the free space under the rim's returns lies near the ground.
+// A trunk standing on the ground has no such ray: under its returns lies the trunk.
+TEST(Lidar, FreeSpaceUnderACanopysRimReachesTheGround) {
+  Terrain terrain = test::flatTerrain(30.0);
+  terrain.obstacles.push_back(test::prism(5.5, 0.0, 2.5, 1.2, 3.0));
+  terrain.obstacles.push_back(test::prism(-4.0, 0.0, 0.3, 0.0, 3.0));
+  const RayCaster caster(terrain);
+  const Lidar lidar;
+  LidarScan scan;
+  lidar.scan(caster, Eigen::Isometry3d(Eigen::Translation3d(0.0, 0.02, 0.45)), scan, nullptr, 12);
+  std::vector<float> free_under;
+  freeSpaceUnderReturns(lidar, scan, 0.05, free_under);
+  int rim = 0, rim_free = 0, trunk = 0, trunk_free = 0;
+  for (size_t i = 0; i < scan.points.size(); ++i) {
+    const Eigen::Vector3f& p = scan.points[i];
+    if (p.x() > 2.0 && p.z() > 1.1) {
+      ++rim;
+      rim_free += free_under[i] < 0.3f ? 1 : 0;
+    } else if (p.x() < -3.0 && p.z() > 0.9) {
+      ++trunk;
+      trunk_free += free_under[i] < 0.3f ? 1 : 0;
+    }
+  }
+  std::printf("canopy rim: %d of %d returns over free space; trunk: %d of %d\n", rim_free, rim,
+              trunk_free, trunk);
+  ASSERT_GT(rim, 100);
+  ASSERT_GT(trunk, 20);
+  EXPECT_GT(rim_free, 0.9 * rim);
+  EXPECT_EQ(trunk_free, 0);
+}
+
 }  // namespace
 }  // namespace hapsim::engine
