@@ -32,7 +32,7 @@ foreach(part Core Planner Engine Scenarios)
 endforeach()
 foreach(dir core planner engine scenarios)
   install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hapsim/${dir} COMPONENT dev
-          FILES_MATCHING PATTERN "*.h" PATTERN testing EXCLUDE PATTERN hazards EXCLUDE
+          FILES_MATCHING PATTERN "*.h" PATTERN hazards EXCLUDE
           PATTERN lib EXCLUDE)
 endforeach()
 

@@ -21,11 +21,3 @@ add_library(hapsim_planner STATIC
 add_library(hapsim::planner ALIAS hapsim_planner)
 hapsim_target_defaults(hapsim_planner)
 target_link_libraries(hapsim_planner PUBLIC hapsim::core Eigen3::Eigen)
-
-# Hand-made worlds and a kinematic closed loop for the planner's scenario tests and benchmark.
-add_library(hapsim_planner_testing STATIC
-  testing/worlds.cpp
-)
-add_library(hapsim::planner_testing ALIAS hapsim_planner_testing)
-hapsim_target_defaults(hapsim_planner_testing)
-target_link_libraries(hapsim_planner_testing PUBLIC hapsim::planner)

@@ -27,4 +27,4 @@ hapsim_add_test(sensing_tests
   lidar_test.cpp
   map_fill_test.cpp
 )
-target_link_libraries(sensing_tests PRIVATE hapsim::engine)
+target_link_libraries(sensing_tests PRIVATE hapsim::engine hapsim::bench_shared)

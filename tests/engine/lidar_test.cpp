@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "bench/shared/sensing.h"
 #include "core/input_error.h"
 #include "core/units.h"
 #include "engine/lidar.h"
@@ -20,18 +21,9 @@ namespace {
 constexpr double kAgreeTolerance = 1e-3;  // m (docs/sensing.md)
 constexpr double kAgreeFraction = 0.999;
 
+// the LiDAR on its mount above (x, y), as the LiDAR bench places it (bench/shared/sensing.h)
 Eigen::Isometry3d poseAt(const Terrain& t, double x, double y, double yaw, double tilt_deg) {
-  const double z = groundHeight(t, x, y) + 0.45;
-  return Eigen::Translation3d(x, y, z) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
-         Eigen::AngleAxisd(degToRad(tilt_deg), Eigen::Vector3d::UnitY()) *
-         Eigen::Isometry3d::Identity();
-}
-
-// the reference world: the terrain as a BVH mesh, Bullet's exact ray path
-void setMeshTerrain(World& world, const Terrain& terrain) {
-  TerrainCollisionOptions col;
-  col.force_mesh = true;
-  world.setTerrain(terrain, col);
+  return bench::sensorPose(bench::sensorPosition(t, x, y), yaw, degToRad(tilt_deg));
 }
 
 // our scan vs the same rays through btCollisionWorld::rayTest on a BVH-mesh world
@@ -39,7 +31,7 @@ void expectAgreesWithBullet(const std::string& asset) {
   const Terrain terrain = loadTerrain(test::assetFile(asset));
   const RayCaster caster(terrain);
   World world;
-  setMeshTerrain(world, terrain);
+  bench::setMeshTerrain(world, terrain);
   const Lidar lidar;
   const double where[][3] = {{0.37, 0.51, 0.3}, {-6.03, 4.02, 2.0}, {5.02, -7.01, 4.1}};
   for (const auto& w : where) {
@@ -90,7 +82,7 @@ TEST(Lidar, ConvexAndNonConvexObstaclesAgreeWithBullet) {
   terrain.obstacles.push_back(lBlock(1.0, 1.0));
   const RayCaster caster(terrain);
   World world;
-  setMeshTerrain(world, terrain);
+  bench::setMeshTerrain(world, terrain);
   const Lidar lidar;
   int prism = 0, block = 0;
   for (const Eigen::Vector2d& at : {Eigen::Vector2d(0, 0), Eigen::Vector2d(5, 5)}) {

@@ -7,7 +7,7 @@
 
 #include "planner/hap_planner.h"
 #include "planner/oracle.h"
-#include "planner/testing/worlds.h"
+#include "tests/planner/worlds.h"
 
 namespace hapsim::planner {
 namespace {
@@ -157,21 +157,22 @@ TEST(Scenario, FullTreeBaselineAlsoGetsThere) {
   EXPECT_EQ(wall.reached, 5);
 }
 
-// the same scripted 35 m drive for both modes (no timing: memory is deterministic)
+// the scripted 35 m drive of `hapsim bench planner`, the same for both modes (no timing: memory
+// is deterministic)
 planner::PlanStats scriptedDrive(Mode mode, double at_m, planner::PlanStats* midway) {
-  const World w = testing::hillsWorld(35.0);
+  using bench::WeaveDrive;
+  const World w = bench::hillsWorld(35.0);
   HapParams p;
   p.mode = mode;
   Hap hap(p);
   Rng rng(1);
-  testing::RevealingMap map(w, p.window_size, 6.0);
+  testing::RevealingMap map(w, p.window_size, WeaveDrive::kSensorRadius);
   Plan plan;
-  for (int t = -30; t <= 350; ++t) {
-    const double s = std::max(0, t) * 0.1;
-    const Pose2 pose{{w.start.x() + s, w.start.y() + 1.5 * std::sin(s / 4.0)}, 0.0};
+  for (int t = -WeaveDrive::kWarmupTicks; t <= WeaveDrive::ticks(35.0); ++t) {
+    const Pose2 pose = WeaveDrive::poseAt(w, WeaveDrive::distanceAt(t));
     map.update(pose.xy);
     plan = hap.tick(map, pose, w.goal, Budget{}, rng);
-    if (t == static_cast<int>(at_m * 10.0) && midway) *midway = plan.stats;
+    if (t == WeaveDrive::ticks(at_m) && midway) *midway = plan.stats;
   }
   return plan.stats;
 }

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "planner/draw_list.h"
-#include "planner/testing/worlds.h"
+#include "tests/planner/worlds.h"
 #include "render/image.h"
 #include "render/renderer.h"
 

@@ -4,7 +4,7 @@
 
 #include <ctime>
 
-namespace hapsim::cli {
+namespace hapsim::bench {
 
 /// CPU time the calling thread has used (ms), CLOCK_THREAD_CPUTIME_ID.
 inline double threadCpuMs() {
@@ -13,4 +13,4 @@ inline double threadCpuMs() {
   return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
 }
 
-}  // namespace hapsim::cli
+}  // namespace hapsim::bench

@@ -1,11 +1,11 @@
-#include "apps/hapsim/bullet_zones.h"
+#include "bench/bullet_zones.h"
 
 #include <LinearMath/btQuickprof.h>
 
 #include <cstring>
 #include <ctime>
 
-namespace hapsim::cli {
+namespace hapsim::bench {
 
 namespace {
 
@@ -81,4 +81,4 @@ BulletZoneTimes BulletZoneTimer::times() const { return tls.totals; }
 
 void BulletZoneTimer::reset() { tls = ZoneState{}; }
 
-}  // namespace hapsim::cli
+}  // namespace hapsim::bench

@@ -1,4 +1,4 @@
-// hapsim bench loop: the closed loop's real-time factor next to physics alone, in one run.
+// bench loop: the closed loop's real-time factor next to physics alone, in one run.
 // The physics-only pass drives the same vehicle on the same terrain for the same sim time with
 // the commands the loop's vehicle actually followed (replayed at 10 Hz), so the two differ only by
 // sensing, mapping, planning and following.
@@ -7,28 +7,18 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <iostream>
-#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <vector>
 
-#include "apps/hapsim/assets.h"
-#include "apps/hapsim/bullet_zones.h"
-#include "apps/hapsim/commands.h"
+#include "bench/bench.h"
+#include "bench/bullet_zones.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
 
-namespace hapsim::cli {
+namespace hapsim::bench {
 
 namespace {
-
-struct BenchLoopOptions {
-  std::string scenario;  // default: the shipped hills scenario
-  bool json = false;
-  std::string wheel_contact = "both";  // gjk | analytic | both (side by side)
-};
 
 constexpr double kTargetRatio = 0.66;
 
@@ -130,14 +120,15 @@ nlohmann::json measure(const std::string& path, engine::WheelContact contact, bo
           {"trajectory_hash", rec.result["trajectory_hash"]}};
 }
 
-int runBenchLoop(const BenchLoopOptions& o) {
-  std::string path = o.scenario;
-  if (path.empty()) path = scenarioPath("hills.lua");
+}  // namespace
+
+Result benchLoop(const LoopOptions& o) {
+  const std::string& path = o.scenario;
   std::vector<engine::WheelContact> contacts;
   if (o.wheel_contact != "analytic") contacts.push_back(engine::WheelContact::kGjk);
   if (o.wheel_contact != "gjk") contacts.push_back(engine::WheelContact::kAnalytic);
   nlohmann::json runs = nlohmann::json::array();
-  for (engine::WheelContact c : contacts) runs.push_back(measure(path, c, o.json));
+  for (engine::WheelContact c : contacts) runs.push_back(measure(path, c, o.quiet));
   // the top-level fields are the first run's (today's GJK contact unless only analytic ran)
   nlohmann::json j = runs.front();
   j["bench"] = "loop";
@@ -149,24 +140,7 @@ int runBenchLoop(const BenchLoopOptions& o) {
         runs[1]["rtf_loop_cpu"].get<double>() / runs[0]["rtf_loop_cpu"].get<double>();
     j["target_rtf_loop_analytic_over_gjk"] = 2.5;
   }
-  std::cout << j.dump(o.json ? 2 : -1) << "\n";
-  return kExitOk;
+  return {j, ""};
 }
 
-}  // namespace
-
-void addBenchLoopCommand(CLI::App& bench, Runner& run) {
-  auto o = std::make_shared<BenchLoopOptions>();
-  auto* cmd = bench.add_subcommand("loop",
-                                   "Closed-loop real-time factor vs physics alone on a scenario "
-                                   "(default: hills), rendering off");
-  cmd->add_option("--scenario", o->scenario, "Scenario script (default: the shipped hills.lua)")
-      ->check(CLI::ExistingFile);
-  cmd->add_option("--wheel-contact", o->wheel_contact,
-                  "Wheel-ground contact: gjk (Bullet's), analytic, or both side by side")
-      ->check(CLI::IsMember({"gjk", "analytic", "both"}));
-  cmd->add_flag("--json", o->json, "Print one JSON object (pretty)");
-  cmd->callback([o, &run] { run = [o] { return runBenchLoop(*o); }; });
-}
-
-}  // namespace hapsim::cli
+}  // namespace hapsim::bench

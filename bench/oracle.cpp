@@ -1,30 +1,21 @@
-// hapsim bench oracle: how long the oracle (planner/oracle.h) takes to solve a large terrain at
+// bench oracle: how long the oracle (planner/oracle.h) takes to solve a large terrain at
 // the map's resolution; target: 50 x 50 m at 0.1 m, corner to corner, in <= 1 s. Also the worst
 // case, a goal it cannot reach, which expands every reachable cell.
 
 #include <chrono>
-#include <cstdio>
-#include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "apps/hapsim/commands.h"
+#include "bench/bench.h"
 #include "engine/ray_caster.h"
 #include "engine/terrain_gen.h"
 #include "engine/terrain_stats.h"
 #include "planner/oracle.h"
 #include "scenarios/truth_grid.h"
 
-namespace hapsim::cli {
+namespace hapsim::bench {
 
 namespace {
-
-struct BenchOracleOptions {
-  double size = 50.0;         // side of the square terrain (m)
-  double resolution = 0.1;    // lattice cell (m)
-  double slope_max_deg = 35;  // α of the shipped scenarios
-  bool json = false;
-};
 
 constexpr double kTargetS = 1.0;
 // corner start and goal stand this far inside the terrain (m)
@@ -34,7 +25,9 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-int runBenchOracle(const BenchOracleOptions& o) {
+}  // namespace
+
+Result benchOracle(const OracleOptions& o) {
   // rolling ground with seeded boulders: detours, not a straight line
   engine::TerrainGenOptions gen;
   gen.kind = "boulders";
@@ -85,27 +78,7 @@ int runBenchOracle(const BenchOracleOptions& o) {
       {"met", solve_s <= kTargetS},
       {"exhaustive_met", exhaust_s <= kTargetS},
   };
-  if (o.json)
-    std::cout << j.dump() << "\n";
-  else
-    std::cout << j.dump(2) << "\n";
-  return kExitOk;
+  return {j, ""};
 }
 
-}  // namespace
-
-void addBenchOracleCommand(CLI::App& bench, Runner& run) {
-  auto o = std::make_shared<BenchOracleOptions>();
-  auto* cmd = bench.add_subcommand(
-      "oracle", "The oracle's shortest feasible path on a large terrain: time against 1 s");
-  cmd->add_option("--size", o->size, "Side of the square terrain (m)")
-      ->check(CLI::Range(5.0, 200.0))
-      ->capture_default_str();
-  cmd->add_option("--resolution", o->resolution, "Lattice cell (m)")
-      ->check(CLI::Range(0.05, 1.0))
-      ->capture_default_str();
-  cmd->add_flag("--json", o->json, "One JSON line");
-  cmd->callback([o, &run] { run = [o] { return runBenchOracle(*o); }; });
-}
-
-}  // namespace hapsim::cli
+}  // namespace hapsim::bench

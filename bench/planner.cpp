@@ -1,6 +1,6 @@
-// hapsim bench planner: HAP tick time with a full (~500-node) window, and HAP vs Full Tree memory
-// after the same sequence of windows along a scripted drive the length of the paper's scenario 1
-// (~35 m), side by side in one run. The drive is scripted (not planner-driven) so both modes see
+// bench planner: HAP tick time with a full (~500-node) window, and HAP vs Full Tree memory
+// after the same sequence of windows along the scripted weave drive the length of the paper's
+// scenario 1 (~35 m, bench/shared/planner_world.h), side by side in one run: both modes see
 // exactly the same poses and maps; the planner still decides and plans on every tick.
 //
 // With --from-run SCENARIO.lua it instead runs the scenario closed loop once, recording every
@@ -12,27 +12,23 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <iostream>
-#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "apps/hapsim/commands.h"
-#include "apps/hapsim/run_output.h"
-#include "apps/hapsim/thread_cpu.h"
-#include "core/input_error.h"
+#include "bench/bench.h"
+#include "bench/shared/planner_world.h"
+#include "bench/thread_cpu.h"
 #include "core/stats.h"
 #include "engine/fp_env.h"
 #include "planner/hap.h"
 #include "planner/registry.h"
-#include "planner/testing/worlds.h"
 #include "scenarios/planner_trace.h"
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
 
-namespace hapsim::cli {
+namespace hapsim::bench {
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -46,27 +42,10 @@ using planner::Pose2;
 constexpr double kTargetTickP99Ms = 2.0;
 constexpr double kTargetBytesPerNode = 64.0;
 constexpr double kTargetMemoryRatio = 0.2;
-// the drive: 1 m/s, a planner tick every 0.1 s, a gentle weave so windows overlap unevenly
-constexpr double kSpeed = 1.0;         // m/s
-constexpr double kTickS = 0.1;         // s
-constexpr double kWeaveAmp = 1.5;      // m
-constexpr double kWeaveLength = 4.0;   // m per radian
-constexpr double kSensorRadius = 6.0;  // m: about half the 12 m window, like the LiDAR map
-constexpr int kWarmupTicks = 30;       // standing ticks that fill the first window
-constexpr double kSeriesEveryM = 5.0;  // memory samples along the drive
+// memory samples along the drive (m)
+constexpr double kSeriesEveryM = 5.0;
 // --from-run: the slowest ticks listed in the JSON
 constexpr std::size_t kSlowestTicks = 5;
-
-struct BenchPlannerOptions {
-  double length = 35.0;  // m
-  int repeats = 5;       // replays of the drive per mode (per-tick minimum taken)
-  std::uint64_t seed = 1;
-  bool seed_given = false;        // --from-run: --seed replaces the scenario's seed only when given
-  std::string from_run;           // a scenario script: replay its closed-loop run's planner ticks
-  std::vector<std::string> sets;  // --from-run: scenario overrides (key.path=value)
-  std::string planner;            // --from-run: replaces planner.name
-  bool json = false;
-};
 
 struct Drive {
   std::vector<double> tick_ms;
@@ -77,27 +56,21 @@ struct Drive {
   std::size_t peak_nodes = 0;
 };
 
-Pose2 poseAt(double s, const planner::testing::World& w) {
-  const double y = w.start.y() + kWeaveAmp * std::sin(s / kWeaveLength);
-  const double dy = kWeaveAmp / kWeaveLength * std::cos(s / kWeaveLength);
-  return {{w.start.x() + s, y}, std::atan(dy)};
-}
-
 double percentile(std::vector<double> v, double q) { return quantileNearestRank(std::move(v), q); }
 double median(std::vector<double> v) { return quantileNearestRank(std::move(v), 0.5); }
 
-Drive drive(const planner::testing::World& world, Mode mode, const BenchPlannerOptions& o) {
+Drive drive(const World& world, Mode mode, const PlannerOptions& o) {
   HapParams p;
   p.mode = mode;
   Hap hap(p);
   planner::Rng rng(o.seed);
-  planner::testing::RevealingMap map(world, p.window_size, kSensorRadius);
+  RevealingMap map(world, p.window_size, WeaveDrive::kSensorRadius);
   Drive d;
-  const int ticks = static_cast<int>(std::lround(o.length / (kSpeed * kTickS)));
+  const int ticks = WeaveDrive::ticks(o.length);
   double next_sample = 0.0;
-  for (int t = -kWarmupTicks; t <= ticks; ++t) {
-    const double s = std::max(0, t) * kSpeed * kTickS;
-    const Pose2 pose = poseAt(s, world);
+  for (int t = -WeaveDrive::kWarmupTicks; t <= ticks; ++t) {
+    const double s = WeaveDrive::distanceAt(t);
+    const Pose2 pose = WeaveDrive::poseAt(world, s);
     map.update(pose.xy);
     const auto t0 = Clock::now();
     const Plan plan = hap.tick(map, pose, world.goal, planner::Budget{}, rng);
@@ -136,8 +109,8 @@ nlohmann::json stats(const planner::PlanStats& s) {
           {"other_bytes", s.other_bytes}};
 }
 
-int runBenchPlanner(const BenchPlannerOptions& o) {
-  const planner::testing::World world = planner::testing::hillsWorld(o.length);
+Result scriptedDrive(const PlannerOptions& o) {
+  const World world = hillsWorld(o.length);
 
   // both modes replay the same drive `repeats` times, interleaved so machine noise hits both;
   // the work is deterministic, so a tick's least time over the replays is its own cost
@@ -155,7 +128,7 @@ int runBenchPlanner(const BenchPlannerOptions& o) {
     keepMin(full_min, full.tick_ms);
     raw_p99s.push_back(percentile(hap.tick_ms, 0.99));
     full_raw_p99s.push_back(percentile(full.tick_ms, 0.99));
-    if (!o.json)
+    if (!o.quiet)
       std::fprintf(stderr, "replay %d: hap tick p99 %.3f ms, full tree %.3f ms\n", r + 1,
                    raw_p99s.back(), full_raw_p99s.back());
   }
@@ -178,11 +151,11 @@ int runBenchPlanner(const BenchPlannerOptions& o) {
       {"bench", "planner"},
       {"drive_m", o.length},
       {"ticks", hap.tick_ms.size()},
-      {"tick_s", kTickS},
+      {"tick_s", WeaveDrive::kTickS},
       {"seed", o.seed},
       {"repeats", o.repeats},
       {"window_m", HapParams{}.window_size},
-      {"sensor_radius_m", kSensorRadius},
+      {"sensor_radius_m", WeaveDrive::kSensorRadius},
       {"tick_ms_p50", tick_p50},
       {"tick_ms_p99", tick_p99},
       {"tick_ms_max", percentile(hap_min, 1.0)},
@@ -221,14 +194,13 @@ int runBenchPlanner(const BenchPlannerOptions& o) {
        {{"tick_ms_p99", tick_p99 <= kTargetTickP99Ms},
         {"bytes_per_node", bytes_per_node <= kTargetBytesPerNode},
         {"memory_ratio", ratio <= kTargetMemoryRatio}}}};
-  if (!o.json)
+  if (!o.quiet)
     std::fprintf(stderr,
                  "tick p50 %.3f ms p99 %.3f ms (%.0f nodes in the window); %.1f B/node; "
                  "HAP %zu B vs Full Tree %zu B: ratio %.3f\n",
                  tick_p50, tick_p99, mean_nodes, bytes_per_node, hap.last.bytes, full.last.bytes,
                  ratio);
-  std::cout << j.dump(o.json ? 2 : -1) << "\n";
-  return kExitOk;
+  return {j, ""};
 }
 
 // one replay of every recorded tick: thread CPU time per tick, and the plans' fingerprints
@@ -262,10 +234,9 @@ Replay replayTrace(const scenarios::PlannerTrace& trace) {
   return r;
 }
 
-int runBenchPlannerFromRun(const BenchPlannerOptions& o) {
-  const std::vector<scenarios::Override> overrides = commandLineOverrides(o.sets, o.planner);
+Result fromRun(const PlannerOptions& o) {
   scenarios::Scenario sc = scenarios::loadScenario(
-      o.from_run, overrides, o.seed_given ? std::optional<std::uint64_t>(o.seed) : std::nullopt);
+      o.from_run, o.overrides, o.seed_given ? std::optional<std::uint64_t>(o.seed) : std::nullopt);
 
   // the closed-loop run, rendering off, recording the planner's inputs
   scenarios::PlannerTrace trace;
@@ -273,7 +244,7 @@ int runBenchPlannerFromRun(const BenchPlannerOptions& o) {
   observer.planner_trace = &trace;
   const scenarios::RunRecord rec = scenarios::runScenario(sc, observer);
   const std::size_t n = trace.ticks.size();
-  if (!o.json)
+  if (!o.quiet)
     std::fprintf(stderr, "run: %s after %.2f s, %zu planner ticks recorded (%.1f MB)\n",
                  toString(rec.outcome), rec.result["sim_time_s"].get<double>(), n,
                  static_cast<double>(trace.bytes()) / 1e6);
@@ -293,7 +264,7 @@ int runBenchPlannerFromRun(const BenchPlannerOptions& o) {
     replay_p99s.push_back(quantileAtIndex(r.cpu_ms, 0.99));
     mismatched += r.mismatched;
     if (first_mismatch < 0) first_mismatch = r.first_mismatch;
-    if (!o.json)
+    if (!o.quiet)
       std::fprintf(stderr, "replay %d: tick CPU p99 %.3f ms, %zu ticks differ from the run\n",
                    k + 1, replay_p99s.back(), r.mismatched);
     if (k == 0)
@@ -373,58 +344,27 @@ int runBenchPlannerFromRun(const BenchPlannerOptions& o) {
        "as result.json's); loop_*: the run's own ticks on its worker thread"},
       {"target_tick_ms_p99", kTargetTickP99Ms},
       {"met", {{"tick_ms_p99", p99 <= kTargetTickP99Ms}}}};
-  if (!o.json)
+  if (!o.quiet)
     std::fprintf(stderr,
                  "%zu ticks x %d replays: tick CPU p50 %.3f ms p99 %.3f ms max %.3f ms; the loop's "
                  "own p99 %.3f ms; replay %s the run\n",
                  n, o.repeats, j["tick_cpu_ms_p50"].get<double>(), p99,
                  j["tick_cpu_ms_max"].get<double>(), loop_p99,
                  matches ? "matches" : "DIFFERS from");
-  std::cout << j.dump(o.json ? 2 : -1) << "\n";
-  if (!matches) {
-    // a replay that diverges measures other ticks than the loop's
-    std::fprintf(stderr,
-                 "bench planner: %zu replayed ticks differ from the run (first: tick %ld)%s\n",
-                 mismatched, first_mismatch,
-                 replays_agree ? "" : "; the replays also differ from each other");
-    return kExitInternal;
-  }
-  return kExitOk;
+  if (matches) return {j, ""};
+  // a replay that diverges measures other ticks than the loop's
+  char failure[200];
+  std::snprintf(failure, sizeof failure,
+                "bench planner: %zu replayed ticks differ from the run (first: tick %ld)%s",
+                mismatched, first_mismatch,
+                replays_agree ? "" : "; the replays also differ from each other");
+  return {j, failure};
 }
 
 }  // namespace
 
-void addBenchPlannerCommand(CLI::App& bench, Runner& run) {
-  auto o = std::make_shared<BenchPlannerOptions>();
-  auto* cmd = bench.add_subcommand(
-      "planner",
-      "HAP tick time (p50/p99) and HAP vs Full Tree memory over the same drive; with --from-run, "
-      "a real closed-loop run's ticks replayed");
-  auto* length =
-      cmd->add_option("--length", o->length, "Drive length (m); the paper's scenario 1 is ~35 m")
-          ->check(CLI::Range(5.0, 500.0));
-  cmd->add_option("--repeats", o->repeats,
-                  "Replays of the drive per mode (per-tick minimum); with --from-run, of the "
-                  "recorded ticks (every tick of every replay counts)")
-      ->check(CLI::Range(1, 50));
-  cmd->add_option("--seed", o->seed,
-                  "Planner RNG seed; with --from-run it replaces the scenario's seed");
-  auto* from_run = cmd->add_option("--from-run", o->from_run,
-                                   "Scenario script: run it closed loop (rendering off), record "
-                                   "every planner tick's inputs, replay those ticks")
-                       ->check(CLI::ExistingFile)
-                       ->excludes(length);
-  cmd->add_option("--set", o->sets, "With --from-run: override a scenario key (repeatable)")
-      ->needs(from_run);
-  cmd->add_option(
-         "--planner", o->planner,
-         "With --from-run: the planner to run (replaces planner.name): " + planner::plannerNames())
-      ->needs(from_run);
-  cmd->add_flag("--json", o->json, "Print one JSON object (pretty) and no progress lines");
-  cmd->callback([o, cmd, &run] {
-    o->seed_given = cmd->count("--seed") > 0;
-    run = [o] { return o->from_run.empty() ? runBenchPlanner(*o) : runBenchPlannerFromRun(*o); };
-  });
+Result benchPlanner(const PlannerOptions& o) {
+  return o.from_run.empty() ? scriptedDrive(o) : fromRun(o);
 }
 
-}  // namespace hapsim::cli
+}  // namespace hapsim::bench

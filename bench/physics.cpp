@@ -1,4 +1,4 @@
-// hapsim bench physics: Bullet steps per second and real-time factor of the vehicle on a terrain,
+// bench physics: Bullet steps per second and real-time factor of the vehicle on a terrain,
 // side by side: heightfield vs BVH mesh ground, GJK vs analytic wheel contact
 // (engine/wheel_contact.h) and the vehicle variants.
 
@@ -6,30 +6,20 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <iostream>
-#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 
-#include "apps/hapsim/assets.h"
-#include "apps/hapsim/bullet_zones.h"
-#include "apps/hapsim/commands.h"
+#include "bench/bench.h"
+#include "bench/bullet_zones.h"
+#include "bench/shared/sensing.h"
 #include "core/outcome.h"
 #include "core/stats.h"
 #include "engine/terrain_io.h"
 #include "engine/vehicle_sim.h"
 
-namespace hapsim::cli {
+namespace hapsim::bench {
 
 namespace {
-
-struct BenchPhysicsOptions {
-  std::string terrain;  // default: the shipped hills asset
-  double sim_s = 20.0;  // simulated seconds per case
-  int repeats = 3;      // median of this many runs per case
-  bool json = false;
-  std::string only;  // run only the cases whose name contains this (profiling one case)
-};
 
 struct Case {
   const char* name;
@@ -55,11 +45,7 @@ CaseResult runCase(const engine::Terrain& terrain, const Case& c, double sim_s) 
   v.wheel_shape = c.wheels;
   engine::TerrainCollisionOptions col;
   col.force_mesh = c.mesh;
-  const auto& xy = terrain.ground.vertices;
-  Eigen::Vector2d lo(INFINITY, INFINITY), hi(-INFINITY, -INFINITY);
-  for (const auto& p : xy)
-    lo = lo.cwiseMin(p.head<2>().cast<double>()), hi = hi.cwiseMax(p.head<2>().cast<double>());
-  const Eigen::Vector2d centre = 0.5 * (lo + hi);
+  const Eigen::Vector2d centre = groundExtent(terrain).center();
   engine::WorldDef world;
   world.wheel_contact = c.contact;
   engine::VehicleSim sim(terrain, v, {centre.x(), centre.y(), 0.0}, world, col);
@@ -79,8 +65,10 @@ CaseResult runCase(const engine::Terrain& terrain, const Case& c, double sim_s) 
           z.solver_s * per};
 }
 
-int runBenchPhysics(const BenchPhysicsOptions& o) {
-  const std::string path = o.terrain.empty() ? assetPath("terrain/hills.ply") : o.terrain;
+}  // namespace
+
+Result benchPhysics(const PhysicsOptions& o) {
+  const std::string& path = o.terrain;
   const engine::Terrain terrain = engine::loadTerrain(path);
   using engine::Axle;
   using engine::WheelContact;
@@ -127,7 +115,7 @@ int runBenchPhysics(const BenchPhysicsOptions& o) {
          {"solver_us_per_step", r.solver_us},
          {"rtf", median * dt},
          {"outcome", r.outcome}});
-    if (!o.json)
+    if (!o.quiet)
       std::fprintf(stderr,
                    "%-40s %9.0f steps/s  RTF %6.1f  contacts %5.1f us, solver %5.1f us per step  "
                    "(%ld steps, %s)\n",
@@ -150,25 +138,7 @@ int runBenchPhysics(const BenchPhysicsOptions& o) {
       {"target_analytic_over_gjk", 3.0},
       {"heightfield_over_mesh", mesh_sps > 0 ? analytic_sps / mesh_sps : 0.0},
       {"target_rtf", 40.0}};
-  std::cout << j.dump(o.json ? 2 : -1) << "\n";
-  return kExitOk;
+  return {j, ""};
 }
 
-}  // namespace
-
-void addBenchPhysicsCommand(CLI::App& bench, Runner& run) {
-  auto o = std::make_shared<BenchPhysicsOptions>();
-  auto* cmd = bench.add_subcommand(
-      "physics",
-      "Steps/s and real-time factor at 240 Hz: heightfield vs mesh ground, vehicle variants");
-  cmd->add_option("--terrain", o->terrain, "Terrain file (default: the shipped hills asset)");
-  cmd->add_option("--sim-s", o->sim_s, "Simulated seconds per case")
-      ->check(CLI::Range(0.1, 3600.0));
-  cmd->add_option("--repeats", o->repeats, "Runs per case (median reported)")
-      ->check(CLI::Range(1, 100));
-  cmd->add_option("--only", o->only, "Run only the cases whose name contains this text");
-  cmd->add_flag("--json", o->json, "Print one JSON object (pretty) and no progress lines");
-  cmd->callback([o, &run] { run = [o] { return runBenchPhysics(*o); }; });
-}
-
-}  // namespace hapsim::cli
+}  // namespace hapsim::bench

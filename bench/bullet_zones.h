@@ -3,7 +3,7 @@
 // Bullet's custom zone hooks: how much of a physics step is contact generation and how much the
 // constraint solver. For benchmarks only; the hooks measure, they never change a step.
 
-namespace hapsim::cli {
+namespace hapsim::bench {
 
 /// CPU seconds of the calling thread inside Bullet's zones since the timer started.
 struct BulletZoneTimes {
@@ -24,4 +24,4 @@ class BulletZoneTimer {
   void reset();
 };
 
-}  // namespace hapsim::cli
+}  // namespace hapsim::bench

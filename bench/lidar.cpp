@@ -1,4 +1,4 @@
-// hapsim bench lidar: our Embree LiDAR scan vs the same rays cast one by one through Bullet's
+// bench lidar: our Embree LiDAR scan vs the same rays cast one by one through Bullet's
 // btCollisionWorld::rayTest on the BVH mesh (Bullet's fastest path), side by side in one run,
 // plus the elevation map's integration time per scan. Default: the hills and forest assets.
 
@@ -6,22 +6,19 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <iostream>
-#include <memory>
 #include <nlohmann/json.hpp>
 
-#include "apps/hapsim/assets.h"
-#include "apps/hapsim/commands.h"
-#include "apps/hapsim/thread_cpu.h"
+#include "bench/bench.h"
+#include "bench/shared/sensing.h"
+#include "bench/thread_cpu.h"
 #include "core/stats.h"
 #include "core/units.h"
 #include "engine/elevation_map.h"
 #include "engine/lidar.h"
 #include "engine/terrain_io.h"
-#include "engine/terrain_shape.h"
 #include "engine/world.h"
 
-namespace hapsim::cli {
+namespace hapsim::bench {
 
 namespace {
 
@@ -31,8 +28,6 @@ using Clock = std::chrono::steady_clock;
 constexpr double kTargetSpeedup = 10.0;
 constexpr double kTargetAgreeFraction = 0.999;
 constexpr double kAgreeToleranceM = 1e-3;
-// sensor height above the ground at each bench position (the default mount, m)
-constexpr double kSensorHeightM = 0.45;
 // sensor positions: fractions of the terrain's xy extent, a few mm off any grid line
 constexpr double kPositions[][2] = {{0.501, 0.5013},  {0.2503, 0.2507}, {0.7504, 0.3006},
                                     {0.2208, 0.7302}, {0.7001, 0.7509}, {0.5302, 0.1509}};
@@ -42,14 +37,6 @@ constexpr double kTiltDeg = 4.0;
 constexpr double kObstacleClearanceM = 0.5;
 constexpr double kNudgeM = 0.7;
 constexpr int kMaxNudges = 20;
-
-struct BenchLidarOptions {
-  std::string terrain;  // default: hills and forest
-  std::string sensor = "vlp16";
-  int repeats = 20;        // timed scans per position (median reported)
-  int bullet_repeats = 4;  // timed Bullet scans per position (at most repeats)
-  bool json = false;
-};
 
 double ms(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
@@ -79,31 +66,26 @@ bool insideObstacle(const engine::Terrain& t, const Eigen::Vector3d& p) {
 
 // the sensor poses the bench scans from on this terrain
 std::vector<Eigen::Isometry3d> sensorPoses(const engine::Terrain& t) {
-  Eigen::AlignedBox2d ext;
-  for (const auto& v : t.ground.vertices) ext.extend(v.head<2>().cast<double>());
+  const Eigen::AlignedBox2d ext = groundExtent(t);
   std::vector<Eigen::Isometry3d> poses;
   int k = 0;
   for (const auto& f : kPositions) {
-    Eigen::Vector3d p(ext.min().x() + f[0] * ext.sizes().x(),
-                      ext.min().y() + f[1] * ext.sizes().y(), 0);
-    for (int i = 0; i < kMaxNudges; ++i) {
-      p.z() = engine::groundHeight(t, p.x(), p.y()) + kSensorHeightM;
-      if (!insideObstacle(t, p)) break;
-      p.x() += kNudgeM;
+    double x = ext.min().x() + f[0] * ext.sizes().x();
+    const double y = ext.min().y() + f[1] * ext.sizes().y();
+    Eigen::Vector3d p = sensorPosition(t, x, y);
+    for (int i = 1; i < kMaxNudges && insideObstacle(t, p); ++i) {
+      x += kNudgeM;
+      p = sensorPosition(t, x, y);
     }
     const double yaw = 2.0 * M_PI * k / std::size(kPositions);
     const double tilt = degToRad(kTiltDeg) * (k % 2 ? 1 : -1);
-    Eigen::Isometry3d pose = Eigen::Translation3d(p) *
-                             Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
-                             Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitY()) *
-                             Eigen::AngleAxisd(0.5 * tilt, Eigen::Vector3d::UnitX());
-    poses.push_back(pose);
+    poses.push_back(sensorPose(p, yaw, tilt, 0.5 * tilt));
     ++k;
   }
   return poses;
 }
 
-nlohmann::json benchTerrain(const std::string& path, const BenchLidarOptions& o) {
+nlohmann::json benchTerrain(const std::string& path, const LidarOptions& o) {
   const engine::Terrain terrain = engine::loadTerrain(path);
   const engine::LidarDef def = o.sensor == "os32" ? engine::os32() : engine::vlp16();
   const engine::Lidar lidar(def);
@@ -111,11 +93,8 @@ nlohmann::json benchTerrain(const std::string& path, const BenchLidarOptions& o)
   const auto b0 = Clock::now();
   engine::RayCaster caster(terrain);
   const auto b1 = Clock::now();
-  // Bullet's reference: ground as a BVH triangle mesh (its fastest ray path), obstacles as meshes
   engine::World world;
-  engine::TerrainCollisionOptions col;
-  col.force_mesh = true;
-  world.setTerrain(terrain, col);
+  setMeshTerrain(world, terrain);
 
   const engine::ElevationMapDef map_def;
   const double clip = 0.5 * std::hypot(map_def.width, map_def.height);
@@ -186,19 +165,16 @@ nlohmann::json benchTerrain(const std::string& path, const BenchLidarOptions& o)
           {"map_integrate_ms", median(integrate_ms)}};
 }
 
-int runBenchLidar(const BenchLidarOptions& o) {
-  std::vector<std::string> paths;
-  if (o.terrain.empty())
-    paths = {assetPath("terrain/hills.ply"), assetPath("terrain/forest.glb")};
-  else
-    paths = {o.terrain};
+}  // namespace
+
+Result benchLidar(const LidarOptions& o) {
   nlohmann::json terrains = nlohmann::json::array();
   double worst_speedup = INFINITY, worst_agree = 1, worst_diff = 0, worst_scan = 0,
          worst_bullet = 0;
   double worst_integrate = 0, worst_hit = 1;
-  for (const std::string& p : paths) {
+  for (const std::string& p : o.terrains) {
     const nlohmann::json r = benchTerrain(p, o);
-    if (!o.json)
+    if (!o.quiet)
       std::fprintf(stderr,
                    "%s: scan %.2f ms, bullet %.1f ms, speedup %.1fx, agree %.5f, map %.3f ms\n",
                    p.c_str(), r["scan_ms"].get<double>(), r["bullet_scan_ms"].get<double>(),
@@ -232,24 +208,7 @@ int runBenchLidar(const BenchLidarOptions& o) {
                             {"target_speedup", kTargetSpeedup},
                             {"target_agree_fraction", kTargetAgreeFraction},
                             {"agree_tolerance_m", kAgreeToleranceM}};
-  std::cout << j.dump(o.json ? 2 : -1) << "\n";
-  return kExitOk;
+  return {j, ""};
 }
 
-}  // namespace
-
-void addBenchLidarCommand(CLI::App& bench, Runner& run) {
-  auto o = std::make_shared<BenchLidarOptions>();
-  auto* cmd = bench.add_subcommand(
-      "lidar", "LiDAR scan time vs Bullet rayTest on the BVH mesh, hit agreement, map update time");
-  cmd->add_option("--terrain", o->terrain, "Terrain file (default: the hills and forest assets)");
-  cmd->add_option("--sensor", o->sensor, "LiDAR preset")->check(CLI::IsMember({"vlp16", "os32"}));
-  cmd->add_option("--repeats", o->repeats, "Timed scans per position (median reported)")
-      ->check(CLI::Range(1, 1000));
-  cmd->add_option("--bullet-repeats", o->bullet_repeats, "Timed Bullet scans per position")
-      ->check(CLI::Range(1, 100));
-  cmd->add_flag("--json", o->json, "Print one JSON object (pretty) and no progress lines");
-  cmd->callback([o, &run] { run = [o] { return runBenchLidar(*o); }; });
-}
-
-}  // namespace hapsim::cli
+}  // namespace hapsim::bench
