@@ -7,8 +7,6 @@
 //                 demo scenario with live frames as `hapsim demo --frames-every 1` draws them;
 //                 the median over the repeats, each a pair of runs back to back. Target <= 0.10.
 
-#include <sched.h>
-#include <sys/syscall.h>
 #include <unistd.h>
 #include <algorithm>
 #include <chrono>
@@ -24,6 +22,7 @@
 
 #include "apps/hapsim/render_run.h"
 #include "bench/bench.h"
+#include "bench/thread_pinning.h"
 #include "core/stats.h"
 #include "engine/terrain_io.h"
 #include "engine/vehicle_sim.h"
@@ -58,37 +57,6 @@ double processCpuMs() {
 double loadAverage() {
   double l[1] = {NAN};
   return getloadavg(l, 1) == 1 ? l[0] : NAN;
-}
-// The CPUs this process may run on, in order.
-std::vector<int> allowedCpus() {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  std::vector<int> cpus;
-  if (sched_getaffinity(0, sizeof set, &set) != 0) return cpus;
-  for (int c = 0; c < CPU_SETSIZE; ++c)
-    if (CPU_ISSET(c, &set)) cpus.push_back(c);
-  return cpus;
-}
-bool setThreadCpus(pid_t tid, const std::vector<int>& cpus) {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  for (int c : cpus) CPU_SET(c, &set);
-  return sched_setaffinity(tid, sizeof set, &set) == 0;
-}
-// --pin-threads: the calling thread (the run's simulation) on the first allowed CPU and every
-// other thread of the process (sensing and planning, frames, Mesa's) on the second, so the share
-// measures the frames and not where the kernel put the threads: some kernels (this project's VMs)
-// now and then run two busy threads on one CPU while the other idles, which moves a run's wall
-// time by up to 30 %. False (nothing changed) with fewer than two CPUs.
-bool pinRunThreads(const std::vector<int>& cpus) {
-  if (cpus.size() < 2) return false;
-  const auto self = static_cast<pid_t>(::syscall(SYS_gettid));
-  bool ok = true;
-  for (const auto& task : fs::directory_iterator("/proc/self/task")) {
-    const auto tid = static_cast<pid_t>(std::stol(task.path().filename().string()));
-    ok = setThreadCpus(tid, {tid == self ? cpus[0] : cpus[1]}) && ok;
-  }
-  return ok;
 }
 double ms(Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
 // the upper median, NaN for none
@@ -254,7 +222,7 @@ void shareRun(render::Renderer& renderer, const Setup& b, const RenderOptions& o
   const double cpu0 = processCpuMs();
   const auto t0 = Clock::now();
   const scenarios::RunRecord rec = scenarios::runScenario(sc, obs);
-  if (o.pin_threads) setThreadCpus(static_cast<pid_t>(::syscall(SYS_gettid)), cpus);
+  if (o.pin_threads) setThreadCpus(callingThread(), cpus);
   if (frames)
     frames->finish(), count = frames->count(), out.bands_share = frames->bandsCompressedShare();
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
