@@ -244,8 +244,8 @@ ShareRuns shareRuns(render::Renderer& renderer, const Setup& b, const RenderOpti
   return runs;
 }
 
-// each repeat's share from its own runs, back to back: the machine's speed drifts by ±10 % over
-// a bench (other load, the host), as much as the share itself, and a pair sees one speed
+// each repeat's share from its own runs, back to back: the machine's speed drifts over a bench
+// (other load, the host) as much as the share itself, and a pair sees one speed
 std::vector<double> pairShares(const ShareRuns& runs, Frames mode) {
   std::vector<double> shares;
   for (std::size_t rep = 0; rep < runs.walls[mode].size(); ++rep)
@@ -294,7 +294,7 @@ DemoFrames demoFrames(render::Renderer& renderer, const Setup& b, const RenderOp
 }
 
 // 4. the same share on bare physics (the default vehicle on the hills, sim_s, no sensing or
-// planning, so no core is left over): the worst case, and the measure used before the real run's
+// planning, so no core is left over): the worst case
 double physicsRun(const Setup& b, const RenderOptions& o, bool with_frames) {
   engine::VehicleSim sim(b.terrain, b.vehicle, {b.start.x(), b.start.y(), M_PI / 4});
   std::unique_ptr<render::FrameRenderer> frames;
@@ -393,9 +393,9 @@ nlohmann::json demoFramesJson(const DemoFrames& d) {
           {"png_bands_compressed_share", d.bands > 0 ? d.bands_compressed / d.bands : 0.0}};
 }
 
-// the shares: each pair's (median), the medians' (pairs broken up, the former measure), in line,
-// in CPU time (all threads: what the frames cost when no core is idle, hardly moved by other load
-// on the machine, unlike the wall times) and on bare physics
+// the shares: each pair's (median), the medians' (pairs broken up), in line, in CPU time (all
+// threads: what the frames cost when no core is idle, hardly moved by other load on the machine,
+// unlike the wall times) and on bare physics
 nlohmann::json sharesJson(const ShareRuns& r, const PhysicsShare& p) {
   const double share = median(pairShares(r, kLiveFrames));
   return {{"render_share", share},

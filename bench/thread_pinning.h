@@ -2,7 +2,7 @@
 // Placing a run's threads on fixed CPUs (bench render --pin-threads), so that a share of wall time
 // measures the work and not where the kernel put the threads: some kernels (this project's VMs)
 // now and then run two busy threads on one CPU while the other idles, which moves a run's wall
-// time by up to 30 %.
+// time as much as the share itself.
 
 #include <sched.h>
 #include <sys/syscall.h>
