@@ -13,6 +13,7 @@ add_library(hapsim_render STATIC
   font.cpp
   image.cpp
   layers.cpp
+  layout.cpp
   output.cpp
   report.cpp
   renderer.cpp

@@ -14,3 +14,9 @@ hapsim_add_test(render_cli_tests
 )
 add_dependencies(render_cli_tests hapsim)
 target_link_libraries(render_cli_tests PRIVATE hapsim::render nlohmann_json::nlohmann_json)
+
+# The renderer's CPU side (layout, tessellation, frame cache arithmetic): no GL context needed.
+hapsim_add_test(render_geometry_tests
+  geometry_test.cpp
+)
+target_link_libraries(render_geometry_tests PRIVATE hapsim::render)
