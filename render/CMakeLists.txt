@@ -8,6 +8,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ISAL REQUIRED IMPORTED_TARGET libisal)
 
 add_library(hapsim_render STATIC
+  chrome.cpp
   colormap.cpp
   egl_context.cpp
   font.cpp
@@ -15,9 +16,11 @@ add_library(hapsim_render STATIC
   layers.cpp
   layout.cpp
   output.cpp
+  picture.cpp
   report.cpp
   renderer.cpp
   run_folder.cpp
+  tessellate.cpp
   validation_report.cpp
 )
 add_library(hapsim::render ALIAS hapsim_render)
