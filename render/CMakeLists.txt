@@ -12,6 +12,8 @@ add_library(hapsim_render STATIC
   colormap.cpp
   egl_context.cpp
   font.cpp
+  frame_cache.cpp
+  gl_backend.cpp
   image.cpp
   layers.cpp
   layout.cpp

@@ -1,5 +1,5 @@
 // The renderer's CPU side without a GL context: the layout, the tessellation of shapes into
-// triangles and the picture's parts asking for textures.
+// triangles, the picture's parts asking for textures, and the frame cache's tile arithmetic.
 
 #include <gtest/gtest.h>
 
@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "render/chrome.h"
+#include "render/frame_cache.h"
 #include "render/layout.h"
 #include "render/picture.h"
 #include "render/tessellate.h"
@@ -352,6 +353,56 @@ TEST(Terrain, TexelsAreOpaqueWhereTheGroundIsAndClearWhereNot) {
   const std::vector<uint8_t> t = terrainTexels(r, {0, 5});
   ASSERT_EQ(t.size(), 4u * 6);
   for (int i = 0; i < 6; ++i) EXPECT_EQ(t[4 * i + 3], i == 4 ? 0 : 255) << i;
+}
+
+// --- the frame cache's tiles ---
+
+TEST(FrameCache, NewlyExploredCellMendsOnlyTheTilesAroundIt) {
+  Scene s;
+  s.view = Eigen::Vector4d(0, 0, 64, 64);
+  MaskRaster m;
+  m.nx = m.ny = 64;  // a metre a cell
+  m.value.assign(64 * 64, 0);
+  const Layout L = Layout::compute(s, 320, 320);
+  bool whole = false;
+  std::vector<std::array<int, 4>> runs = exploredTileRuns(m.value, m, L, 320, 320, whole);
+  EXPECT_FALSE(whole);
+  EXPECT_TRUE(runs.empty()) << "nothing changed";
+
+  std::vector<uint8_t> drawn = m.value;
+  m.value[static_cast<size_t>(30) * 64 + 20] = 1;  // cell (20, 30)
+  runs = exploredTileRuns(drawn, m, L, 320, 320, whole);
+  ASSERT_FALSE(whole);
+  ASSERT_FALSE(runs.empty());
+  const Vec2 a = L.toPixel(20, 30), b = L.toPixel(21, 31);
+  for (const auto& r : runs) {
+    EXPECT_EQ(r[0] % kExploredTilePx, 0);
+    EXPECT_EQ(r[1] % kExploredTilePx, 0);
+    // every run touches the cell's pixels (with the slack of a pixel and its rounding)
+    EXPECT_LE(r[0], std::max(a.x(), b.x()) + 2);
+    EXPECT_GE(r[2], std::min(a.x(), b.x()) - 2);
+    EXPECT_LE(r[1], std::max(a.y(), b.y()) + 2);
+    EXPECT_GE(r[3], std::min(a.y(), b.y()) - 2);
+  }
+  // and together they hold the whole cell
+  for (double x = std::min(a.x(), b.x()); x <= std::max(a.x(), b.x()); x += 0.5)
+    for (double y = std::min(a.y(), b.y()); y <= std::max(a.y(), b.y()); y += 0.5)
+      EXPECT_TRUE(std::any_of(runs.begin(), runs.end(),
+                              [&](const std::array<int, 4>& r) {
+                                return x >= r[0] && x <= r[2] && y >= r[1] && y <= r[3];
+                              }))
+          << x << "," << y;
+
+  // a cell that went back to unknown: the layer is drawn whole
+  drawn = m.value;
+  m.value[static_cast<size_t>(30) * 64 + 20] = 0;
+  runs = exploredTileRuns(drawn, m, L, 320, 320, whole);
+  EXPECT_TRUE(whole);
+  EXPECT_TRUE(runs.empty());
+  // so is one of another size
+  whole = false;
+  exploredTileRuns(std::vector<uint8_t>(5, 0), m, L, 320, 320, whole);
+  EXPECT_TRUE(whole);
 }
 
 }  // namespace
