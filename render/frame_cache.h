@@ -2,7 +2,7 @@
 // What the renderer keeps between pictures. TextureCache: the terrain's texture (until the
 // terrain or its colour range changes), the explored mask's and the glyph atlases'. FrameCache:
 // for a run's frames, the layers that change slowly or not at all, drawn once and copied under
-// each frame (pictures without multisampling).
+// each frame (RenderOptions::frame_cache turns it on).
 
 #include <Eigen/Core>
 #include <array>
@@ -67,9 +67,11 @@ std::vector<std::array<int, 4>> exploredTileRuns(const std::vector<uint8_t>& dra
 /// multisampling.
 class FrameCache {
  public:
-  /// Whether a picture is drawn over the cached layers: when drawn without multisampling
-  /// (`samples`: what the GL gives for RenderOptions::msaa_samples), as the layers are unsampled.
-  static bool serves(int samples) { return samples == 0; }
+  /// Whether `options` are drawn over the cached layers: asked for, and without multisampling
+  /// (`samples`: what the GL gives for options.msaa_samples), as the layers are kept unsampled.
+  static bool serves(const RenderOptions& options, int samples) {
+    return options.frame_cache && samples == 0;
+  }
 
   explicit FrameCache(GlBackend& gl) : gl_(gl) {}
   ~FrameCache();

@@ -76,7 +76,7 @@ void Renderer::render(const Scene& scene, const RenderOptions& o, Image& img) {
   Impl& m = *impl_;
   m.ctx.makeCurrent();
   const int samples = m.gl.supportedSamples(o.msaa_samples);
-  const bool cached = FrameCache::serves(samples);
+  const bool cached = FrameCache::serves(o, samples);
   m.ensureTargets(o.width, o.height, cached ? 0 : samples);
   const Layout L = Layout::compute(scene, o.width, o.height);
   const uint64_t terrain_hash = terrainKey(scene.terrain, L.z_range);

@@ -22,10 +22,16 @@ struct RenderOptions {
   int width = 1024, height = 1024;  ///< px
   LayerSet layers;                  ///< what to draw (default: everything)
   int msaa_samples = 4;             ///< multisampling for smooth edges; 0 = none
+  /// Keep the still layers (terrain, obstacles, margins, legend, header band; the explored mask,
+  /// mended where it grew) between calls and draw only the rest over them: for a run's frames,
+  /// which differ little. Pictures equal ones drawn whole. Applies only without multisampling
+  /// (the layers are kept unsampled): with msaa_samples > 0 the picture is drawn whole.
+  bool frame_cache = false;
 };
 
 /// A headless renderer. Construction creates the EGL context (throws RenderError when there is
-/// none); one Renderer per thread. Keeps the terrain texture between frames of the same terrain.
+/// none); one Renderer per thread. Keeps textures between pictures (the terrain's while the
+/// terrain stays the same) and, for RenderOptions::frame_cache, the layers of a run's frames.
 class Renderer {
  public:
   /// `cache_dir`: Mesa's shader cache when MESA_SHADER_CACHE_DIR is unset (empty: /tmp/…).

@@ -153,6 +153,7 @@ int runBench(const BenchRenderOptions& o) {
   render::RenderOptions ro;
   ro.width = ro.height = o.size;
   ro.msaa_samples = o.msaa;
+  ro.frame_cache = true;  // as a run's frames (only without multisampling)
   ro.layers = render::LayerSet::parse(o.layers);
 
   const auto t_ctx = Clock::now();

@@ -243,6 +243,7 @@ std::unique_ptr<render::FrameRenderer> attachFrames(scenarios::RunObserver& obs,
   render::RenderOptions ro;
   ro.width = ro.height = o.size;
   ro.msaa_samples = kFrameMsaa;
+  ro.frame_cache = true;  // frames differ little: draw only what changed
   try {
     ro.layers = render::LayerSet::parse(o.layers);
   } catch (const std::invalid_argument& e) {

@@ -405,5 +405,14 @@ TEST(FrameCache, NewlyExploredCellMendsOnlyTheTilesAroundIt) {
   EXPECT_TRUE(whole);
 }
 
+TEST(FrameCache, ServesOnlyUnsampledPicturesThatAskForIt) {
+  RenderOptions o;
+  o.frame_cache = true;
+  EXPECT_TRUE(FrameCache::serves(o, 0));
+  EXPECT_FALSE(FrameCache::serves(o, 4));
+  o.frame_cache = false;
+  EXPECT_FALSE(FrameCache::serves(o, 0));
+}
+
 }  // namespace
 }  // namespace hapsim::render

@@ -85,6 +85,7 @@ TEST(PlannerPicture, EachPlannerLayerShowsWhenOnAndOnlyThen) {
   RenderOptions o;
   o.width = o.height = kSize;
   o.msaa_samples = 0;
+  o.frame_cache = true;
   struct Case {
     const char* layer;
     planner::Color color;

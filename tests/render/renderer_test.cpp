@@ -72,6 +72,7 @@ RenderOptions options(const std::string& layers = "all") {
   RenderOptions o;
   o.width = o.height = kSize;
   o.msaa_samples = 0;
+  o.frame_cache = true;
   o.layers = LayerSet::parse(layers);
   return o;
 }
@@ -416,6 +417,33 @@ TEST(Renderer, MendedExploredLayerEqualsOneDrawnWhole) {
   const Layout L = Layout::compute(s, kSize, kSize);
   const auto before = at(mended[0], L, -3.0, -2.0), after = at(mended[1], L, -3.0, -2.0);
   EXPECT_LT(int(before[0]) + before[1] + before[2], int(after[0]) + after[1] + after[2] - 60);
+}
+
+// RenderOptions::frame_cache picks the cached path by name; its pictures equal whole ones drawn
+// without multisampling, frame after frame, and with multisampling it is not used.
+TEST(Renderer, FrameCacheDrawsWhatAWholePictureDraws) {
+  Scene s;
+  s.terrain = slopeRaster();
+  s.obstacles.push_back({{-6, 6}, 1.0});
+  s.header.scenario = "cache";
+  s.explored.nx = s.explored.ny = 10;
+  s.explored.dx = s.explored.dy = 2;
+  s.explored.origin = {-10, -10};
+  s.explored.value.assign(100, 0);
+  RenderOptions cached = options(), whole = options();
+  whole.frame_cache = false;
+  for (int k = 0; k < 4; ++k) {
+    s.header.time_s = 0.5 * k;
+    s.trajectory.push_back({0.5 * k, {-8.0 + 3 * k, -6.0 + k, 0.5 * k}});
+    s.vehicle = Footprint{{-8.0 + 3 * k, -6.0 + k}, 0.3 * k, 1.0, 0.6};
+    s.overlays.discs.push_back({{-5.0 + 3 * k, 2, 0}, 1.5, kRed, true, "hazards"});
+    for (int i = 0; i < 10 * (k + 1); ++i) s.explored.value[i] = 1;
+    const Image a = renderer().render(s, cached), b = renderer().render(s, whole);
+    EXPECT_EQ(a.rgb, b.rgb) << "frame " << k;
+  }
+  // multisampled: drawn whole whether asked for or not
+  cached.msaa_samples = whole.msaa_samples = 4;
+  EXPECT_EQ(renderer().render(s, cached).rgb, renderer().render(s, whole).rgb);
 }
 
 TEST(Output, FramesShowEachStateOverTheBaseAndMakeAVideo) {
