@@ -45,8 +45,8 @@ class GlBackend {
   void updateAlphaTexture(uint32_t texture, int w, int h, const void* data);
   void deleteTexture(uint32_t& texture);
 
-  /// The state every picture is drawn in: a w x h viewport, premultiplied-style blending for
-  /// straight-alpha colours (destination alpha kept for readback), `clear` for clear().
+  /// The state every picture is drawn in: a w x h viewport, "over" blending of straight-alpha
+  /// colours, no depth test or culling, `clear` as the colour clear() fills with.
   void beginPicture(int w, int h, const Color& clear);
   /// Draws into `f` from now on.
   void bind(const Framebuffer& f);
