@@ -115,6 +115,7 @@ Setup setUp(const RenderOptions& o) {
   b.scene.goal = Eigen::Vector3d(13, 13, 0);
   b.ro.width = b.ro.height = o.size;
   b.ro.msaa_samples = o.msaa;
+  b.ro.frame_cache = true;  // as a run's frames (only without multisampling)
   b.ro.layers = render::LayerSet::parse(o.layers);
   b.tmp =
       (fs::temp_directory_path() / ("hapsim-bench-render-" + std::to_string(::getpid()))).string();
