@@ -5,6 +5,7 @@ add_library(hapsim_scenarios STATIC
   fatal_exit.cpp
   output_folder.cpp
   json_io.cpp
+  lua_hooks.cpp
   lua_sim_api.cpp
   lua_state.cpp
   planner_schema.cpp

@@ -13,34 +13,11 @@
 //   sim.stop(outcome)     ends the run with a run outcome's name (core/outcome.h: "reached",
 //                         "stuck", "timeout", ...)
 
-#include <Eigen/Core>
-#include <nlohmann/json.hpp>
-#include <optional>
-#include <string>
-
 struct lua_State;
 
-#include "core/outcome.h"
-#include "planner/hap.h"
-
-namespace hapsim::engine {
-class VehicleSim;
-}  // namespace hapsim::engine
+#include "scenarios/scenario_hooks.h"
 
 namespace hapsim::scenarios {
-
-/// What the callbacks can read and change; owned by the runner.
-struct SimControl {
-  engine::VehicleSim* sim = nullptr;
-  // copies as of the last planner tick (the live map and planner may be busy on another thread)
-  int known_cells = 0;
-  double explored_fraction = 0;
-  planner::PlanStats planner_stats;
-  Eigen::Vector2d goal{0, 0};
-  bool goal_changed = false;
-  nlohmann::json log = nlohmann::json::object();
-  std::optional<Outcome> stop_outcome;  // set by sim.stop()
-};
 
 /// Pushes a new `sim` table bound to `control`, which must live until releaseSimTables().
 void pushSimTable(lua_State* L, SimControl* control);

@@ -156,6 +156,8 @@ void LuaState::Guard::disarm() {
   armed = false;
 }
 
+std::string luaRelease() { return LUA_RELEASE; }
+
 std::string luaString(lua_State* L, int index) {
   size_t n = 0;
   const char* s = lua_tolstring(L, index, &n);

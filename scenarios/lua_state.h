@@ -26,6 +26,9 @@ namespace hapsim::scenarios {
 /// The string at `index` whole (NUL bytes included; std::string(lua_tostring) would stop at one).
 std::string luaString(lua_State* L, int index);
 
+/// The Lua release scripts run on ("Lua 5.4.6"), for a run's provenance.
+std::string luaRelease();
+
 /// What one call into Lua may use. Defaults come from the environment (fromEnvironment).
 struct LuaLimits {
   long instructions = 200'000'000;   ///< Lua VM instructions per call

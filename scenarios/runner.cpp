@@ -1,7 +1,5 @@
 #include "scenarios/runner.h"
 
-#include <lua.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -11,6 +9,7 @@
 #include <filesystem>
 #include <limits>
 #include <utility>
+#include <variant>
 
 #include "core/hash.h"
 #include "core/input_error.h"
@@ -26,7 +25,6 @@
 #include "scenarios/atomic_file.h"
 #include "scenarios/drive_session.h"
 #include "scenarios/json_io.h"
-#include "scenarios/lua_sim_api.h"
 #include "scenarios/sensing.h"
 #include "scenarios/tick_worker.h"
 #include "scenarios/truth_grid.h"
@@ -137,7 +135,7 @@ double spl(bool reached, double oracle_m, double path_m) {
 nlohmann::json provenanceJson() {
   nlohmann::json p = nlohmann::json::object();
   for (const auto& [key, value] : provenance()) p[key] = value;
-  p["lua"] = LUA_RELEASE;
+  p["lua"] = luaRelease();
   return p;
 }
 
@@ -201,9 +199,9 @@ class Loop {
         "ms\n";
   }
 
-  // a `sim` a script kept past the run refuses to be used (its SimControl goes with the loop)
+  // what a script kept of the run refuses to be used (its SimControl goes with the loop)
   ~Loop() {
-    if (sc_.lua) releaseSimTables(sc_.lua->L());
+    if (sc_.hooks) sc_.hooks->ended();
   }
   Loop(const Loop&) = delete;
   Loop& operator=(const Loop&) = delete;
@@ -226,8 +224,8 @@ class Loop {
   // pipelined mode: waits for the worker (rethrowing what it threw) and adopts its result
   void joinWorker();
   void logSample();
-  void event(const std::string& type, const nlohmann::json& fields);
-  void callback(int ref, int extra_args);
+  // records an event of the run at the current sim time and hands it to the scenario's hooks
+  void event(const char* type, std::vector<std::pair<std::string, RunEvent::Value>> fields);
   // the profile field `m` when profiling, else null (for CpuScope)
   double* prof(double LoopProfile::*m) const {
     return obs_.profile ? &(obs_.profile->*m) : nullptr;
@@ -327,8 +325,10 @@ void Loop::adopt() {
   for (const planner::PlanEvent& e : plan_.events) {
     if (e.type == planner::PlanEventType::root_changed) continue;  // every 0.5 m: too chatty
     if (e.type == planner::PlanEventType::subgoal_chosen) ++subgoals_;
-    event(eventName(e.type),
-          {{"kind", kindName(e.kind)}, {"x", e.xy.x()}, {"y", e.xy.y()}, {"value", e.value}});
+    event(eventName(e.type), {{"kind", std::string(kindName(e.kind))},
+                              {"x", e.xy.x()},
+                              {"y", e.xy.y()},
+                              {"value", e.value}});
   }
 }
 
@@ -361,35 +361,13 @@ void Loop::logSample() {
   traj_hash_.value(row);
 }
 
-void Loop::event(const std::string& type, const nlohmann::json& fields) {
-  nlohmann::json e = {{"t", sim().time()}, {"type", type}};
-  e.update(fields);
-  record_.events_jsonl += e.dump() + "\n";
-  if (sc_.on_event < 0) return;
-  lua_State* L = sc_.lua->L();
-  lua_newtable(L);
-  for (const auto& [k, v] : e.items()) {
-    if (v.is_number())
-      lua_pushnumber(L, v.get<double>());
-    else if (v.is_string())
-      lua_pushstring(L, v.get<std::string>().c_str());
-    else if (v.is_boolean())
-      lua_pushboolean(L, v.get<bool>());
-    else
-      continue;
-    lua_setfield(L, -2, k.c_str());
-  }
-  callback(sc_.on_event, 1);
-}
-
-// calls the callback `ref` with (sim, <extra_args already on the stack>)
-void Loop::callback(int ref, int extra_args) {
-  lua_State* L = sc_.lua->L();
-  lua_rawgeti(L, LUA_REGISTRYINDEX, ref);
-  pushSimTable(L, &control_);
-  // move function and sim below the extra arguments
-  lua_rotate(L, -(extra_args + 2), 2);
-  sc_.lua->call(1 + extra_args, 0);
+void Loop::event(const char* type, std::vector<std::pair<std::string, RunEvent::Value>> fields) {
+  const RunEvent e{sim().time(), type, std::move(fields)};
+  nlohmann::json line = {{"t", e.t}, {"type", e.type}};
+  for (const auto& [key, value] : e.fields)
+    std::visit([&line, &k = key](const auto& v) { line[k] = v; }, value);
+  record_.events_jsonl += line.dump() + "\n";
+  if (sc_.hooks) sc_.hooks->event(control_, e);
 }
 
 RunRecord Loop::run() {
@@ -425,7 +403,7 @@ RunRecord Loop::run() {
     drive_.settle(kSettleS);
   }
 
-  if (sc_.on_start >= 0) callback(sc_.on_start, 0);
+  if (sc_.hooks) sc_.hooks->start(control_);
   Eigen::Vector2d last_xy = sim().monitor().last().position.head<2>();
   // Sensing and planning for the tick at step k run on a worker thread while physics advances to
   // the next tick, whose plan they become (a fixed one-period latency, so runs stay bit-identical
@@ -467,10 +445,7 @@ RunRecord Loop::run() {
     {
       CpuScope timer(prof(&LoopProfile::logging_s));
       if (step % log_every == 0) logSample();
-      if (sc_.on_tick >= 0 && step % tick_every == 0) {
-        lua_pushnumber(sc_.lua->L(), t);
-        callback(sc_.on_tick, 1);
-      }
+      if (sc_.hooks && step % tick_every == 0) sc_.hooks->tick(control_, t);
     }
     if (!pipelined) frameIfDue(t);
     if (progress_every && step % progress_every == 0 && obs_.progress) {
@@ -495,8 +470,9 @@ RunRecord Loop::run() {
       outcome_ = control_.stop_outcome;
       outcome_reason_ = "sim.stop() from the script";
     } else if ((s.position.head<2>() - control_.goal).norm() < spec_.goal_tolerance) {
-      event("goal_reached",
-            {{"x", control_.goal.x()}, {"y", control_.goal.y()}, {"index", goal_index_ + 1}});
+      event("goal_reached", {{"x", control_.goal.x()},
+                             {"y", control_.goal.y()},
+                             {"index", static_cast<int>(goal_index_ + 1)}});
       if (++goal_index_ < spec_.goals.size())
         control_.goal = spec_.goals[goal_index_], closest_approach_ = kInfinity;
       else
@@ -515,7 +491,7 @@ RunRecord Loop::run() {
   if (obs_.profile) obs_.profile->steps = sim().world().steps();
   logSample();
   const Outcome outcome = *outcome_;
-  event("outcome", {{"outcome", toString(outcome)}, {"reason", outcome_reason_}});
+  event("outcome", {{"outcome", std::string(toString(outcome))}, {"reason", outcome_reason_}});
   if (obs_.frame) obs_.frame(view(), true);
 
   const double wall =

@@ -65,7 +65,7 @@ struct RunView {
 struct LoopProfile {
   double physics_s = 0;   // VehicleSim::step: Bullet step and monitor (main thread)
   double follower_s = 0;  // Follower::command (main thread)
-  double logging_s = 0;   // trajectory samples, events, Lua callbacks, progress (main thread)
+  double logging_s = 0;   // trajectory samples, events, scenario hooks, progress (main thread)
   double lidar_s = 0;     // LiDAR scans (the worker thread when sensing is pipelined)
   double map_s = 0;       // elevation map update and the planner's view
   double planner_s = 0;   // Planner::tick

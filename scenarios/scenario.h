@@ -30,6 +30,7 @@
 #include "engine/vehicle_sim.h"
 #include "scenarios/lua_state.h"
 #include "scenarios/planner_schema.h"
+#include "scenarios/scenario_hooks.h"
 
 namespace hapsim::scenarios {
 
@@ -94,13 +95,13 @@ struct ScenarioSpec {
   double tick_every_s = 0.1;  // on_tick period (s)
 };
 
-/// A loaded scenario: the spec, its built terrain and, when the script has callbacks, its Lua
-/// state.
+/// A loaded scenario: the spec, its built terrain, the script's Lua state and its callbacks as
+/// the run loop calls them.
 struct Scenario {
   ScenarioSpec spec;
-  engine::Terrain terrain;                         // built by loadScenario (buildTerrain)
-  std::unique_ptr<LuaState> lua;                   // keeps on_start / on_tick / on_event alive
-  int on_start = -1, on_tick = -1, on_event = -1;  // registry refs, -1 = absent
+  engine::Terrain terrain;               // built by loadScenario (buildTerrain)
+  std::unique_ptr<LuaState> lua;         // keeps on_start / on_tick / on_event alive
+  std::unique_ptr<ScenarioHooks> hooks;  // on_start / on_tick / on_event (scenarios/lua_hooks.h)
 };
 
 /// One `--set key.path=value` override (value parsed as a Lua literal: number, true/false, or a

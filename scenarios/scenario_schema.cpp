@@ -14,6 +14,7 @@
 #include "engine/terrain_shape.h"
 #include "engine/terrain_stats.h"
 #include "engine/text.h"
+#include "scenarios/lua_hooks.h"
 #include "scenarios/scenario.h"
 #include "scenarios/table_reader.h"
 #include "scenarios/vehicle_schema.h"
@@ -535,12 +536,13 @@ Scenario readScenario(std::unique_ptr<LuaState> lua, const fs::path& dir,
   withTable(t, "render", [&](TableReader& r) { readRender(r, s.render); });
   t.number("tick_every_s", s.tick_every_s, 0.001, 1e6, "s");
 
-  sc.on_start = readCallback(t, "on_start");
-  sc.on_tick = readCallback(t, "on_tick");
-  sc.on_event = readCallback(t, "on_event");
+  const int on_start = readCallback(t, "on_start");
+  const int on_tick = readCallback(t, "on_tick");
+  const int on_event = readCallback(t, "on_event");
   t.finish();
   lua_pop(L, 1);
   lua->seedRandom(s.seed);  // math.random in callbacks follows the run's seed
+  sc.hooks = std::make_unique<LuaHooks>(*lua, on_start, on_tick, on_event);
   sc.lua = std::move(lua);
   return sc;
 }
