@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <exception>
 #include <filesystem>
@@ -568,13 +569,35 @@ RunRecord runScenario(Scenario& scenario, const RunObserver& observer, const Loo
   return loop.run();
 }
 
+namespace {
+
+// one trajectory.csv row, newline included
+void formatRow(const TrajectorySample& s, char (&line)[256]) {
+  std::snprintf(line, sizeof line, "%.3f,%.4f,%.4f,%.4f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f\n", s.t, s.x,
+                s.y, s.z, s.roll, s.pitch, s.yaw, s.v, s.omega, s.ltr);
+}
+
+}  // namespace
+
 std::string trajectoryCsv(const std::vector<TrajectorySample>& trajectory) {
   std::string out = "t,x,y,z,roll,pitch,yaw,v,omega,ltr\n";
   char line[256];
   for (const TrajectorySample& s : trajectory) {
-    std::snprintf(line, sizeof line, "%.3f,%.4f,%.4f,%.4f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f\n", s.t,
-                  s.x, s.y, s.z, s.roll, s.pitch, s.yaw, s.v, s.omega, s.ltr);
+    formatRow(s, line);
     out += line;
+  }
+  return out;
+}
+
+TrajectorySample asWritten(const TrajectorySample& s) {
+  char line[256];
+  formatRow(s, line);
+  TrajectorySample out{};
+  char* p = line;
+  for (double* f : {&out.t, &out.x, &out.y, &out.z, &out.roll, &out.pitch, &out.yaw, &out.v,
+                    &out.omega, &out.ltr}) {
+    *f = std::strtod(p, &p);
+    if (*p == ',') ++p;
   }
   return out;
 }

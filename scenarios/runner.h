@@ -124,5 +124,8 @@ void writeRunResult(const RunRecord& record, const std::string& dir);
 
 /// trajectory.csv text.
 std::string trajectoryCsv(const std::vector<TrajectorySample>& trajectory);
+/// `sample` as trajectory.csv holds it (each field at the file's decimals), so that a picture of
+/// the record equals one drawn from the file.
+TrajectorySample asWritten(const TrajectorySample& sample);
 
 }  // namespace hapsim::scenarios

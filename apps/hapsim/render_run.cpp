@@ -15,7 +15,6 @@
 #include "render/output.h"
 #include "render/renderer.h"
 #include "render/report.h"
-#include "render/run_folder.h"
 
 namespace hapsim::cli {
 namespace {
@@ -50,22 +49,31 @@ void rasterizeTriangle(render::HeightRaster& r, const Eigen::Vector3f& a, const 
     }
 }
 
-// The scene of the run up to row `last` of the trajectory (inclusive).
-void setTrajectory(render::Scene& s, const render::Table& traj, size_t last,
+// The scene of the whole run, as trajectory.csv holds it: its trajectory, the vehicle where it
+// ended.
+void setTrajectory(render::Scene& s, const std::vector<scenarios::TrajectorySample>& traj,
                    const RunPicture& pic) {
-  const int ct = traj.find("t"), cx = traj.find("x"), cy = traj.find("y"), cz = traj.find("z"),
-            cyaw = traj.find("yaw");
   s.trajectory.clear();
-  for (size_t i = 0; i <= last && i < traj.rows.size(); ++i) {
-    const auto& r = traj.rows[i];
-    s.trajectory.push_back({r[ct], {r[cx], r[cy], r[cz]}});
+  for (const scenarios::TrajectorySample& sample : traj) {
+    const scenarios::TrajectorySample r = scenarios::asWritten(sample);
+    s.trajectory.push_back({r.t, {r.x, r.y, r.z}});
   }
-  if (last < traj.rows.size()) {
-    const auto& r = traj.rows[last];
-    const engine::VehicleDef def = pic.vehicle ? *pic.vehicle : engine::defaultScout2();
-    s.vehicle = render::Footprint{{r[cx], r[cy]}, r[cyaw] * kDegToRad, def.length, def.width};
-    s.header.time_s = r[ct];
-  }
+  if (traj.empty()) return;
+  const scenarios::TrajectorySample r = scenarios::asWritten(traj.back());
+  const engine::VehicleDef def = pic.vehicle ? *pic.vehicle : engine::defaultScout2();
+  s.vehicle = render::Footprint{{r.x, r.y}, r.yaw * kDegToRad, def.length, def.width};
+  s.header.time_s = r.t;
+}
+
+// the record's explored mask as the renderer takes it
+render::MaskRaster exploredRaster(const scenarios::RunRecord& rec) {
+  render::MaskRaster m;
+  m.nx = rec.explored_cols;
+  m.ny = rec.explored_rows;
+  m.dx = m.dy = rec.explored_resolution;
+  m.origin = rec.explored_origin;
+  m.value = rec.explored;
+  return m;
 }
 
 }  // namespace
@@ -255,15 +263,14 @@ std::unique_ptr<render::FrameRenderer> attachFrames(scenarios::RunObserver& obs,
   return frames;
 }
 
-int renderRunFolder(const std::string& dir, const RunPicture& pic, const RenderRunOptions& o,
-                    bool quiet, const nlohmann::json* result) {
+int renderRun(const std::string& dir, const RunPicture& pic, const scenarios::RunRecord& rec,
+              const RenderRunOptions& o, bool quiet) {
   render::LayerSet layers;
   try {
     layers = render::LayerSet::parse(o.layers);
   } catch (const std::invalid_argument& e) {
     throw InputError(std::string("--") + e.what());
   }
-  const render::RunFolder run = render::loadRunFolder(dir, result);
   const render::ReportLimits limits =
       pic.vehicle ? reportLimits(*pic.vehicle) : render::ReportLimits{};
   // pictures of an earlier run in this folder would no longer match it
@@ -271,18 +278,17 @@ int renderRunFolder(const std::string& dir, const RunPicture& pic, const RenderR
   if (o.no_render || !o.video) fs::remove(dir + "/video.mp4");
   if (o.no_render) {
     fs::remove(dir + "/final.png");
-    render::writeRunReport(dir, limits, "No picture: the run was made with --no-render.", result);
+    render::writeRunReport(dir, limits, "No picture: the run was made with --no-render.",
+                           &rec.result);
     return kExitOk;
   }
-  render::Scene scene = baseScene(pic, run.scenario());
+  render::Scene scene = baseScene(pic, rec.result.value("scenario", std::string()));
   render::RenderOptions ro;
   ro.width = ro.height = o.size;
   ro.layers = layers;
   int exit_code = kExitOk;
   std::string note;
   try {
-    const render::Table empty;
-    const render::Table& traj = run.trajectory ? *run.trajectory : empty;
     if (pic.frames) {
       pic.frames->finish();
       if (!quiet)
@@ -295,11 +301,11 @@ int renderRunFolder(const std::string& dir, const RunPicture& pic, const RenderR
     }
     render::Renderer renderer;
     // the final picture: the whole trajectory, the outcome
-    if (!traj.rows.empty()) setTrajectory(scene, traj, traj.rows.size() - 1, pic);
-    if (pic.overlays) scene.overlays = *pic.overlays;
-    if (pic.explored) scene.explored = *pic.explored;
-    scene.header.outcome = run.outcome;
-    scene.header.time_s = run.number("sim_time_s", scene.header.time_s);
+    setTrajectory(scene, rec.trajectory, pic);
+    scene.overlays = rec.overlays;
+    scene.explored = exploredRaster(rec);
+    scene.header.outcome = rec.outcome;
+    scene.header.time_s = rec.result.value("sim_time_s", scene.header.time_s);
     ro.msaa_samples = kFinalMsaa;
     render::writePng(dir + "/final.png", renderer.render(scene, ro));
   } catch (const render::RenderError& e) {
@@ -309,7 +315,7 @@ int renderRunFolder(const std::string& dir, const RunPicture& pic, const RenderR
     fs::remove_all(dir + "/frames");
     exit_code = kExitInternal;
   }
-  render::writeRunReport(dir, limits, note, result);
+  render::writeRunReport(dir, limits, note, &rec.result);
   return exit_code;
 }
 

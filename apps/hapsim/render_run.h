@@ -54,11 +54,7 @@ struct RunPicture {
   const engine::VehicleDef* vehicle =
       nullptr;  ///< footprint and tip limits; null: the default vehicle
   Eigen::Vector2d start{0, 0}, goal{0, 0};
-  /// The planner's state at the end of the run (tree, graph, hazards, …), drawn on final.png.
-  const planner::DrawList* overlays = nullptr;
-  /// The explored mask at the end of the run, drawn on final.png.
-  const render::MaskRaster* explored = nullptr;
-  /// Frames drawn while the run went on (attachFrames); renderRunFolder finishes them and makes
+  /// Frames drawn while the run went on (attachFrames); renderRun finishes them and makes
   /// video.mp4. Null: the run folder gets no frames (old ones are removed).
   render::FrameRenderer* frames = nullptr;
 };
@@ -91,12 +87,13 @@ render::ReportLimits reportLimits(const engine::VehicleDef& vehicle);
 /// The same for a run folder's result.json: its params.vehicle fields over the default vehicle.
 render::ReportLimits reportLimits(const nlohmann::json& result);
 
-/// Writes `dir`/final.png (terrain, trajectory coloured by elevation, vehicle footprint, goal
-/// star, header), finishes the run's frames/ and makes video.mp4 when asked, then
-/// `dir`/report.html. Reads trajectory.csv from `dir` (write it first), and result.json too unless
-/// `result` is given (a run writes result.json last). Returns an exit code: 0, or kExitInternal
-/// when EGL is unavailable (one line on stderr; the report is still written and says why).
-int renderRunFolder(const std::string& dir, const RunPicture& picture, const RenderRunOptions& o,
-                    bool quiet, const nlohmann::json* result = nullptr);
+/// Writes `dir`/final.png from the run's record (terrain, trajectory coloured by elevation, the
+/// planner's state and the explored mask at the end, vehicle footprint, goal star, header),
+/// finishes the run's frames/ and makes video.mp4 when asked, then `dir`/report.html, whose plots
+/// read the folder's CSVs (write them first; result.json is `record`'s, a run writes it last).
+/// Returns an exit code: 0, or kExitInternal when EGL is unavailable (one line on stderr; the
+/// report is still written and says why).
+int renderRun(const std::string& dir, const RunPicture& picture, const scenarios::RunRecord& record,
+              const RenderRunOptions& o, bool quiet);
 
 }  // namespace hapsim::cli

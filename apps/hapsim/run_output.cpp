@@ -74,16 +74,8 @@ int runAndWrite(scenarios::Scenario& sc, const RunOutputOptions& opts) {
   if (!o.quiet && tty) std::fprintf(stderr, "\n");
   if (sc.lua) sc.spec.modules = sc.lua->modules();  // callbacks may have required more
   scenarios::writeRunFolder(rec, sc.spec, o.out_dir);
-  render::MaskRaster explored;
-  explored.nx = rec.explored_cols;
-  explored.ny = rec.explored_rows;
-  explored.dx = explored.dy = rec.explored_resolution;
-  explored.origin = rec.explored_origin;
-  explored.value = rec.explored;
-  picture.overlays = &rec.overlays;
-  picture.explored = &explored;
   picture.frames = frames.get();
-  const int render_rc = renderRunFolder(o.out_dir, picture, o.render, o.quiet, &rec.result);
+  const int render_rc = renderRun(o.out_dir, picture, rec, o.render, o.quiet);
   scenarios::writeRunResult(rec, o.out_dir);  // the commit point
   folder.commit();
   if (render_rc) return render_rc;
