@@ -208,25 +208,20 @@ Command Follower::turnInPlace(double alpha, const Pose2& pose, double dt, const 
   // of a rim), back up until it is known, then turn. Behind the robot lies ground it came over,
   // except at the start and after turns: the line back (the rest of max_reverse, plus the disc
   // for the rear of the body) must be known and, with an edge check, feasible; a start beside a
-  // drop-off otherwise backs over it. Where it is not, the line ahead may be (a rim beside and
-  // behind the robot): creep forward along it instead, within the same max_reverse.
+  // drop-off otherwise backs over it.
   const Eigen::Vector2d heading(std::cos(pose.yaw), std::sin(pose.yaw));
   const bool check = map && p_.turn_check_radius > 0.0 && reversed_ < p_.max_reverse;
-  auto lineClear = [&](double sign) {
-    const Eigen::Vector2d dir = sign * heading;
-    if (!discKnown(*map, pose.xy + dir * p_.turn_check_radius, p_.turn_check_radius)) return false;
+  auto backClear = [&]() {
+    if (!discKnown(*map, pose.xy - heading * p_.turn_check_radius, p_.turn_check_radius))
+      return false;
     if (!edge_params_) return true;
-    const double reach = p_.max_reverse - reversed_ + p_.turn_check_radius;
-    return checkEdge(*map, pose.xy, pose.xy + dir * reach, *edge_params_).ok();
+    const double back = p_.max_reverse - reversed_ + p_.turn_check_radius;
+    return checkEdge(*map, pose.xy, pose.xy - heading * back, *edge_params_).ok();
   };
-  if (check && !discKnown(*map, pose.xy, p_.turn_check_radius)) {
-    const bool back = lineClear(-1.0);
-    if (back || (p_.creep_forward && lineClear(1.0))) {
-      const Command c =
-          back ? limit(-p_.reverse_speed, 0.0, dt, false, true) : limit(p_.reverse_speed, 0.0, dt);
-      reversed_ += std::fabs(c.v) * dt;
-      return c;
-    }
+  if (check && !discKnown(*map, pose.xy, p_.turn_check_radius) && backClear()) {
+    const Command c = limit(-p_.reverse_speed, 0.0, dt, false, true);
+    reversed_ += std::fabs(c.v) * dt;
+    return c;
   }
   return limit(0.0, alpha > 0 ? p_.max_yaw_rate : -p_.max_yaw_rate, dt);
 }

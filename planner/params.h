@@ -216,10 +216,6 @@ struct FollowerParams {
   double reverse_speed = 0.2;
   /// ... for at most this far per turn (m), [0, 10]; then it turns anyway.
   double max_reverse = 1.0;
-  /// Where the line back is not clear, creep forward at reverse_speed instead if the line ahead
-  /// is (known and, with the edge check, feasible), within the same max_reverse. false = turn
-  /// where it stands (docs/planner.md "Hazards").
-  bool creep_forward = true;
   /// With the planner's edge check (Follower::setEdgeCheck), the arc the follower drives must
   /// pass it too: pure pursuit cuts inside the path's corners, and beside a pit that puts a wheel
   /// over the rim though every path edge passed. The arc to the look-ahead point is checked chord

@@ -200,31 +200,6 @@ TEST(Follower, BacksUpOnlyAlongAFeasibleLine) {
   EXPECT_GT(std::fabs(b.yaw), 0.5);
 }
 
-// The rim of the hazard suite's rolling pit: unseen ground just behind the robot, which must turn
-// round to go back. The line back is not known, the line ahead is: the robot creeps forward until
-// its turn disc is known, then turns (before, it turned where it stood and backed over the rim).
-TEST(Follower, CreepsForwardWhereOnlyTheLineAheadIsClear) {
-  GridMap map = test::flatGrid(100, 40, 0.1, {-5.0, -2.0});
-  for (int iy = 0; iy < map.rows(); ++iy)
-    for (int ix = 45; ix < 47; ++ix) map.set(ix, iy, GridMap::kUnknown);  // x in [-0.5, -0.3)
-  const std::vector<Eigen::Vector3d> back = {{0.0, 0.0, 0.0}, {-4.0, 0.0, 0.0}};
-  FollowerParams creep;
-  Follower forward(creep);
-  forward.setEdgeCheck(HapParams{});
-  Pose2 a;
-  drive(forward, back, a, 2.5, &map);
-  EXPECT_GT(a.xy.x(), 0.25);  // the disc is known once the robot stands past x = 0.3
-  EXPECT_LT(a.xy.x(), creep.max_reverse);
-  FollowerParams off;
-  off.creep_forward = false;
-  Follower stands(off);
-  stands.setEdgeCheck(HapParams{});
-  Pose2 b;
-  drive(stands, back, b, 2.5, &map);
-  EXPECT_NEAR(b.xy.x(), 0.0, 1e-9);  // turning where it stands
-  EXPECT_GT(std::fabs(b.yaw), 0.5);
-}
-
 }  // namespace
 }  // namespace hapsim::planner
 

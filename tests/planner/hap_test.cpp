@@ -76,7 +76,7 @@ TEST(HapParams, FieldTableCoversEveryFieldOnce) {
   EXPECT_EQ(names.size(), 46u);
   EXPECT_NEAR(p.step, HapParams{}.step + 1.0, 1e-12);
   EXPECT_GT(doubles, 20);
-  EXPECT_EQ(followerFields().size(), 18u);
+  EXPECT_EQ(followerFields().size(), 17u);
   Mode m = Mode::hap;
   EXPECT_TRUE(parse("full_tree", m));
   EXPECT_EQ(m, Mode::full_tree);
