@@ -6,9 +6,9 @@
 #include <cmath>
 
 #include "planner/draw_list.h"
-#include "tests/planner/worlds.h"
 #include "render/image.h"
 #include "render/renderer.h"
+#include "tests/planner/worlds.h"
 
 namespace hapsim::render {
 namespace {
