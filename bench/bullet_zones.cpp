@@ -3,7 +3,8 @@
 #include <LinearMath/btQuickprof.h>
 
 #include <cstring>
-#include <ctime>
+
+#include "core/thread_cpu.h"
 
 namespace hapsim::bench {
 
@@ -24,11 +25,7 @@ thread_local ZoneState tls;
 btEnterProfileZoneFunc* previous_enter = nullptr;
 btLeaveProfileZoneFunc* previous_leave = nullptr;
 
-double threadCpuS() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
-}
+double threadCpuS() { return 1e-3 * threadCpuMs(); }
 
 // the zone names of Bullet 3.24's btCollisionWorld and btDiscreteDynamicsWorld
 Phase phaseOf(const char* name) {

@@ -10,7 +10,7 @@
 
 #include "bench/bench.h"
 #include "bench/shared/sensing.h"
-#include "bench/thread_cpu.h"
+#include "core/thread_cpu.h"
 #include "core/stats.h"
 #include "core/units.h"
 #include "engine/elevation_map.h"

@@ -19,7 +19,7 @@
 
 #include "bench/bench.h"
 #include "bench/shared/planner_world.h"
-#include "bench/thread_cpu.h"
+#include "core/thread_cpu.h"
 #include "core/stats.h"
 #include "engine/fp_env.h"
 #include "planner/hap.h"

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <ctime>
 #include <exception>
 #include <filesystem>
 #include <limits>
@@ -15,6 +14,7 @@
 #include "core/hash.h"
 #include "core/input_error.h"
 #include "core/stats.h"
+#include "core/thread_cpu.h"
 #include "core/units.h"
 #include "engine/fp_env.h"
 #include "engine/lidar.h"
@@ -96,13 +96,6 @@ const char* eventName(planner::PlanEventType e) {
       return "unreachable";
   }
   return "unknown";
-}
-
-// CPU time of the calling thread (ms): what a planner tick costs, whatever else runs
-double threadCpuMs() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
 }
 
 // adds the calling thread's CPU time over the scope to `*slot` (s); nothing when slot is null
