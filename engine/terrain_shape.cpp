@@ -140,7 +140,7 @@ void TerrainCollision::makeBody(Part& part, const btTransform& pose, bool edge_c
   btRigidBody::btRigidBodyConstructionInfo info(0, nullptr, part.shape.get());
   info.m_startWorldTransform = pose;
   info.m_friction = static_cast<btScalar>(friction_);
-  info.m_rollingFriction = 0;  // combined rolling friction adds the ground's term (ground truth §5)
+  info.m_rollingFriction = 0;  // combined rolling friction adds the ground's term (docs/engine.md)
   info.m_spinningFriction = 0;
   part.body = std::make_unique<btRigidBody>(info);
   if (edge_callback)

@@ -1,7 +1,7 @@
 #pragma once
 // World: one Bullet dynamics world at a fixed time step, with its static geometry.
 //
-// A fresh World per run keeps runs bit-identical (physics-ground-truth §7). Time is simulated:
+// A fresh World per run keeps runs bit-identical (docs/determinism.md). Time is simulated:
 // step() advances exactly dt.
 
 #include <btBulletDynamicsCommon.h>

@@ -1,6 +1,6 @@
 #pragma once
 // Subgoal cost functions (Eq. 8-9), pluggable: Hap calls a CostModel; PaperCost is the paper's,
-// CodeCost the authors' code's (reference notes §4.4-4.5).
+// CodeCost the authors' code's (docs/planner.md "Paper vs authors' code").
 
 #include <memory>
 #include <vector>
@@ -48,7 +48,7 @@ class PaperCost final : public CostModel {
 };
 
 /// The authors' code: Eta (0.5 (T_i + Dist)/ΣT + 0.5 Γ_i/ΣΓ) with Eta = 100; global 5 Dist.
-/// Zero sums guarded as in PaperCost (the code divides by zero there, §10 C6).
+/// Zero sums guarded as in PaperCost (the code divides by zero there).
 class CodeCost final : public CostModel {
  public:
   void local(const std::vector<LocalTerms>& terms, std::vector<double>& out) const override;

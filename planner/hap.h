@@ -132,8 +132,7 @@ class Hap {
   /// (the runner's view). An edge whose footprint strip reaches within 1.5 map cells of the
   /// area's edge is still judged on the map, but its failure counts toward no sector: the wall
   /// is not terrain, and counting it saturated the nodes along the fence into hazard bubbles
-  /// over drivable ground (a start near the fence came out ringed). Default: none. Kept by
-  /// reset().
+  /// over drivable ground. Default: none. Kept by reset().
   void setOperatingArea(const Box2& area) {
     area_ = area;
     has_area_ = true;

@@ -108,8 +108,8 @@ EGLDisplay openDisplay(std::string& path, std::string& why) {
 }  // namespace
 
 void setMesaDefaults(const std::string& cache_dir) {
-  // Mesa compiles shaders into a disk cache; without a writable one frames can be ~3x slower
-  // (physics-ground-truth C§2)
+  // Mesa compiles shaders into a disk cache; without a writable one frames are slower
+  // (docs/render.md)
   if (!std::getenv("MESA_SHADER_CACHE_DIR") && !std::getenv("MESA_SHADER_CACHE_DISABLE")) {
     const std::string dir = cache_dir.empty() ? kDefaultCacheDir : cache_dir;
     std::error_code ec;

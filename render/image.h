@@ -20,8 +20,8 @@ struct Image {
 };
 
 /// Copies `pixels` RGBA pixels into `rgb` as RGB (alpha dropped); the two may not overlap.
-/// glReadPixels does this for GL_RGB in a generic byte-by-byte loop (~1 ms for 1024²); this is
-/// ~10x faster (SSSE3 where the CPU has it, else plain copies).
+/// glReadPixels does this for GL_RGB in a generic byte-by-byte loop; this is faster (SSSE3 where
+/// the CPU has it, else plain copies; docs/render.md has the numbers).
 void dropAlpha(const uint8_t* rgba, size_t pixels, uint8_t* rgb);
 
 /// Writes images as PNG (the "up" filter, igzip level 1: fast, see docs/render.md) to

@@ -34,8 +34,8 @@ void applyFrame(Scene& scene, FrameState&& state);
 
 /// Draws and writes frames/NNNNNN.png (000000, 000001, …), one per add(), entirely on one
 /// background thread with its own Renderer (EGL context) at a lower priority: the caller only
-/// hands over the state, and the run goes on while frames render and compress (~6–7 ms of CPU for
-/// a 1024² demo frame). At most `kMaxQueued` states wait, after which add() blocks.
+/// hands over the state, and the run goes on while frames render and compress. At most `kMaxQueued`
+/// states wait, after which add() blocks.
 class FrameRenderer {
  public:
   static constexpr size_t kMaxQueued = 8;
