@@ -22,7 +22,8 @@ enum class Mode : std::uint8_t { hap, full_tree };
 enum class HazardMode : std::uint8_t { hard, soft };
 /// When subgoals are re-decided: at every root change (paper Alg. 2) or only on arrival (code).
 enum class DecideOn : std::uint8_t { root_change, arrival };
-/// Subgoal cost functions: the paper's Eq. 8-9 or the authors' code formulas (§4.4-4.5).
+/// Subgoal cost functions: the paper's Eq. 8-9 or the authors' code formulas (docs/planner.md
+/// "Paper vs authors' code").
 enum class CostModelKind : std::uint8_t { paper, code };
 
 /// Iteration budgets for one tick (counts, never seconds: the core has no clock).
@@ -92,7 +93,7 @@ struct HapParams {
   int saturation_sectors = 3;
   /// Sector index rule: the paper's rounding or the code's half-open intervals.
   SectorRule sector_rule = SectorRule::paper_round;
-  /// Only leaves may saturate (authors' code, §10 L5). The paper has no such restriction.
+  /// Only leaves may saturate (the authors' code). The paper has no such restriction.
   bool saturate_leaves_only = false;
   /// Hard bubbles (paper) or the code's soft penalty.
   HazardMode hazard_mode = HazardMode::hard;
