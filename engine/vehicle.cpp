@@ -6,6 +6,7 @@
 
 #include "core/input_error.h"
 #include "core/units.h"
+#include "engine/wheel_contact.h"
 
 namespace hapsim::engine {
 
@@ -125,7 +126,9 @@ Vehicle::Vehicle(World& world, const VehicleDef& def, const Eigen::Isometry3d& b
 
   // wheels: cylinders (axis = local y, the axle) or spheres
   btCollisionShape* wheel_shape = nullptr;
-  if (def_.wheel_shape == WheelShape::kCylinder)
+  if (def_.wheel_shape == WheelShape::kCylinder && world_.wheelContact() == WheelContact::kAnalytic)
+    wheel_shape = world_.own(makeTightWheelCylinder(bt(r, def_.wheel_width / 2, r)));
+  else if (def_.wheel_shape == WheelShape::kCylinder)
     wheel_shape = world_.own(std::make_unique<btCylinderShape>(bt(r, def_.wheel_width / 2, r)));
   else
     wheel_shape = world_.own(std::make_unique<btSphereShape>(btScalar(r)));

@@ -1,7 +1,10 @@
 #include "engine/wheel_contact.h"
 
 #include <BulletCollision/CollisionDispatch/btCollisionObjectWrapper.h>
+#include <BulletCollision/CollisionShapes/btConcaveShape.h>
+#include <BulletCollision/CollisionShapes/btTriangleCallback.h>
 #include <BulletCollision/CollisionShapes/btTriangleShape.h>
+#include <LinearMath/btAabbUtil2.h>
 
 #include <algorithm>
 #include <cmath>
@@ -133,6 +136,40 @@ btVector3 bt(const Eigen::Vector3d& v) {
   return btVector3(btScalar(v.x()), btScalar(v.y()), btScalar(v.z()));
 }
 
+WheelGeometry wheelGeometry(const btCylinderShape& cyl, const btTransform& wt) {
+  WheelGeometry g;
+  const btVector3 half = cyl.getHalfExtentsWithMargin();
+  g.center = eig(wt.getOrigin());
+  g.axis = eig(wt.getBasis().getColumn(1));
+  g.radius = half.x();
+  g.half_width = half.y();
+  return g;
+}
+
+// Adds the wheel's contacts with one triangle (vertices in the frame `tt` puts in the world) to
+// `out`'s manifold; false when the pair needs the general algorithm. `swapped`: the triangle is
+// out's first body.
+bool addTriangleContacts(const WheelGeometry& g, const btTransform& tt, const btVector3* vertices,
+                         btPersistentManifold* manifold, bool swapped, btManifoldResult* out) {
+  const std::array<Eigen::Vector3d, 3> v = {eig(tt(vertices[0])), eig(tt(vertices[1])),
+                                            eig(tt(vertices[2]))};
+  const double threshold =
+      manifold->getContactBreakingThreshold() + out->m_closestPointDistanceThreshold;
+  const WheelContacts c = wheelTriangleContacts(g, v, threshold);
+  if (c.unsupported) return false;
+  out->setPersistentManifold(manifold);
+  for (int i = 0; i < c.count; ++i) {
+    const WheelContactPoint& p = c.points[i];
+    // Bullet's convention: the normal on B (the second body) and the point on B
+    if (!swapped)
+      out->addContactPoint(bt(p.normal), bt(p.on_ground), btScalar(p.distance));
+    else
+      out->addContactPoint(bt(-p.normal), bt(p.on_ground + p.distance * p.normal),
+                           btScalar(p.distance));
+  }
+  return true;
+}
+
 // Bullet's collision algorithm for one wheel-triangle pair, created per triangle by the
 // convex-concave algorithm, which passes its manifold
 class WheelTriangleAlgorithm : public btCollisionAlgorithm {
@@ -154,30 +191,10 @@ class WheelTriangleAlgorithm : public btCollisionAlgorithm {
     const auto* cyl = static_cast<const btCylinderShape*>(wheel_w->getCollisionShape());
     if (!manifold_ || cyl->getUpAxis() != 1) return general(w0, w1, info, out);
     const auto* tri = static_cast<const btTriangleShape*>(tri_w->getCollisionShape());
-    const btTransform& wt = wheel_w->getWorldTransform();
-    const btTransform& tt = tri_w->getWorldTransform();
-    WheelGeometry g;
-    const btVector3 half = cyl->getHalfExtentsWithMargin();
-    g.center = eig(wt.getOrigin());
-    g.axis = eig(wt.getBasis().getColumn(1));
-    g.radius = half.x();
-    g.half_width = half.y();
-    const std::array<Eigen::Vector3d, 3> v = {
-        eig(tt(tri->m_vertices1[0])), eig(tt(tri->m_vertices1[1])), eig(tt(tri->m_vertices1[2]))};
-    const double threshold =
-        manifold_->getContactBreakingThreshold() + out->m_closestPointDistanceThreshold;
-    const WheelContacts c = wheelTriangleContacts(g, v, threshold);
-    if (c.unsupported) return general(w0, w1, info, out);
-    out->setPersistentManifold(manifold_);
-    for (int i = 0; i < c.count; ++i) {
-      const WheelContactPoint& p = c.points[i];
-      // Bullet's convention: the normal on B (the second body) and the point on B
-      if (!swapped_)
-        out->addContactPoint(bt(p.normal), bt(p.on_ground), btScalar(p.distance));
-      else
-        out->addContactPoint(bt(-p.normal), bt(p.on_ground + p.distance * p.normal),
-                             btScalar(p.distance));
-    }
+    if (!addTriangleContacts(wheelGeometry(*cyl, wheel_w->getWorldTransform()),
+                             tri_w->getWorldTransform(), tri->m_vertices1, manifold_, swapped_,
+                             out))
+      general(w0, w1, info, out);
   }
 
   btScalar calculateTimeOfImpact(btCollisionObject*, btCollisionObject*, const btDispatcherInfo&,
@@ -219,10 +236,177 @@ struct WheelTriangleCreateFunc : btCollisionAlgorithmCreateFunc {
   btCollisionAlgorithmCreateFunc* general;
 };
 
+// Bullet's collision algorithm for a wheel and a whole concave ground (heightfield or mesh): it
+// walks the triangles under the wheel's box itself and meets each with wheelTriangleContacts(),
+// where Bullet's convex-concave algorithm would create, dispatch and free one algorithm per
+// triangle. It does what that algorithm does otherwise: the same box (the wheel's, padded by the
+// ground's margin) and triangle test, the same triangle order, each triangle as the result's
+// body while its points are added (so the internal-edge callback sees it), the same manifold
+// refresh, and Bullet's own algorithm for what has no closed form here.
+class WheelGroundAlgorithm : public btCollisionAlgorithm {
+ public:
+  WheelGroundAlgorithm(const btCollisionAlgorithmConstructionInfo& ci,
+                       btCollisionAlgorithmCreateFunc* general, bool swapped)
+      : btCollisionAlgorithm(ci), general_(general), swapped_(swapped) {}
+  ~WheelGroundAlgorithm() override {
+    if (fallback_) {
+      fallback_->~btCollisionAlgorithm();
+      m_dispatcher->freeCollisionAlgorithm(fallback_);
+    }
+    if (manifold_) m_dispatcher->releaseManifold(manifold_);
+  }
+
+  void processCollision(const btCollisionObjectWrapper* w0, const btCollisionObjectWrapper* w1,
+                        const btDispatcherInfo& info, btManifoldResult* out) override {
+    const btCollisionObjectWrapper* wheel_w = swapped_ ? w1 : w0;
+    const btCollisionObjectWrapper* ground_w = swapped_ ? w0 : w1;
+    const auto* cyl = static_cast<const btCylinderShape*>(wheel_w->getCollisionShape());
+    if (fallback_ || cyl->getUpAxis() != 1 || out->m_closestPointDistanceThreshold > 0)
+      return general(w0, w1, info, out);
+    const auto* ground = static_cast<const btConcaveShape*>(ground_w->getCollisionShape());
+    if (!manifold_)
+      manifold_ = m_dispatcher->getNewManifold(wheel_w->getCollisionObject(),
+                                               ground_w->getCollisionObject());
+    out->setPersistentManifold(manifold_);
+    manifold_->setBodies(wheel_w->getCollisionObject(), ground_w->getCollisionObject());
+
+    Walk walk;
+    walk.self = this;
+    walk.wheel_w = wheel_w;
+    walk.ground_w = ground_w;
+    walk.info = &info;
+    walk.out = out;
+    walk.margin = ground->getMargin();
+    walk.wheel = wheelGeometry(*cyl, wheel_w->getWorldTransform());
+    const btTransform in_ground =
+        ground_w->getWorldTransform().inverse() * wheel_w->getWorldTransform();
+    cyl->getAabb(in_ground, walk.lo, walk.hi);
+    const btVector3 extra(walk.margin, walk.margin, walk.margin);
+    walk.lo -= extra;
+    walk.hi += extra;
+    ground->processAllTriangles(&walk, walk.lo, walk.hi);
+    out->refreshContactPoints();
+  }
+
+  btScalar calculateTimeOfImpact(btCollisionObject*, btCollisionObject*, const btDispatcherInfo&,
+                                 btManifoldResult*) override {
+    return btScalar(1);  // the worlds step discretely; the wheels' CCD is the world's sweep
+  }
+
+  void getAllContactManifolds(btManifoldArray& manifolds) override {
+    if (manifold_) manifolds.push_back(manifold_);
+    if (fallback_) fallback_->getAllContactManifolds(manifolds);
+  }
+
+ private:
+  struct Walk : btTriangleCallback {
+    WheelGroundAlgorithm* self = nullptr;
+    const btCollisionObjectWrapper* wheel_w = nullptr;
+    const btCollisionObjectWrapper* ground_w = nullptr;
+    const btDispatcherInfo* info = nullptr;
+    btManifoldResult* out = nullptr;
+    WheelGeometry wheel;
+    btScalar margin = 0;
+    btVector3 lo, hi;
+
+    void processTriangle(btVector3* v, int part, int index) override {
+      if (!TestTriangleAgainstAabb2(v, lo, hi)) return;
+      btTriangleShape tri(v[0], v[1], v[2]);
+      tri.setMargin(margin);
+      btCollisionObjectWrapper tri_w(ground_w, &tri, ground_w->getCollisionObject(),
+                                     ground_w->getWorldTransform(), part, index);
+      // the triangle stands in for the ground as the result's body while its points go in
+      const bool ground_first = out->getBody0Internal() == ground_w->getCollisionObject();
+      const btCollisionObjectWrapper* kept =
+          ground_first ? out->getBody0Wrap() : out->getBody1Wrap();
+      if (ground_first) {
+        out->setBody0Wrap(&tri_w);
+        out->setShapeIdentifiersA(part, index);
+      } else {
+        out->setBody1Wrap(&tri_w);
+        out->setShapeIdentifiersB(part, index);
+      }
+      if (!addTriangleContacts(wheel, ground_w->getWorldTransform(), v, self->manifold_, false,
+                               out)) {
+        // Bullet's own algorithm for this triangle, as its convex-concave algorithm would run it
+        btCollisionAlgorithm* algo = self->m_dispatcher->findAlgorithm(
+            wheel_w, &tri_w, self->manifold_, BT_CONTACT_POINT_ALGORITHMS);
+        algo->processCollision(wheel_w, &tri_w, *info, out);
+        algo->~btCollisionAlgorithm();
+        self->m_dispatcher->freeCollisionAlgorithm(algo);
+      }
+      if (ground_first)
+        out->setBody0Wrap(kept);
+      else
+        out->setBody1Wrap(kept);
+    }
+  };
+
+  void general(const btCollisionObjectWrapper* w0, const btCollisionObjectWrapper* w1,
+               const btDispatcherInfo& info, btManifoldResult* out) {
+    if (!fallback_) {
+      btCollisionAlgorithmConstructionInfo ci(m_dispatcher, 0);
+      fallback_ = general_->CreateCollisionAlgorithm(ci, w0, w1);
+    }
+    fallback_->processCollision(w0, w1, info, out);
+  }
+
+  btCollisionAlgorithmCreateFunc* general_;
+  bool swapped_;
+  btPersistentManifold* manifold_ = nullptr;
+  btCollisionAlgorithm* fallback_ = nullptr;
+};
+
+struct WheelGroundCreateFunc : btCollisionAlgorithmCreateFunc {
+  explicit WheelGroundCreateFunc(btCollisionAlgorithmCreateFunc* g, bool swapped) : general(g) {
+    m_swapped = swapped;
+  }
+  btCollisionAlgorithm* CreateCollisionAlgorithm(btCollisionAlgorithmConstructionInfo& ci,
+                                                 const btCollisionObjectWrapper*,
+                                                 const btCollisionObjectWrapper*) override {
+    void* mem = ci.m_dispatcher1->allocateCollisionAlgorithm(sizeof(WheelGroundAlgorithm));
+    return new (mem) WheelGroundAlgorithm(ci, general, m_swapped);
+  }
+  btCollisionAlgorithmCreateFunc* general;
+};
+
+class TightWheelCylinder final : public btCylinderShape {
+ public:
+  using btCylinderShape::btCylinderShape;
+  void getAabb(const btTransform& t, btVector3& lo, btVector3& hi) const override {
+    const btVector3 half = getHalfExtentsWithMargin();
+    const btVector3 axis = t.getBasis().getColumn(1);
+    const btScalar pad = getContactBreakingThreshold(gContactBreakingThreshold);
+    btVector3 e;
+    for (int i = 0; i < 3; ++i) {
+      const btScalar a = axis[i];
+      e[i] =
+          half.y() * btFabs(a) + half.x() * btSqrt(btMax(btScalar(0), btScalar(1) - a * a)) + pad;
+    }
+    lo = t.getOrigin() - e;
+    hi = t.getOrigin() + e;
+  }
+  // Bullet derives the angular motion disc, and from it the contact-breaking distance, from the
+  // bounding sphere of the box at the identity: that stays Bullet's own
+  void getBoundingSphere(btVector3& center, btScalar& radius) const override {
+    btTransform identity;
+    identity.setIdentity();
+    btVector3 lo, hi;
+    btCylinderShape::getAabb(identity, lo, hi);
+    radius = (hi - lo).length() * btScalar(0.5);
+    center = (lo + hi) * btScalar(0.5);
+  }
+};
+
 }  // namespace
 
+std::unique_ptr<btCylinderShape> makeTightWheelCylinder(const btVector3& half_extents) {
+  return std::make_unique<TightWheelCylinder>(half_extents);
+}
+
 std::unique_ptr<WheelContactFuncs> useAnalyticWheelContact(btCollisionDispatcher& dispatcher,
-                                                           btCollisionConfiguration& config) {
+                                                           btCollisionConfiguration& config,
+                                                           bool walk_ground) {
   auto f = std::make_unique<WheelContactFuncs>();
   f->wheel_first = std::make_unique<WheelTriangleCreateFunc>(
       config.getCollisionAlgorithmCreateFunc(CYLINDER_SHAPE_PROXYTYPE, TRIANGLE_SHAPE_PROXYTYPE),
@@ -234,6 +418,17 @@ std::unique_ptr<WheelContactFuncs> useAnalyticWheelContact(btCollisionDispatcher
                                          f->wheel_first.get());
   dispatcher.registerCollisionCreateFunc(TRIANGLE_SHAPE_PROXYTYPE, CYLINDER_SHAPE_PROXYTYPE,
                                          f->triangle_first.get());
+  if (!walk_ground) return f;
+  for (const int ground : {TERRAIN_SHAPE_PROXYTYPE, TRIANGLE_MESH_SHAPE_PROXYTYPE}) {
+    f->ground.push_back(std::make_unique<WheelGroundCreateFunc>(
+        config.getCollisionAlgorithmCreateFunc(CYLINDER_SHAPE_PROXYTYPE, ground), false));
+    dispatcher.registerCollisionCreateFunc(CYLINDER_SHAPE_PROXYTYPE, ground,
+                                           f->ground.back().get());
+    f->ground.push_back(std::make_unique<WheelGroundCreateFunc>(
+        config.getCollisionAlgorithmCreateFunc(ground, CYLINDER_SHAPE_PROXYTYPE), true));
+    dispatcher.registerCollisionCreateFunc(ground, CYLINDER_SHAPE_PROXYTYPE,
+                                           f->ground.back().get());
+  }
   return f;
 }
 

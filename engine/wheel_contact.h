@@ -15,6 +15,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <memory>
+#include <vector>
 
 namespace hapsim::engine {
 
@@ -46,13 +47,27 @@ struct WheelContacts {
 WheelContacts wheelTriangleContacts(const WheelGeometry& wheel,
                                     const std::array<Eigen::Vector3d, 3>& tri, double threshold);
 
+/// A wheel's cylinder (half extents: radius, half width, radius; axis = local y) whose bounding
+/// box is the cylinder's own, padded by the contact-breaking distance. Bullet boxes the
+/// cylinder's local box, which as the wheel spins reaches up to sqrt(2) radii along x and z, and
+/// the ground contact meets every triangle under it; a triangle outside this box is too far for
+/// a contact point. For the analytic contact only: the box also orders the broadphase's pairs,
+/// and with them the solver's rows, so under GJK it would change every run's last bits.
+std::unique_ptr<btCylinderShape> makeTightWheelCylinder(const btVector3& half_extents);
+
 /// Makes `dispatcher` meet a Y-axis btCylinderShape and a triangle (a heightfield's or a mesh's)
-/// with wheelTriangleContacts() instead of GJK. `config` provides the general algorithm for the
-/// unsupported cases. The returned create functions must outlive the dispatcher's use of them.
+/// with wheelTriangleContacts() instead of GJK. With `walk_ground`, a cylinder and a whole
+/// heightfield or triangle mesh meet in one algorithm that walks the triangles under the wheel
+/// itself (Bullet's convex-concave algorithm creates, dispatches and frees one algorithm per
+/// triangle, which cost as much as the contacts); the contacts are the same either way. `config`
+/// provides the general algorithm for the unsupported cases. The returned create functions must
+/// outlive the dispatcher's use of them.
 struct WheelContactFuncs {
   std::unique_ptr<btCollisionAlgorithmCreateFunc> wheel_first, triangle_first;
+  std::vector<std::unique_ptr<btCollisionAlgorithmCreateFunc>> ground;  // whole grounds
 };
 std::unique_ptr<WheelContactFuncs> useAnalyticWheelContact(btCollisionDispatcher& dispatcher,
-                                                           btCollisionConfiguration& config);
+                                                           btCollisionConfiguration& config,
+                                                           bool walk_ground = true);
 
 }  // namespace hapsim::engine

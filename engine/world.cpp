@@ -14,7 +14,7 @@ World::World(const WorldDef& def) : def_(def) {
   config_ = std::make_unique<btDefaultCollisionConfiguration>();
   dispatcher_ = std::make_unique<btCollisionDispatcher>(config_.get());
   if (def_.wheel_contact == WheelContact::kAnalytic)
-    wheel_contact_ = useAnalyticWheelContact(*dispatcher_, *config_);
+    wheel_contact_ = useAnalyticWheelContact(*dispatcher_, *config_, def_.wheel_ground_walk);
   broadphase_ = std::make_unique<btDbvtBroadphase>();
   solver_ = std::make_unique<btSequentialImpulseConstraintSolver>();
   dynamics_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(),

@@ -32,6 +32,10 @@ struct WorldDef {
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};  // (m/s^2)
   int solver_iterations = 10;                // sequential-impulse iterations per step
   WheelContact wheel_contact = defaultWheelContact();
+  /// With the analytic contact: walk a ground's triangles in one algorithm (true), or let
+  /// Bullet's convex-concave algorithm dispatch one algorithm per triangle (false, slower; the
+  /// same contacts, kept for comparison).
+  bool wheel_ground_walk = true;
 };
 
 class World {
@@ -60,6 +64,7 @@ class World {
   double time() const { return static_cast<double>(steps_) * def_.dt; }
   long steps() const { return steps_; }
   double dt() const { return def_.dt; }
+  WheelContact wheelContact() const { return def_.wheel_contact; }
 
   void setGravity(const Eigen::Vector3d& g);
   Eigen::Vector3d gravity() const;

@@ -8,9 +8,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "engine/terrain_gen.h"
+#include "engine/terrain_shape.h"
 #include "engine/vehicle_sim.h"
 
 namespace hapsim::engine {
@@ -147,6 +149,82 @@ TEST(WheelContact, TheVehicleRestsAndDrivesOnHillsAsWithGjk) {
   EXPECT_NEAR(analytic.rest_z, gjk.rest_z, 0.002);
   EXPECT_NEAR(analytic.distance, gjk.distance, 0.05 * gjk.distance);
   EXPECT_NEAR(analytic.max_roll_deg, gjk.max_roll_deg, 1.0);
+}
+
+// the walk over a ground's triangles in one algorithm makes the contacts Bullet's convex-concave
+// algorithm makes with one analytic algorithm per triangle: the same run, bit for bit
+uint64_t analyticRunHash(bool walk, bool mesh) {
+  static const Terrain hills = generateTerrain({});
+  WorldDef world;
+  world.wheel_contact = WheelContact::kAnalytic;
+  world.wheel_ground_walk = walk;
+  TerrainCollisionOptions collision;
+  collision.force_mesh = mesh;
+  VehicleSim sim(hills, defaultScout2(), {0, 0, 0.4}, world, collision);
+  for (int i = 0; i < 240 * 4; ++i) {
+    sim.vehicle().setCommand({0.8, i < 480 ? 0.3 : -0.4});
+    sim.step();
+  }
+  EXPECT_FALSE(sim.monitor().outcome()) << sim.monitor().reason();
+  return sim.stateHash();
+}
+
+TEST(WheelContact, TheGroundWalkMakesTheContactsOfOneAlgorithmPerTriangle) {
+  EXPECT_EQ(analyticRunHash(true, false), analyticRunHash(false, false));  // heightfield
+  EXPECT_EQ(analyticRunHash(true, true), analyticRunHash(false, true));    // BVH mesh
+}
+
+// the wheel's tight box holds the cylinder, inside Bullet's box of the cylinder's local box, and
+// leaves the bounding sphere (so the contact-breaking distance) as Bullet makes it
+TEST(WheelContact, TheTightWheelBoxHoldsTheCylinderAndNoMore) {
+  const btVector3 half{btScalar(kR), btScalar(kH), btScalar(kR)};
+  const std::unique_ptr<btCylinderShape> tight = makeTightWheelCylinder(half);
+  btCylinderShape bullet(half);
+  tight->setMargin(btScalar(0.005));
+  bullet.setMargin(btScalar(0.005));
+  btVector3 c0, c1;
+  btScalar r0 = 0, r1 = 0;
+  tight->getBoundingSphere(c0, r0);
+  bullet.getBoundingSphere(c1, r1);
+  EXPECT_EQ(r0, r1);
+  const btScalar pad = tight->getContactBreakingThreshold(gContactBreakingThreshold);
+  for (double spin : {0.0, 0.3, kPi / 4, 1.2})
+    for (double roll : {0.0, 0.2, -0.5})
+      for (double yaw : {0.0, 0.7, 2.0}) {
+        btTransform t;
+        t.setOrigin(btVector3(1, 2, 3));
+        btQuaternion q;
+        q.setEulerZYX(btScalar(yaw), btScalar(spin), btScalar(roll));
+        t.setRotation(q);
+        btVector3 lo, hi, blo, bhi;
+        tight->getAabb(t, lo, hi);
+        bullet.getAabb(t, blo, bhi);
+        for (int i = 0; i < 3; ++i) {
+          EXPECT_LE(hi[i] - pad, bhi[i] + 1e-6);  // no larger than Bullet's box
+          EXPECT_GE(lo[i] + pad, blo[i] - 1e-6);
+        }
+        // points on both tread rims lie inside
+        for (int k = 0; k < 32; ++k) {
+          const double a = 2 * kPi * k / 32;
+          for (double side : {-1.0, 1.0}) {
+            const btVector3 p = t * btVector3(btScalar(kR * std::cos(a)), btScalar(side * kH),
+                                              btScalar(kR * std::sin(a)));
+            for (int i = 0; i < 3; ++i) {
+              EXPECT_LE(p[i], hi[i] - pad + 1e-6);
+              EXPECT_GE(p[i], lo[i] + pad - 1e-6);
+            }
+          }
+        }
+      }
+  // spun 45 degrees about its axle, Bullet's box reaches sqrt(2) radii; the tight one stays at one
+  btTransform spun;
+  spun.setIdentity();
+  spun.setRotation(btQuaternion(btVector3(0, 1, 0), btScalar(kPi / 4)));
+  btVector3 lo, hi, blo, bhi;
+  tight->getAabb(spun, lo, hi);
+  bullet.getAabb(spun, blo, bhi);
+  EXPECT_NEAR(hi.x() - pad, kR, 1e-5);
+  EXPECT_NEAR(bhi.x(), kR * std::sqrt(2.0), 1e-3);
 }
 
 }  // namespace
