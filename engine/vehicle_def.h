@@ -5,6 +5,7 @@
 // 498 mm, track 582 mm, wheel radius 0.165 m. Frame: x forward, y left, z up; the vehicle's origin
 // is on the ground under the geometric centre of the four wheels.
 
+#include <optional>
 #include <string>
 
 namespace hapsim::engine {
@@ -19,6 +20,12 @@ enum class Axle {
 enum class WheelShape {
   kCylinder,  // flat tread of width wheel_width: tips about the outer tread edge
   kSphere,    // point contact under the wheel centre: tips about the contact point
+};
+
+/// How cylinder wheels meet ground triangles (heightfield and mesh).
+enum class WheelContact {
+  kGjk,       // Bullet's general convex-triangle algorithm (GJK), one point per triangle
+  kAnalytic,  // engine/wheel_contact.h: the tread line clipped to the triangle, closed form
 };
 
 struct VehicleDef {
@@ -41,6 +48,7 @@ struct VehicleDef {
   double wheel_width = 0.117;   // tread width (m)
   WheelShape wheel_shape = WheelShape::kCylinder;
   Axle axle = Axle::kRigid;
+  std::optional<WheelContact> wheel_contact;  // cylinder wheels' contact; none: the world's
 
   // suspension (kSuspended only)
   double suspension_travel = 0.04;     // +- travel from rest (m)

@@ -26,6 +26,12 @@ void hashBody(Fnv1a& h, const btRigidBody& b) {
   h.bytes(values, sizeof values);
 }
 
+// a vehicle that names its wheel contact overrides the world's
+WorldDef withWheelContact(WorldDef world, const VehicleDef& vehicle) {
+  if (vehicle.wheel_contact) world.wheel_contact = *vehicle.wheel_contact;
+  return world;
+}
+
 }  // namespace
 
 Eigen::Isometry3d placeOnGround(const Terrain& terrain, const VehicleDef& v, const StartPose& s) {
@@ -95,7 +101,7 @@ VehicleSim::VehicleSim(const Terrain& terrain, const VehicleDef& vehicle, const 
 VehicleSim::VehicleSim(const Terrain& terrain, const VehicleDef& vehicle,
                        const Eigen::Isometry3d& base, const WorldDef& world,
                        const TerrainCollisionOptions& collision, const MonitorDef& monitor)
-    : world_(world), monitor_(monitor) {
+    : world_(withWheelContact(world, vehicle)), monitor_(monitor) {
   world_.setTerrain(terrain, collision);
   vehicle_ = std::make_unique<Vehicle>(world_, vehicle, base, kSpawnDrop);
   const TerrainStats st = terrainStats(terrain);

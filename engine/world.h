@@ -10,6 +10,8 @@
 #include <memory>
 #include <vector>
 
+#include "engine/vehicle_def.h"
+
 namespace hapsim::engine {
 
 struct Terrain;
@@ -17,12 +19,6 @@ struct TerrainCollisionOptions;
 class TerrainCollision;
 
 struct WheelContactFuncs;
-
-/// How cylinder wheels meet ground triangles (heightfield and mesh).
-enum class WheelContact {
-  kGjk,       // Bullet's general convex-triangle algorithm (GJK), one point per triangle
-  kAnalytic,  // engine/wheel_contact.h: the tread line clipped to the triangle, closed form
-};
 
 /// The wheel contact a WorldDef starts with (docs/performance.md says why).
 WheelContact defaultWheelContact();

@@ -7,7 +7,7 @@
 namespace hapsim::scenarios {
 
 nlohmann::json toJson(const engine::VehicleDef& d) {
-  return {
+  nlohmann::json j = {
       {"name", d.name},
       {"mass", d.mass},
       {"wheel_mass", d.wheel_mass},
@@ -33,6 +33,9 @@ nlohmann::json toJson(const engine::VehicleDef& d) {
       {"accel_max", d.accel_max},
       {"yaw_accel_max", d.yaw_accel_max},
   };
+  if (d.wheel_contact)  // left out when the world's is used, as before the key existed
+    j["wheel_contact"] = *d.wheel_contact == engine::WheelContact::kAnalytic ? "analytic" : "gjk";
+  return j;
 }
 
 nlohmann::json toJson(const engine::LidarDef& d) {

@@ -45,6 +45,10 @@ VehicleDef readVehicle(TableReader& t) {
     d.wheel_shape = shape == "sphere" ? WheelShape::kSphere : WheelShape::kCylinder;
   if (t.choice("axle", axle, {"rigid", "suspended"}))
     d.axle = axle == "suspended" ? Axle::kSuspended : Axle::kRigid;
+  std::string contact;
+  if (t.choice("wheel_contact", contact, {"gjk", "analytic"}))
+    d.wheel_contact =
+        contact == "analytic" ? engine::WheelContact::kAnalytic : engine::WheelContact::kGjk;
   t.number("suspension_travel", d.suspension_travel, 0.001, 1, "m");
   t.number("suspension_stiffness", d.suspension_stiffness, 1, 1e7, "N/m");
   t.number("suspension_damping", d.suspension_damping, 0, 1e6, "N s/m");
