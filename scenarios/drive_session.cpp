@@ -11,11 +11,8 @@ DriveSession::DriveSession(const engine::Terrain& terrain, const engine::Vehicle
                            const engine::StartPose& start, const planner::FollowerParams& follower,
                            const engine::WorldDef& world, const engine::MonitorDef& monitor,
                            double follower_period)
-    : sim_(terrain, vehicle, start, world, engine::TerrainCollisionOptions{}, monitor),
-      follower_(follower),
-      follower_period_(follower_period) {
-  follower_.setTipGeometry(tipGeometry(vehicle));
-}
+    : DriveSession(terrain, vehicle, engine::placeOnGround(terrain, vehicle, start), follower,
+                   world, monitor, follower_period) {}
 
 DriveSession::DriveSession(const engine::Terrain& terrain, const engine::VehicleDef& vehicle,
                            const Eigen::Isometry3d& base, const planner::FollowerParams& follower,
