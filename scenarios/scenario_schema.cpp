@@ -414,6 +414,14 @@ void applyOverride(const LuaState& lua, const Override& o) {
       lua_newtable(L);
       lua_pushvalue(L, -1);
       lua.setField(-3, keys[i].c_str());
+    } else if (i == 0 && lua_type(L, -1) == LUA_TSTRING &&
+               (keys[0] == "vehicle" || keys[0] == "lidar")) {
+      // a preset name becomes the table it stands for: { preset = name }, then the key is set
+      lua_newtable(L);
+      lua_insert(L, -2);
+      lua.setField(-2, "preset");
+      lua_pushvalue(L, -1);
+      lua.setField(-3, keys[i].c_str());
     } else if (!lua_istable(L, -1)) {
       lua_settop(L, top);
       throw InputError(where + "'" + keys[i] + "' is not a table in the scenario");

@@ -58,6 +58,30 @@ TEST(ScenarioSchema, OverridesReachNestedKeysAndParseValues) {
                InputError);
 }
 
+// `vehicle = "scout2"` and `lidar = "os32"` are presets: a --set below them makes them the
+// preset's table first, as a script would write { preset = "os32", beams = ... }
+TEST(ScenarioSchema, AnOverrideBelowAPresetNameKeepsThePreset) {
+  const char* presets = R"(
+return {
+  terrain = { generate = { kind = "flat", size = 10 } },
+  start = { x = 1, y = 2 }, goal = { x = 3, y = 0 },
+  vehicle = "scout2", lidar = "os32",
+}
+)";
+  Scenario sc = loadScenarioString(
+      presets, "presets.lua", ".",
+      {parseOverride("vehicle.wheel_contact=analytic"), parseOverride("lidar.range_max=50")});
+  EXPECT_EQ(sc.spec.vehicle.name, "scout2");
+  ASSERT_TRUE(sc.spec.vehicle.wheel_contact.has_value());
+  EXPECT_EQ(*sc.spec.vehicle.wheel_contact, engine::WheelContact::kAnalytic);
+  EXPECT_EQ(sc.spec.lidar.beams, 32);  // still the os32
+  EXPECT_DOUBLE_EQ(sc.spec.lidar.range_max, 50.0);
+  // any other string is not a table
+  EXPECT_THROW(
+      loadScenarioString(presets, "presets.lua", ".", {parseOverride("terrain.generate.kind.x=1")}),
+      InputError);
+}
+
 TEST(ScenarioSchema, ABadValueFromAModuleNamesTheModulesLine) {
   const std::filesystem::path dir = std::filesystem::path(testing::TempDir()) / "schema_modules";
   std::filesystem::remove_all(dir);
