@@ -19,8 +19,8 @@
 
 #include "bench/bench.h"
 #include "bench/shared/planner_world.h"
-#include "core/thread_cpu.h"
 #include "core/stats.h"
+#include "core/thread_cpu.h"
 #include "engine/fp_env.h"
 #include "planner/hap.h"
 #include "planner/registry.h"
@@ -63,7 +63,7 @@ Drive drive(const World& world, Mode mode, const PlannerOptions& o) {
   HapParams p;
   p.mode = mode;
   Hap hap(p);
-  planner::Rng rng(o.seed);
+  Rng rng(o.seed);
   RevealingMap map(world, p.window_size, WeaveDrive::kSensorRadius);
   Drive d;
   const int ticks = WeaveDrive::ticks(o.length);

@@ -1,5 +1,5 @@
 # hapsim::core — helpers every layer shares: hashing, units, statistics, child processes, InputError,
-# the outcome names, the thread CPU clock (for measurements only).
+# the outcome names, the thread CPU clock (for measurements only), the seeded Rng.
 # Depends on Eigen, the C++ standard library and POSIX only (never Bullet, assimp, Lua, GL, GDAL or
 # another hapsim module).
 add_library(hapsim_core STATIC

@@ -92,7 +92,7 @@ void validate(const LidarDef& d, const std::string& where) {
   if (!(d.dropout >= 0 && d.dropout <= 1)) fail("dropout", d.dropout, "a probability in [0, 1]");
 }
 
-double gaussian(planner::Rng& rng) {
+double gaussian(Rng& rng) {
   // 1 - u lies in (0, 1], so the log is finite
   const double u1 = 1.0 - rng.uniform();
   const double u2 = rng.uniform();
@@ -124,7 +124,7 @@ Lidar::Lidar(const LidarDef& def) : def_(def) {
 }
 
 void Lidar::scan(const RayCaster& caster, const Eigen::Isometry3d& sensor_pose, LidarScan& out,
-                 planner::Rng* rng, double max_range) const {
+                 Rng* rng, double max_range) const {
   const Eigen::Matrix3f rot = sensor_pose.linear().cast<float>();
   for (size_t r = 0; r < dirs_.size(); ++r) world_dirs_[r] = rot * dirs_[r];
   const Eigen::Vector3f origin = sensor_pose.translation().cast<float>();
@@ -251,7 +251,7 @@ void Lidar::scanBullet(const btCollisionWorld& world, const Eigen::Isometry3d& s
   finish(out, nullptr);
 }
 
-void Lidar::finish(LidarScan& out, planner::Rng* rng) const {
+void Lidar::finish(LidarScan& out, Rng* rng) const {
   const int n = rays();
   out.range.assign(n, kNaN);
   out.target.assign(n, kNoTarget);

@@ -15,8 +15,8 @@
 #include <limits>
 #include <vector>
 
+#include "core/rng.h"
 #include "engine/ray_caster.h"
-#include "planner/rng.h"
 
 namespace hapsim::engine {
 
@@ -79,8 +79,7 @@ class Lidar {
   /// uniform for dropout (if dropout > 0), then one Gaussian for noise (if sigma > 0). Both the
   /// ground and the obstacle pass use caster.threads() threads; the answers do not depend on it.
   void scan(const RayCaster& caster, const Eigen::Isometry3d& sensor_pose, LidarScan& out,
-            planner::Rng* rng = nullptr,
-            double max_range = std::numeric_limits<double>::infinity()) const;
+            Rng* rng = nullptr, double max_range = std::numeric_limits<double>::infinity()) const;
 
   /// The same rays cast one by one through btCollisionWorld::rayTest: the slow reference the
   /// tests and `hapsim bench lidar` compare against. No noise or dropout; objects for which
@@ -91,7 +90,7 @@ class Lidar {
                   double max_range = std::numeric_limits<double>::infinity()) const;
 
  private:
-  void finish(LidarScan& out, planner::Rng* rng) const;
+  void finish(LidarScan& out, Rng* rng) const;
   // the obstacle pass after the ground pass, split over caster.threads() (see lidar.cpp)
   void castObstacles(const RayCaster& caster, const Eigen::Isometry3d& sensor_pose,
                      float reach) const;
@@ -131,6 +130,6 @@ ScanAgreement compareScans(const LidarScan& a, const LidarScan& b, double tolera
 
 /// A standard normal variate from `rng` (Box-Muller on two uniforms; our own, so a seed gives
 /// the same numbers with every standard library).
-double gaussian(planner::Rng& rng);
+double gaussian(Rng& rng);
 
 }  // namespace hapsim::engine

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "core/rng.h"
 #include "planner/costs.h"
 #include "planner/feasibility.h"
 #include "planner/geometry.h"
@@ -22,7 +23,6 @@
 #include "planner/hazards.h"
 #include "planner/map_view.h"
 #include "planner/params.h"
-#include "planner/rng.h"
 #include "planner/tree.h"
 
 namespace hapsim::planner {

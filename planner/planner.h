@@ -11,13 +11,13 @@
 #include <memory>
 #include <string>
 
+#include "core/rng.h"
 #include "planner/draw_list.h"
 #include "planner/geometry.h"
 #include "planner/grid_map.h"
 #include "planner/hap.h"
 #include "planner/map_view.h"
 #include "planner/params.h"
-#include "planner/rng.h"
 
 namespace hapsim::planner {
 

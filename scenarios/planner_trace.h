@@ -19,12 +19,12 @@
 #include <string>
 #include <vector>
 
+#include "core/rng.h"
 #include "planner/geometry.h"
 #include "planner/grid_map.h"
 #include "planner/hap.h"
 #include "planner/params.h"
 #include "planner/planner.h"
-#include "planner/rng.h"
 
 namespace hapsim::scenarios {
 
@@ -36,8 +36,8 @@ struct PlannerTickRecord {
   planner::Pose2 pose;
   Eigen::Vector2d goal = Eigen::Vector2d::Zero();
   planner::Budget budget;
-  planner::Rng rng_before;      ///< the run's Rng as the tick got it
-  planner::Rng rng_after;       ///< and as the tick left it
+  Rng rng_before;               ///< the run's Rng as the tick got it
+  Rng rng_after;                ///< and as the tick left it
   std::uint64_t plan_hash = 0;  ///< planHash() of the tick's plan
   double cpu_ms = 0;            ///< the tick's thread CPU time in the loop (ms)
   double wall_ms = 0;           ///< and its wall time (ms)
@@ -81,7 +81,7 @@ class PlannerReplay {
  private:
   const PlannerTrace& trace_;
   std::unique_ptr<planner::Planner> planner_;
-  planner::Rng rng_;
+  Rng rng_;
   std::size_t next_ = 0;
 };
 

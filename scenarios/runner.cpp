@@ -242,7 +242,7 @@ class Loop {
   double next_ms_ = 0, next_t_ = 0;                  // its tick's wall time (ms) and sim time (s)
   double next_cpu_ms_ = 0;                           // its tick's thread CPU time (ms)
   std::unique_ptr<planner::Planner> planner_;
-  planner::Rng rng_;
+  Rng rng_;
   planner::Plan plan_;
   SimControl control_;
   RunRecord record_;

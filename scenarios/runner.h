@@ -14,7 +14,7 @@
 // Before the loop the true terrain is sampled at the map's resolution (scenarios/truth_grid.h)
 // for oracle_length_m and, only when the planner is the oracle, for the planner.
 //
-// One seeded planner::Rng per run (the scenario's seed) is passed to everything that draws
+// One seeded Rng per run (the scenario's seed) is passed to everything that draws
 // random numbers, in a fixed order, so the same seed gives the same trajectory_hash.
 
 #include <functional>

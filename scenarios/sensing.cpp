@@ -102,14 +102,13 @@ Sensing::Sensing(const engine::LidarDef& lidar, const engine::ElevationMapDef& m
       gap_rule_(gapRule(lidar, vehicle)),
       lidar_mount_(lidar.mount) {}
 
-void Sensing::sense(const engine::RayCaster& caster, const Eigen::Isometry3d& base,
-                    planner::Rng* rng, planner::GridMap& out) {
+void Sensing::sense(const engine::RayCaster& caster, const Eigen::Isometry3d& base, Rng* rng,
+                    planner::GridMap& out) {
   scan(caster, base, rng);
   update(base, out);
 }
 
-void Sensing::scan(const engine::RayCaster& caster, const Eigen::Isometry3d& base,
-                   planner::Rng* rng) {
+void Sensing::scan(const engine::RayCaster& caster, const Eigen::Isometry3d& base, Rng* rng) {
   lidar_.scan(caster, lidar_.sensorPose(base), scan_, rng, mapRange(map_def_));
 }
 

@@ -12,6 +12,8 @@
 namespace {
 
 using namespace hapsim::planner;
+// the random source comes from hapsim's core
+using hapsim::Rng;
 
 // The ground truth, with every cell unknown (NaN) until it has come within range of the robot.
 class RevealedMap final : public MapView {

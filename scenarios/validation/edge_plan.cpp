@@ -5,9 +5,9 @@
 #include <cmath>
 #include <limits>
 
+#include "core/rng.h"
 #include "core/units.h"
 #include "planner/feasibility.h"
-#include "planner/rng.h"
 
 namespace hapsim::scenarios {
 
@@ -68,7 +68,7 @@ EdgePlan planEdges(const ValidateSpec& spec,
   double clearance = 0;
   for (const engine::VehicleDef& v : spec.vehicles)
     clearance = std::max(clearance, 0.5 * std::hypot(v.length, v.width));
-  planner::Rng rng(spec.seed);
+  Rng rng(spec.seed);
   EdgePlan plan;
   for (long long c = 0; c < spec.candidates; ++c) {
     const int ti = static_cast<int>(c % static_cast<long long>(terrains.size()));

@@ -9,12 +9,12 @@
 #include <optional>
 
 #include "core/hash.h"
+#include "core/rng.h"
 #include "core/units.h"
 #include "engine/terrain_edit.h"
 #include "engine/vehicle_sim.h"
 #include "planner/feasibility.h"
 #include "planner/follower.h"
-#include "planner/rng.h"
 #include "scenarios/drive_session.h"
 #include "scenarios/sensing.h"
 
@@ -177,7 +177,7 @@ EdgeTrial runEdgeTrial(const ValidateSpec& spec, const ValidationTerrain& terrai
   const engine::Terrain patch = engine::cropTerrain(terrain.terrain, box);
 
   // the planner's view after the scans on the way to the edge start
-  planner::Rng rng(trialSeed(spec.seed, e.id, vehicle));
+  Rng rng(trialSeed(spec.seed, e.id, vehicle));
   const std::vector<double> poses = spec.senseDistances();
   Sensing sensing(spec.lidar, spec.map, veh, terrainFence(terrain.terrain), e.a - poses[0] * d);
   planner::GridMap view(1, 1, 1.0, {0, 0});

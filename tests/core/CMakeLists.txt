@@ -2,6 +2,7 @@ hapsim_add_test(core_tests
   hash_test.cpp
   outcome_test.cpp
   process_test.cpp
+  rng_test.cpp
   stats_test.cpp
 )
 target_link_libraries(core_tests PRIVATE hapsim::core)

@@ -365,7 +365,7 @@ TEST(ElevationMap, SameSeedSameHash) {
   def.dropout = 0.05;
   const Lidar lidar(def);
   auto run = [&](uint64_t seed) {
-    planner::Rng rng(seed);
+    Rng rng(seed);
     ElevationMap map({}, Eigen::Vector2d::Zero(),
                      Eigen::AlignedBox2d(Eigen::Vector2d(-16, -16), Eigen::Vector2d(16, 16)));
     LidarScan scan;

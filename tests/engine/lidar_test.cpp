@@ -255,7 +255,7 @@ TEST(Lidar, NoiseAndDropoutAreSeededAndSized) {
   const Lidar noisy(def), clean;
   const Eigen::Isometry3d pose(Eigen::Translation3d(0.013, 0.021, 0.45));
   LidarScan a, b, c, truth;
-  planner::Rng r1(7), r2(7), r3(8);
+  Rng r1(7), r2(7), r3(8);
   noisy.scan(caster, pose, a, &r1);
   noisy.scan(caster, pose, b, &r2);
   noisy.scan(caster, pose, c, &r3);

@@ -1,11 +1,10 @@
-// Sector index table (Eq. 5), saturation counting, small geometry helpers, the RNG.
+// Sector index table (Eq. 5), saturation counting, small geometry helpers.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <set>
 
 #include "planner/geometry.h"
-#include "planner/rng.h"
 
 namespace hapsim::planner {
 namespace {
@@ -64,27 +63,6 @@ TEST(Geometry, WrapAndSegmentDistance) {
   const Box2 w = windowAround({1.0, 2.0}, 4.0);
   EXPECT_TRUE(w.contains({-0.9, 0.1}));
   EXPECT_FALSE(w.contains({3.1, 2.0}));
-}
-
-TEST(Rng, SeededBitExactAndUniform) {
-  Rng a(42), b(42), c(43);
-  const std::uint64_t first = a.next();
-  EXPECT_EQ(first, b.next());
-  EXPECT_NE(first, c.next());
-  // a fixed value pins the generator across compilers and standard libraries
-  Rng fixed(1);
-  EXPECT_EQ(fixed.next(), 0xb3f2af6d0fc710c5ULL);
-  double sum = 0.0, lo = 1.0, hi = 0.0;
-  Rng u(7);
-  for (int i = 0; i < 100000; ++i) {
-    const double x = u.uniform();
-    ASSERT_GE(x, 0.0);
-    ASSERT_LT(x, 1.0);
-    sum += x, lo = std::min(lo, x), hi = std::max(hi, x);
-  }
-  EXPECT_NEAR(sum / 100000, 0.5, 0.01);
-  EXPECT_LT(lo, 0.001);
-  EXPECT_GT(hi, 0.999);
 }
 
 }  // namespace

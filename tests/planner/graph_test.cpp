@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "planner/rng.h"
+#include "core/rng.h"
 #include "planner/spatial_hash.h"
 
 namespace hapsim::planner {

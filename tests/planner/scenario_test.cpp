@@ -16,7 +16,6 @@ using planner::Budget;
 using planner::Hap;
 using planner::Plan;
 using planner::Pose2;
-using planner::Rng;
 using testing::LoopConfig;
 using testing::LoopResult;
 using testing::World;

@@ -1,12 +1,12 @@
 #pragma once
-// planner::Rng: the one seeded random source the planner draws from.
+// Rng: the one seeded random source the planner, the LiDAR's noise and the scenarios draw from.
 //
 // xoshiro256** seeded through splitmix64, with our own mapping to [0, 1), so a seed gives the same
 // numbers on every compiler and standard library (std::uniform_real_distribution does not).
 
 #include <cstdint>
 
-namespace hapsim::planner {
+namespace hapsim {
 
 class Rng {
  public:
@@ -59,4 +59,4 @@ class Rng {
   std::uint64_t s_[4];
 };
 
-}  // namespace hapsim::planner
+}  // namespace hapsim
