@@ -40,8 +40,7 @@ Result benchOracle(const OracleOptions& o) {
   const scenarios::Fence fence{Eigen::AlignedBox2d(st.min_xy, st.max_xy),
                                static_cast<float>(st.z_max + 1.0)};
   auto t0 = std::chrono::steady_clock::now();
-  const std::shared_ptr<planner::GridMap> truth =
-      scenarios::sampleTruth(caster, fence, o.resolution);
+  const std::shared_ptr<GridMap> truth = scenarios::sampleTruth(caster, fence, o.resolution);
   const double sample_s = secondsSince(t0);
 
   planner::HapParams p;

@@ -31,7 +31,7 @@
 #include <string>
 #include <vector>
 
-#include "planner/map_view.h"
+#include "core/map_view.h"
 
 namespace hapsim::engine {
 
@@ -70,14 +70,14 @@ void validate(const ElevationMapDef& def, const std::string& where);
 /// allocates them; 0 for an empty box.
 double exploredCells(const Eigen::AlignedBox2d& box, double resolution);
 
-class ElevationMap final : public planner::MapView {
+class ElevationMap final : public MapView {
  public:
   /// An all-unknown window centred on `center` (world xy, m). The explored mask covers
   /// `explored_box` (world xy, m; empty box: no mask).
   ElevationMap(const ElevationMapDef& def, const Eigen::Vector2d& center,
                const Eigen::AlignedBox2d& explored_box = Eigen::AlignedBox2d());
 
-  // planner::MapView
+  // MapView
   double resolution() const override { return def_.resolution; }
   int cols() const override { return cols_; }
   int rows() const override { return rows_; }

@@ -33,10 +33,10 @@ void fillLine(const float* h, int n, int stride, const Fits& fits, float* sum,
 // fills along every row, then every column; fits(ax, ay, bx, by, gap) with the cells bounding a
 // run decides
 template <class Fits>
-void fillRowsAndColumns(const planner::MapView& in, const Fits& fits, planner::GridMap& out) {
+void fillRowsAndColumns(const MapView& in, const Fits& fits, GridMap& out) {
   const int cols = in.cols(), rows = in.rows();
   if (out.cols() != cols || out.rows() != rows || out.resolution() != in.resolution())
-    out = planner::GridMap(cols, rows, in.resolution(), in.origin());
+    out = GridMap(cols, rows, in.resolution(), in.origin());
   out.setOrigin(in.origin());
   std::vector<float> h(static_cast<size_t>(cols) * rows);
   for (int iy = 0; iy < rows; ++iy)
@@ -61,12 +61,12 @@ void fillRowsAndColumns(const planner::MapView& in, const Fits& fits, planner::G
 
 }  // namespace
 
-void fillGaps(const planner::MapView& in, int max_gap, planner::GridMap& out) {
+void fillGaps(const MapView& in, int max_gap, GridMap& out) {
   fillRowsAndColumns(
       in, [max_gap](int, int, int, int, int gap) { return gap <= max_gap; }, out);
 }
 
-void fillGaps(const planner::MapView& in, const GapRule& rule, planner::GridMap& out) {
+void fillGaps(const MapView& in, const GapRule& rule, GridMap& out) {
   const double res = in.resolution();
   const Eigen::Vector2d s = rule.sensor.head<2>();
   auto fits = [&](int ax, int ay, int bx, int by, int gap) {
@@ -80,7 +80,7 @@ void fillGaps(const planner::MapView& in, const GapRule& rule, planner::GridMap&
   fillRowsAndColumns(in, fits, out);
 }
 
-void fillBlindZone(planner::GridMap& map, const Footing& footing, const BlindZone& zone,
+void fillBlindZone(GridMap& map, const Footing& footing, const BlindZone& zone,
                    const Eigen::AlignedBox2d* area) {
   const Eigen::Vector2d center = footing.center;
   const double radius = zone.radius;
@@ -136,7 +136,7 @@ void fillBlindZone(planner::GridMap& map, const Footing& footing, const BlindZon
   for (const auto& [c, h] : fills) map.set(c.x(), c.y(), h);
 }
 
-void fenceOutside(planner::GridMap& map, const Eigen::AlignedBox2d& area, float wall_z) {
+void fenceOutside(GridMap& map, const Eigen::AlignedBox2d& area, float wall_z) {
   for (int iy = 0; iy < map.rows(); ++iy)
     for (int ix = 0; ix < map.cols(); ++ix)
       if (!area.contains(map.cellCenter(ix, iy))) map.set(ix, iy, wall_z);

@@ -10,14 +10,14 @@
 
 #include <Eigen/Geometry>
 
-#include "planner/grid_map.h"
-#include "planner/map_view.h"
+#include "core/grid_map.h"
+#include "core/map_view.h"
 
 namespace hapsim::engine {
 
 /// Copies `in` into `out` (resized and moved to the same window) and fills gaps of at most
 /// `max_gap` unknown cells along rows and columns.
-void fillGaps(const planner::MapView& in, int max_gap, planner::GridMap& out);
+void fillGaps(const MapView& in, int max_gap, GridMap& out);
 
 /// The gaps a LiDAR at `sensor` may leave in front of a step no higher than `step_max`: the ray
 /// that grazes a rim descends at (sensor z - ground) / d per metre at range d, so a step of
@@ -38,7 +38,7 @@ struct GapRule {
 /// filled when its length is at most rule.step_max * d / h, with d the range from the sensor to
 /// the nearer of a and b (at least min_range) and h the sensor's height above the lower of them
 /// (at least min_height).
-void fillGaps(const planner::MapView& in, const GapRule& rule, planner::GridMap& out);
+void fillGaps(const MapView& in, const GapRule& rule, GridMap& out);
 
 /// Where fillBlindZone() may interpolate, as distances from the robot's centre (m).
 struct BlindZone {
@@ -75,7 +75,7 @@ struct Footing {
 /// the fence, takes the footing's plane, so that edges leaving a robot that stands near the fence
 /// have the ground beside its body; without it every edge's footprint strip starts on unknown cells
 /// and the robot never moves. The fence itself stays a wall (fenceOutside).
-void fillBlindZone(planner::GridMap& map, const Footing& footing, const BlindZone& zone,
+void fillBlindZone(GridMap& map, const Footing& footing, const BlindZone& zone,
                    const Eigen::AlignedBox2d* area = nullptr);
 
 /// Fences the planner's view to an operating area: every cell whose centre lies outside `area`
@@ -83,6 +83,6 @@ void fillBlindZone(planner::GridMap& map, const Footing& footing, const BlindZon
 /// never returns from, so its rim looks like an endless frontier and the robot would drive off
 /// it; a fence is what a user gives a real mission (the area it may drive in), not a sensed
 /// height.
-void fenceOutside(planner::GridMap& map, const Eigen::AlignedBox2d& area, float wall_z);
+void fenceOutside(GridMap& map, const Eigen::AlignedBox2d& area, float wall_z);
 
 }  // namespace hapsim::engine

@@ -8,7 +8,6 @@ add_library(hapsim_planner STATIC
   follower.cpp
   graph.cpp
   greedy_planner.cpp
-  grid_map.cpp
   hap.cpp
   hap_planner.cpp
   hazards.cpp

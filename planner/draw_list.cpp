@@ -2,8 +2,8 @@
 
 #include <cmath>
 
+#include "core/map_view.h"
 #include "planner/hap.h"
-#include "planner/map_view.h"
 
 namespace hapsim::planner {
 namespace {

@@ -6,10 +6,13 @@
 #include <string>
 #include <vector>
 
+namespace hapsim {
+class MapView;
+}  // namespace hapsim
+
 namespace hapsim::planner {
 
 class Hap;
-class MapView;
 struct Plan;
 
 /// Linear RGBA, each in [0, 1].

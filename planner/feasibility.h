@@ -4,7 +4,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 
-#include "planner/map_view.h"
+#include "core/map_view.h"
 #include "planner/params.h"
 
 namespace hapsim::planner {

@@ -6,8 +6,8 @@
 #include <optional>
 #include <vector>
 
+#include "core/map_view.h"
 #include "planner/geometry.h"
-#include "planner/map_view.h"
 #include "planner/params.h"
 
 namespace hapsim::planner {

@@ -15,13 +15,13 @@
 #include <string>
 #include <vector>
 
+#include "core/map_view.h"
 #include "core/rng.h"
 #include "planner/costs.h"
 #include "planner/feasibility.h"
 #include "planner/geometry.h"
 #include "planner/graph.h"
 #include "planner/hazards.h"
-#include "planner/map_view.h"
 #include "planner/params.h"
 #include "planner/tree.h"
 

@@ -14,7 +14,7 @@
 #include <memory>
 #include <vector>
 
-#include "planner/grid_map.h"
+#include "core/grid_map.h"
 #include "planner/params.h"
 #include "planner/planner.h"
 

@@ -11,12 +11,12 @@
 #include <memory>
 #include <string>
 
+#include "core/grid_map.h"
+#include "core/map_view.h"
 #include "core/rng.h"
 #include "planner/draw_list.h"
 #include "planner/geometry.h"
-#include "planner/grid_map.h"
 #include "planner/hap.h"
-#include "planner/map_view.h"
 #include "planner/params.h"
 
 namespace hapsim::planner {

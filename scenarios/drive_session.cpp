@@ -37,7 +37,7 @@ void DriveSession::settle(double seconds, const std::function<bool()>& stop) {
   start_t_ = next_follow_ = sim_.time();
 }
 
-void DriveSession::follow(const std::vector<Eigen::Vector3d>& path, const planner::MapView* view) {
+void DriveSession::follow(const std::vector<Eigen::Vector3d>& path, const MapView* view) {
   // the follower's acceleration limit works from the speed being commanded, not the measured
   // one: on a slope the vehicle lags its command, and limiting against the measured speed would
   // keep the command from ever growing

@@ -14,13 +14,13 @@
 #include <functional>
 #include <vector>
 
+#include "core/map_view.h"
 #include "engine/monitor.h"
 #include "engine/terrain.h"
 #include "engine/vehicle_def.h"
 #include "engine/vehicle_sim.h"
 #include "engine/world.h"
 #include "planner/follower.h"
-#include "planner/map_view.h"
 
 namespace hapsim::scenarios {
 
@@ -55,7 +55,7 @@ class DriveSession {
   bool followerDue() const { return sim_.time() + 1e-9 >= next_follow_; }
   /// The follower's command toward `path` on `view` (may be null) from the current pose, set on
   /// the vehicle and held until the next period. Call when followerDue().
-  void follow(const std::vector<Eigen::Vector3d>& path, const planner::MapView* view);
+  void follow(const std::vector<Eigen::Vector3d>& path, const MapView* view);
   /// One physics step with the command held.
   void step() { sim_.step(); }
 

@@ -19,9 +19,9 @@
 #include <string>
 #include <vector>
 
+#include "core/grid_map.h"
 #include "core/rng.h"
 #include "planner/geometry.h"
-#include "planner/grid_map.h"
 #include "planner/hap.h"
 #include "planner/params.h"
 #include "planner/planner.h"
@@ -32,7 +32,7 @@ namespace hapsim::scenarios {
 struct PlannerTickRecord {
   double t = 0;  ///< sim time the tick's pose was taken at (s)
   /// The planner's view: heights (m, NaN unknown) of cols x rows cells, origin and resolution.
-  planner::GridMap map{1, 1, 1.0, {0, 0}};
+  GridMap map{1, 1, 1.0, {0, 0}};
   planner::Pose2 pose;
   Eigen::Vector2d goal = Eigen::Vector2d::Zero();
   planner::Budget budget;
@@ -49,7 +49,7 @@ struct PlannerTrace {
   planner::HapParams params;  ///< the scenario's parameters, before the planner's adjust()
   planner::Box2 operating_area;
   /// The true terrain, only for a planner that uses it (the oracle); null otherwise.
-  std::shared_ptr<const planner::GridMap> ground_truth;
+  std::shared_ptr<const GridMap> ground_truth;
   std::vector<PlannerTickRecord> ticks;
 
   /// Heap and record bytes the trace holds (the maps are most of it).

@@ -210,9 +210,9 @@ class Loop {
   engine::VehicleSim& sim() { return drive_.sim(); }
   const engine::VehicleSim& sim() const { return drive_.sim(); }
   // sensing into `out` (the planner's view) from the vehicle's base pose at scan time
-  void sense(const Eigen::Isometry3d& base, planner::GridMap& out);
+  void sense(const Eigen::Isometry3d& base, GridMap& out);
   // one planner tick on `view` into next_plan_ (and its wall time into next_ms_)
-  void tick(const planner::GridMap& view, const planner::Pose2& pose, const Eigen::Vector2d& goal);
+  void tick(const GridMap& view, const planner::Pose2& pose, const Eigen::Vector2d& goal);
   // main thread: makes the last tick's plan and view current; logs its stats and events
   void adopt();
   // pipelined mode: waits for the worker (rethrowing what it threw) and adopts its result
@@ -235,12 +235,12 @@ class Loop {
   LoopRates rates_;
   DriveSession drive_;  // physics, the settle and the follower at their rates
   engine::RayCaster caster_;
-  Sensing sensing_;                                  // LiDAR -> elevation map -> the planner's view
-  planner::GridMap planner_map_{1, 1, 1.0, {0, 0}};  // the map as the planner sees it
-  planner::GridMap back_map_{1, 1, 1.0, {0, 0}};     // the next view, built while physics runs
-  planner::Plan next_plan_;                          // the next plan, likewise
-  double next_ms_ = 0, next_t_ = 0;                  // its tick's wall time (ms) and sim time (s)
-  double next_cpu_ms_ = 0;                           // its tick's thread CPU time (ms)
+  Sensing sensing_;                         // LiDAR -> elevation map -> the planner's view
+  GridMap planner_map_{1, 1, 1.0, {0, 0}};  // the map as the planner sees it
+  GridMap back_map_{1, 1, 1.0, {0, 0}};     // the next view, built while physics runs
+  planner::Plan next_plan_;                 // the next plan, likewise
+  double next_ms_ = 0, next_t_ = 0;         // its tick's wall time (ms) and sim time (s)
+  double next_cpu_ms_ = 0;                  // its tick's thread CPU time (ms)
   std::unique_ptr<planner::Planner> planner_;
   Rng rng_;
   planner::Plan plan_;
@@ -262,7 +262,7 @@ class Loop {
   TickWorker worker_;
 };
 
-void Loop::sense(const Eigen::Isometry3d& base, planner::GridMap& out) {
+void Loop::sense(const Eigen::Isometry3d& base, GridMap& out) {
   {
     CpuScope timer(prof(&LoopProfile::lidar_s));
     sensing_.scan(caster_, base, &rng_);
@@ -273,8 +273,7 @@ void Loop::sense(const Eigen::Isometry3d& base, planner::GridMap& out) {
   next_explored_ = sensing_.map().exploredFraction();
 }
 
-void Loop::tick(const planner::GridMap& view, const planner::Pose2& pose,
-                const Eigen::Vector2d& goal) {
+void Loop::tick(const GridMap& view, const planner::Pose2& pose, const Eigen::Vector2d& goal) {
   PlannerTrace* trace = obs_.planner_trace;
   if (trace) {  // the inputs, copied before the clocks start
     PlannerTickRecord& r = trace->ticks.emplace_back();
@@ -379,7 +378,7 @@ RunRecord Loop::run() {
   // the yardstick: the true terrain at the map's resolution, the oracle's shortest feasible path
   // through the goals with the scenario's feasibility check (computed once, before any tick)
   const auto oracle0 = std::chrono::steady_clock::now();
-  std::shared_ptr<const planner::GridMap> truth =
+  std::shared_ptr<const GridMap> truth =
       sampleTruth(caster_, terrainFence(sc_.terrain), spec_.map.resolution);
   const OracleLength oracle = oracleLength(*truth, {spec_.start.x, spec_.start.y}, spec_.goals,
                                            spec_.goal_tolerance, spec_.planner.params);

@@ -103,7 +103,7 @@ Sensing::Sensing(const engine::LidarDef& lidar, const engine::ElevationMapDef& m
       lidar_mount_(lidar.mount) {}
 
 void Sensing::sense(const engine::RayCaster& caster, const Eigen::Isometry3d& base, Rng* rng,
-                    planner::GridMap& out) {
+                    GridMap& out) {
   scan(caster, base, rng);
   update(base, out);
 }
@@ -112,7 +112,7 @@ void Sensing::scan(const engine::RayCaster& caster, const Eigen::Isometry3d& bas
   lidar_.scan(caster, lidar_.sensorPose(base), scan_, rng, mapRange(map_def_));
 }
 
-void Sensing::update(const Eigen::Isometry3d& base, planner::GridMap& out) {
+void Sensing::update(const Eigen::Isometry3d& base, GridMap& out) {
   map_.move(base.translation().head<2>());
   if (map_def_.overhang_rays && std::isfinite(map_def_.overhang_clearance)) {
     engine::freeSpaceUnderReturns(lidar_, scan_, 0.5 * map_def_.resolution, free_under_);

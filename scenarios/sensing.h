@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "core/grid_map.h"
 #include "core/rng.h"
 #include "engine/elevation_map.h"
 #include "engine/lidar.h"
@@ -18,7 +19,6 @@
 #include "engine/terrain.h"
 #include "engine/vehicle_def.h"
 #include "planner/follower.h"
-#include "planner/grid_map.h"
 
 namespace hapsim::scenarios {
 
@@ -50,11 +50,11 @@ class Sensing {
   /// One scan from the vehicle's base pose `base` (world) through `caster`, fused into the
   /// elevation map; then the planner's view into `out`. Noise and dropout draw from `rng`.
   void sense(const engine::RayCaster& caster, const Eigen::Isometry3d& base, Rng* rng,
-             planner::GridMap& out);
+             GridMap& out);
   /// sense() in its two halves, for callers that time them apart: the LiDAR scan ...
   void scan(const engine::RayCaster& caster, const Eigen::Isometry3d& base, Rng* rng);
   /// ... and the map update from the last scan, then the planner's view into `out`.
-  void update(const Eigen::Isometry3d& base, planner::GridMap& out);
+  void update(const Eigen::Isometry3d& base, GridMap& out);
 
   const engine::ElevationMap& map() const { return map_; }
 

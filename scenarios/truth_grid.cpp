@@ -14,14 +14,14 @@ const Eigen::Vector2f kNudges[] = {
     {0.0f, 0.0f}, {1e-3f, 3e-4f}, {-7e-4f, 1.1e-3f}, {4e-4f, -9e-4f}};
 }  // namespace
 
-std::shared_ptr<planner::GridMap> sampleTruth(const engine::RayCaster& caster, const Fence& fence,
-                                              double resolution) {
+std::shared_ptr<GridMap> sampleTruth(const engine::RayCaster& caster, const Fence& fence,
+                                     double resolution) {
   const Eigen::Vector2d lo = fence.area.min(), hi = fence.area.max();
   const Eigen::Vector2d origin(std::floor(lo.x() / resolution) * resolution,
                                std::floor(lo.y() / resolution) * resolution);
   const int cols = static_cast<int>(std::ceil((hi.x() - origin.x()) / resolution));
   const int rows = static_cast<int>(std::ceil((hi.y() - origin.y()) / resolution));
-  auto grid = std::make_shared<planner::GridMap>(cols, rows, resolution, origin);
+  auto grid = std::make_shared<GridMap>(cols, rows, resolution, origin);
   const float top = static_cast<float>(fence.wall_z + kRayStartAbove);
   const float range = static_cast<float>(2.0 * (fence.wall_z + kRayStartAbove) + 1e4);
   const Eigen::Vector3f down(0.0f, 0.0f, -1.0f);
@@ -43,7 +43,7 @@ std::shared_ptr<planner::GridMap> sampleTruth(const engine::RayCaster& caster, c
   return grid;
 }
 
-OracleLength oracleLength(const planner::GridMap& truth, const Eigen::Vector2d& start,
+OracleLength oracleLength(const GridMap& truth, const Eigen::Vector2d& start,
                           const std::vector<Eigen::Vector2d>& goals, double goal_tolerance,
                           const planner::HapParams& params) {
   OracleLength out;

@@ -4,8 +4,8 @@
 
 #include <memory>
 
+#include "core/grid_map.h"
 #include "engine/ray_caster.h"
-#include "planner/grid_map.h"
 #include "planner/params.h"
 #include "scenarios/sensing.h"
 
@@ -14,8 +14,8 @@ namespace hapsim::scenarios {
 /// Heights (m) of the first surface (ground or obstacle) straight down at every cell centre of a
 /// `resolution` m grid over the fence's area, aligned to multiples of the resolution like the
 /// elevation map; cells whose centre lies outside the area are NaN (never entered).
-std::shared_ptr<planner::GridMap> sampleTruth(const engine::RayCaster& caster, const Fence& fence,
-                                              double resolution);
+std::shared_ptr<GridMap> sampleTruth(const engine::RayCaster& caster, const Fence& fence,
+                                     double resolution);
 
 /// The oracle's yardstick for a run: the summed shortest feasible path through the goals in
 /// order (m), found = every leg has one.
@@ -23,7 +23,7 @@ struct OracleLength {
   bool found = false;
   double length_m = 0.0;
 };
-OracleLength oracleLength(const planner::GridMap& truth, const Eigen::Vector2d& start,
+OracleLength oracleLength(const GridMap& truth, const Eigen::Vector2d& start,
                           const std::vector<Eigen::Vector2d>& goals, double goal_tolerance,
                           const planner::HapParams& params);
 

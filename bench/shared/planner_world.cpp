@@ -74,7 +74,7 @@ RevealingMap::RevealingMap(const World& world, double window_m, double sensor_ra
       seen_(world.blocked.size(), 0) {}
 
 void RevealingMap::update(const Eigen::Vector2d& robot) {
-  const planner::GridMap& t = world_->truth;
+  const GridMap& t = world_->truth;
   const Eigen::Vector2i rc = t.cellOf(robot);
   off_x_ = rc.x() - n_ / 2;
   off_y_ = rc.y() - n_ / 2;
@@ -88,7 +88,6 @@ void RevealingMap::update(const Eigen::Vector2d& robot) {
 }
 
 float RevealingMap::height(int ix, int iy) const {
-  using planner::GridMap;
   if (ix < 0 || iy < 0 || ix >= n_ || iy >= n_) return GridMap::kUnknown;
   const GridMap& t = world_->truth;
   const int tx = ix + off_x_, ty = iy + off_y_;

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "core/grid_map.h"
+#include "core/map_view.h"
 #include "planner/geometry.h"
-#include "planner/grid_map.h"
-#include "planner/map_view.h"
 
 namespace hapsim::bench {
 
@@ -18,7 +18,7 @@ namespace hapsim::bench {
 /// robot must never stand on (walls, holes).
 struct World {
   std::string name;
-  planner::GridMap truth;
+  GridMap truth;
   std::vector<std::uint8_t> blocked;  ///< per truth cell, 1 = wall or hole
   Eigen::Vector2d start = Eigen::Vector2d::Zero();
   double start_yaw = 0.0;
@@ -44,7 +44,7 @@ World hillsWorld(double length);
 
 /// A robot-centred window over a World, showing only cells that have come within the sensor
 /// radius of the robot (no occlusion). Implements MapView like the engine's elevation map.
-class RevealingMap final : public planner::MapView {
+class RevealingMap final : public MapView {
  public:
   RevealingMap(const World& world, double window_m, double sensor_radius);
   /// Moves the window to the robot (cell-aligned) and reveals the cells around it.

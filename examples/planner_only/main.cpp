@@ -6,13 +6,15 @@
 #include <cstdio>
 #include <vector>
 
-#include "planner/grid_map.h"
+#include "core/grid_map.h"
 #include "planner/hap.h"
 
 namespace {
 
 using namespace hapsim::planner;
-// the random source comes from hapsim's core
+// the map and the random source come from hapsim's core
+using hapsim::GridMap;
+using hapsim::MapView;
 using hapsim::Rng;
 
 // The ground truth, with every cell unknown (NaN) until it has come within range of the robot.

@@ -16,8 +16,8 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // RMS of the strip's heights (centre line and the two side lines) off their least-squares plane
-double stripRoughness(const planner::MapView& map, const Eigen::Vector2d& a,
-                      const Eigen::Vector2d& b, const planner::HapParams& p, double half_width) {
+double stripRoughness(const MapView& map, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                      const planner::HapParams& p, double half_width) {
   const double length = (b - a).norm();
   const int n = std::max(2, planner::metaSegmentsFor(length, p));
   const Eigen::Vector2d d = (b - a) / length, side(-d.y(), d.x());

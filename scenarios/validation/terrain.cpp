@@ -35,7 +35,7 @@ ValidationTerrain buildValidationTerrain(const ValidateSpec& spec, size_t index)
   for (const auto& b : out.caster->obstacleBoxes()) top = std::max(top, b.max().z());
   top += kTruthRayHeadroom;
   const float reach = static_cast<float>(top - st.z_min + 2 * kTruthRayHeadroom);
-  out.truth = std::make_unique<planner::GridMap>(cols, rows, res, st.min_xy);
+  out.truth = std::make_unique<GridMap>(cols, rows, res, st.min_xy);
   const Eigen::Vector3f down(0, 0, -1);
   for (int iy = 0; iy < rows; ++iy)
     for (int ix = 0; ix < cols; ++ix) {
@@ -43,9 +43,9 @@ ValidationTerrain buildValidationTerrain(const ValidateSpec& spec, size_t index)
       const Eigen::Vector3f o(static_cast<float>(c.x()), static_cast<float>(c.y()),
                               static_cast<float>(top));
       const engine::RayHit h = out.caster->cast(o, down, reach);
-      out.truth->set(ix, iy,
-                     h.target == engine::kNoTarget ? planner::GridMap::kUnknown
-                                                   : static_cast<float>(top - h.range));
+      out.truth->set(
+          ix, iy,
+          h.target == engine::kNoTarget ? GridMap::kUnknown : static_cast<float>(top - h.range));
     }
   return out;
 }

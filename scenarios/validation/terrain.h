@@ -7,9 +7,9 @@
 #include <cstddef>
 #include <memory>
 
+#include "core/grid_map.h"
 #include "engine/ray_caster.h"
 #include "engine/terrain.h"
-#include "planner/grid_map.h"
 #include "scenarios/validation/spec.h"
 
 namespace hapsim::scenarios {
@@ -20,7 +20,7 @@ struct ValidationTerrain {
   std::unique_ptr<engine::RayCaster> caster;
   /// The true terrain as a MapView: the highest surface (ground or obstacle) at every cell centre,
   /// over the whole extent, at the elevation map's resolution.
-  std::unique_ptr<planner::GridMap> truth;
+  std::unique_ptr<GridMap> truth;
   Eigen::Vector2d min_xy{0, 0}, max_xy{0, 0};
 };
 

@@ -68,7 +68,7 @@ double nominalTime(double length, double speed, const planner::FollowerParams& f
 // `view`; the session settles and follows at the runner's rates
 DriveResult drive(const ValidateSpec& spec, const engine::Terrain& patch,
                   const engine::VehicleDef& vehicle, const PlannedEdge& e, double speed,
-                  const planner::MapView& view) {
+                  const MapView& view) {
   DriveResult r;
   const double length = (e.b - e.a).norm();
   const Eigen::Vector2d d = (e.b - e.a) / length, n(-d.y(), d.x());
@@ -180,7 +180,7 @@ EdgeTrial runEdgeTrial(const ValidateSpec& spec, const ValidationTerrain& terrai
   Rng rng(trialSeed(spec.seed, e.id, vehicle));
   const std::vector<double> poses = spec.senseDistances();
   Sensing sensing(spec.lidar, spec.map, veh, terrainFence(terrain.terrain), e.a - poses[0] * d);
-  planner::GridMap view(1, 1, 1.0, {0, 0});
+  GridMap view(1, 1, 1.0, {0, 0});
   for (double s : poses) {
     const Eigen::Vector2d p = e.a - s * d;
     sensing.sense(*terrain.caster, engine::restingPose(patch, veh, {p.x(), p.y(), e.heading}), &rng,

@@ -6,12 +6,10 @@
 
 #include <cmath>
 
-#include "planner/grid_map.h"
+#include "core/grid_map.h"
 
 namespace hapsim::engine {
 namespace {
-
-using planner::GridMap;
 
 // 20 x 2 m of 0.1 m cells from (0, 0), all unknown
 GridMap strip() { return GridMap(200, 20, 0.1, {0.0, 0.0}); }

@@ -4,7 +4,6 @@ hapsim_add_test(planner_tests
   follower_test.cpp
   geometry_test.cpp
   graph_test.cpp
-  grid_map_test.cpp
   hap_test.cpp
   params_doc_test.cpp
   planner_test.cpp

@@ -4,8 +4,8 @@
 
 #include <functional>
 
-#include "planner/grid_map.h"
-#include "planner/map_view.h"
+#include "core/grid_map.h"
+#include "core/map_view.h"
 
 namespace hapsim::planner::test {
 

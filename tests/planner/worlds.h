@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "bench/shared/planner_world.h"
+#include "core/grid_map.h"
 #include "planner/follower.h"
-#include "planner/grid_map.h"
 #include "planner/hap.h"
 #include "planner/planner.h"
 

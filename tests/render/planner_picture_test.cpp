@@ -41,7 +41,7 @@ const Capture& capture() {
 
 Scene sceneOf(const Capture& c) {
   Scene s;
-  const planner::GridMap& g = c.world.truth;
+  const GridMap& g = c.world.truth;
   s.terrain.nx = g.cols();
   s.terrain.ny = g.rows();
   s.terrain.dx = s.terrain.dy = g.resolution();

@@ -1,5 +1,6 @@
 #pragma once
-// planner::MapView: the only view of the terrain the planner ever gets.
+// MapView: the only view of the terrain the planner ever gets; the engine's elevation map
+// implements it.
 //
 // A robot-centric 2.5D elevation window: cols() x rows() square cells of resolution() metres.
 // Cell (ix, iy) covers world xy [origin + (ix, iy) * res, origin + (ix + 1, iy + 1) * res).
@@ -9,7 +10,7 @@
 #include <Eigen/Core>
 #include <cmath>
 
-namespace hapsim::planner {
+namespace hapsim {
 
 class MapView {
  public:
@@ -81,4 +82,4 @@ inline void MapView::sampleSegment(const Eigen::Vector2d& a, const Eigen::Vector
   }
 }
 
-}  // namespace hapsim::planner
+}  // namespace hapsim

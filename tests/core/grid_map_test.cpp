@@ -1,8 +1,8 @@
-#include "planner/grid_map.h"
+#include "core/grid_map.h"
 
 #include <gtest/gtest.h>
 
-using hapsim::planner::GridMap;
+using hapsim::GridMap;
 
 TEST(GridMap, UnknownByDefaultAndOutsideTheWindow) {
   GridMap map(4, 3, 0.5, {1.0, 2.0});

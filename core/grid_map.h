@@ -1,12 +1,12 @@
 #pragma once
-// planner::GridMap: a plain dense MapView, for hand-made maps in tests and tools.
+// GridMap: a plain dense MapView, for hand-made maps in tests and tools.
 
 #include <limits>
 #include <vector>
 
-#include "planner/map_view.h"
+#include "core/map_view.h"
 
-namespace hapsim::planner {
+namespace hapsim {
 
 class GridMap final : public MapView {
  public:
@@ -42,4 +42,4 @@ class GridMap final : public MapView {
   std::vector<float> heights_;
 };
 
-}  // namespace hapsim::planner
+}  // namespace hapsim

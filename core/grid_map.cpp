@@ -1,8 +1,8 @@
-#include "planner/grid_map.h"
+#include "core/grid_map.h"
 
 #include <cassert>
 
-namespace hapsim::planner {
+namespace hapsim {
 
 GridMap::GridMap(int cols, int rows, double resolution, const Eigen::Vector2d& origin)
     : cols_(cols),
@@ -13,4 +13,4 @@ GridMap::GridMap(int cols, int rows, double resolution, const Eigen::Vector2d& o
   assert(cols > 0 && rows > 0 && resolution > 0);
 }
 
-}  // namespace hapsim::planner
+}  // namespace hapsim
