@@ -26,6 +26,8 @@
 #include "core/stats.h"
 #include "engine/terrain_io.h"
 #include "engine/vehicle_sim.h"
+#include "planner/draw_list.h"
+#include "planner/draw_planner.h"
 #include "render/output.h"
 #include "render/renderer.h"
 #include "scenarios/runner.h"

@@ -3,6 +3,7 @@
 add_library(hapsim_planner STATIC
   costs.cpp
   draw_list.cpp
+  draw_planner.cpp
   example_planner.cpp
   feasibility.cpp
   follower.cpp

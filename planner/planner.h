@@ -15,6 +15,7 @@
 #include "core/map_view.h"
 #include "core/rng.h"
 #include "planner/draw_list.h"
+#include "planner/draw_planner.h"
 #include "planner/geometry.h"
 #include "planner/hap.h"
 #include "planner/params.h"

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "planner/draw_list.h"
+#include "planner/draw_planner.h"
 #include "planner/params.h"
 #include "tests/planner/test_maps.h"
 

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "planner/draw_list.h"
+#include "planner/draw_planner.h"
 #include "render/image.h"
 #include "render/renderer.h"
 #include "tests/planner/worlds.h"
