@@ -23,10 +23,10 @@
 #include "apps/hapsim/render_run.h"
 #include "bench/bench.h"
 #include "bench/thread_pinning.h"
+#include "core/draw_list.h"
 #include "core/stats.h"
 #include "engine/terrain_io.h"
 #include "engine/vehicle_sim.h"
-#include "planner/draw_list.h"
 #include "planner/draw_planner.h"
 #include "render/output.h"
 #include "render/renderer.h"
@@ -69,9 +69,9 @@ engine::DriveCommand drive(double t) { return {0.8, 0.3 * std::sin(0.4 * t)}; }
 
 // a deterministic tree-like overlay (no RNG: nodes on a golden-angle spiral, each linked to a
 // near neighbour closer to the root)
-planner::DrawList plannerOverlay(const Eigen::Vector2d& centre) {
-  planner::DrawList d;
-  planner::LineList edges{{}, planner::palette::kTree, 1.0f, "tree"};
+DrawList plannerOverlay(const Eigen::Vector2d& centre) {
+  DrawList d;
+  LineList edges{{}, planner::palette::kTree, 1.0f, "tree"};
   std::vector<Eigen::Vector3d> nodes;
   for (int i = 0; i < kTreeNodes; ++i) {
     const double r = 0.16 * std::sqrt(double(i)), a = i * 2.39996;
@@ -86,10 +86,10 @@ planner::DrawList plannerOverlay(const Eigen::Vector2d& centre) {
   for (int i = 0; i < kHazards; ++i)
     d.discs.push_back(
         {nodes[(i * 37) % kTreeNodes], 0.8, planner::palette::kHazard, true, "hazards"});
-  planner::PointSet cands{{}, planner::palette::kCandidate, 6.0f, "candidates"};
+  PointSet cands{{}, planner::palette::kCandidate, 6.0f, "candidates"};
   for (int i = 0; i < kCandidates; ++i) cands.points.push_back(nodes[kTreeNodes - 1 - i * 7]);
   d.points.push_back(cands);
-  planner::Polyline path{{}, planner::palette::kPath, 3.0f, false, "path"};
+  Polyline path{{}, planner::palette::kPath, 3.0f, false, "path"};
   for (int i = 0; i < 20; ++i)
     path.points.push_back(nodes[static_cast<size_t>(i * i * 3) % kTreeNodes]);
   d.polylines.push_back(path);
@@ -305,7 +305,7 @@ double physicsRun(const Setup& b, const RenderOptions& o, bool with_frames) {
   base.trajectory.clear();
   base.overlays.clear();
   if (with_frames) frames = std::make_unique<render::FrameRenderer>(b.tmp + "/frames", base, b.ro);
-  const planner::DrawList overlay = plannerOverlay(b.start);
+  const DrawList overlay = plannerOverlay(b.start);
   std::vector<render::TrajectoryPoint> traj;
   double next = 0;
   const auto t0 = Clock::now();

@@ -2,7 +2,6 @@
 # Lua, GL, engine).
 add_library(hapsim_planner STATIC
   costs.cpp
-  draw_list.cpp
   draw_planner.cpp
   example_planner.cpp
   feasibility.cpp

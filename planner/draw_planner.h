@@ -1,8 +1,8 @@
 #pragma once
 // The planner's pictures of itself: tree, graph, hazards, candidates, window, subgoal and path as
-// DrawList layers (planner/draw_list.h), in the planner's default colours.
+// DrawList layers (core/draw_list.h), in the planner's default colours.
 
-#include "planner/draw_list.h"
+#include "core/draw_list.h"
 
 namespace hapsim {
 class MapView;

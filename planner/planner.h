@@ -11,10 +11,10 @@
 #include <memory>
 #include <string>
 
+#include "core/draw_list.h"
 #include "core/grid_map.h"
 #include "core/map_view.h"
 #include "core/rng.h"
-#include "planner/draw_list.h"
 #include "planner/draw_planner.h"
 #include "planner/geometry.h"
 #include "planner/hap.h"

@@ -2,11 +2,9 @@
 // Colour maps for elevation: one muted for the terrain, one vivid for the driven trajectory
 // (the paper's Fig. 5 colours the path by height).
 
-#include "planner/draw_list.h"
+#include "core/draw_list.h"
 
 namespace hapsim::render {
-
-using planner::Color;
 
 /// Terrain colours for t in [0, 1] (low green → tan → brown → white); t is clamped.
 Color terrainColor(double t);

@@ -23,7 +23,7 @@ struct FrameState {
   double t = 0;                             ///< sim time shown in the header (s)
   std::vector<TrajectoryPoint> trajectory;  ///< the path driven so far
   std::optional<Footprint> vehicle;
-  planner::DrawList overlays;      ///< the planner's state at `t` (tree, graph, hazards, path, …)
+  DrawList overlays;               ///< the planner's state at `t` (tree, graph, hazards, path, …)
   MaskRaster explored;             ///< the explored mask at `t`
   std::optional<Outcome> outcome;  ///< none while the run goes on
 };

@@ -1,15 +1,15 @@
 #pragma once
 // render::Scene: everything one top-down picture shows, as plain data in world coordinates (m,
 // Z up). render/ never sees engine types: the apps convert a Terrain to a HeightRaster, and the
-// planner hands its state as a planner::DrawList.
+// planner hands its state as a DrawList.
 
 #include <Eigen/Core>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/draw_list.h"
 #include "core/outcome.h"
-#include "planner/draw_list.h"
 
 namespace hapsim::render {
 
@@ -71,7 +71,7 @@ struct Scene {
   std::optional<Footprint> vehicle;
   std::optional<Eigen::Vector3d> start;
   std::optional<Eigen::Vector3d> goal;
-  planner::DrawList overlays;  ///< planner layers ("tree", "graph", "hazards", …)
+  DrawList overlays;  ///< planner layers ("tree", "graph", "hazards", …)
   Header header;
   /// World rectangle to show (m); when unset: the terrain's extent, else the extent of
   /// everything drawn.

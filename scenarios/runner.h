@@ -23,10 +23,10 @@
 #include <string>
 #include <vector>
 
+#include "core/draw_list.h"
 #include "core/outcome.h"
 #include "engine/elevation_map.h"
 #include "engine/vehicle_sim.h"
-#include "planner/draw_list.h"
 #include "planner/hap.h"
 #include "planner/planner.h"
 #include "scenarios/drive_session.h"
@@ -100,7 +100,7 @@ struct RunRecord {
   std::string events_jsonl;  // events.jsonl
   // how the run ended: any outcome but traversed (core/outcome.h); set by runScenario
   Outcome outcome = Outcome::physics_error;
-  planner::DrawList overlays;  // the planner's state at the end (tree, graph, hazards, path, ...)
+  DrawList overlays;  // the planner's state at the end (tree, graph, hazards, path, ...)
   // the explored mask at the end: explored_cols x explored_rows cells of `resolution` m from
   // explored_origin (world xy), 1 = seen
   std::vector<uint8_t> explored;

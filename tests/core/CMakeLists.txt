@@ -1,4 +1,5 @@
 hapsim_add_test(core_tests
+  draw_list_test.cpp
   grid_map_test.cpp
   hash_test.cpp
   outcome_test.cpp

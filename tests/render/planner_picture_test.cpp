@@ -19,7 +19,7 @@ constexpr int kCaptureTick = 150;  // well into the run: tree, graph and candida
 
 struct Capture {
   pt::World world = pt::deadEndWorld();
-  planner::DrawList overlays;
+  DrawList overlays;
   std::vector<Eigen::Vector2d> trajectory;
 };
 
@@ -57,7 +57,7 @@ Scene sceneOf(const Capture& c) {
 }
 
 // pixels within `tol` of colour `c` blended over the background at its alpha
-int countBlended(const Image& img, const planner::Color& c, int tol = 4) {
+int countBlended(const Image& img, const Color& c, int tol = 4) {
   const float bg[3] = {0.93f, 0.93f, 0.92f};
   const float want[3] = {c.a * c.r + (1 - c.a) * bg[0], c.a * c.g + (1 - c.a) * bg[1],
                          c.a * c.b + (1 - c.a) * bg[2]};
@@ -88,7 +88,7 @@ TEST(PlannerPicture, EachPlannerLayerShowsWhenOnAndOnlyThen) {
   o.frame_cache = true;
   struct Case {
     const char* layer;
-    planner::Color color;
+    Color color;
   };
   for (const Case& k :
        {Case{"tree", planner::palette::kTree}, Case{"graph", planner::palette::kGraph},

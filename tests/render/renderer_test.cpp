@@ -25,7 +25,6 @@ namespace hapsim::render {
 namespace {
 
 namespace fs = std::filesystem;
-using planner::Color;
 
 constexpr int kSize = 256;
 

@@ -1,6 +1,6 @@
-#include "planner/draw_list.h"
+#include "core/draw_list.h"
 
-namespace hapsim::planner {
+namespace hapsim {
 namespace {
 template <class T>
 void appendAll(std::vector<T>& to, const std::vector<T>& from) {
@@ -24,4 +24,4 @@ void DrawList::append(const DrawList& o) {
   appendAll(texts, o.texts);
 }
 
-}  // namespace hapsim::planner
+}  // namespace hapsim

@@ -1,13 +1,12 @@
 #pragma once
-// planner::DrawList: an abstract scene in world coordinates (m). Logic fills it (the planner's
-// pictures of itself: planner/draw_planner.h); only render/ turns it into pixels. Plain structs,
-// no GL.
+// DrawList: an abstract scene in world coordinates (m). Logic fills it (the planner's pictures of
+// itself: planner/draw_planner.h); only render/ turns it into pixels. Plain structs, no GL.
 
 #include <Eigen/Core>
 #include <string>
 #include <vector>
 
-namespace hapsim::planner {
+namespace hapsim {
 
 /// Linear RGBA, each in [0, 1].
 struct Color {
@@ -72,4 +71,4 @@ struct DrawList {
   }
 };
 
-}  // namespace hapsim::planner
+}  // namespace hapsim
