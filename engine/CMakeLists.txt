@@ -1,6 +1,6 @@
 # hapsim::engine — terrain import and generation, the Bullet world, the vehicle, sensing, rigs.
-# Depends on Bullet, assimp, Eigen, GDAL (rasters) and the planner's MapView interface; never on Lua
-# or GL.
+# Depends on Bullet, assimp, Eigen, GDAL (rasters) and core (its MapView, the planner's view of the
+# terrain, and Rng); never on the planner, Lua or GL.
 add_library(hapsim_engine STATIC
   bounded_io.cpp
   elevation_map.cpp
@@ -28,7 +28,7 @@ add_library(hapsim_engine STATIC
 )
 add_library(hapsim::engine ALIAS hapsim_engine)
 hapsim_target_defaults(hapsim_engine)
-target_link_libraries(hapsim_engine PUBLIC hapsim::core hapsim::planner hapsim::bullet assimp::assimp Eigen3::Eigen)
+target_link_libraries(hapsim_engine PUBLIC hapsim::core hapsim::bullet assimp::assimp Eigen3::Eigen)
 # nlohmann_json: reading a glTF file's node graph before assimp does (engine/scene_check.h)
 target_link_libraries(hapsim_engine PRIVATE embree GDAL::GDAL Threads::Threads nlohmann_json::nlohmann_json)
 # the commit a build came from, for provenance() (at configure time)

@@ -1,6 +1,6 @@
 # hapsim::render — headless EGL top-down pictures, PNG frames, video and the HTML report.
-# The only module that includes GL/EGL headers. Depends on core/ and on planner/ for its DrawList
-# (Eigen only), never on engine/.
+# The only module that includes GL/EGL headers. Depends on core/ (its DrawList, Eigen only), never
+# on planner/ or engine/.
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
@@ -28,5 +28,5 @@ add_library(hapsim_render STATIC
 add_library(hapsim::render ALIAS hapsim_render)
 hapsim_target_defaults(hapsim_render)
 target_link_libraries(hapsim_render
-  PUBLIC hapsim::core hapsim::planner Eigen3::Eigen
+  PUBLIC hapsim::core Eigen3::Eigen
   PRIVATE OpenGL::OpenGL OpenGL::EGL PNG::PNG PkgConfig::ISAL Freetype::Freetype nlohmann_json::nlohmann_json Threads::Threads)

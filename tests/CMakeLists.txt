@@ -20,8 +20,8 @@ add_subdirectory(render)
 add_subdirectory(apps)
 add_subdirectory(scenarios)
 
-# Layering: core/ sees no other module; planner/ sees Eigen and core only; engine/ never sees Lua
-# or GL (README.md, "Layers").
+# Layering: core/ sees no other module; planner/ sees Eigen and core only; engine/ never sees the
+# planner, Lua or GL; render/ sees core only of hapsim (README.md, "Layers").
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
 

@@ -18,7 +18,9 @@ foreach(f scenarios/runner.h scenarios/runner.cpp)
 endforeach()
 check_forbidden(core "btBullet|Bullet|LinearMath|BulletCollision|BulletDynamics|lua|lauxlib|EGL/|GL/|GLES|assimp/|gdal|ogr_|cpl_|planner/|engine/|render/|scenarios/|apps/" "Bullet, Lua, GL, assimp, GDAL or other hapsim modules")
 check_forbidden(planner "btBullet|Bullet|LinearMath|BulletCollision|BulletDynamics|lua|lauxlib|EGL/|GL/|GLES|assimp/|engine/|render/|scenarios/" "Bullet, Lua, GL, assimp or other hapsim modules")
-check_forbidden(engine "lua|lauxlib|EGL/|GL/|GLES|render/|scenarios/" "Lua, GL, render or scenarios headers")
+# engine/ and render/ share only core/ with the planner (MapView, GridMap, Rng, DrawList)
+check_forbidden(engine "lua|lauxlib|EGL/|GL/|GLES|planner/|render/|scenarios/|apps/" "Lua, GL, planner, render, scenarios or apps headers")
+check_forbidden(render "btBullet|Bullet|LinearMath|BulletCollision|BulletDynamics|lua|lauxlib|assimp/|planner/|engine/|scenarios/|apps/" "Bullet, Lua, assimp or planner, engine, scenarios or apps headers")
 # bench/ sits below apps/: of the tool it sees only the run-picture bridge (hapsim::run_pictures);
 # bench/shared/, the scenario builders tests use too, sees no apps/ or render/ at all.
 file(GLOB_RECURSE bench_files ${SOURCE_DIR}/bench/*.h ${SOURCE_DIR}/bench/*.cpp)
