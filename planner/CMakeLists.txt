@@ -2,13 +2,12 @@
 # Lua, GL, engine).
 add_library(hapsim_planner STATIC
   costs.cpp
-  draw_list.cpp
+  draw_planner.cpp
   example_planner.cpp
   feasibility.cpp
   follower.cpp
   graph.cpp
   greedy_planner.cpp
-  grid_map.cpp
   hap.cpp
   hap_planner.cpp
   hazards.cpp

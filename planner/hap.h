@@ -15,14 +15,14 @@
 #include <string>
 #include <vector>
 
+#include "core/map_view.h"
+#include "core/rng.h"
 #include "planner/costs.h"
 #include "planner/feasibility.h"
 #include "planner/geometry.h"
 #include "planner/graph.h"
 #include "planner/hazards.h"
-#include "planner/map_view.h"
 #include "planner/params.h"
-#include "planner/rng.h"
 #include "planner/tree.h"
 
 namespace hapsim::planner {

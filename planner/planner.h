@@ -11,13 +11,14 @@
 #include <memory>
 #include <string>
 
-#include "planner/draw_list.h"
+#include "core/draw_list.h"
+#include "core/grid_map.h"
+#include "core/map_view.h"
+#include "core/rng.h"
+#include "planner/draw_planner.h"
 #include "planner/geometry.h"
-#include "planner/grid_map.h"
 #include "planner/hap.h"
-#include "planner/map_view.h"
 #include "planner/params.h"
-#include "planner/rng.h"
 
 namespace hapsim::planner {
 

@@ -19,12 +19,12 @@
 #include <string>
 #include <vector>
 
+#include "core/grid_map.h"
+#include "core/rng.h"
 #include "planner/geometry.h"
-#include "planner/grid_map.h"
 #include "planner/hap.h"
 #include "planner/params.h"
 #include "planner/planner.h"
-#include "planner/rng.h"
 
 namespace hapsim::scenarios {
 
@@ -32,12 +32,12 @@ namespace hapsim::scenarios {
 struct PlannerTickRecord {
   double t = 0;  ///< sim time the tick's pose was taken at (s)
   /// The planner's view: heights (m, NaN unknown) of cols x rows cells, origin and resolution.
-  planner::GridMap map{1, 1, 1.0, {0, 0}};
+  GridMap map{1, 1, 1.0, {0, 0}};
   planner::Pose2 pose;
   Eigen::Vector2d goal = Eigen::Vector2d::Zero();
   planner::Budget budget;
-  planner::Rng rng_before;      ///< the run's Rng as the tick got it
-  planner::Rng rng_after;       ///< and as the tick left it
+  Rng rng_before;               ///< the run's Rng as the tick got it
+  Rng rng_after;                ///< and as the tick left it
   std::uint64_t plan_hash = 0;  ///< planHash() of the tick's plan
   double cpu_ms = 0;            ///< the tick's thread CPU time in the loop (ms)
   double wall_ms = 0;           ///< and its wall time (ms)
@@ -49,7 +49,7 @@ struct PlannerTrace {
   planner::HapParams params;  ///< the scenario's parameters, before the planner's adjust()
   planner::Box2 operating_area;
   /// The true terrain, only for a planner that uses it (the oracle); null otherwise.
-  std::shared_ptr<const planner::GridMap> ground_truth;
+  std::shared_ptr<const GridMap> ground_truth;
   std::vector<PlannerTickRecord> ticks;
 
   /// Heap and record bytes the trace holds (the maps are most of it).
@@ -81,7 +81,7 @@ class PlannerReplay {
  private:
   const PlannerTrace& trace_;
   std::unique_ptr<planner::Planner> planner_;
-  planner::Rng rng_;
+  Rng rng_;
   std::size_t next_ = 0;
 };
 

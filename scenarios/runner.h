@@ -14,7 +14,7 @@
 // Before the loop the true terrain is sampled at the map's resolution (scenarios/truth_grid.h)
 // for oracle_length_m and, only when the planner is the oracle, for the planner.
 //
-// One seeded planner::Rng per run (the scenario's seed) is passed to everything that draws
+// One seeded Rng per run (the scenario's seed) is passed to everything that draws
 // random numbers, in a fixed order, so the same seed gives the same trajectory_hash.
 
 #include <functional>
@@ -23,10 +23,10 @@
 #include <string>
 #include <vector>
 
+#include "core/draw_list.h"
 #include "core/outcome.h"
 #include "engine/elevation_map.h"
 #include "engine/vehicle_sim.h"
-#include "planner/draw_list.h"
 #include "planner/hap.h"
 #include "planner/planner.h"
 #include "scenarios/drive_session.h"
@@ -100,7 +100,7 @@ struct RunRecord {
   std::string events_jsonl;  // events.jsonl
   // how the run ended: any outcome but traversed (core/outcome.h); set by runScenario
   Outcome outcome = Outcome::physics_error;
-  planner::DrawList overlays;  // the planner's state at the end (tree, graph, hazards, path, ...)
+  DrawList overlays;  // the planner's state at the end (tree, graph, hazards, path, ...)
   // the explored mask at the end: explored_cols x explored_rows cells of `resolution` m from
   // explored_origin (world xy), 1 = seen
   std::vector<uint8_t> explored;

@@ -102,18 +102,17 @@ Sensing::Sensing(const engine::LidarDef& lidar, const engine::ElevationMapDef& m
       gap_rule_(gapRule(lidar, vehicle)),
       lidar_mount_(lidar.mount) {}
 
-void Sensing::sense(const engine::RayCaster& caster, const Eigen::Isometry3d& base,
-                    planner::Rng* rng, planner::GridMap& out) {
+void Sensing::sense(const engine::RayCaster& caster, const Eigen::Isometry3d& base, Rng* rng,
+                    GridMap& out) {
   scan(caster, base, rng);
   update(base, out);
 }
 
-void Sensing::scan(const engine::RayCaster& caster, const Eigen::Isometry3d& base,
-                   planner::Rng* rng) {
+void Sensing::scan(const engine::RayCaster& caster, const Eigen::Isometry3d& base, Rng* rng) {
   lidar_.scan(caster, lidar_.sensorPose(base), scan_, rng, mapRange(map_def_));
 }
 
-void Sensing::update(const Eigen::Isometry3d& base, planner::GridMap& out) {
+void Sensing::update(const Eigen::Isometry3d& base, GridMap& out) {
   map_.move(base.translation().head<2>());
   if (map_def_.overhang_rays && std::isfinite(map_def_.overhang_clearance)) {
     engine::freeSpaceUnderReturns(lidar_, scan_, 0.5 * map_def_.resolution, free_under_);

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <limits>
 
+#include "core/rng.h"
 #include "core/units.h"
 #include "planner/feasibility.h"
-#include "planner/rng.h"
 
 namespace hapsim::scenarios {
 
@@ -16,8 +16,8 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // RMS of the strip's heights (centre line and the two side lines) off their least-squares plane
-double stripRoughness(const planner::MapView& map, const Eigen::Vector2d& a,
-                      const Eigen::Vector2d& b, const planner::HapParams& p, double half_width) {
+double stripRoughness(const MapView& map, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                      const planner::HapParams& p, double half_width) {
   const double length = (b - a).norm();
   const int n = std::max(2, planner::metaSegmentsFor(length, p));
   const Eigen::Vector2d d = (b - a) / length, side(-d.y(), d.x());
@@ -68,7 +68,7 @@ EdgePlan planEdges(const ValidateSpec& spec,
   double clearance = 0;
   for (const engine::VehicleDef& v : spec.vehicles)
     clearance = std::max(clearance, 0.5 * std::hypot(v.length, v.width));
-  planner::Rng rng(spec.seed);
+  Rng rng(spec.seed);
   EdgePlan plan;
   for (long long c = 0; c < spec.candidates; ++c) {
     const int ti = static_cast<int>(c % static_cast<long long>(terrains.size()));

@@ -9,12 +9,12 @@
 #include <optional>
 
 #include "core/hash.h"
+#include "core/rng.h"
 #include "core/units.h"
 #include "engine/terrain_edit.h"
 #include "engine/vehicle_sim.h"
 #include "planner/feasibility.h"
 #include "planner/follower.h"
-#include "planner/rng.h"
 #include "scenarios/drive_session.h"
 #include "scenarios/sensing.h"
 
@@ -68,7 +68,7 @@ double nominalTime(double length, double speed, const planner::FollowerParams& f
 // `view`; the session settles and follows at the runner's rates
 DriveResult drive(const ValidateSpec& spec, const engine::Terrain& patch,
                   const engine::VehicleDef& vehicle, const PlannedEdge& e, double speed,
-                  const planner::MapView& view) {
+                  const MapView& view) {
   DriveResult r;
   const double length = (e.b - e.a).norm();
   const Eigen::Vector2d d = (e.b - e.a) / length, n(-d.y(), d.x());
@@ -177,10 +177,10 @@ EdgeTrial runEdgeTrial(const ValidateSpec& spec, const ValidationTerrain& terrai
   const engine::Terrain patch = engine::cropTerrain(terrain.terrain, box);
 
   // the planner's view after the scans on the way to the edge start
-  planner::Rng rng(trialSeed(spec.seed, e.id, vehicle));
+  Rng rng(trialSeed(spec.seed, e.id, vehicle));
   const std::vector<double> poses = spec.senseDistances();
   Sensing sensing(spec.lidar, spec.map, veh, terrainFence(terrain.terrain), e.a - poses[0] * d);
-  planner::GridMap view(1, 1, 1.0, {0, 0});
+  GridMap view(1, 1, 1.0, {0, 0});
   for (double s : poses) {
     const Eigen::Vector2d p = e.a - s * d;
     sensing.sense(*terrain.caster, engine::restingPose(patch, veh, {p.x(), p.y(), e.heading}), &rng,

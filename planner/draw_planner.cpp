@@ -1,9 +1,9 @@
-#include "planner/draw_list.h"
+#include "planner/draw_planner.h"
 
 #include <cmath>
 
+#include "core/map_view.h"
 #include "planner/hap.h"
-#include "planner/map_view.h"
 
 namespace hapsim::planner {
 namespace {
@@ -14,30 +14,10 @@ Eigen::Vector3d at(const Eigen::Vector2f& p, float z) {
 Eigen::Vector3d onMap(const Eigen::Vector2f& p, const MapView* map) {
   return at(p, map ? static_cast<float>(map->heightAt(p.cast<double>())) : 0.0f);
 }
-template <class T>
-void appendAll(std::vector<T>& to, const std::vector<T>& from) {
-  to.insert(to.end(), from.begin(), from.end());
-}
 // marker sizes (px) and the subgoal ring radius (m)
 constexpr float kRootPx = 7.0f, kVertexPx = 4.0f, kCandidatePx = 6.0f;
 constexpr double kSubgoalRadius = 0.3;
 }  // namespace
-
-void DrawList::clear() {
-  lines.clear();
-  polylines.clear();
-  points.clear();
-  discs.clear();
-  texts.clear();
-}
-
-void DrawList::append(const DrawList& o) {
-  appendAll(lines, o.lines);
-  appendAll(polylines, o.polylines);
-  appendAll(points, o.points);
-  appendAll(discs, o.discs);
-  appendAll(texts, o.texts);
-}
 
 void drawTree(const Hap& hap, DrawList& out, const MapView* map) {
   const Tree& t = hap.tree();
