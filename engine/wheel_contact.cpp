@@ -146,17 +146,20 @@ WheelGeometry wheelGeometry(const btCylinderShape& cyl, const btTransform& wt) {
   return g;
 }
 
-// Adds the wheel's contacts with one triangle (vertices in the frame `tt` puts in the world) to
-// `out`'s manifold; false when the pair needs the general algorithm. `swapped`: the triangle is
-// out's first body.
-bool addTriangleContacts(const WheelGeometry& g, const btTransform& tt, const btVector3* vertices,
-                         btPersistentManifold* manifold, bool swapped, btManifoldResult* out) {
+// The wheel's contacts with one triangle (vertices in the frame `tt` puts in the world) closer
+// than `manifold`'s breaking distance
+WheelContacts triangleContacts(const WheelGeometry& g, const btTransform& tt,
+                               const btVector3* vertices, const btPersistentManifold* manifold,
+                               const btManifoldResult* out) {
   const std::array<Eigen::Vector3d, 3> v = {eig(tt(vertices[0])), eig(tt(vertices[1])),
                                             eig(tt(vertices[2]))};
-  const double threshold =
-      manifold->getContactBreakingThreshold() + out->m_closestPointDistanceThreshold;
-  const WheelContacts c = wheelTriangleContacts(g, v, threshold);
-  if (c.unsupported) return false;
+  return wheelTriangleContacts(
+      g, v, manifold->getContactBreakingThreshold() + out->m_closestPointDistanceThreshold);
+}
+
+// Adds contacts to `out`'s manifold. `swapped`: the triangle is out's first body.
+void addContacts(const WheelContacts& c, btPersistentManifold* manifold, bool swapped,
+                 btManifoldResult* out) {
   out->setPersistentManifold(manifold);
   for (int i = 0; i < c.count; ++i) {
     const WheelContactPoint& p = c.points[i];
@@ -167,7 +170,6 @@ bool addTriangleContacts(const WheelGeometry& g, const btTransform& tt, const bt
       out->addContactPoint(bt(-p.normal), bt(p.on_ground + p.distance * p.normal),
                            btScalar(p.distance));
   }
-  return true;
 }
 
 // Bullet's collision algorithm for one wheel-triangle pair, created per triangle by the
@@ -191,10 +193,13 @@ class WheelTriangleAlgorithm : public btCollisionAlgorithm {
     const auto* cyl = static_cast<const btCylinderShape*>(wheel_w->getCollisionShape());
     if (!manifold_ || cyl->getUpAxis() != 1) return general(w0, w1, info, out);
     const auto* tri = static_cast<const btTriangleShape*>(tri_w->getCollisionShape());
-    if (!addTriangleContacts(wheelGeometry(*cyl, wheel_w->getWorldTransform()),
-                             tri_w->getWorldTransform(), tri->m_vertices1, manifold_, swapped_,
-                             out))
+    const WheelContacts c =
+        triangleContacts(wheelGeometry(*cyl, wheel_w->getWorldTransform()),
+                         tri_w->getWorldTransform(), tri->m_vertices1, manifold_, out);
+    if (c.unsupported)
       general(w0, w1, info, out);
+    else
+      addContacts(c, manifold_, swapped_, out);
   }
 
   btScalar calculateTimeOfImpact(btCollisionObject*, btCollisionObject*, const btDispatcherInfo&,
@@ -311,6 +316,9 @@ class WheelGroundAlgorithm : public btCollisionAlgorithm {
 
     void processTriangle(btVector3* v, int part, int index) override {
       if (!TestTriangleAgainstAabb2(v, lo, hi)) return;
+      const WheelContacts c =
+          triangleContacts(wheel, ground_w->getWorldTransform(), v, self->manifold_, out);
+      if (!c.unsupported && c.count == 0) return;  // most triangles under the box
       btTriangleShape tri(v[0], v[1], v[2]);
       tri.setMargin(margin);
       btCollisionObjectWrapper tri_w(ground_w, &tri, ground_w->getCollisionObject(),
@@ -326,8 +334,9 @@ class WheelGroundAlgorithm : public btCollisionAlgorithm {
         out->setBody1Wrap(&tri_w);
         out->setShapeIdentifiersB(part, index);
       }
-      if (!addTriangleContacts(wheel, ground_w->getWorldTransform(), v, self->manifold_, false,
-                               out)) {
+      if (!c.unsupported) {
+        addContacts(c, self->manifold_, false, out);
+      } else {
         // Bullet's own algorithm for this triangle, as its convex-concave algorithm would run it
         btCollisionAlgorithm* algo = self->m_dispatcher->findAlgorithm(
             wheel_w, &tri_w, self->manifold_, BT_CONTACT_POINT_ALGORITHMS);
