@@ -228,19 +228,6 @@ class WheelTriangleAlgorithm : public btCollisionAlgorithm {
   btCollisionAlgorithm* fallback_ = nullptr;
 };
 
-struct WheelTriangleCreateFunc : btCollisionAlgorithmCreateFunc {
-  explicit WheelTriangleCreateFunc(btCollisionAlgorithmCreateFunc* g, bool swapped) : general(g) {
-    m_swapped = swapped;
-  }
-  btCollisionAlgorithm* CreateCollisionAlgorithm(btCollisionAlgorithmConstructionInfo& ci,
-                                                 const btCollisionObjectWrapper*,
-                                                 const btCollisionObjectWrapper*) override {
-    void* mem = ci.m_dispatcher1->allocateCollisionAlgorithm(sizeof(WheelTriangleAlgorithm));
-    return new (mem) WheelTriangleAlgorithm(ci, general, m_swapped);
-  }
-  btCollisionAlgorithmCreateFunc* general;
-};
-
 // Bullet's collision algorithm for a wheel and a whole concave ground (heightfield or mesh): it
 // walks the triangles under the wheel's box itself and meets each with wheelTriangleContacts(),
 // where Bullet's convex-concave algorithm would create, dispatch and free one algorithm per
@@ -366,15 +353,18 @@ class WheelGroundAlgorithm : public btCollisionAlgorithm {
   btCollisionAlgorithm* fallback_ = nullptr;
 };
 
-struct WheelGroundCreateFunc : btCollisionAlgorithmCreateFunc {
-  explicit WheelGroundCreateFunc(btCollisionAlgorithmCreateFunc* g, bool swapped) : general(g) {
+// Bullet's create function for one of the algorithms above; `general` is Bullet's own for the
+// pair, for the cases without a closed form
+template <class Algorithm>
+struct WheelCreateFunc : btCollisionAlgorithmCreateFunc {
+  explicit WheelCreateFunc(btCollisionAlgorithmCreateFunc* g, bool swapped) : general(g) {
     m_swapped = swapped;
   }
   btCollisionAlgorithm* CreateCollisionAlgorithm(btCollisionAlgorithmConstructionInfo& ci,
                                                  const btCollisionObjectWrapper*,
                                                  const btCollisionObjectWrapper*) override {
-    void* mem = ci.m_dispatcher1->allocateCollisionAlgorithm(sizeof(WheelGroundAlgorithm));
-    return new (mem) WheelGroundAlgorithm(ci, general, m_swapped);
+    void* mem = ci.m_dispatcher1->allocateCollisionAlgorithm(sizeof(Algorithm));
+    return new (mem) Algorithm(ci, general, m_swapped);
   }
   btCollisionAlgorithmCreateFunc* general;
 };
@@ -417,10 +407,10 @@ std::unique_ptr<WheelContactFuncs> useAnalyticWheelContact(btCollisionDispatcher
                                                            btCollisionConfiguration& config,
                                                            bool walk_ground) {
   auto f = std::make_unique<WheelContactFuncs>();
-  f->wheel_first = std::make_unique<WheelTriangleCreateFunc>(
+  f->wheel_first = std::make_unique<WheelCreateFunc<WheelTriangleAlgorithm>>(
       config.getCollisionAlgorithmCreateFunc(CYLINDER_SHAPE_PROXYTYPE, TRIANGLE_SHAPE_PROXYTYPE),
       false);
-  f->triangle_first = std::make_unique<WheelTriangleCreateFunc>(
+  f->triangle_first = std::make_unique<WheelCreateFunc<WheelTriangleAlgorithm>>(
       config.getCollisionAlgorithmCreateFunc(TRIANGLE_SHAPE_PROXYTYPE, CYLINDER_SHAPE_PROXYTYPE),
       true);
   dispatcher.registerCollisionCreateFunc(CYLINDER_SHAPE_PROXYTYPE, TRIANGLE_SHAPE_PROXYTYPE,
@@ -429,11 +419,11 @@ std::unique_ptr<WheelContactFuncs> useAnalyticWheelContact(btCollisionDispatcher
                                          f->triangle_first.get());
   if (!walk_ground) return f;
   for (const int ground : {TERRAIN_SHAPE_PROXYTYPE, TRIANGLE_MESH_SHAPE_PROXYTYPE}) {
-    f->ground.push_back(std::make_unique<WheelGroundCreateFunc>(
+    f->ground.push_back(std::make_unique<WheelCreateFunc<WheelGroundAlgorithm>>(
         config.getCollisionAlgorithmCreateFunc(CYLINDER_SHAPE_PROXYTYPE, ground), false));
     dispatcher.registerCollisionCreateFunc(CYLINDER_SHAPE_PROXYTYPE, ground,
                                            f->ground.back().get());
-    f->ground.push_back(std::make_unique<WheelGroundCreateFunc>(
+    f->ground.push_back(std::make_unique<WheelCreateFunc<WheelGroundAlgorithm>>(
         config.getCollisionAlgorithmCreateFunc(ground, CYLINDER_SHAPE_PROXYTYPE), true));
     dispatcher.registerCollisionCreateFunc(ground, CYLINDER_SHAPE_PROXYTYPE,
                                            f->ground.back().get());
