@@ -253,8 +253,9 @@ class WheelGroundAlgorithm : public btCollisionAlgorithm {
     const btCollisionObjectWrapper* wheel_w = swapped_ ? w1 : w0;
     const btCollisionObjectWrapper* ground_w = swapped_ ? w0 : w1;
     const auto* cyl = static_cast<const btCylinderShape*>(wheel_w->getCollisionShape());
-    if (fallback_ || cyl->getUpAxis() != 1 || out->m_closestPointDistanceThreshold > 0)
-      return general(w0, w1, info, out);
+    // a cylinder about another axis has no closed form here (closest-point queries never come
+    // here: the algorithm is registered for contact points only)
+    if (cyl->getUpAxis() != 1) return general(w0, w1, info, out);
     const auto* ground = static_cast<const btConcaveShape*>(ground_w->getCollisionShape());
     if (!manifold_)
       manifold_ = m_dispatcher->getNewManifold(wheel_w->getCollisionObject(),
