@@ -1,5 +1,5 @@
-// The analytic wheel-triangle contact: closed-form cases, and the vehicle driving on it beside
-// Bullet's GJK contact.
+// The analytic wheel-triangle contact: closed-form cases, the vehicle driving on it beside
+// Bullet's GJK contact, the walk over a whole ground and the wheel's tight box.
 
 #include "engine/wheel_contact.h"
 #include "core/units.h"
