@@ -41,6 +41,7 @@ struct BenchmarkOptions {
   bool strict = false;
   bool merge = false;
   int emit_sbatch = 0;
+  std::vector<std::string> set;
 };
 
 // 95 % two-sided normal quantile

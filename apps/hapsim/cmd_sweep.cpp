@@ -18,6 +18,7 @@
 #include <memory>
 #include <set>
 #include <thread>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -53,6 +54,7 @@ struct SweepOptions {
   bool strict = false;
   bool merge = false;
   int emit_sbatch = 0;
+  std::vector<std::string> set;
 };
 
 // result.json of a finished run, or null when there is none or it cannot be read (an
@@ -210,8 +212,51 @@ std::string resultsCsv(const std::vector<nlohmann::json>& rows) {
 
 nlohmann::json finishedRunResult(const fs::path& res) { return finishedResult(res); }
 
-int executeSweep(const scenarios::SweepSpec& spec, const SweepExecOptions& o) {
+namespace {
+
+// the script's runs with the command line's --set after each run's own
+scenarios::SweepSpec withSet(scenarios::SweepSpec spec, const std::vector<std::string>& set) {
+  std::vector<scenarios::Override> extra;
+  for (const std::string& s : set) extra.push_back(scenarios::parseOverride(s));
+  for (scenarios::SweepRun& r : spec.runs)
+    r.overrides.insert(r.overrides.end(), extra.begin(), extra.end());
+  return spec;
+}
+
+std::string oneLine(const std::string& lines) {
+  std::string s;
+  for (char c : lines) s += c == '\n' ? ' ' : c;
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s.empty() ? "(none)" : s;
+}
+
+// a folder's runs were all made with one --set: set.txt keeps it, and another one is refused
+void checkFolderSet(const fs::path& out, const std::vector<std::string>& set, bool merge) {
+  std::string want;
+  for (const std::string& s : set) want += s + "\n";
+  const fs::path file = out / "set.txt";
+  std::string have;
+  if (fs::exists(file)) {
+    std::ifstream in(file);
+    have.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const bool fresh = !fs::exists(out / "runs") || fs::is_empty(out / "runs");
+  if (!fresh && have != want)
+    throw InputError(file.string() + ": the runs in " + out.string() + " were made with --set " +
+                     oneLine(have) + ", this command has --set " + oneLine(want) +
+                     " (expected the same; use another --out)");
+  if (merge) return;
+  if (want.empty())
+    fs::remove(file);
+  else if (have != want)
+    writeFileAtomic(file.string(), want);
+}
+
+}  // namespace
+
+int executeSweep(const scenarios::SweepSpec& script, const SweepExecOptions& o) {
   const auto [shard_i, shard_n] = o.merge || o.emit_sbatch ? std::pair{1, 1} : parseShard(o.shard);
+  const scenarios::SweepSpec spec = withSet(script, o.set);
   checkRuns(spec, spec.file);
   const fs::path out = o.out;
   if (o.merge && !fs::exists(out / ".hapsim"))
@@ -224,6 +269,7 @@ int executeSweep(const scenarios::SweepSpec& spec, const SweepExecOptions& o) {
     job.name = std::string("hapsim-") + o.what + "-" + spec.name;
     job.out = out;
     job.command = o.command;
+    for (const std::string& s : o.set) job.command.insert(job.command.end(), {"--set", s});
     job.tasks = o.emit_sbatch;
     job.cpus = o.jobs > 0 ? o.jobs : 1;
     const fs::path submit = writeSbatch(job);
@@ -234,6 +280,7 @@ int executeSweep(const scenarios::SweepSpec& spec, const SweepExecOptions& o) {
     return kExitOk;
   }
   lockSweepFolder(out, shard_i, shard_n);
+  checkFolderSet(out, o.set, o.merge);
   fs::create_directories(out / "runs");
   fs::create_directories(out / "logs");
   const std::string exe = selfExe();

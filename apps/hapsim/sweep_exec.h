@@ -22,12 +22,13 @@ struct SweepExecOptions {
   bool strict = false;               // exit 1 unless every run of the sweep is present and reached
   bool merge = false;                // start nothing: rebuild the results from the runs present
   int emit_sbatch = 0;               // > 0: write Slurm scripts for this many shards, run nothing
+  std::vector<std::string> set;      // --set key.path=value for every run, after its own
   const char* what = "sweep";        // names the command in messages
   std::vector<std::string> command;  // this command for --emit-sbatch, without batch options
 };
 
 /// Declares the options every batch command (sweep, benchmark) has on `cmd`: --jobs, --shard,
-/// --render, --force, --strict, --merge, --emit-sbatch, into the fields of those names.
+/// --render, --force, --strict, --merge, --emit-sbatch, --set, into the fields of those names.
 template <class Options>
 void addBatchOptions(CLI::App* cmd, Options& o) {
   cmd->add_option("--jobs", o.jobs, "Runs at a time (default: the number of cores)")
@@ -50,13 +51,17 @@ void addBatchOptions(CLI::App* cmd, Options& o) {
                   "into <out>/slurm/, and run nothing")
       ->check(CLI::Range(1, 100000));
   cmd->get_option("--merge")->excludes("--emit-sbatch");
+  cmd->add_option("--set", o.set,
+                  "key.path=value for every run, after the run's own set (repeatable); the "
+                  "folder keeps them, and a folder made with others is refused");
 }
 
-/// Checks every run's overrides, claims and locks `out`, runs what shard I/N lacks (nothing with
-/// merge), then writes results.jsonl, results.csv and summary.json over every run found there.
-/// Returns the exit code: 3 a run failed to start or crashed; with merge 1 when runs are missing;
-/// with strict 1 unless every run is present and reached; otherwise 0. With emit_sbatch writes
-/// the Slurm scripts instead and returns 0.
+/// Adds `set` to every run's overrides and checks them, claims and locks `out` (refused when its
+/// runs were made with another `set`; `out`/set.txt keeps it), runs what shard I/N lacks
+/// (nothing with merge), then writes results.jsonl, results.csv and summary.json over every run
+/// found there. Returns the exit code: 3 a run failed to start or crashed; with merge 1 when runs
+/// are missing; with strict 1 unless every run is present and reached; otherwise 0. With
+/// emit_sbatch writes the Slurm scripts instead and returns 0.
 int executeSweep(const scenarios::SweepSpec& spec, const SweepExecOptions& o);
 
 /// Copies the batch options every command shares from `from` into `e`.
@@ -69,6 +74,7 @@ void copyBatchOptions(const Options& from, SweepExecOptions& e) {
   e.strict = from.strict;
   e.merge = from.merge;
   e.emit_sbatch = from.emit_sbatch;
+  e.set = from.set;
 }
 
 /// result.json of a finished run, or null when there is none or it cannot be read.

@@ -56,6 +56,35 @@ TEST(Sweep, RunsEveryCombinationAndResumesWithoutRedoingRuns) {
   EXPECT_NE(again.err.find("0 to run, 4 already done"), std::string::npos) << again.err;
 }
 
+// --set goes after every run's own set, and the folder keeps it: resuming with another is refused
+TEST(Sweep, SetReachesEveryRunAndTheFolderKeepsIt) {
+  const fs::path d = sweepDir(), out = d / "out_set";
+  fs::remove_all(out);
+  const std::string sweep =
+      "sweep '" + (d / "sweep.lua").string() + "' --out '" + out.string() + "' --jobs 2";
+  const std::string set = " --set limits.sim_time_s=2 --set vehicle.wheel_contact=analytic";
+  const auto r = runHapsim(sweep + set);
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const auto rows = results(out);
+  ASSERT_EQ(rows.size(), 4u);
+  for (const auto& row : rows) {
+    EXPECT_EQ(row["set"]["vehicle.wheel_contact"], "analytic") << row.dump();
+    EXPECT_EQ(row["set"]["limits.sim_time_s"], "2") << row.dump();
+  }
+  std::ifstream f(out / "runs" / "east-s1" / "result.json");
+  const nlohmann::json res = nlohmann::json::parse(f);
+  EXPECT_EQ(res["params"]["vehicle"]["wheel_contact"], "analytic");
+  EXPECT_LE(res["sim_time_s"].get<double>(), 2.0 + 1e-9);
+
+  const auto other = runHapsim(sweep + " --set limits.sim_time_s=3");
+  EXPECT_EQ(other.exit_code, 2) << other.out;
+  EXPECT_NE(other.err.find("set.txt"), std::string::npos) << other.err;
+  EXPECT_EQ(runHapsim(sweep).exit_code, 2);  // none at all is another set too
+  const auto same = runHapsim(sweep + set);
+  EXPECT_EQ(same.exit_code, 0) << same.err;
+  EXPECT_NE(same.err.find("0 to run, 4 already done"), std::string::npos) << same.err;
+}
+
 TEST(Sweep, TwoShardsTogetherCoverTheSweepOnce) {
   const fs::path d = sweepDir(), out = d / "out_shards";
   fs::remove_all(out);
