@@ -22,10 +22,6 @@ namespace {
 
 constexpr double kTargetRatio = 0.66;
 
-const char* contactName(engine::WheelContact c) {
-  return c == engine::WheelContact::kGjk ? "gjk" : "analytic";
-}
-
 // one closed-loop run and its physics-only replay with the wheel contact `contact`
 nlohmann::json measure(const std::string& path, engine::WheelContact contact, bool quiet) {
   scenarios::Scenario sc = scenarios::loadScenario(path);
@@ -89,12 +85,12 @@ nlohmann::json measure(const std::string& path, engine::WheelContact contact, bo
                  "%s: rtf_loop %.1f, rtf_physics %.1f; thread CPU (s): physics %.2f (contacts "
                  "%.2f, solver %.2f)  follower %.3f"
                  "  logging %.3f  | worker: lidar %.2f  map %.2f  planner %.2f\n",
-                 contactName(contact), rtf_loop, rtf_physics, prof.physics_s, loop_zones.contacts_s,
-                 loop_zones.solver_s, prof.follower_s, prof.logging_s, prof.lidar_s, prof.map_s,
-                 prof.planner_s);
+                 engine::toString(contact), rtf_loop, rtf_physics, prof.physics_s,
+                 loop_zones.contacts_s, loop_zones.solver_s, prof.follower_s, prof.logging_s,
+                 prof.lidar_s, prof.map_s, prof.planner_s);
   }
   const std::optional<Outcome> physics_outcome = sim.monitor().outcome();
-  return {{"wheel_contact", contactName(contact)},
+  return {{"wheel_contact", engine::toString(contact)},
           {"scenario", sc.spec.name},
           {"outcome", toString(rec.outcome)},
           {"sim_time_s", loop_sim},

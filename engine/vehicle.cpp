@@ -126,12 +126,14 @@ Vehicle::Vehicle(World& world, const VehicleDef& def, const Eigen::Isometry3d& b
 
   // wheels: cylinders (axis = local y, the axle) or spheres
   btCollisionShape* wheel_shape = nullptr;
-  if (def_.wheel_shape == WheelShape::kCylinder && world_.wheelContact() == WheelContact::kAnalytic)
-    wheel_shape = world_.own(makeTightWheelCylinder(bt(r, def_.wheel_width / 2, r)));
-  else if (def_.wheel_shape == WheelShape::kCylinder)
-    wheel_shape = world_.own(std::make_unique<btCylinderShape>(bt(r, def_.wheel_width / 2, r)));
-  else
+  if (def_.wheel_shape == WheelShape::kCylinder) {
+    const btVector3 wheel_half = bt(r, def_.wheel_width / 2, r);
+    wheel_shape = world_.own(world_.wheelContact() == WheelContact::kAnalytic
+                                 ? makeTightWheelCylinder(wheel_half)
+                                 : std::make_unique<btCylinderShape>(wheel_half));
+  } else {
     wheel_shape = world_.own(std::make_unique<btSphereShape>(btScalar(r)));
+  }
   // Bullet rounds convex edges by the margin (0.04 m by default), which moves a cylinder's tip
   // edge inwards; a thin margin keeps the tread edge where it is
   wheel_shape->setMargin(btScalar(kWheelMargin));

@@ -28,6 +28,11 @@ enum class WheelContact {
   kAnalytic,  // engine/wheel_contact.h: the tread line clipped to the triangle, closed form
 };
 
+/// The wheel contact's name in scripts, flags and JSON: "gjk" or "analytic".
+inline const char* toString(WheelContact c) {
+  return c == WheelContact::kAnalytic ? "analytic" : "gjk";
+}
+
 struct VehicleDef {
   std::string name = "scout2";
 

@@ -34,7 +34,7 @@ nlohmann::json toJson(const engine::VehicleDef& d) {
       {"yaw_accel_max", d.yaw_accel_max},
   };
   if (d.wheel_contact)  // left out when the world's is used, as before the key existed
-    j["wheel_contact"] = *d.wheel_contact == engine::WheelContact::kAnalytic ? "analytic" : "gjk";
+    j["wheel_contact"] = engine::toString(*d.wheel_contact);
   return j;
 }
 

@@ -62,7 +62,7 @@ int runTilt(const TiltOptions& o) {
       {"analytic_model", "rigid body on rigid axles"},
       {"climb", climb},
       {"ground", o.ground},
-      {"wheel_contact", ground.wheel_contact == engine::WheelContact::kGjk ? "gjk" : "analytic"},
+      {"wheel_contact", engine::toString(ground.wheel_contact)},
       {"vehicle", scenarios::toJson(d)},
   };
   if (!lat.tipped || !pitch.tipped) j["warning"] = "did not tip before the rig's max angle";
@@ -74,7 +74,7 @@ int runTilt(const TiltOptions& o) {
       "vehicle %s: %s axle, %s wheels, %.1f kg, CoM height %.3f m; ground %s, %s wheel contact\n",
       d.name.c_str(), d.axle == engine::Axle::kRigid ? "rigid" : "suspended",
       d.wheel_shape == engine::WheelShape::kCylinder ? "cylinder" : "sphere", d.mass, d.com_height,
-      o.ground.c_str(), ground.wheel_contact == engine::WheelContact::kGjk ? "gjk" : "analytic");
+      o.ground.c_str(), engine::toString(ground.wheel_contact));
   std::printf("%-16s %10s %12s   %s\n", "rig", "measured", "analytic", "formula");
   std::printf("%-16s %8.2f deg %8.2f deg   atan(lever %.3f m / H %.3f m); wheel lift at %.2f deg\n",
               "lateral tip", lat.tip_deg, st.tip_deg, st.lateral_lever, d.com_height, lat.lift_deg);
