@@ -910,6 +910,14 @@ void Hap::trimPathEnd(const MapView& map) {
   const double ahead = params_.node_clearance_ahead;
   const std::size_t untrimmed = pts_.size();
   trimmed_for_ = Eigen::Vector2d::Constant(std::nan(""));
+  // a path that ends within half the goal's tolerance is never driven to its end: the robot
+  // reaches the goal with its centre at least half the tolerance short of the end, over the
+  // path's checked legs. The end itself may lie where the ground ahead is unseen (a goal on a
+  // crest); backed off from there, it would fall outside the tolerance and the robot would stop
+  // short of the goal for good
+  if (params_.goal_end_untrimmed && subgoal_.kind == SubgoalKind::goal &&
+      (pts_.back() - subgoal_.xy).norm() <= 0.5 * params_.goal_tolerance)
+    return;
   while (pts_.size() >= 2) {
     const Eigen::Vector2d a = pts_[pts_.size() - 2], b = pts_.back();
     const double len = (b - a).norm();

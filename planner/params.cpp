@@ -125,6 +125,8 @@ const std::vector<ParamField<HapParams>>& hapFields() {
         num("node_clearance_ahead", &H::node_clearance_ahead, "m", closed(0, 5), 0, 5,
             "the path's end keeps half the body on known feasible ground; 0 = off",
             kFieldNotInJson),
+        boolean("goal_end_untrimmed", &H::goal_end_untrimmed,
+                "a goal path ending within half the tolerance keeps its end"),
         num("turn_clearance_radius", &H::turn_clearance_radius, "m", closed(0, 5), 0, 5,
             "a node's disc for a turn on the spot; 0 = off, the default", kFieldNotInJson),
         boolean("unknown_is_infeasible", &H::unknown_is_infeasible,

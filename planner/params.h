@@ -78,6 +78,11 @@ struct HapParams {
   /// drop-off's rim, its edge's strip fine up to the rim, and the front half of the body would
   /// stand over the drop. The end moves back along the last leg until the strip fits.
   double node_clearance_ahead = 0.5;
+  /// A path to the goal that ends within half of goal_tolerance of it keeps its end: the robot
+  /// arrives with its centre at least half the tolerance short of that end, so the trim above
+  /// would only move the end out of reach (a goal on a crest, with unseen ground just beyond).
+  /// false = trimmed like any other path's end.
+  bool goal_end_untrimmed = true;
   /// Radius (m) of the disc around every new tree node that must be no steeper than α from the
   /// node outward, [0, 5]; 0 = off (the paper, and the default). Turning on the spot, the
   /// 0.93 x 0.70 m Scout sweeps a disc of its half diagonal (0.58 m), wider than the strip. On

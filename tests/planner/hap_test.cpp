@@ -73,7 +73,7 @@ TEST(HapParams, FieldTableCoversEveryFieldOnce) {
       ++doubles;
     }
   }
-  EXPECT_EQ(names.size(), 46u);
+  EXPECT_EQ(names.size(), 47u);
   EXPECT_NEAR(p.step, HapParams{}.step + 1.0, 1e-12);
   EXPECT_GT(doubles, 20);
   EXPECT_EQ(followerFields().size(), 17u);
@@ -392,33 +392,63 @@ TEST(Hap, StallMarksTheGroundAheadAsAHazard) {
                 e.value - 1e-6);
 }
 
-// A goal at the rim of ground the robot cannot see (known up to x = 12, the goal at 11.9): the
-// tree reaches it, but the path ends where half the body fits ahead, 0.6 m short of the goal. A
-// robot standing there makes no progress, and once the budget is spent the goal is unreachable
-// (before, the goal branch skipped the budget and the run waited for its time limit).
+// Drives a robot that stands wherever its last path ended, from (9, 10) towards `goal` on `map`,
+// for at most 200 ticks or until the planner says reached or unreachable.
+Plan driveToPathEnds(const GridMap& map, const HapParams& p, const Eigen::Vector2d& goal,
+                     bool* goal_mode = nullptr, int* ticks_out = nullptr) {
+  Hap hap(p);
+  Rng rng(7);
+  Pose2 pose{{9.0, 10.0}, 0.0};
+  Plan plan;
+  int ticks = 0;
+  while (ticks < 200 && plan.status != PlanStatus::unreachable &&
+         plan.status != PlanStatus::reached) {
+    plan = hap.tick(map, pose, goal, Budget{}, rng);
+    if (goal_mode) *goal_mode = *goal_mode || plan.subgoal.kind == SubgoalKind::goal;
+    if (!plan.path.empty()) pose.xy = plan.path.back().head<2>();  // drives to the path's end
+    ++ticks;
+  }
+  if (ticks_out) *ticks_out = ticks;
+  return plan;
+}
+
+// A goal beyond the rim of ground the robot cannot see (known up to x = 12, the goal at 12.2):
+// the tree reaches within the tolerance of it, but the path ends where half the body fits
+// ahead, outside the tolerance. A robot standing there makes no progress, and once the budget is
+// spent the goal is unreachable (before, the goal branch skipped the budget and the run waited
+// for its time limit).
 TEST(Hap, GoalShortOfReachWithinTheBudgetEndsUnreachable) {
   GridMap map(400, 200, 0.1, {0.0, 0.0});
   map.fill([](const Eigen::Vector2d& c) { return c.x() < 12.0 ? 0.0 : GridMap::kUnknown; });
   HapParams p = smallWindow();
   p.progress_patience = 50;
-  Hap hap(p);
-  Rng rng(7);
-  const Eigen::Vector2d goal(11.9, 10.0);
-  Pose2 pose{{9.0, 10.0}, 0.0};
-  Plan plan;
-  int ticks = 0;
   bool goal_mode = false;
-  while (ticks < 200 && plan.status != PlanStatus::unreachable) {
-    plan = hap.tick(map, pose, goal, Budget{}, rng);
-    goal_mode = goal_mode || plan.subgoal.kind == SubgoalKind::goal;
-    if (!plan.path.empty()) pose.xy = plan.path.back().head<2>();  // drives to the path's end
-    ++ticks;
-  }
+  int ticks = 0;
+  const Plan plan = driveToPathEnds(map, p, {12.2, 10.0}, &goal_mode, &ticks);
   EXPECT_TRUE(goal_mode);
   EXPECT_EQ(plan.status, PlanStatus::unreachable);
   EXPECT_EQ(plan.unreachable, UnreachableReason::no_progress);
   EXPECT_LT(ticks, 200);
   EXPECT_GT(plan.closest_approach, p.goal_tolerance);
+}
+
+// A goal just short of the rim (the goal at 11.9, unseen ground from x = 12): the tree has a node
+// within half the tolerance of it, the path to it keeps its end, and the robot reaches the goal
+// with its centre half a metre back, over known ground. Trimmed like any path's end
+// (goal_end_untrimmed off), the end backs off to 0.55 m before the rim, outside the tolerance,
+// and the goal is never reached.
+TEST(Hap, AGoalWithinHalfItsToleranceOfTheRimIsReached) {
+  GridMap map(400, 200, 0.1, {0.0, 0.0});
+  map.fill([](const Eigen::Vector2d& c) { return c.x() < 12.0 ? 0.0 : GridMap::kUnknown; });
+  HapParams p = smallWindow();
+  p.progress_patience = 50;
+  const Eigen::Vector2d goal(11.9, 10.0);
+  const Plan reached = driveToPathEnds(map, p, goal);
+  EXPECT_EQ(reached.status, PlanStatus::reached);
+  p.goal_end_untrimmed = false;
+  const Plan trimmed = driveToPathEnds(map, p, goal);
+  EXPECT_EQ(trimmed.status, PlanStatus::unreachable);
+  EXPECT_GT(trimmed.closest_approach, p.goal_tolerance);
 }
 
 // A frontier leaf at a drop-off's rim (unknown beyond x = 12): the path ends where half the body
