@@ -11,6 +11,7 @@ add_library(hapsim_planner STATIC
   hap.cpp
   hap_planner.cpp
   hazards.cpp
+  operating_area.cpp
   oracle.cpp
   params.cpp
   registry.cpp

@@ -5,6 +5,7 @@ hapsim_add_test(planner_tests
   geometry_test.cpp
   graph_test.cpp
   hap_test.cpp
+  operating_area_test.cpp
   params_doc_test.cpp
   planner_test.cpp
   tree_test.cpp
