@@ -136,10 +136,4 @@ void fillBlindZone(GridMap& map, const Footing& footing, const BlindZone& zone,
   for (const auto& [c, h] : fills) map.set(c.x(), c.y(), h);
 }
 
-void fenceOutside(GridMap& map, const Eigen::AlignedBox2d& area, float wall_z) {
-  for (int iy = 0; iy < map.rows(); ++iy)
-    for (int ix = 0; ix < map.cols(); ++ix)
-      if (!area.contains(map.cellCenter(ix, iy))) map.set(ix, iy, wall_z);
-}
-
 }  // namespace hapsim::engine

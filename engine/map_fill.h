@@ -74,15 +74,9 @@ struct Footing {
 /// the first ring would land (a simulated world ends in a void). Such a cell, between the robot and
 /// the fence, takes the footing's plane, so that edges leaving a robot that stands near the fence
 /// have the ground beside its body; without it every edge's footprint strip starts on unknown cells
-/// and the robot never moves. The fence itself stays a wall (fenceOutside).
+/// and the robot never moves. Cells beyond the area are left as they are: the planner treats them
+/// as not drivable itself (planner/operating_area.h).
 void fillBlindZone(GridMap& map, const Footing& footing, const BlindZone& zone,
                    const Eigen::AlignedBox2d* area = nullptr);
-
-/// Fences the planner's view to an operating area: every cell whose centre lies outside `area`
-/// gets `wall_z` (m), a known wall no edge can climb. A simulated terrain ends in a void the LiDAR
-/// never returns from, so its rim looks like an endless frontier and the robot would drive off
-/// it; a fence is what a user gives a real mission (the area it may drive in), not a sensed
-/// height.
-void fenceOutside(GridMap& map, const Eigen::AlignedBox2d& area, float wall_z);
 
 }  // namespace hapsim::engine

@@ -15,10 +15,12 @@ StraightLinePlanner::StraightLinePlanner(const HapParams& params) : params_(para
   params_.validate();  // throws std::invalid_argument: the registry turns it into exit 2
 }
 
-Plan StraightLinePlanner::tick(const MapView& map, const Pose2& pose, const Eigen::Vector2d& goal,
-                               const Budget& budget, Rng& rng) {
+Plan StraightLinePlanner::tick(const MapView& sensed, const Pose2& pose,
+                               const Eigen::Vector2d& goal, const Budget& budget, Rng& rng) {
   (void)budget;  // one edge check a tick: nothing to budget
   (void)rng;     // deterministic without random numbers
+  // the leg is judged with the operating area's edge as a wall
+  const FencedMap map = fenced(sensed);
   Plan plan;
   const Eigen::Vector2d to_goal = goal - pose.xy;
   const double d = to_goal.norm();

@@ -82,6 +82,8 @@ Command Follower::limit(double v_target, double kappa_or_omega, double dt, bool 
 Command Follower::command(const std::vector<Eigen::Vector3d>& path, const Pose2& pose,
                           double speed_now, double dt, const MapView* map,
                           const Eigen::Vector3d* up_body) {
+  std::optional<FencedMap> fenced;  // the map fenced to the operating area, where it reaches it
+  if (map && area_ && fenced.emplace(*map, &*area_).fencesAny()) map = &*fenced;
   if (path.size() < 2) {
     rotating_ = false;
     reversed_ = 0.0;

@@ -8,6 +8,7 @@
 
 #include "core/map_view.h"
 #include "planner/geometry.h"
+#include "planner/operating_area.h"
 #include "planner/params.h"
 
 namespace hapsim::planner {
@@ -57,6 +58,9 @@ class Follower {
   /// backs up only along a line the planner would accept as an edge. Without it (the default) a
   /// back-up needs only known ground behind.
   void setEdgeCheck(const HapParams& p) { edge_params_ = p; }
+  /// The mission's operating area: command() reads its map fenced to it (FencedMap), so a check
+  /// that reaches beyond the area meets a wall, as the planner's do. Default: none.
+  void setOperatingArea(const OperatingArea& area) { area_ = area; }
   /// The vehicle's tip geometry, for FollowerParams::energy_speed_ratio.
   void setTipGeometry(const TipGeometry& g) { tip_ = g; }
   /// The speed (m/s) whose kinetic energy, per unit mass, equals the least work that tips a
@@ -90,6 +94,7 @@ class Follower {
   double reversed_ = 0.0;                 // backed up so far before this turn (m)
   std::optional<HapParams> edge_params_;  // see setEdgeCheck
   std::optional<TipGeometry> tip_;        // see setTipGeometry
+  std::optional<OperatingArea> area_;     // see setOperatingArea
 };
 
 }  // namespace hapsim::planner

@@ -12,10 +12,12 @@ GreedyLocalPlanner::GreedyLocalPlanner(const HapParams& params) : params_(params
   params_.validate();
 }
 
-Plan GreedyLocalPlanner::tick(const MapView& map, const Pose2& pose, const Eigen::Vector2d& goal,
+Plan GreedyLocalPlanner::tick(const MapView& sensed, const Pose2& pose, const Eigen::Vector2d& goal,
                               const Budget& budget, Rng& rng) {
   (void)budget;  // a fixed fan: nothing to budget
   (void)rng;     // deterministic without it
+  // the legs are judged with the operating area's edge as a wall: none leaves it
+  const FencedMap map = fenced(sensed);
   Plan plan;
   plan.stats.tick = ++tick_;
   const double d = (goal - pose.xy).norm();

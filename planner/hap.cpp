@@ -13,7 +13,7 @@ constexpr float kCostEpsilon = 1e-4f;
 // samples closer than this to their nearest node cannot be steered (m)
 constexpr double kMinSteer = 1e-6;
 // an edge whose footprint strip comes within this many map cells of the operating area's edge
-// may read the fence wall (bilinear samples reach one cell over)
+// may read the fence (bilinear samples reach one cell over)
 constexpr double kAreaMarginCells = 1.5;
 // a stall's bubble is centred this far beyond its own radius from the robot (m)
 constexpr double kStallMarkMargin = 0.1;
@@ -85,6 +85,16 @@ void Hap::reset() {
 
 Plan Hap::tick(const MapView& map, const Pose2& pose, const Eigen::Vector2d& goal,
                const Budget& budget, Rng& rng) {
+  if (!has_area_) return tickOn(map, pose, goal, budget, rng);
+  const FencedMap view(map, &area_);
+  if (!view.fencesAny()) return tickOn(map, pose, goal, budget, rng);  // the window lies inside
+  // a dense copy: the tick samples its view many times, the FencedMap would add a call per read
+  view.copyTo(fenced_);
+  return tickOn(fenced_, pose, goal, budget, rng);
+}
+
+Plan Hap::tickOn(const MapView& map, const Pose2& pose, const Eigen::Vector2d& goal,
+                 const Budget& budget, Rng& rng) {
   Plan plan;
   ++stats_.tick;
   stats_.iterations = stats_.nodes_added = stats_.rewires = stats_.edge_checks = 0;
@@ -308,7 +318,7 @@ bool Hap::nearAreaEdge(const MapView& map, const Eigen::Vector2d& a, const Eigen
   // the samples lie within `reach` of the segment; bilinear reads reach one cell further
   const double m = reach + kAreaMarginCells * map.resolution();
   const Eigen::Vector2d mv = Eigen::Vector2d::Constant(m);
-  const Box2 inner{area_.lo + mv, area_.hi - mv};
+  const Box2 inner{area_.box.lo + mv, area_.box.hi - mv};
   return !inner.contains(a) || !inner.contains(b);
 }
 

@@ -22,6 +22,7 @@
 #include "planner/geometry.h"
 #include "planner/graph.h"
 #include "planner/hazards.h"
+#include "planner/operating_area.h"
 #include "planner/params.h"
 #include "planner/tree.h"
 
@@ -128,15 +129,19 @@ class Hap {
   Plan tick(const MapView& map, const Pose2& pose, const Eigen::Vector2d& goal,
             const Budget& budget, Rng& rng);
 
-  /// The operating area (a mission's fence, m), when the map is fenced with a wall outside it
-  /// (the runner's view). An edge whose footprint strip reaches within 1.5 map cells of the
-  /// area's edge is still judged on the map, but its failure counts toward no sector: the wall
-  /// is not terrain, and counting it saturated the nodes along the fence into hazard bubbles
-  /// over drivable ground. Default: none. Kept by reset().
-  void setOperatingArea(const Box2& area) {
+  /// The operating area (a mission's fence, planner/operating_area.h): a tick whose window
+  /// reaches beyond it plans on its own copy of the map fenced to it (FencedMap), so no edge,
+  /// node or frontier lies outside it. An edge
+  /// whose footprint strip reaches within 1.5 map cells of the area's edge is judged on that
+  /// view, but its failure counts toward no sector: the fence is not terrain, and counting it
+  /// saturated the nodes along the fence into hazard bubbles over drivable ground. Default: none
+  /// (the map as given). Kept by reset().
+  void setOperatingArea(const OperatingArea& area) {
     area_ = area;
     has_area_ = true;
   }
+  /// The operating area, or null when none was set.
+  const OperatingArea* operatingArea() const { return has_area_ ? &area_ : nullptr; }
 
   /// Ablation switch: off, decisions never use the history graph (no global subgoals; fewer
   /// than n_δ local candidates are used as they are). Default on. Kept by reset().
@@ -165,6 +170,9 @@ class Hap {
   std::string checkInvariants() const;
 
  private:
+  // tick() on `map`, the view it plans on (the given map fenced to the operating area)
+  Plan tickOn(const MapView& map, const Pose2& pose, const Eigen::Vector2d& goal,
+              const Budget& budget, Rng& rng);
   // tree upkeep
   bool followRobot(const MapView& map, const Pose2& pose, Plan& plan);
   void pruneOutsideWindow();
@@ -173,7 +181,7 @@ class Hap {
   bool tryExtend(const MapView& map, const Eigen::Vector2d& sample, Plan& plan);
   // the turn-clearance disc at a new node q (feasibility.h)
   bool nodeClear(const MapView& map, const Eigen::Vector2d& q);
-  // true when samples within `reach` of segment a-b may read the fence wall
+  // true when samples within `reach` of segment a-b may read the fence
   bool nearAreaEdge(const MapView& map, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                     double reach) const;
   void markFailure(NodeId n, const Eigen::Vector2d& toward, Plan& plan);
@@ -229,8 +237,10 @@ class Hap {
   std::size_t q_rand_head_ = 0, q_root_head_ = 0;
   std::uint16_t sweep_ = 0;
   Box2 window_;
-  Box2 area_;  // operating area (setOperatingArea); has_area_ false: none
+  OperatingArea area_;  // setOperatingArea; has_area_ false: none
   bool has_area_ = false;
+  // the tick's view: the map fenced to area_ (the planner's input, not counted in bytes())
+  GridMap fenced_{1, 1, 1.0, {0, 0}};
   bool use_graph_ = true;  // setHistoryGraph
   bool pruned_this_tick_ = false;
 

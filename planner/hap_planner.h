@@ -22,7 +22,8 @@ class HapPlanner final : public Planner {
   void draw(const Plan& plan, DrawList& out, const MapView* map) const override {
     drawPlanner(hap_, plan, out, map);
   }
-  void setOperatingArea(const Box2& area) override { hap_.setOperatingArea(area); }
+  /// Hap fences its own view (Hap::setOperatingArea).
+  void setOperatingArea(const OperatingArea& area) override { hap_.setOperatingArea(area); }
   std::string checkInvariants() const override { return hap_.checkInvariants(); }
 
   const Hap& hap() const { return hap_; }

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "core/draw_list.h"
@@ -18,6 +19,7 @@
 #include "planner/draw_planner.h"
 #include "planner/geometry.h"
 #include "planner/hap.h"
+#include "planner/operating_area.h"
 #include "planner/params.h"
 
 namespace hapsim::planner {
@@ -43,8 +45,10 @@ class Planner {
     drawSubgoal(plan, out);
   }
 
-  /// The mission's operating area (m): the map beyond it is a fence wall, not terrain.
-  virtual void setOperatingArea(const Box2& area) { (void)area; }
+  /// The mission's operating area (planner/operating_area.h). The map a tick gets is what the
+  /// robot sensed; a planner must not drive beyond the area, and judges the map through
+  /// fenced(map), where every cell outside it is a wall. Default: kept for fenced().
+  virtual void setOperatingArea(const OperatingArea& area) { area_ = area; }
 
   /// True for a planner that needs the true terrain (only the oracle): the runner then calls
   /// setGroundTruth() before the first tick, and the run's results say `ground_truth: true`.
@@ -54,6 +58,14 @@ class Planner {
 
   /// The planner's own consistency checks; "" when they hold.
   virtual std::string checkInvariants() const { return {}; }
+
+ protected:
+  /// `map` fenced to the operating area (the map itself when none was set): the view a tick
+  /// judges. It refers to `map`, which must outlive it.
+  FencedMap fenced(const MapView& map) const { return FencedMap(map, area_ ? &*area_ : nullptr); }
+
+ private:
+  std::optional<OperatingArea> area_;  // setOperatingArea
 };
 
 }  // namespace hapsim::planner

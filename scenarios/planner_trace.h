@@ -23,6 +23,7 @@
 #include "core/rng.h"
 #include "planner/geometry.h"
 #include "planner/hap.h"
+#include "planner/operating_area.h"
 #include "planner/params.h"
 #include "planner/planner.h"
 
@@ -47,7 +48,7 @@ struct PlannerTickRecord {
 struct PlannerTrace {
   std::string planner;        ///< registry name (planner/registry.h)
   planner::HapParams params;  ///< the scenario's parameters, before the planner's adjust()
-  planner::Box2 operating_area;
+  planner::OperatingArea operating_area;  ///< the run's fence; the maps are the sensed views
   /// The true terrain, only for a planner that uses it (the oracle); null otherwise.
   std::shared_ptr<const GridMap> ground_truth;
   std::vector<PlannerTickRecord> ticks;

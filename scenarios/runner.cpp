@@ -22,6 +22,7 @@
 #include "engine/terrain_stats.h"
 #include "engine/version.h"
 #include "planner/follower.h"
+#include "planner/operating_area.h"
 #include "planner/registry.h"
 #include "scenarios/atomic_file.h"
 #include "scenarios/drive_session.h"
@@ -172,22 +173,23 @@ class Loop {
         drive_(sc.terrain, spec_.vehicle, spec_.start, spec_.planner.follower, world,
                spec_.limits.monitor, rates.follower_period),
         caster_(sc.terrain, kRayThreads),
-        sensing_(spec_.lidar, spec_.map, spec_.vehicle, terrainFence(sc.terrain),
+        area_(operatingArea(terrainFence(sc.terrain))),
+        sensing_(spec_.lidar, spec_.map, spec_.vehicle, terrainFence(sc.terrain).area,
                  {spec_.start.x, spec_.start.y}, exploredBox(sc.terrain)),
         planner_(planner::makePlanner(spec_.planner.name, spec_.planner.params)),
         rng_(spec_.seed) {
     control_.sim = &drive_.sim();
     control_.goal = spec_.goals.front();
-    const Fence fence = terrainFence(sc.terrain);  // failures on its wall mark no hazards
-    const planner::Box2 area{fence.area.min(), fence.area.max()};
-    planner_->setOperatingArea(area);
+    // the terrain's extent as a mission's fence: the planner and the follower keep inside it
+    planner_->setOperatingArea(area_);
     if (PlannerTrace* trace = obs_.planner_trace) {
       trace->planner = spec_.planner.name;
       trace->params = spec_.planner.params;
-      trace->operating_area = area;
+      trace->operating_area = area_;
       trace->ticks.clear();
     }
     drive_.follower().setEdgeCheck(spec_.planner.params);
+    drive_.follower().setOperatingArea(area_);
     record_.planner_csv =
         "t,tree_nodes,tree_nodes_created,graph_vertices,graph_edges,hazards,planner_bytes,tick_"
         "ms\n";
@@ -235,8 +237,9 @@ class Loop {
   LoopRates rates_;
   DriveSession drive_;  // physics, the settle and the follower at their rates
   engine::RayCaster caster_;
+  planner::OperatingArea area_;             // the terrain's fence (terrainFence)
   Sensing sensing_;                         // LiDAR -> elevation map -> the planner's view
-  GridMap planner_map_{1, 1, 1.0, {0, 0}};  // the map as the planner sees it
+  GridMap planner_map_{1, 1, 1.0, {0, 0}};  // the sensed view the planner is given
   GridMap back_map_{1, 1, 1.0, {0, 0}};     // the next view, built while physics runs
   planner::Plan next_plan_;                 // the next plan, likewise
   double next_ms_ = 0, next_t_ = 0;         // its tick's wall time (ms) and sim time (s)
@@ -492,7 +495,9 @@ RunRecord Loop::run() {
   const engine::Monitor& m = sim().monitor();
   const planner::PlanStats& st = plan_.stats;
   record_.outcome = outcome;
-  planner_->draw(plan_, record_.overlays, &planner_map_);
+  // on the view the planner judged: the map fenced to the operating area
+  const planner::FencedMap fenced(planner_map_, &area_);
+  planner_->draw(plan_, record_.overlays, &fenced);
   const bool reached = outcome == Outcome::reached;
   const bool has_oracle = oracle.found && oracle.length_m > 0.0;
   const engine::ElevationMap& map = sensing_.map();

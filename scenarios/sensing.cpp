@@ -18,7 +18,7 @@ constexpr int kMaxFillGapCells = 40;
 // the planner's view is fenced this far inside the terrain's edge (m): about half the vehicle's
 // length, so with the footprint strip the centre line keeps ~1 m from the rim
 constexpr double kFenceInset = 0.5;
-// the fence is a wall this high above the terrain's highest point (m)
+// the planners read a wall this high above the terrain's highest point beyond the fence (m)
 constexpr double kFenceWallHeight = 2.0;
 
 // the elevation map may hold points out to its window's half diagonal: the LiDAR need not cast
@@ -90,14 +90,18 @@ Fence terrainFence(const engine::Terrain& terrain) {
           static_cast<float>(st.z_max + kFenceWallHeight)};
 }
 
+planner::OperatingArea operatingArea(const Fence& fence) {
+  return {{fence.area.min(), fence.area.max()}, fence.wall_z};
+}
+
 Sensing::Sensing(const engine::LidarDef& lidar, const engine::ElevationMapDef& map,
-                 const engine::VehicleDef& vehicle, const Fence& fence,
+                 const engine::VehicleDef& vehicle, const Eigen::AlignedBox2d& area,
                  const Eigen::Vector2d& center, const Eigen::AlignedBox2d& explored_box)
     : map_def_(map),
       vehicle_(vehicle),
       lidar_(lidar),
       map_(map, center, explored_box),
-      fence_(fence),
+      area_(area),
       blind_(blindZone(vehicle, map.resolution)),
       gap_rule_(gapRule(lidar, vehicle)),
       lidar_mount_(lidar.mount) {}
@@ -135,9 +139,7 @@ void Sensing::update(const Eigen::Isometry3d& base, GridMap& out) {
   engine::GapRule gaps = gap_rule_;
   gaps.sensor = (base * lidar_mount_).translation();
   engine::fillGaps(map_, gaps, out);
-  engine::fillBlindZone(out, footing(base), blind_, &fence_.area);
-  // the operating area: the terrain's extent, as a mission's fence (engine/map_fill.h)
-  engine::fenceOutside(out, fence_.area, fence_.wall_z);
+  engine::fillBlindZone(out, footing(base), blind_, &area_);
 }
 
 }  // namespace hapsim::scenarios

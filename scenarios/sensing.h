@@ -5,7 +5,10 @@
 //
 //   scan (clipped to the map's half diagonal) -> ElevationMap (moved with the robot)
 //   + the ground under the robot's footprint (proprioception: the LiDAR's blind zone)
-//   -> the planner's view: ring gaps filled, blind zone interpolated, fenced to the terrain
+//   -> the planner's view: ring gaps filled, blind zone interpolated up to the operating area
+//
+// The view is what the sensors and the vehicle know: the operating area's fence is no part of it
+// (the planners and the follower apply it themselves, planner/operating_area.h).
 
 #include <Eigen/Geometry>
 #include <vector>
@@ -19,10 +22,11 @@
 #include "engine/terrain.h"
 #include "engine/vehicle_def.h"
 #include "planner/follower.h"
+#include "planner/operating_area.h"
 
 namespace hapsim::scenarios {
 
-/// The operating area the planner's view is fenced to: outside it the view is a wall.
+/// A terrain's operating area, and the wall the planners read beyond it.
 struct Fence {
   Eigen::AlignedBox2d area;  // world xy (m)
   float wall_z = 0;          // height of the wall (m)
@@ -31,6 +35,9 @@ struct Fence {
 /// The fence of a terrain: its extent inset by about half a vehicle length, the wall well above
 /// its highest point.
 Fence terrainFence(const engine::Terrain& terrain);
+
+/// The fence as the planners and the follower take it (setOperatingArea).
+planner::OperatingArea operatingArea(const Fence& fence);
 
 /// The vehicle's tip geometry (its support edges and centre of mass), for the follower's
 /// energy-stability speed.
@@ -44,7 +51,8 @@ class Sensing {
   /// An empty elevation map centred on `center` (world xy, m); `explored_box` as ElevationMap's
   /// (an empty box: no explored mask).
   Sensing(const engine::LidarDef& lidar, const engine::ElevationMapDef& map,
-          const engine::VehicleDef& vehicle, const Fence& fence, const Eigen::Vector2d& center,
+          const engine::VehicleDef& vehicle, const Eigen::AlignedBox2d& area,
+          const Eigen::Vector2d& center,
           const Eigen::AlignedBox2d& explored_box = Eigen::AlignedBox2d());
 
   /// One scan from the vehicle's base pose `base` (world) through `caster`, fused into the
@@ -66,7 +74,7 @@ class Sensing {
   std::vector<float> free_under_;       // per return: free space the scan saw over it (scratch)
   std::vector<Eigen::Vector3f> patch_;  // proprioceptive ground points (scratch)
   engine::ElevationMap map_;
-  Fence fence_;
+  Eigen::AlignedBox2d area_;  // the operating area (the blind-zone fill stops at it)
   engine::BlindZone blind_;
   engine::GapRule gap_rule_;
   Eigen::Isometry3d lidar_mount_;  // in the vehicle's base frame

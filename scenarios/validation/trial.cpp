@@ -15,6 +15,7 @@
 #include "engine/vehicle_sim.h"
 #include "planner/feasibility.h"
 #include "planner/follower.h"
+#include "planner/operating_area.h"
 #include "scenarios/drive_session.h"
 #include "scenarios/sensing.h"
 
@@ -179,13 +180,17 @@ EdgeTrial runEdgeTrial(const ValidateSpec& spec, const ValidationTerrain& terrai
   // the planner's view after the scans on the way to the edge start
   Rng rng(trialSeed(spec.seed, e.id, vehicle));
   const std::vector<double> poses = spec.senseDistances();
-  Sensing sensing(spec.lidar, spec.map, veh, terrainFence(terrain.terrain), e.a - poses[0] * d);
-  GridMap view(1, 1, 1.0, {0, 0});
+  const Fence fence = terrainFence(terrain.terrain);
+  Sensing sensing(spec.lidar, spec.map, veh, fence.area, e.a - poses[0] * d);
+  GridMap sensed(1, 1, 1.0, {0, 0});
   for (double s : poses) {
     const Eigen::Vector2d p = e.a - s * d;
     sensing.sense(*terrain.caster, engine::restingPose(patch, veh, {p.x(), p.y(), e.heading}), &rng,
-                  view);
+                  sensed);
   }
+  // judged and driven as the planner and the follower read it: fenced to the operating area
+  const planner::OperatingArea area = operatingArea(fence);
+  const planner::FencedMap view(sensed, &area);
 
   // the same check the planner makes, at every (α, β), on the view and on the true map
   const planner::EdgeCheck open =

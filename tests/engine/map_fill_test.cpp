@@ -74,7 +74,8 @@ TEST(MapFill, BlindZoneNeverBridgesASensedRim) {
 // behind it are known, the void beyond the terrain's end returns nothing, so the cells between
 // the robot and the fence have no ring to reach. With the operating area they take the footing's
 // plane; without it they stay unknown, and every edge's strip leaving the robot starts on them.
-// Cells beyond the fence are left for fenceOutside, and ground behind a sensed rim stays unknown.
+// Cells beyond the fence stay unknown (the planner fences its own view), and ground behind a
+// sensed rim stays unknown.
 TEST(MapFill, BlindZoneReachesTheFenceWithTheFootingsPlane) {
   const Eigen::Vector2d robot(5.0, 1.0);
   const Footing foot{robot, 0.5, {0.1, 0.0}};

@@ -233,7 +233,7 @@ TEST(Hap, AFenceWallOutsideTheOperatingAreaMarksNoHazards) {
   // fail, but no node saturates on it (the control above marks > 3 bubbles with this seed)
   const GridMap map = wallMap();
   Hap hap(smallWindow());
-  hap.setOperatingArea({{0.5, 0.5}, {12.0, 19.5}});
+  hap.setOperatingArea({{{0.5, 0.5}, {12.0, 19.5}}, 1.0f});
   Rng rng(2);
   for (int i = 0; i < 60; ++i) hap.tick(map, {{10.0, 10.0}, 0.0}, {20.0, 10.0}, Budget{}, rng);
   EXPECT_EQ(hap.hazards().size(), 0u);
@@ -243,6 +243,34 @@ TEST(Hap, AFenceWallOutsideTheOperatingAreaMarksNoHazards) {
     if (hap.tree().alive(v)) {
       EXPECT_LT(hap.tree().pos(v).x(), 12.0);  // the wall still stops the tree
     }
+}
+
+TEST(Hap, AnOperatingAreaKeepsTheTreeInsideItOnAMapWithoutWalls) {
+  // open flat ground on both sides of x = 12, the operating area's east edge: without the area
+  // the tree grows past it, with it no node lies beyond it and no node saturates on its fence
+  const GridMap map = flat();
+  const OperatingArea area{{{0.5, 0.5}, {12.0, 19.5}}, 3.0f};
+  auto eastmost = [](const Hap& hap) {
+    double x = -1e9;
+    for (NodeId v = 0; v < hap.tree().idBound(); ++v)
+      if (hap.tree().alive(v)) x = std::max(x, static_cast<double>(hap.tree().pos(v).x()));
+    return x;
+  };
+  Hap open(smallWindow());
+  Rng rng_open(2);
+  tickN(open, map, {{10.0, 10.0}, 0.0}, {20.0, 10.0}, 60, rng_open);
+  EXPECT_GT(eastmost(open), 12.5);
+
+  Hap fenced(smallWindow());
+  fenced.setOperatingArea(area);
+  ASSERT_NE(fenced.operatingArea(), nullptr);
+  EXPECT_EQ(fenced.operatingArea()->box.hi, area.box.hi);
+  Rng rng(2);
+  tickN(fenced, map, {{10.0, 10.0}, 0.0}, {20.0, 10.0}, 60, rng);
+  EXPECT_GT(fenced.tree().size(), 50u);
+  EXPECT_LT(eastmost(fenced), 12.0);
+  EXPECT_EQ(fenced.hazards().size(), 0u);
+  EXPECT_EQ(fenced.checkInvariants(), "");
 }
 
 TEST(Hap, SoftHazardsPenaliseInsteadOfForbidding) {

@@ -1,10 +1,14 @@
 // The operating area's fence (planner/operating_area.h): FencedMap reads a wall outside the area
-// and the map inside it, and copyTo() makes the same view dense.
+// and the map inside it, copyTo() makes the same view dense, and the follower reads its map
+// through the fence.
 #include "planner/operating_area.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include "planner/follower.h"
+#include "tests/planner/test_maps.h"
 
 namespace hapsim::planner {
 namespace {
@@ -114,6 +118,25 @@ TEST(FencedMap, CopyToIsTheSameViewAsAGridMap) {
   GridMap other(3, 3, 0.2, {5.0, 5.0});
   over_plain.copyTo(other);
   expectSameView(other, view);
+}
+
+TEST(FencedMap, TheFollowerReadsItsMapThroughTheFence) {
+  // open flat ground and a path straight east; with the fence 0.5 m ahead of the robot, the
+  // slope the follower probes 0.8 m ahead climbs the wall, and it slows down
+  const GridMap open = test::flatGrid(200, 100, 0.1, {0.0, 0.0});
+  FollowerParams fp;
+  const std::vector<Eigen::Vector3d> path = {{5.0, 5.0, 0.0}, {9.0, 5.0, 0.0}};
+  const Pose2 pose{{5.0, 5.0}, 0.0};
+  Follower free(fp);
+  Follower fenced(fp);
+  fenced.setOperatingArea({{{0.5, 0.5}, {5.5, 9.5}}, 3.0f});
+  double v_free = 0, v_fenced = 0;
+  for (int i = 0; i < 250; ++i) {  // 5 s: long enough to reach full speed on open ground
+    v_free = free.command(path, pose, v_free, 0.02, &open).v;
+    v_fenced = fenced.command(path, pose, v_fenced, 0.02, &open).v;
+  }
+  EXPECT_GT(v_free, 0.5 * fp.max_speed);
+  EXPECT_LT(v_fenced, v_free);
 }
 
 }  // namespace

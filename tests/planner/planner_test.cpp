@@ -244,5 +244,36 @@ TEST(ExamplePlanner, DrivesStraightAndGivesUpWhenBlocked) {
   EXPECT_EQ(plan.status, PlanStatus::reached);
 }
 
+TEST(Planner, EveryPlannerKeepsInsideTheOperatingAreaOnAMapWithoutWalls) {
+  // open flat ground; the operating area ends at x = 6.5, 1.5 m ahead of the robot
+  const GridMap open = flat();
+  const OperatingArea area{{{0.5, 0.5}, {6.5, 19.5}}, 3.0f};
+  Rng rng(1);
+  StraightLinePlanner example(params());
+  example.setOperatingArea(area);
+  Plan plan = example.tick(open, {{5.0, 10.0}, 0.0}, {7.0, 10.0}, Budget{}, rng);
+  EXPECT_EQ(plan.status, PlanStatus::no_frontier);  // the leg to the goal meets the fence
+  EXPECT_EQ(plan.path.size(), 1u);
+
+  GreedyLocalPlanner greedy(params());
+  greedy.setOperatingArea(area);
+  plan = greedy.tick(open, {{5.0, 10.0}, 0.0}, {25.0, 10.0}, Budget{}, rng);
+  ASSERT_EQ(plan.status, PlanStatus::navigating);
+  EXPECT_LT(plan.path[1].x(), 6.5 - params().footprint_half_width);
+  const FencedMap view(open, &area);
+  EXPECT_TRUE(checkEdge(view, plan.path[0].head<2>(), plan.path[1].head<2>(), params(), 10).ok());
+
+  const std::unique_ptr<Planner> hap = makePlanner("hap", params());
+  hap->setOperatingArea(area);
+  for (int i = 0; i < 40; ++i)
+    plan = hap->tick(open, {{5.0, 10.0}, 0.0}, {25.0, 10.0}, Budget{}, rng);
+  const Hap& h = dynamic_cast<const HapPlanner&>(*hap).hap();
+  ASSERT_GT(h.tree().size(), 10u);
+  for (NodeId v = 0; v < h.tree().idBound(); ++v)
+    if (h.tree().alive(v)) {
+      EXPECT_LT(h.tree().pos(v).x(), 6.5);
+    }
+}
+
 }  // namespace
 }  // namespace hapsim::planner

@@ -1,5 +1,6 @@
 // The planner trace (scenarios/planner_trace.h): a run records every planner tick's inputs without
-// changing the run, and a fresh planner ticked through them plans exactly what the run planned.
+// changing the run, and a fresh planner ticked through them plans exactly what the run planned;
+// the recorded views are the sensed maps, the fence goes with the operating area.
 
 #include "scenarios/planner_trace.h"
 
@@ -12,6 +13,7 @@
 
 #include "scenarios/runner.h"
 #include "scenarios/scenario.h"
+#include "scenarios/sensing.h"
 
 namespace hapsim::scenarios {
 namespace {
@@ -67,6 +69,23 @@ TEST(PlannerTrace, ARecordedRunReplaysWithIdenticalPlansAndTheRunIsUnchanged) {
   const ReplayCheck b = replayAndCheck(trace);
   EXPECT_EQ(b.mismatched, 0u);
   EXPECT_EQ(a.plan_hashes, b.plan_hashes);
+
+  // the views are the sensed maps: the terrain's fence goes to the planner as its operating
+  // area, and no cell outside it holds the wall
+  const Fence fence = terrainFence(sc.terrain);
+  EXPECT_EQ(trace.operating_area.box.lo, fence.area.min());
+  EXPECT_EQ(trace.operating_area.box.hi, fence.area.max());
+  EXPECT_EQ(trace.operating_area.wall_z, fence.wall_z);
+  std::size_t outside = 0, walls = 0;
+  for (const PlannerTickRecord& r : trace.ticks)
+    for (int iy = 0; iy < r.map.rows(); ++iy)
+      for (int ix = 0; ix < r.map.cols(); ++ix) {
+        if (fence.area.contains(r.map.cellCenter(ix, iy))) continue;
+        ++outside;
+        walls += r.map.height(ix, iy) >= fence.wall_z;
+      }
+  EXPECT_GT(outside, 0u);
+  EXPECT_EQ(walls, 0u);
 }
 
 TEST(PlannerTrace, AReplayFromOtherInputsIsCaughtAtTheTickThatChanged) {
