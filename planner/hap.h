@@ -129,13 +129,12 @@ class Hap {
   Plan tick(const MapView& map, const Pose2& pose, const Eigen::Vector2d& goal,
             const Budget& budget, Rng& rng);
 
-  /// The operating area (a mission's fence, planner/operating_area.h): a tick whose window
-  /// reaches beyond it plans on its own copy of the map fenced to it (FencedMap), so no edge,
-  /// node or frontier lies outside it. An edge
-  /// whose footprint strip reaches within 1.5 map cells of the area's edge is judged on that
-  /// view, but its failure counts toward no sector: the fence is not terrain, and counting it
-  /// saturated the nodes along the fence into hazard bubbles over drivable ground. Default: none
-  /// (the map as given). Kept by reset().
+  /// The operating area (a mission's fence, planner/operating_area.h): a tick whose map reaches
+  /// beyond it plans on its own dense copy of the map fenced to it (FencedMap), so no edge, node
+  /// or frontier lies outside it. An edge whose footprint strip reaches within 1.5 map cells of
+  /// the area's edge is judged on that view, but its failure counts toward no sector: the fence
+  /// is not terrain, and counting it saturated the nodes along the fence into hazard bubbles over
+  /// drivable ground. Default: none (the map as given). Kept by reset().
   void setOperatingArea(const OperatingArea& area) {
     area_ = area;
     has_area_ = true;
