@@ -54,6 +54,11 @@ struct ElevationMapDef {
   // (freeSpaceUnderReturns): a canopy's rim seen from afar, between the LiDAR's rings, has no
   // ground return near it, and held as a wall it puts hazards round every canopy
   bool overhang_rays = true;
+  // the planner's view fills the LiDAR's blind zone only where no earlier pose was farther than
+  // the blind radius from the cell (engine/map_fill.h BlindHistory): ground the robot could have
+  // seen from afar and did not see is a shadow, such as a drop-off's far side below its rim.
+  // false: the blind zone round every pose is filled
+  bool blind_fill_start_only = true;
 };
 
 /// The window holds at most this many cells (width / resolution x height / resolution): the map

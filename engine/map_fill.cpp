@@ -80,8 +80,38 @@ void fillGaps(const MapView& in, const GapRule& rule, GridMap& out) {
   fillRowsAndColumns(in, fits, out);
 }
 
+namespace {
+// poses closer than this to the last one kept add nothing (m)
+constexpr double kHistorySpacing = 0.05;
+// a robot that stays round its start long enough to fill the list keeps no blind fill: the
+// answer stays on the safe side
+constexpr std::size_t kMaxHistoryPoses = 4096;
+}  // namespace
+
+void BlindHistory::add(const Eigen::Vector2d& xy) {
+  if (expired_) return;
+  if (!poses_.empty() && (xy - poses_.back()).norm() < kHistorySpacing) return;
+  // two poses more than a diameter apart have no cell within the radius of both
+  for (const Eigen::Vector2d& q : poses_)
+    if ((xy - q).norm() > 2.0 * radius_) expired_ = true;
+  if (poses_.size() >= kMaxHistoryPoses) expired_ = true;
+  if (expired_) {
+    poses_.clear();
+    poses_.shrink_to_fit();
+    return;
+  }
+  poses_.push_back(xy);
+}
+
+bool BlindHistory::hidden(const Eigen::Vector2d& p) const {
+  if (expired_) return false;
+  for (const Eigen::Vector2d& q : poses_)
+    if ((p - q).norm() > radius_) return false;
+  return true;
+}
+
 void fillBlindZone(GridMap& map, const Footing& footing, const BlindZone& zone,
-                   const Eigen::AlignedBox2d* area) {
+                   const Eigen::AlignedBox2d* area, const BlindHistory* history) {
   const Eigen::Vector2d center = footing.center;
   const double radius = zone.radius;
   const double res = map.resolution(), step = 0.5 * res;
@@ -123,6 +153,7 @@ void fillBlindZone(GridMap& map, const Footing& footing, const BlindZone& zone,
       const double h_out = march(dir, d, zone.ring_radius, s_out, &fenced);
       const bool fence_near = fenced && s_out <= radius;
       if (std::isnan(h_out) && !fence_near) continue;
+      if (!fence_near && history && !history->hidden(p)) continue;  // in view before: a shadow
       double h_in = march(dir, d, 0.0, s_in);
       if (std::isnan(h_in)) h_in = footing.heightAt(center), s_in = 0;
       if (s_in > zone.own_radius) continue;  // sensed ground in between: a shadow

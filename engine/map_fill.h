@@ -9,6 +9,7 @@
 // hill, the shadow of a rock — stay unknown. Known cells are copied unchanged.
 
 #include <Eigen/Geometry>
+#include <vector>
 
 #include "core/grid_map.h"
 #include "core/map_view.h"
@@ -48,6 +49,26 @@ struct BlindZone {
   double ring_radius = 5.0;  ///< the outward known height is searched for this far out
 };
 
+/// Which cells the LiDAR's blind zone has covered since the run began: the mount geometry hides
+/// the ground within the blind radius of every pose, but a cell that some earlier pose had
+/// farther out, in the LiDAR's view, and that is still unknown was hidden by the terrain itself:
+/// the side of a drop-off below its rim, the far side of a crest. hidden() is true while every
+/// pose so far lies within `radius` of the cell, which once the robot has moved is the ground
+/// round its start that no scan could reach.
+class BlindHistory {
+ public:
+  explicit BlindHistory(double radius) : radius_(radius) {}
+  /// One more pose (the robot's centre, m).
+  void add(const Eigen::Vector2d& xy);
+  /// True while every pose added lies within the radius of `p`.
+  bool hidden(const Eigen::Vector2d& p) const;
+
+ private:
+  double radius_;
+  std::vector<Eigen::Vector2d> poses_;  // the poses, at least a few centimetres apart
+  bool expired_ = false;                // no cell is within the radius of every pose any more
+};
+
 /// The ground under the robot: the plane its footprint stands on, z = z0 + slope · (p - center).
 struct Footing {
   Eigen::Vector2d center = Eigen::Vector2d::Zero();  ///< the robot's centre (m)
@@ -69,6 +90,10 @@ struct Footing {
 /// a rim 2.4 m away to a pit's far side 5 m away, a 2 m drop reads as 23 degrees). Such cells
 /// stay unknown, and unknown is never driven on.
 ///
+/// `history` (optional) narrows the fill to the cells it says are hidden(): a robot that drove
+/// up to a rim has the pit below it in its blind zone, but saw (or rather did not see) those cells
+/// on the way, and a fill would bridge the rim to the floor beyond as a gentle ramp.
+///
 /// `area` (optional) is the operating area. Where the ray from the robot through a cell leaves it
 /// within `zone.radius` before any known cell, there is no ring to reach: the terrain ends where
 /// the first ring would land (a simulated world ends in a void). Such a cell, between the robot and
@@ -77,6 +102,7 @@ struct Footing {
 /// and the robot never moves. Cells beyond the area are left as they are: the planner treats them
 /// as not drivable itself (planner/operating_area.h).
 void fillBlindZone(GridMap& map, const Footing& footing, const BlindZone& zone,
-                   const Eigen::AlignedBox2d* area = nullptr);
+                   const Eigen::AlignedBox2d* area = nullptr,
+                   const BlindHistory* history = nullptr);
 
 }  // namespace hapsim::engine

@@ -1,13 +1,12 @@
 -- The README's main job: HAP drives the Scout across the hills (the paper's scenario 1), short.
 return {
   name = "demo",
-  -- The closed loop is seed-sensitive (docs/planner.md). Seed 2 reaches the goal at 39.7 s
-  -- (tests/golden/runs.tsv holds the exact run); of seeds 1-10, 5 (50.9 s) and 10 (80.0 s) also
-  -- reach, 4 ends unreachable at 13.9 s, and the other six stop 0.5-0.6 m short of the goal until
-  -- the time limit: the path's end is cut back to keep the body on known ground, and the follower
-  -- stops up to its stop_distance short of that end (an open problem of #15). Seed 6 reached before
-  -- the blind-zone fill up to the fence changed the map near this start. `hapsim run
-  -- scenarios/demo.lua --seed N` tries others.
+  -- The closed loop is seed-sensitive (docs/planner.md). Seed 2 reaches the goal at 67.5 s
+  -- (tests/golden/runs.tsv holds the exact run); of seeds 1-10, seven reach (48.5-67.5 s) and
+  -- seeds 6, 9 and 10 stop 0.6-0.9 m short of the goal until the time limit: the tree has no node
+  -- within half the goal's tolerance (docs/planner.md `goal_end_untrimmed`), and the path's end is
+  -- cut back to keep the body on known ground. `hapsim run scenarios/demo.lua --seed N` tries
+  -- others.
   seed = 2,
   terrain = { file = "../assets/terrain/hills.ply" },
   start = { x = -13.0, y = 13.0, yaw = 0.0 },

@@ -63,7 +63,8 @@ nlohmann::json toJson(const engine::ElevationMapDef& d) {
                                      ? nlohmann::json(d.overhang_clearance)
                                      : nlohmann::json("inf")},
           {"overhang_window", d.overhang_window},
-          {"overhang_rays", d.overhang_rays}};
+          {"overhang_rays", d.overhang_rays},
+          {"blind_fill_start_only", d.blind_fill_start_only}};
 }
 
 namespace {

@@ -347,6 +347,7 @@ void readMap(TableReader& t, engine::ElevationMapDef& d) {
     t.number("overhang_clearance", d.overhang_clearance, 0.01, 1000, "m");
   if (t.integer("overhang_window", v, 0, 10)) d.overhang_window = static_cast<int>(v);
   t.boolean("overhang_rays", d.overhang_rays);
+  t.boolean("blind_fill_start_only", d.blind_fill_start_only);
 }
 
 void readLimits(TableReader& t, LimitsSpec& l) {

@@ -103,6 +103,7 @@ Sensing::Sensing(const engine::LidarDef& lidar, const engine::ElevationMapDef& m
       map_(map, center, explored_box),
       area_(area),
       blind_(blindZone(vehicle, map.resolution)),
+      blind_history_(blind_.radius),
       gap_rule_(gapRule(lidar, vehicle)),
       lidar_mount_(lidar.mount) {}
 
@@ -139,7 +140,10 @@ void Sensing::update(const Eigen::Isometry3d& base, GridMap& out) {
   engine::GapRule gaps = gap_rule_;
   gaps.sensor = (base * lidar_mount_).translation();
   engine::fillGaps(map_, gaps, out);
-  engine::fillBlindZone(out, footing(base), blind_, &area_);
+  const engine::Footing foot = footing(base);
+  blind_history_.add(foot.center);
+  engine::fillBlindZone(out, foot, blind_, &area_,
+                        map_def_.blind_fill_start_only ? &blind_history_ : nullptr);
 }
 
 }  // namespace hapsim::scenarios

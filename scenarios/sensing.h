@@ -76,6 +76,7 @@ class Sensing {
   engine::ElevationMap map_;
   Eigen::AlignedBox2d area_;  // the operating area (the blind-zone fill stops at it)
   engine::BlindZone blind_;
+  engine::BlindHistory blind_history_;  // the poses so far, for the blind zone's fill
   engine::GapRule gap_rule_;
   Eigen::Isometry3d lidar_mount_;  // in the vehicle's base frame
 };

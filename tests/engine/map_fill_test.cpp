@@ -100,5 +100,53 @@ TEST(MapFill, BlindZoneReachesTheFenceWithTheFootingsPlane) {
   EXPECT_TRUE(c.known(56, 10));   // x = 5.65, between the footprint and the strip
 }
 
+// A robot that drove up to a pit's rim along x and stands with its footprint at the rim: the
+// footprint is the inward known cell, and the pit's floor (seen from afar, 2 m below) lies 1.5 m
+// ahead of the rim. The robot's earlier poses, 3-4 m back, had the cells over the rim in view; they
+// are unknown because the rim hid them, so with the history they stay unknown. Without it the
+// fill bridges the rim to the floor as a 50 % ramp. At the start (one pose) the same cells are
+// the mount's blind zone and are filled.
+TEST(MapFill, BlindZoneNeverFillsWhatAnEarlierPoseHadInView) {
+  const Eigen::Vector2d robot(5.0, 1.0);
+  GridMap map = strip();
+  ground(map, 0, 55);           // the ground the robot came over, up to the rim at x = 5.5
+  ground(map, 70, 200, -2.0f);  // the pit's floor from x = 7.0
+  const Footing foot{robot, 0.0, {0.0, 0.0}};
+  BlindZone zone;
+  zone.own_radius = 0.6;
+  BlindHistory drove(zone.radius);
+  for (double x = 1.0; x <= 5.0 + 1e-9; x += 0.1) drove.add({x, 1.0});
+  GridMap a = map;
+  fillBlindZone(a, foot, zone, nullptr, &drove);
+  EXPECT_FALSE(a.known(60, 10));  // x = 6.05, over the rim
+  GridMap b = map;
+  fillBlindZone(b, foot, zone);
+  ASSERT_TRUE(b.known(60, 10));
+  EXPECT_LT(b.height(60, 10), -0.5f);  // a ramp into the pit
+  BlindHistory start(zone.radius);
+  start.add(robot);
+  GridMap c = map;
+  fillBlindZone(c, foot, zone, nullptr, &start);
+  EXPECT_TRUE(c.known(60, 10));
+  EXPECT_FALSE(drove.hidden({6.05, 1.0}));
+  EXPECT_TRUE(start.hidden({6.05, 1.0}));
+}
+
+// hidden() holds for a cell within the radius of every pose added so far.
+TEST(MapFill, BlindHistoryKeepsTheCellsNoPoseHadOutOfReach) {
+  BlindHistory h(2.5);
+  EXPECT_TRUE(h.hidden({9.0, 9.0}));  // no pose yet: nothing was in view
+  h.add({0.0, 0.0});
+  h.add({2.0, 0.0});
+  EXPECT_TRUE(h.hidden({1.0, 2.0}));    // 2.24 m from both
+  EXPECT_FALSE(h.hidden({-1.0, 0.0}));  // 3 m from the second
+  h.add({4.0, 0.0});
+  EXPECT_TRUE(h.hidden({2.0, 0.5}));
+  EXPECT_FALSE(h.hidden({1.0, 2.0}));  // 3.6 m from the third
+  h.add({5.1, 0.0});                   // more than a diameter from the first: no cell is left
+  EXPECT_FALSE(h.hidden({2.55, 0.0}));
+  EXPECT_FALSE(h.hidden({5.1, 0.0}));
+}
+
 }  // namespace
 }  // namespace hapsim::engine
