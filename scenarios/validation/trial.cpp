@@ -181,7 +181,12 @@ EdgeTrial runEdgeTrial(const ValidateSpec& spec, const ValidationTerrain& terrai
   Rng rng(trialSeed(spec.seed, e.id, vehicle));
   const std::vector<double> poses = spec.senseDistances();
   const Fence fence = terrainFence(terrain.terrain);
-  Sensing sensing(spec.lidar, spec.map, veh, fence.area, e.a - poses[0] * d);
+  // the trial drives on the view its approach built, never updated on the way: the blind zone is
+  // filled round every approach pose (blind_fill_start_only off), or the frozen view would lack
+  // the ground about the edge's start that a driving robot sees come into view
+  engine::ElevationMapDef map_def = spec.map;
+  map_def.blind_fill_start_only = false;
+  Sensing sensing(spec.lidar, map_def, veh, fence.area, e.a - poses[0] * d);
   GridMap sensed(1, 1, 1.0, {0, 0});
   for (double s : poses) {
     const Eigen::Vector2d p = e.a - s * d;
