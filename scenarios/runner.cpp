@@ -173,9 +173,10 @@ class Loop {
         drive_(sc.terrain, spec_.vehicle, spec_.start, spec_.planner.follower, world,
                spec_.limits.monitor, rates.follower_period),
         caster_(sc.terrain, kRayThreads),
-        area_(operatingArea(terrainFence(sc.terrain))),
-        sensing_(spec_.lidar, spec_.map, spec_.vehicle, terrainFence(sc.terrain).area,
-                 {spec_.start.x, spec_.start.y}, exploredBox(sc.terrain)),
+        fence_(terrainFence(sc.terrain)),
+        area_(operatingArea(fence_)),
+        sensing_(spec_.lidar, spec_.map, spec_.vehicle, fence_.area, {spec_.start.x, spec_.start.y},
+                 exploredBox(sc.terrain)),
         planner_(planner::makePlanner(spec_.planner.name, spec_.planner.params)),
         rng_(spec_.seed) {
     control_.sim = &drive_.sim();
@@ -237,7 +238,8 @@ class Loop {
   LoopRates rates_;
   DriveSession drive_;  // physics, the settle and the follower at their rates
   engine::RayCaster caster_;
-  planner::OperatingArea area_;             // the terrain's fence (terrainFence)
+  Fence fence_;                             // the terrain's extent as a mission's fence
+  planner::OperatingArea area_;             // the same, as the planner and the follower take it
   Sensing sensing_;                         // LiDAR -> elevation map -> the planner's view
   GridMap planner_map_{1, 1, 1.0, {0, 0}};  // the sensed view the planner is given
   GridMap back_map_{1, 1, 1.0, {0, 0}};     // the next view, built while physics runs
@@ -381,8 +383,7 @@ RunRecord Loop::run() {
   // the yardstick: the true terrain at the map's resolution, the oracle's shortest feasible path
   // through the goals with the scenario's feasibility check (computed once, before any tick)
   const auto oracle0 = std::chrono::steady_clock::now();
-  std::shared_ptr<const GridMap> truth =
-      sampleTruth(caster_, terrainFence(sc_.terrain), spec_.map.resolution);
+  std::shared_ptr<const GridMap> truth = sampleTruth(caster_, fence_, spec_.map.resolution);
   const OracleLength oracle = oracleLength(*truth, {spec_.start.x, spec_.start.y}, spec_.goals,
                                            spec_.goal_tolerance, spec_.planner.params);
   const double oracle_s =
