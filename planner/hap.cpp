@@ -601,17 +601,15 @@ void Hap::connectVertex(const MapView& map, VertexId v) {
 void Hap::addBranchToGraph(const MapView& map, NodeId leaf, Candidate& cand) {
   // V_F (the candidate) and V_W (its branch back to the root, which is in V_R), linked in order
   tree_.branch(leaf, branch_);
-  const NodeId root = tree_.root();
   VertexId prev = kNoVertex;
-  bool prev_exact = false;
+  bool anchored = false;  // prev sits on a branch node, and skipped_ follow it along tree edges
+  skipped_.clear();       // branch nodes merged into prev since
   for (std::size_t i = branch_.size(); i-- > 0;) {
     const NodeId u = branch_[i];
     const bool is_leaf = i + 1 == branch_.size();
     const std::size_t before = graph_.vertexCount();
-    const VertexKind kind =
-        is_leaf ? VertexKind::frontier : (u == root ? VertexKind::root : VertexKind::waypoint);
-    const VertexId vtx = addGraphVertex(map, u, kind);
-    const bool exact = graph_.vertexCount() != before;  // a new vertex sits on the node
+    VertexId vtx = addGraphVertex(map, u, branchKind(u, is_leaf));
+    bool exact = graph_.vertexCount() != before;  // a new vertex sits on the node
     if (is_leaf) {
       cand.vertex = vtx;
       GraphVertex& gv = graph_.mutableVertex(vtx);
@@ -621,14 +619,40 @@ void Hap::addBranchToGraph(const MapView& map, NodeId leaf, Candidate& cand) {
       gv.tree = tree_.ref(leaf);
     }
     if (vtx == prev) {  // merged into the vertex just made: the next link is not a tree edge
-      prev_exact = false;
+      skipped_.push_back(u);
       continue;
     }
-    if (prev != kNoVertex) linkVertices(map, prev, vtx, prev_exact && exact);
+    if (prev != kNoVertex) {
+      linkVertices(map, prev, vtx, anchored && skipped_.empty() && exact);
+      if (params_.graph_keeps_branch_links && anchored && !graph_.hasEdge(prev, vtx)) {
+        // the straight link failed, but the tree edges from prev's node passed: the nodes since
+        // get vertices of their own, linked by those edges, so the frontier stays reachable
+        VertexId from = prev;
+        for (NodeId s : skipped_) from = chainVertex(map, from, s, branchKind(s, false));
+        vtx = exact ? (linkVertices(map, from, vtx, true), vtx)
+                    : chainVertex(map, from, u, branchKind(u, is_leaf));
+        exact = true;
+      }
+    }
     prev = vtx;
-    prev_exact = exact;
+    anchored = exact;
+    skipped_.clear();
     if (!exact && !is_leaf) break;  // the rest of the branch joined the graph earlier
   }
+}
+
+VertexKind Hap::branchKind(NodeId u, bool is_leaf) const {
+  return is_leaf ? VertexKind::frontier
+                 : (u == tree_.root() ? VertexKind::root : VertexKind::waypoint);
+}
+
+VertexId Hap::chainVertex(const MapView& map, VertexId from, NodeId n, VertexKind kind) {
+  // a vertex of its own on tree node n (no merge), linked to `from` by n's tree edge
+  const Eigen::Vector2d p = tree_.pos(n);
+  const VertexId v = graph_.addVertex(p, static_cast<float>(map.heightAt(p)), kind, tree_.ref(n));
+  connectVertex(map, v);
+  linkVertices(map, from, v, true);
+  return v;
 }
 
 void Hap::linkVertices(const MapView& map, VertexId a, VertexId b, bool tree_edge) {
@@ -774,7 +798,20 @@ void Hap::chooseSubgoal(const MapView& map, const Pose2& pose, const Eigen::Vect
       const double c = cost_->global({(p - goal).norm(), gv.nabla_max, dist_[v]});
       if (c < best_cost) best_cost = c, best = v;  // ties: the lower id
     }
-    if (best != kNoVertex) {
+    // HapParams::few_local_by_global_cost: a local candidate Cost^G ranks above every global
+    // one stays the subgoal
+    bool local_wins = false;
+    if (params_.few_local_by_global_cost) {
+      for (const Candidate& c : candidates_) {
+        if (!tree_.alive(c.node) || std::find(ids_.begin(), ids_.end(), c.node.id) == ids_.end())
+          continue;
+        const Eigen::Vector2d p = tree_.pos(c.node.id);
+        if (cost_->global({(p - goal).norm(), c.nabla_max, 0.0}) < best_cost) local_wins = true;
+      }
+    }
+    if (local_wins) {
+      pickLocal();
+    } else if (best != kNoVertex) {
       subgoal_ = {SubgoalKind::global, graph_.pos(best), best_cost, best};
       for (VertexId v = best; v != kNoVertex; v = prev_[v]) global_path_.push_back(v);
       std::reverse(global_path_.begin(), global_path_.end());

@@ -196,6 +196,8 @@ class Hap {
   void updateGlobalFrontiers(const MapView& map);
   VertexId addGraphVertex(const MapView& map, NodeId n, VertexKind kind);
   void addBranchToGraph(const MapView& map, NodeId leaf, Candidate& cand);
+  VertexKind branchKind(NodeId u, bool is_leaf) const;
+  VertexId chainVertex(const MapView& map, VertexId from, NodeId n, VertexKind kind);
   void connectVertex(const MapView& map, VertexId v);
   void linkVertices(const MapView& map, VertexId a, VertexId b, bool tree_edge);
   void entryVertices(const MapView& map, const Eigen::Vector2d& from);
@@ -261,6 +263,7 @@ class Hap {
   // scratch reused between ticks (counted in bytes())
   std::vector<NodeId> ids_;
   std::vector<NodeId> branch_;
+  std::vector<NodeId> skipped_;  // addBranchToGraph: branch nodes merged into the vertex before
   std::vector<std::pair<float, NodeId>> near_;
   std::vector<LocalTerms> terms_;
   std::vector<double> costs_;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -73,7 +74,7 @@ TEST(HapParams, FieldTableCoversEveryFieldOnce) {
       ++doubles;
     }
   }
-  EXPECT_EQ(names.size(), 47u);
+  EXPECT_EQ(names.size(), 49u);
   EXPECT_NEAR(p.step, HapParams{}.step + 1.0, 1e-12);
   EXPECT_GT(doubles, 20);
   EXPECT_EQ(followerFields().size(), 17u);
@@ -324,6 +325,78 @@ TEST(Hap, CandidatesAreLeavesAtTheKnownBoundary) {
   EXPECT_GT(hap.graph().vertexCount(), 2u);
 }
 
+// With fewer than n_δ local candidates the paper goes global whatever the costs. Here every
+// local set is "few" (n_δ = 1000): the robot walks 10 m south along the edge of the known
+// half-plane (x < 14), and the frontier vertices it left behind are global candidates. The
+// leaf ahead of it, nearer the goal than any of them, stays the subgoal with
+// few_local_by_global_cost; without it the subgoal is one of the vertices behind.
+TEST(Hap, FewLocalCandidatesKeepTheOneCostGRanksFirst) {
+  GridMap map(400, 400, 0.1, {0.0, -20.0});
+  map.fill([](const Eigen::Vector2d& c) { return c.x() < 14.0 ? 0.0 : GridMap::kUnknown; });
+  const Eigen::Vector2d goal(30.0, 0.0);
+  auto finalSubgoal = [&](bool by_cost) {
+    HapParams p = smallWindow();
+    p.min_local_candidates = 1000;
+    p.few_local_by_global_cost = by_cost;
+    Hap hap(p);
+    Rng rng(6);
+    Plan plan;
+    for (double y = 10.0; y >= 0.0; y -= 0.4)
+      plan = tickN(hap, map, {{10.0, y}, 0.0}, goal, 5, rng);
+    plan = hap.tick(map, {{10.0, -0.6}, 0.0}, goal, Budget{}, rng);
+    return plan.subgoal;
+  };
+  const Subgoal local = finalSubgoal(true);
+  EXPECT_EQ(local.kind, SubgoalKind::local);
+  EXPECT_LT(std::fabs(local.xy.y()), 4.0);
+  const Subgoal global = finalSubgoal(false);
+  EXPECT_EQ(global.kind, SubgoalKind::global);
+  EXPECT_GT(global.xy.y(), 4.0);
+}
+
+// Every candidate's frontier vertex is reachable on the graph from the root's vertex. A branch
+// threads the gaps of unknown rings; merged into a nearby vertex, its straight link crosses a
+// ring and fails, and the frontier vertex was left with no edge at all. With
+// graph_keeps_branch_links the branch's nodes since the last vertex get their own, linked by
+// their tree edges.
+TEST(Hap, EveryFrontierVertexStaysReachableOnTheGraph) {
+  // known within 4 m of (10, 10), crossed by unknown rings 0.2 m wide (a LiDAR's ring gaps) at
+  // 2, 2.8 and 3.6 m, each open in 1.2 m gaps every 40 degrees
+  GridMap map(400, 200, 0.1, {0.0, 0.0});
+  map.fill([](const Eigen::Vector2d& c) {
+    const Eigen::Vector2d d = c - Eigen::Vector2d(10.0, 10.0);
+    const double r = d.norm();
+    if (r >= 4.0) return GridMap::kUnknown;
+    const double arc = std::fmod(std::atan2(d.y(), d.x()) + kPi, 40.0 * kPi / 180.0) * r;
+    for (double ring : {2.0, 2.8, 3.6})
+      if (std::fabs(r - ring) < 0.1 && arc > 1.2) return GridMap::kUnknown;
+    return 0.0f;
+  });
+  const Eigen::Vector2d goal(30.0, 10.0);
+  auto cutOff = [&](bool keep_links, std::uint64_t seed) {
+    HapParams p = smallWindow();
+    p.graph_keeps_branch_links = keep_links;
+    Hap hap(p);
+    Rng rng(seed);
+    int cut = 0;
+    for (int k = 0; k < 4; ++k) {
+      tickN(hap, map, {{10.0 + 0.3 * (k % 2), 10.0}, 0.0}, goal, 10, rng);
+      const VertexId root = hap.graph().nearestWithin(hap.tree().pos(hap.tree().root()), 1.5);
+      std::vector<float> dist;
+      std::vector<VertexId> prev;
+      hap.graph().shortestFrom(root, dist, prev);
+      for (const Candidate& c : hap.candidates())
+        if (c.vertex != kNoVertex && !std::isfinite(dist[c.vertex])) ++cut;
+    }
+    return cut;
+  };
+  int with = 0, without = 0;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed)
+    with += cutOff(true, seed), without += cutOff(false, seed);
+  EXPECT_EQ(with, 0);
+  EXPECT_GT(without, 0);
+}
+
 TEST(Hap, HeadsForTheGoalWhenTheTreeReachesIt) {
   const GridMap map = flat();
   Hap hap(smallWindow());
@@ -423,11 +496,13 @@ TEST(Hap, StallMarksTheGroundAheadAsAHazard) {
 // Drives a robot that stands wherever its last path ended, from (9, 10) towards `goal` on `map`,
 // for at most 200 ticks or until the planner says reached or unreachable.
 Plan driveToPathEnds(const GridMap& map, const HapParams& p, const Eigen::Vector2d& goal,
-                     bool* goal_mode = nullptr, int* ticks_out = nullptr) {
+                     bool* goal_mode = nullptr, int* ticks_out = nullptr, int grow_ticks = 0) {
   Hap hap(p);
   Rng rng(7);
   Pose2 pose{{9.0, 10.0}, 0.0};
   Plan plan;
+  // the tree may first grow over the window with the robot standing at the start
+  for (int i = 0; i < grow_ticks; ++i) plan = hap.tick(map, pose, goal, Budget{}, rng);
   int ticks = 0;
   while (ticks < 200 && plan.status != PlanStatus::unreachable &&
          plan.status != PlanStatus::reached) {
@@ -452,7 +527,9 @@ TEST(Hap, GoalShortOfReachWithinTheBudgetEndsUnreachable) {
   p.progress_patience = 50;
   bool goal_mode = false;
   int ticks = 0;
-  const Plan plan = driveToPathEnds(map, p, {12.2, 10.0}, &goal_mode, &ticks);
+  // grown over the window first, the tree reaches the rim beside the goal before the robot sets
+  // off for the map's other edges (frontiers too in this small world)
+  const Plan plan = driveToPathEnds(map, p, {12.2, 10.0}, &goal_mode, &ticks, 20);
   EXPECT_TRUE(goal_mode);
   EXPECT_EQ(plan.status, PlanStatus::unreachable);
   EXPECT_EQ(plan.unreachable, UnreachableReason::no_progress);
