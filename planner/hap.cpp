@@ -629,8 +629,10 @@ void Hap::addBranchToGraph(const MapView& map, NodeId leaf, Candidate& cand) {
         // get vertices of their own, linked by those edges, so the frontier stays reachable
         VertexId from = prev;
         for (NodeId s : skipped_) from = chainVertex(map, from, s, branchKind(s, false));
-        vtx = exact ? (linkVertices(map, from, vtx, true), vtx)
-                    : chainVertex(map, from, u, branchKind(u, is_leaf));
+        if (exact)
+          linkVertices(map, from, vtx, true);
+        else
+          vtx = chainVertex(map, from, u, branchKind(u, is_leaf));
         exact = true;
       }
     }
@@ -1062,7 +1064,7 @@ void Hap::fillStats(Plan& plan) {
       candidates_.capacity() * sizeof(Candidate) + visited_.capacity() * sizeof(Eigen::Vector2f) +
       trail_.capacity() * sizeof(Eigen::Vector2f) +
       (q_rand_.capacity() + q_root_.capacity()) * sizeof(NodeRef) +
-      (ids_.capacity() + branch_.capacity()) * sizeof(NodeId) +
+      (ids_.capacity() + branch_.capacity() + skipped_.capacity()) * sizeof(NodeId) +
       near_.capacity() * sizeof(std::pair<float, NodeId>) + terms_.capacity() * sizeof(LocalTerms) +
       costs_.capacity() * sizeof(double) + dist_.capacity() * sizeof(float) +
       (prev_.capacity() + global_path_.capacity() + verts_.capacity()) * sizeof(VertexId) +

@@ -118,9 +118,8 @@ struct HapParams {
   /// n_δ: use local subgoals only if there are at least this many, [1, 100000].
   int min_local_candidates = 2;
   /// With fewer than n_δ local candidates, a local one that Cost^G itself ranks above every
-  /// global candidate stays the subgoal. The paper goes global whatever the costs: on a 6 m wide
-  /// strip the robot, 3 m from the goal with one frontier leaf ahead, turned back 25 m to a
-  /// global vertex. false = the paper's rule.
+  /// global candidate stays the subgoal: a last frontier leaf just short of the goal is not
+  /// traded for a vertex far behind. false = the paper's rule (global whatever the costs).
   bool few_local_by_global_cost = true;
   /// Candidates within this distance (m) of a reached subgoal are skipped, [0, 100] (the code's
   /// closeList, with its bug fixed: excluded from the argmin too). Stops revisiting hole borders.
@@ -178,9 +177,9 @@ struct HapParams {
   double graph_vertex_spacing = 1.5;
   /// A candidate's branch joins the graph node by node, each merged into a vertex nearby. Where
   /// the straight link to that vertex fails (it crosses a ring gap the branch threads), the
-  /// branch's nodes since its last vertex get vertices of their own, linked by their tree edges.
-  /// Otherwise the frontier vertex can be left with no edge, and global mode never reaches it (a
-  /// dead-end corridor: 6 of 100 seeds gave up inside it). false = merge and stop there.
+  /// branch's nodes since its last vertex get vertices of their own, linked by their tree edges;
+  /// otherwise the frontier vertex could be left with no edge, out of global mode's reach.
+  /// false = merge and stop there.
   bool graph_keeps_branch_links = true;
   /// Vertices closer than this try an edge (m), [graph_vertex_spacing, 20].
   double graph_edge_radius = 3.0;
