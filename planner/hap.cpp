@@ -939,16 +939,29 @@ void Hap::buildPath(const MapView& map, const Pose2& pose, Plan& plan) {
       pts_.push_back(tree_.pos(branch_[i]));
       pts_z_.push_back(map.heightAt(tree_.pos(branch_[i])));
     }
-    if (subgoal_.kind == SubgoalKind::goal && edgeOk(map, pts_.back(), subgoal_.xy, false)) {
-      pts_.push_back(subgoal_.xy);
-      pts_z_.push_back(map.heightAt(subgoal_.xy));
-    }
+    if (subgoal_.kind == SubgoalKind::goal) appendGoalLeg(map);
   }
   shortcutAndSmooth(map);
   trimPathEnd(map);
   plan.path.resize(pts_.size());
   for (std::size_t i = 0; i < pts_.size(); ++i)
     plan.path[i] = Eigen::Vector3d(pts_[i].x(), pts_[i].y(), pts_z_[i]);
+}
+
+void Hap::appendGoalLeg(const MapView& map) {
+  const Eigen::Vector2d from = pts_.back(), goal = subgoal_.xy;
+  Eigen::Vector2d end = goal;
+  if (!edgeOk(map, from, goal, false)) {
+    // the leg to the goal itself fails (a goal on a crest: the strip round it touches the unseen
+    // ground beyond); a leg that stops half the tolerance short of the goal still lets the
+    // robot arrive, with its wheels on the checked leg (trimPathEnd keeps such an end)
+    const double half = 0.5 * params_.goal_tolerance, d = (goal - from).norm();
+    if (!params_.goal_end_untrimmed || d <= half) return;
+    end = goal + (from - goal) * (half / d);
+    if ((end - from).norm() < kMinSteer || !edgeOk(map, from, end, false)) return;
+  }
+  pts_.push_back(end);
+  pts_z_.push_back(map.heightAt(end));
 }
 
 void Hap::trimPathEnd(const MapView& map) {

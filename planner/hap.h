@@ -196,6 +196,8 @@ class Hap {
   void updateGlobalFrontiers(const MapView& map);
   VertexId addGraphVertex(const MapView& map, NodeId n, VertexKind kind);
   void addBranchToGraph(const MapView& map, NodeId leaf, Candidate& cand);
+  // goal mode: the leg from the branch's end to the goal, or to half the tolerance short of it
+  void appendGoalLeg(const MapView& map);
   VertexKind branchKind(NodeId u, bool is_leaf) const;
   VertexId chainVertex(const MapView& map, VertexId from, NodeId n, VertexKind kind);
   void connectVertex(const MapView& map, VertexId v);

@@ -2,11 +2,11 @@
 return {
   name = "demo",
   -- The closed loop is seed-sensitive (docs/planner.md). Seed 2 reaches the goal at 67.5 s
-  -- (tests/golden/runs.tsv holds the exact run); of seeds 1-10, seven reach (48.5-67.5 s) and
-  -- seeds 6, 9 and 10 stop 0.6-0.9 m short of the goal until the time limit: the tree has no node
-  -- within half the goal's tolerance (docs/planner.md `goal_end_untrimmed`), and the path's end is
-  -- cut back to keep the body on known ground. `hapsim run scenarios/demo.lua --seed N` tries
-  -- others.
+  -- (tests/golden/runs.tsv holds the exact run); of seeds 1-10, eight reach (49.4-67.5 s) and
+  -- seeds 3 and 10 stop 0.6-0.8 m short of the goal until the time limit: the goal sits on a
+  -- crest, no path to it passes the edge check within half its tolerance (docs/planner.md
+  -- `goal_end_untrimmed`), and the path's end is cut back to keep the body on known ground.
+  -- `hapsim run scenarios/demo.lua --seed N` tries others.
   seed = 2,
   terrain = { file = "../assets/terrain/hills.ply" },
   start = { x = -13.0, y = 13.0, yaw = 0.0 },

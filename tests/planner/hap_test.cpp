@@ -556,6 +556,37 @@ TEST(Hap, AGoalWithinHalfItsToleranceOfTheRimIsReached) {
   EXPECT_GT(trimmed.closest_approach, p.goal_tolerance);
 }
 
+// A goal 3 cm short of the rim (unseen ground from x = 12): the leg to the goal itself fails, as
+// its strip touches the unseen cells, and with this seed the tree has no node within half the
+// tolerance of the goal, so the rule above does not apply. The leg that stops half the tolerance
+// short of the goal passes, and the robot arrives; with goal_end_untrimmed off it never does.
+TEST(Hap, AGoalAtTheRimIsReachedByALegHalfTheToleranceShort) {
+  GridMap map(400, 200, 0.1, {0.0, 0.0});
+  map.fill([](const Eigen::Vector2d& c) { return c.x() < 12.0 ? 0.0 : GridMap::kUnknown; });
+  HapParams p;
+  p.window_size = 8.0;
+  p.progress_patience = 50;
+  const Eigen::Vector2d goal(11.97, 10.0);
+  auto drive = [&](bool untrimmed) {
+    p.goal_end_untrimmed = untrimmed;
+    Hap hap(p);
+    Rng rng(9);
+    Pose2 pose{{9.0, 10.0}, 0.0};
+    Plan plan;
+    for (int t = 0;
+         t < 200 && plan.status != PlanStatus::unreachable && plan.status != PlanStatus::reached;
+         ++t) {
+      plan = hap.tick(map, pose, goal, Budget{}, rng);
+      if (!plan.path.empty()) pose.xy = plan.path.back().head<2>();  // drives to the path's end
+    }
+    return plan;
+  };
+  EXPECT_EQ(drive(true).status, PlanStatus::reached);
+  const Plan trimmed = drive(false);
+  EXPECT_EQ(trimmed.status, PlanStatus::unreachable);
+  EXPECT_GT(trimmed.closest_approach, p.goal_tolerance);
+}
+
 // A frontier leaf at a drop-off's rim (unknown beyond x = 12): the path ends where half the body
 // fits ahead of it, node_clearance_ahead before the unknown, never at the rim; off, it may end
 // closer.
