@@ -81,7 +81,8 @@ struct HapParams {
   /// A path to the goal that ends within half of goal_tolerance of it keeps its end: the robot
   /// arrives with its centre at least half the tolerance short of that end, so the trim above
   /// would only move the end out of reach (a goal on a crest, with unseen ground just beyond).
-  /// false = trimmed like any other path's end.
+  /// Where the leg on to the goal fails, a leg that stops half the tolerance short of it is tried.
+  /// false = neither: trimmed like any other path's end.
   bool goal_end_untrimmed = true;
   /// Radius (m) of the disc around every new tree node that must be no steeper than α from the
   /// node outward, [0, 5]; 0 = off (the paper, and the default). Turning on the spot, the
