@@ -496,9 +496,10 @@ TEST(Hap, StallMarksTheGroundAheadAsAHazard) {
 // Drives a robot that stands wherever its last path ended, from (9, 10) towards `goal` on `map`,
 // for at most 200 ticks or until the planner says reached or unreachable.
 Plan driveToPathEnds(const GridMap& map, const HapParams& p, const Eigen::Vector2d& goal,
-                     bool* goal_mode = nullptr, int* ticks_out = nullptr, int grow_ticks = 0) {
+                     bool* goal_mode = nullptr, int* ticks_out = nullptr, int grow_ticks = 0,
+                     std::uint64_t seed = 7) {
   Hap hap(p);
-  Rng rng(7);
+  Rng rng(seed);
   Pose2 pose{{9.0, 10.0}, 0.0};
   Plan plan;
   // the tree may first grow over the window with the robot standing at the start
@@ -563,26 +564,12 @@ TEST(Hap, AGoalWithinHalfItsToleranceOfTheRimIsReached) {
 TEST(Hap, AGoalAtTheRimIsReachedByALegHalfTheToleranceShort) {
   GridMap map(400, 200, 0.1, {0.0, 0.0});
   map.fill([](const Eigen::Vector2d& c) { return c.x() < 12.0 ? 0.0 : GridMap::kUnknown; });
-  HapParams p;
-  p.window_size = 8.0;
+  HapParams p = smallWindow();
   p.progress_patience = 50;
   const Eigen::Vector2d goal(11.97, 10.0);
-  auto drive = [&](bool untrimmed) {
-    p.goal_end_untrimmed = untrimmed;
-    Hap hap(p);
-    Rng rng(9);
-    Pose2 pose{{9.0, 10.0}, 0.0};
-    Plan plan;
-    for (int t = 0;
-         t < 200 && plan.status != PlanStatus::unreachable && plan.status != PlanStatus::reached;
-         ++t) {
-      plan = hap.tick(map, pose, goal, Budget{}, rng);
-      if (!plan.path.empty()) pose.xy = plan.path.back().head<2>();  // drives to the path's end
-    }
-    return plan;
-  };
-  EXPECT_EQ(drive(true).status, PlanStatus::reached);
-  const Plan trimmed = drive(false);
+  EXPECT_EQ(driveToPathEnds(map, p, goal, nullptr, nullptr, 0, 9).status, PlanStatus::reached);
+  p.goal_end_untrimmed = false;
+  const Plan trimmed = driveToPathEnds(map, p, goal, nullptr, nullptr, 0, 9);
   EXPECT_EQ(trimmed.status, PlanStatus::unreachable);
   EXPECT_GT(trimmed.closest_approach, p.goal_tolerance);
 }
