@@ -100,8 +100,8 @@ TEST(Scenario, UnknownHole) {
 TEST(Scenario, DeadEndCorridorNeedsAGlobalSubgoalAndAGraphPath) {
   const World w = testing::deadEndWorld();
   // the world and its start 2.5 m inside the corridor were laid out for a 0.3 m strip (the
-  // default until the Scout's 0.5 m); with 0.5 m one seed of 20 does not get out of the
-  // corridor (docs/planner.md, known limits)
+  // default until the Scout's 0.5 m); with 0.5 m one seed of 20 does not reach the
+  // goal (docs/planner.md, known limits)
   HapParams p;
   p.footprint_half_width = 0.3;
   const Summary s = runSeeds(w, p);
