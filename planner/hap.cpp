@@ -808,7 +808,10 @@ void Hap::chooseSubgoal(const MapView& map, const Pose2& pose, const Eigen::Vect
         if (!tree_.alive(c.node) || std::find(ids_.begin(), ids_.end(), c.node.id) == ids_.end())
           continue;
         const Eigen::Vector2d p = tree_.pos(c.node.id);
-        if (cost_->global({(p - goal).norm(), c.nabla_max, 0.0}) < best_cost) local_wins = true;
+        if (cost_->global({(p - goal).norm(), c.nabla_max, 0.0}) < best_cost) {
+          local_wins = true;
+          break;
+        }
       }
     }
     if (local_wins) {

@@ -493,6 +493,13 @@ TEST(Hap, StallMarksTheGroundAheadAsAHazard) {
                 e.value - 1e-6);
 }
 
+// known up to a rim at x = 12, unseen beyond (a drop-off's far side)
+GridMap rimMap() {
+  GridMap map(400, 200, 0.1, {0.0, 0.0});
+  map.fill([](const Eigen::Vector2d& c) { return c.x() < 12.0 ? 0.0 : GridMap::kUnknown; });
+  return map;
+}
+
 // Drives a robot that stands wherever its last path ended, from (9, 10) towards `goal` on `map`,
 // for at most 200 ticks or until the planner says reached or unreachable.
 Plan driveToPathEnds(const GridMap& map, const HapParams& p, const Eigen::Vector2d& goal,
@@ -522,8 +529,7 @@ Plan driveToPathEnds(const GridMap& map, const HapParams& p, const Eigen::Vector
 // spent the goal is unreachable (before, the goal branch skipped the budget and the run waited
 // for its time limit).
 TEST(Hap, GoalShortOfReachWithinTheBudgetEndsUnreachable) {
-  GridMap map(400, 200, 0.1, {0.0, 0.0});
-  map.fill([](const Eigen::Vector2d& c) { return c.x() < 12.0 ? 0.0 : GridMap::kUnknown; });
+  const GridMap map = rimMap();
   HapParams p = smallWindow();
   p.progress_patience = 50;
   bool goal_mode = false;
@@ -538,23 +544,26 @@ TEST(Hap, GoalShortOfReachWithinTheBudgetEndsUnreachable) {
   EXPECT_GT(plan.closest_approach, p.goal_tolerance);
 }
 
+// On the rim map: reached with goal_end_untrimmed; without it the path's end is trimmed back
+// outside the tolerance and the run ends unreachable
+void expectReachedOnlyWithTheGoalEndKept(const Eigen::Vector2d& goal, std::uint64_t seed) {
+  const GridMap map = rimMap();
+  HapParams p = smallWindow();
+  p.progress_patience = 50;
+  EXPECT_EQ(driveToPathEnds(map, p, goal, nullptr, nullptr, 0, seed).status, PlanStatus::reached);
+  p.goal_end_untrimmed = false;
+  const Plan trimmed = driveToPathEnds(map, p, goal, nullptr, nullptr, 0, seed);
+  EXPECT_EQ(trimmed.status, PlanStatus::unreachable);
+  EXPECT_GT(trimmed.closest_approach, p.goal_tolerance);
+}
+
 // A goal just short of the rim (the goal at 11.9, unseen ground from x = 12): the tree has a node
 // within half the tolerance of it, the path to it keeps its end, and the robot reaches the goal
 // with its centre half a metre back, over known ground. Trimmed like any path's end
 // (goal_end_untrimmed off), the end backs off to 0.55 m before the rim, outside the tolerance,
 // and the goal is never reached.
 TEST(Hap, AGoalWithinHalfItsToleranceOfTheRimIsReached) {
-  GridMap map(400, 200, 0.1, {0.0, 0.0});
-  map.fill([](const Eigen::Vector2d& c) { return c.x() < 12.0 ? 0.0 : GridMap::kUnknown; });
-  HapParams p = smallWindow();
-  p.progress_patience = 50;
-  const Eigen::Vector2d goal(11.9, 10.0);
-  const Plan reached = driveToPathEnds(map, p, goal);
-  EXPECT_EQ(reached.status, PlanStatus::reached);
-  p.goal_end_untrimmed = false;
-  const Plan trimmed = driveToPathEnds(map, p, goal);
-  EXPECT_EQ(trimmed.status, PlanStatus::unreachable);
-  EXPECT_GT(trimmed.closest_approach, p.goal_tolerance);
+  expectReachedOnlyWithTheGoalEndKept({11.9, 10.0}, 7);
 }
 
 // A goal 3 cm short of the rim (unseen ground from x = 12): the leg to the goal itself fails, as
@@ -562,24 +571,14 @@ TEST(Hap, AGoalWithinHalfItsToleranceOfTheRimIsReached) {
 // tolerance of the goal, so the rule above does not apply. The leg that stops half the tolerance
 // short of the goal passes, and the robot arrives; with goal_end_untrimmed off it never does.
 TEST(Hap, AGoalAtTheRimIsReachedByALegHalfTheToleranceShort) {
-  GridMap map(400, 200, 0.1, {0.0, 0.0});
-  map.fill([](const Eigen::Vector2d& c) { return c.x() < 12.0 ? 0.0 : GridMap::kUnknown; });
-  HapParams p = smallWindow();
-  p.progress_patience = 50;
-  const Eigen::Vector2d goal(11.97, 10.0);
-  EXPECT_EQ(driveToPathEnds(map, p, goal, nullptr, nullptr, 0, 9).status, PlanStatus::reached);
-  p.goal_end_untrimmed = false;
-  const Plan trimmed = driveToPathEnds(map, p, goal, nullptr, nullptr, 0, 9);
-  EXPECT_EQ(trimmed.status, PlanStatus::unreachable);
-  EXPECT_GT(trimmed.closest_approach, p.goal_tolerance);
+  expectReachedOnlyWithTheGoalEndKept({11.97, 10.0}, 9);
 }
 
 // A frontier leaf at a drop-off's rim (unknown beyond x = 12): the path ends where half the body
 // fits ahead of it, node_clearance_ahead before the unknown, never at the rim; off, it may end
 // closer.
 TEST(Hap, PathEndsWhereTheBodyFitsAheadOfIt) {
-  GridMap map(400, 200, 0.1, {0.0, 0.0});
-  map.fill([](const Eigen::Vector2d& c) { return c.x() < 12.0 ? 0.0 : GridMap::kUnknown; });
+  const GridMap map = rimMap();
   auto closest = [&](double ahead) {
     HapParams p = smallWindow();
     p.node_clearance_ahead = ahead;
