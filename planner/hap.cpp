@@ -77,6 +77,7 @@ void Hap::reset() {
   pts_.clear();  // checkStall reads the last path
   pts_z_.clear();
   stall_ticks_ = 0;
+  stall_yaw_ = 0.0;
   stats_ = {};
 }
 
@@ -390,13 +391,21 @@ void Hap::checkStall(const Pose2& pose, Plan& plan) {
   double length = 0.0;
   for (std::size_t i = 1; i < pts_.size(); ++i) length += (pts_[i] - pts_[i - 1]).norm();
   const bool driving = length > 2.0 * params_.stall_distance;
-  if (!driving || (pose.xy - stall_anchor_).norm() > params_.stall_distance) {
+  // moving: the centre went stall_distance, or a turn on the spot swept the strip's sides as
+  // far (a half turn takes seconds and is the follower at work, not a failed drive)
+  const double turn = params_.footprint_half_width > 0.0
+                          ? params_.stall_distance / params_.footprint_half_width
+                          : std::numeric_limits<double>::infinity();
+  if (!driving || (pose.xy - stall_anchor_).norm() > params_.stall_distance ||
+      std::fabs(wrapAngle(pose.yaw - stall_yaw_)) > turn) {
     stall_anchor_ = pose.xy;
+    stall_yaw_ = pose.yaw;
     stall_ticks_ = 0;
     return;
   }
   if (++stall_ticks_ < params_.stall_patience) return;
   stall_anchor_ = pose.xy;
+  stall_yaw_ = pose.yaw;
   stall_ticks_ = 0;
   // the bubble's centre: the first point of the path a bubble's radius (plus a margin) from both
   // the robot and the root, which a bubble must never cover (it would cut every edge out of the

@@ -258,6 +258,7 @@ class Hap {
   double progress_anchor_ = 0.0;  // distance to the goal at the last progress (m)
   int no_progress_ticks_ = 0;     // ticks since the last progress
   Eigen::Vector2d stall_anchor_ = Eigen::Vector2d::Zero();  // where the robot stood (checkStall)
+  double stall_yaw_ = 0.0;                                  // ... heading that way (rad)
   int stall_ticks_ = 0;                                     // ... for this many ticks
   std::vector<Eigen::Vector2f> trail_;  // where the robot has been, progress_new_ground apart
   PlanStats stats_;

@@ -165,9 +165,9 @@ struct HapParams {
   /// allows (α) may still be one the vehicle cannot climb from a standstill, or a turn on it may
   /// slide: the robot then rocks in place until the run ends stuck. A failed drive is an edge
   /// that failed in execution: a hazard bubble on the path, hazard_radius beyond the robot, makes
-  /// the planner route round it. Off by default: at 60 (6 s at 10 Hz, longer than a half turn on
-  /// the spot) robustness hills10 seed 2 reached instead of ending stuck, but the planner's
-  /// dead-end test world lost 1 of 20 seeds (not yet diagnosed).
+  /// the planner route round it. A turn on the spot that sweeps the strip's sides by
+  /// stall_distance (stall_distance / footprint_half_width rad) counts as moving. Off by default
+  /// (docs/planner.md, Hazards).
   int stall_patience = 0;
   /// How far the robot must get from where it stood to count as moving (m), (0, 10]: a robot
   /// rocking on a slope it cannot climb moves back and forth by about 0.2 m.

@@ -493,6 +493,27 @@ TEST(Hap, StallMarksTheGroundAheadAsAHazard) {
                 e.value - 1e-6);
 }
 
+// A robot turning on the spot towards its path makes no progress along it for a while, but it is
+// moving: the follower at work, not a failed drive. Turning by 0.05 rad a tick (a half turn in
+// 6 s at 10 Hz) it marks no hazard; standing still with the same path it does.
+TEST(Hap, ATurnOnTheSpotIsNoStall) {
+  const GridMap map = test::flatGrid(400, 200, 0.1, {0.0, 0.0});
+  auto marks = [&](double yaw_step) {
+    HapParams p = smallWindow();
+    p.stall_patience = 15;
+    Hap hap(p);
+    Rng rng(3);
+    int n = 0;
+    for (int i = 0; i < 60; ++i) {
+      const Plan plan = hap.tick(map, {{10.0, 10.0}, i * yaw_step}, {13.5, 10.0}, Budget{}, rng);
+      for (const PlanEvent& e : plan.events) n += e.type == PlanEventType::hazard_marked;
+    }
+    return n;
+  };
+  EXPECT_EQ(marks(0.05), 0);
+  EXPECT_GT(marks(0.0), 0);
+}
+
 // known up to a rim at x = 12, unseen beyond (a drop-off's far side)
 GridMap rimMap() {
   GridMap map(400, 200, 0.1, {0.0, 0.0});
