@@ -166,9 +166,9 @@ struct HapParams {
   /// slide: the robot then rocks in place until the run ends stuck. A failed drive is an edge
   /// that failed in execution: a hazard bubble on the path, hazard_radius beyond the robot, makes
   /// the planner route round it. A turn on the spot that sweeps the strip's sides by
-  /// stall_distance (stall_distance / footprint_half_width rad) counts as moving. Off by default
-  /// (docs/planner.md, Hazards).
-  int stall_patience = 0;
+  /// stall_distance (stall_distance / footprint_half_width rad) counts as moving. 60 = 6 s at
+  /// 10 Hz, longer than a half turn on the spot (docs/planner.md, Hazards).
+  int stall_patience = 60;
   /// How far the robot must get from where it stood to count as moving (m), (0, 10]: a robot
   /// rocking on a slope it cannot climb moves back and forth by about 0.2 m.
   double stall_distance = 0.3;
