@@ -765,12 +765,18 @@ void Hap::chooseSubgoal(const MapView& map, const Pose2& pose, const Eigen::Vect
   ids_.clear();
   terms_.clear();
   std::size_t local_all = 0;
+  // the best Cost^G among S_T, for HapParams::few_local_by_global_cost
+  double local_global_cost = std::numeric_limits<double>::infinity();
   for (const Candidate& c : candidates_) {
-    if (!tree_.alive(c.node) || !window_.contains(tree_.pos(c.node.id))) continue;
+    if (!tree_.alive(c.node)) continue;
+    const Eigen::Vector2d p = tree_.pos(c.node.id);
+    if (!window_.contains(p)) continue;
     ++local_all;
-    if (nearVisited(tree_.pos(c.node.id))) continue;
+    if (nearVisited(p)) continue;
     ids_.push_back(c.node.id);
     terms_.push_back(localTerms(c.node.id, goal));
+    local_global_cost =
+        std::min(local_global_cost, cost_->global({(p - goal).norm(), c.nabla_max, 0.0}));
   }
   stats_.local_candidates = local_all;
 
@@ -811,19 +817,7 @@ void Hap::chooseSubgoal(const MapView& map, const Pose2& pose, const Eigen::Vect
     }
     // HapParams::few_local_by_global_cost: a local candidate Cost^G ranks above every global
     // one stays the subgoal
-    bool local_wins = false;
-    if (params_.few_local_by_global_cost) {
-      for (const Candidate& c : candidates_) {
-        if (!tree_.alive(c.node) || std::find(ids_.begin(), ids_.end(), c.node.id) == ids_.end())
-          continue;
-        const Eigen::Vector2d p = tree_.pos(c.node.id);
-        if (cost_->global({(p - goal).norm(), c.nabla_max, 0.0}) < best_cost) {
-          local_wins = true;
-          break;
-        }
-      }
-    }
-    if (local_wins) {
+    if (params_.few_local_by_global_cost && local_global_cost < best_cost) {
       pickLocal();
     } else if (best != kNoVertex) {
       subgoal_ = {SubgoalKind::global, graph_.pos(best), best_cost, best};
