@@ -110,6 +110,24 @@ void addRuns(SweepSpec& s, const std::string& label, const std::string& scenario
 
 }  // namespace
 
+SweepSpec withSeeds(const SweepSpec& spec, const std::vector<uint64_t>& seeds,
+                    const std::string& flag) {
+  if (seeds.empty()) throw InputError(flag + ": expected at least one seed");
+  for (std::size_t i = 0; i < seeds.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (seeds[i] == seeds[j])
+        throw InputError(flag + ": seed " + std::to_string(seeds[i]) +
+                         " is given twice (expected each seed once)");
+  SweepSpec out = spec;
+  out.runs.clear();
+  std::set<std::string> done;
+  for (const SweepRun& r : spec.runs) {
+    if (!done.insert(r.group).second) continue;
+    addRuns(out, r.group, r.scenario, r.overrides, seeds);
+  }
+  return out;
+}
+
 SweepSpec loadSweep(const std::string& path) {
   LuaState lua;
   lua.runFile(path);

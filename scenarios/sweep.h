@@ -42,6 +42,13 @@ struct SweepSpec {
 /// a scenario file that does not exist and duplicate ids).
 SweepSpec loadSweep(const std::string& path);
 
+/// The same sweep with every group's seeds replaced by `seeds` (each group's runs where its first
+/// run was, one per seed in the order given): the sweep a copy of the script would give with
+/// `seeds = { ... }` in every entry and grid, e.g. to check a change on another seed set.
+/// Throws InputError naming `flag` when `seeds` is empty or holds a seed twice.
+SweepSpec withSeeds(const SweepSpec& spec, const std::vector<uint64_t>& seeds,
+                    const std::string& flag = "--seeds");
+
 /// A benchmark suite: planners x tasks x seeds (`hapsim benchmark`, docs/cli.md).
 ///
 ///   return {

@@ -55,6 +55,7 @@ struct SweepOptions {
   bool merge = false;
   int emit_sbatch = 0;
   std::vector<std::string> set;
+  std::vector<uint64_t> seeds;  // empty: the script's
 };
 
 // result.json of a finished run, or null when there is none or it cannot be read (an
@@ -394,11 +395,17 @@ int executeSweep(const scenarios::SweepSpec& script, const SweepExecOptions& o) 
 namespace {
 
 int runSweep(const SweepOptions& o) {
-  const scenarios::SweepSpec spec = scenarios::loadSweep(o.file);
+  scenarios::SweepSpec spec = scenarios::loadSweep(o.file);
+  if (!o.seeds.empty()) spec = scenarios::withSeeds(spec, o.seeds);
   SweepExecOptions e;
   e.out = o.out.empty() ? fs::path("runs") / ("sweep-" + spec.name) : fs::path(o.out);
   copyBatchOptions(o, e);
   e.command = {selfExe(), "sweep", o.file, "--out", e.out.string()};
+  if (!o.seeds.empty()) {
+    std::string list;
+    for (uint64_t s : o.seeds) list += (list.empty() ? "" : ",") + std::to_string(s);
+    e.command.insert(e.command.end(), {"--seeds", list});
+  }
   if (o.render) e.command.push_back("--render");
   return executeSweep(spec, e);
 }
@@ -411,6 +418,10 @@ void addSweepCommand(CLI::App& parent, Runner& run) {
       "sweep", "A grid of runs (scenarios x parameters x seeds) in parallel processes; resumable");
   cmd->add_option("sweep", o->file, "Sweep script (.lua)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out, "Sweep folder (default runs/sweep-<name>)");
+  cmd->add_option("--seeds", o->seeds,
+                  "Seeds for every run in place of the script's, e.g. --seeds 4,5,6 (each group "
+                  "of runs once per seed; the run ids say the seed)")
+      ->delimiter(',');
   addBatchOptions(cmd, *o);
   cmd->callback([o, &run] { run = [o] { return runSweep(*o); }; });
 }

@@ -85,6 +85,38 @@ TEST(Sweep, SetReachesEveryRunAndTheFolderKeepsIt) {
   EXPECT_NE(same.err.find("0 to run, 4 already done"), std::string::npos) << same.err;
 }
 
+// --seeds replaces the script's seeds in every group, in the script's group order; the Slurm
+// script carries it, and a seed given twice is bad input
+TEST(Sweep, SeedsReplaceEveryGroupsSeeds) {
+  const fs::path d = sweepDir(), out = d / "out_seeds";
+  fs::remove_all(out);
+  const std::string sweep =
+      "sweep '" + (d / "sweep.lua").string() + "' --out '" + out.string() + "' --jobs 2";
+  const auto r = runHapsim(sweep + " --seeds 9");
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const auto rows = results(out);
+  ASSERT_EQ(rows.size(), 3u);  // the three groups, once each
+  EXPECT_EQ(rows[0]["id"], "east-s9");
+  EXPECT_EQ(rows[1]["set"]["goal.y"], "1");
+  EXPECT_EQ(rows[2]["set"]["goal.y"], "-1");
+  for (const auto& row : rows) EXPECT_EQ(row["seed"], 9) << row.dump();
+
+  const fs::path slurm = d / "out_seeds_slurm";
+  fs::remove_all(slurm);
+  const auto emit = runHapsim("sweep '" + (d / "sweep.lua").string() + "' --out '" +
+                              slurm.string() + "' --seeds 4,5 --emit-sbatch 2");
+  ASSERT_EQ(emit.exit_code, 0) << emit.err;
+  EXPECT_NE(emit.err.find("6 runs in 2 shards"), std::string::npos) << emit.err;
+  std::ifstream f(slurm / "slurm" / "array.sbatch");
+  const std::string script((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  EXPECT_NE(script.find("--seeds 4,5"), std::string::npos) << script;
+
+  const auto twice = runHapsim(sweep + " --seeds 3,3");
+  EXPECT_EQ(twice.exit_code, 2);
+  EXPECT_NE(twice.err.find("--seeds: seed 3 is given twice"), std::string::npos) << twice.err;
+  EXPECT_EQ(runHapsim(sweep + " --seeds 4,x").exit_code, 2);
+}
+
 TEST(Sweep, TwoShardsTogetherCoverTheSweepOnce) {
   const fs::path d = sweepDir(), out = d / "out_shards";
   fs::remove_all(out);
