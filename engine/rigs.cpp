@@ -50,7 +50,7 @@ struct Rig {
     world.addStaticBox(half, pose, friction);
   }
   void step(Vehicle& v) {
-    v.preStep(world.dt());
+    v.preStep();
     world.step();
   }
 };
@@ -124,16 +124,17 @@ bool climbs(const VehicleDef& vdef, double mu, double grade_deg, const InclineDe
   Rig rig(def.ground_friction, def.ground);
   VehicleDef d = vdef;
   d.wheel_friction = mu;
-  d.accel_max = def.command_accel;
   rig.world.setGravity(tiltedGravity(1, grade_deg));  // +x is uphill
   Vehicle v(rig.world, d, Eigen::Isometry3d::Identity());
   Monitor monitor;
   const double dt = rig.world.dt();
   double x_from = 0;
-  v.setCommand({def.command_speed, 0});
+  double command = 0;  // ramped, as a driver would: a speed step flips a vehicle on a steep grade
   for (double t = 0; t < def.measure_to_s; t += dt) {
     if (t < def.measure_from_s && t + dt >= def.measure_from_s)
       x_from = v.basePose().translation().x();
+    command = std::min(def.command_speed, command + def.command_accel * dt);
+    v.setCommand({command, 0});
     rig.step(v);
     monitor.update(rig.world, v);
     if (monitor.outcome()) return false;  // flipped over

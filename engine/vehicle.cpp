@@ -26,10 +26,6 @@ btVector3 bt(double x, double y, double z) {
   return btVector3(btScalar(x), btScalar(y), btScalar(z));
 }
 
-double approach(double current, double target, double max_delta) {
-  return current + std::clamp(target - current, -max_delta, max_delta);
-}
-
 }  // namespace
 
 void validate(const VehicleDef& d, const std::string& where) {
@@ -55,8 +51,6 @@ void validate(const VehicleDef& d, const std::string& where) {
   positive("motor_torque_max", d.motor_torque_max);
   positive("speed_max", d.speed_max);
   positive("yaw_rate_max", d.yaw_rate_max);
-  positive("accel_max", d.accel_max);
-  positive("yaw_accel_max", d.yaw_accel_max);
   if (!(d.wheel_friction >= 0) || !std::isfinite(d.wheel_friction))
     fail("wheel_friction", d.wheel_friction, "a finite value >= 0");
   if (!(d.ground_clearance > 0 && d.ground_clearance < d.height))
@@ -193,17 +187,16 @@ Eigen::Vector3d Vehicle::wheelMount(int i) const {
 }
 
 void Vehicle::brake() {
-  braking_ = true;
-  target_ = applied_ = DriveCommand{};
+  applied_ = DriveCommand{};
   for (int i = 0; i < kWheels; ++i) setWheelSpeed(i, 0, def_.motor_torque_max);
 }
 
-void Vehicle::preStep(double dt) {
-  if (braking_ && (target_.v != 0 || target_.omega != 0)) braking_ = false;
-  const double v = std::clamp(target_.v, -def_.speed_max, def_.speed_max);
-  const double w = std::clamp(target_.omega, -def_.yaw_rate_max, def_.yaw_rate_max);
-  applied_.v = approach(applied_.v, v, def_.accel_max * dt);
-  applied_.omega = approach(applied_.omega, w, def_.yaw_accel_max * dt);
+void Vehicle::setCommand(const DriveCommand& command) {
+  applied_.v = std::clamp(command.v, -def_.speed_max, def_.speed_max);
+  applied_.omega = std::clamp(command.omega, -def_.yaw_rate_max, def_.yaw_rate_max);
+}
+
+void Vehicle::preStep() {
   // skid steer: each side's wheels turn at the speed of that side's track
   const double left = (applied_.v - applied_.omega * def_.track / 2) / def_.wheel_radius;
   const double right = (applied_.v + applied_.omega * def_.track / 2) / def_.wheel_radius;

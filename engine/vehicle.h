@@ -28,15 +28,16 @@ class Vehicle {
   Vehicle(const Vehicle&) = delete;
   Vehicle& operator=(const Vehicle&) = delete;
 
-  /// Sets the target command; it is clamped to the speed limits and reached under the
-  /// acceleration limits, one physics step at a time.
-  void setCommand(const DriveCommand& target) { target_ = target; }
+  /// Sets the command, clamped to the speed limits. It is applied at once: the vehicle is the
+  /// plant, whose wheel motors are limited only by their torque; acceleration is limited by
+  /// whoever drives it (planner::Follower in a run, the rig's own ramp in engine/rigs.h).
+  void setCommand(const DriveCommand& command);
   /// Holds every wheel at zero speed (motor brake), dropping the command.
   void brake();
-  /// Call before each World::step(): advances the rate-limited command, sets wheel motors.
-  void preStep(double dt);
+  /// Call before each World::step(): sets the wheel motors from the command.
+  void preStep();
 
-  /// The command actually applied after limits (m/s, rad/s).
+  /// The command applied, after the speed limits (m/s, rad/s).
   DriveCommand applied() const { return applied_; }
   const VehicleDef& def() const { return def_; }
 
@@ -70,8 +71,7 @@ class Vehicle {
   btRigidBody* chassis_ = nullptr;
   std::array<btRigidBody*, kWheels> wheels_{};
   std::array<btTypedConstraint*, kWheels> joints_{};
-  DriveCommand target_, applied_;
-  bool braking_ = false;
+  DriveCommand applied_;
 };
 
 }  // namespace hapsim::engine

@@ -65,8 +65,6 @@ struct VehicleDef {
   double motor_torque_max = 40.0;  // per wheel (N m)
   double speed_max = 1.5;          // forward speed limit (m/s)
   double yaw_rate_max = 1.5;       // (rad/s)
-  double accel_max = 1.0;          // linear acceleration limit on commands (m/s^2)
-  double yaw_accel_max = 3.0;      // angular acceleration limit on commands (rad/s^2)
 };
 
 /// The default vehicle (Scout 2.0-like, rigid axles, cylinder wheels).

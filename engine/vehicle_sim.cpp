@@ -111,7 +111,7 @@ VehicleSim::VehicleSim(const Terrain& terrain, const VehicleDef& vehicle,
 }
 
 void VehicleSim::step() {
-  vehicle_->preStep(world_.dt());
+  vehicle_->preStep();
   world_.step();
   monitor_.update(world_, *vehicle_);
 }

@@ -34,6 +34,36 @@ Eigen::Vector2d pointAt(const std::vector<Eigen::Vector3d>& path, double s) {
   }
   return path.back().head<2>();
 }
+
+// The pure-pursuit target: walking the path on from arc length `s` (the robot's projection),
+// the point where it leaves the circle of `radius` round `c`, else the path's end. Where the
+// projection itself lies outside the circle (the robot is far off the path), the point `radius`
+// further along the path. A distance measured along the path alone lands beside the robot where
+// the path folds back on itself (a root just behind the robot, then the branch ahead): the
+// heading error then swings past the in-place-turn angle and the robot rocks on the spot.
+Eigen::Vector2d pursuitPoint(const std::vector<Eigen::Vector3d>& path, double s,
+                             const Eigen::Vector2d& c, double radius) {
+  if ((pointAt(path, s) - c).norm() >= radius) return pointAt(path, s + radius);
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    Eigen::Vector2d a = path[i].head<2>();
+    const Eigen::Vector2d b = path[i + 1].head<2>();
+    const double len = (b - a).norm();
+    if (s >= len) {
+      s -= len;
+      continue;
+    }
+    a += (b - a) * (s / len);
+    s = 0.0;
+    if ((b - c).norm() < radius) continue;
+    // a is inside the circle and b is not: the one crossing of a + t (b - a), t in [0, 1]
+    const Eigen::Vector2d d = b - a, f = a - c;
+    const double dd = d.squaredNorm(), fd = f.dot(d);
+    const double t =
+        (-fd + std::sqrt(std::max(0.0, fd * fd - dd * (f.squaredNorm() - radius * radius)))) / dd;
+    return a + d * std::clamp(t, 0.0, 1.0);
+  }
+  return path.back().head<2>();
+}
 }  // namespace
 
 Follower::Follower(const FollowerParams& params) : p_(validated(params)) {}
@@ -108,7 +138,7 @@ Command Follower::command(const std::vector<Eigen::Vector3d>& path, const Pose2&
     return limit(0.0, 0.0, dt);
 
   const double look = p_.lookahead_min + p_.lookahead_gain * std::fabs(speed_now);
-  Eigen::Vector2d target = pointAt(path, s_proj + look);
+  Eigen::Vector2d target = pursuitPoint(path, s_proj, pose.xy, look);
   double ld = 0.0, alpha = 0.0;
   auto aim = [&](const Eigen::Vector2d& t, double& dist, double& heading_error) {
     const Eigen::Vector2d to = t - pose.xy;
@@ -125,7 +155,7 @@ Command Follower::command(const std::vector<Eigen::Vector3d>& path, const Pose2&
     double shorter = look;
     for (int k = 0; k < kArcTries; ++k) {
       shorter *= 0.5;
-      const Eigen::Vector2d t = pointAt(path, s_proj + shorter);
+      const Eigen::Vector2d t = pursuitPoint(path, s_proj, pose.xy, shorter);
       double d = 0.0, e = 0.0;
       aim(t, d, e);
       if (std::fabs(e) <= p_.rotate_in_place_angle &&

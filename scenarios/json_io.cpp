@@ -30,8 +30,6 @@ nlohmann::json toJson(const engine::VehicleDef& d) {
       {"motor_torque_max", d.motor_torque_max},
       {"speed_max", d.speed_max},
       {"yaw_rate_max", d.yaw_rate_max},
-      {"accel_max", d.accel_max},
-      {"yaw_accel_max", d.yaw_accel_max},
   };
   if (d.wheel_contact)  // left out when the world's is used, as before the key existed
     j["wheel_contact"] = engine::toString(*d.wheel_contact);

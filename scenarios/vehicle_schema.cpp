@@ -56,8 +56,6 @@ VehicleDef readVehicle(TableReader& t) {
   t.number("motor_torque_max", d.motor_torque_max, 0.01, 1e5, "N m");
   t.number("speed_max", d.speed_max, 0.01, 50, "m/s");
   t.number("yaw_rate_max", d.yaw_rate_max, 0.01, 20, "rad/s");
-  t.number("accel_max", d.accel_max, 0.01, 50, "m/s^2");
-  t.number("yaw_accel_max", d.yaw_accel_max, 0.01, 100, "rad/s^2");
   t.finish();
   try {
     engine::validate(d, t.path());

@@ -115,17 +115,19 @@ DriveResult drive(const ValidateSpec& spec, const engine::Terrain& patch,
   const double t0 = session.startTime();
   double arrived_at = -1;
   while (!outcome) {
-    // after arriving the follower is done: the stop command set then is held
-    if (arrived_at < 0 && session.followerDue()) session.follow(path, &view);
+    // after arriving the follower is given no path: it stops the robot under its own limits
+    if (session.followerDue()) {
+      if (arrived_at < 0)
+        session.follow(path, &view);
+      else
+        session.follow({}, &view);
+    }
     session.step();
     outcome = judge();
     if (outcome) break;
     const double now = sim.time();
     const Eigen::Vector2d xy = sim.monitor().last().position.head<2>();
-    if (arrived_at < 0 && (xy - e.b).norm() <= fp.stop_distance + kArriveSlack) {
-      arrived_at = now;
-      session.sim().vehicle().setCommand({0.0, 0.0});  // stop under the vehicle's own limits
-    }
+    if (arrived_at < 0 && (xy - e.b).norm() <= fp.stop_distance + kArriveSlack) arrived_at = now;
     if (arrived_at >= 0 && now - arrived_at >= spec.hold_s - 1e-9) {
       outcome = Outcome::traversed;
       r.reason = "reached the edge end and stood";

@@ -27,7 +27,7 @@ double dropDepth(bool mesh, double height) {
   Eigen::Isometry3d base = placeOnGround(hills(), defaultScout2(), {2.0, 3.0, 0.3});
   Vehicle v(world, defaultScout2(), base, height);
   for (int i = 0; i < 240 * 4; ++i) {
-    v.preStep(world.dt());
+    v.preStep();
     world.step();
   }
   const Eigen::Vector3d p = v.basePose().translation();

@@ -22,7 +22,7 @@ struct FlatWorld {
   void run(Vehicle& v, Monitor& m, double seconds) {
     const long n = std::lround(seconds / world.dt());
     for (long i = 0; i < n; ++i) {
-      v.preStep(world.dt());
+      v.preStep();
       world.step();
       m.update(world, v);
     }

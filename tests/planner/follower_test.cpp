@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "planner/params.h"
 #include "tests/planner/test_maps.h"
 
 namespace hapsim::planner {
@@ -84,6 +85,33 @@ TEST(Follower, SlowsInCurvesAndTurnsInPlaceForAPathBehind) {
   for (int i = 0; i < 10; ++i) vh = h.command(straight(10.0), start, 0.0, 0.1).v;
   EXPECT_NEAR(vh, 0.5, 1e-9);                                // 10 x 0.1 s at 0.5 m/s²
   EXPECT_NEAR(h.command({}, start, 0.5, 0.1).v, 0.4, 1e-9);  // empty path: brake at max_decel
+}
+
+// The planner's path starts at the robot and may go back to a tree root just behind it before
+// the branch ahead (the root changes only once the robot is root_change_distance from it). The
+// look-ahead point is where the path leaves the look-ahead circle, so the robot drives on along
+// the branch; a point the look-ahead distance along the folded path would lie beside the robot,
+// behind its axle, and the robot would turn on the spot, back and forth, without getting ahead.
+TEST(Follower, APathFoldingBackToARootBehindTheRobotIsDrivenForwards) {
+  Follower f(FollowerParams{});
+  const Eigen::Vector3d root(-0.3, 0.1, 0.0), ahead(1.5, 0.1, 0.0), far(3.0, 0.1, 0.0);
+  Pose2 pose;
+  double v = 0.0;
+  int turns_on_the_spot = 0;
+  for (int i = 0; i < 150; ++i) {  // 3 s, the path rebuilt from the robot every tick
+    std::vector<Eigen::Vector3d> path{{pose.xy.x(), pose.xy.y(), 0.0}, root, ahead, far};
+    // as the planner re-roots its tree once the robot is root_change_distance from the root
+    if ((pose.xy - root.head<2>()).norm() > HapParams{}.root_change_distance)
+      path.erase(path.begin() + 1);
+    const Command c = f.command(path, pose, v, 0.02);
+    if (c.v == 0.0 && c.omega != 0.0) ++turns_on_the_spot;
+    v = c.v;
+    pose.yaw += c.omega * 0.02;
+    pose.xy += v * 0.02 * Eigen::Vector2d(std::cos(pose.yaw), std::sin(pose.yaw));
+  }
+  EXPECT_EQ(turns_on_the_spot, 0);
+  EXPECT_GT(pose.xy.x(), 1.0);
+  EXPECT_LT(std::fabs(wrapAngle(pose.yaw)), 0.5);
 }
 
 // the limits run from the follower's own command: a vehicle that trails its command (uphill,

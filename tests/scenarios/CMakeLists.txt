@@ -3,6 +3,7 @@ hapsim_add_test(scenarios_tests
   bad_scenarios_test.cpp
   benchmark_test.cpp
   cluster_test.cpp
+  drive_session_test.cpp
   lua_sim_api_test.cpp
   lua_state_test.cpp
   output_folder_test.cpp

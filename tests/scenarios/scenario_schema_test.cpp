@@ -186,7 +186,7 @@ TEST(ScenarioSchema, AVehicleUnderTheCanopyStandsWithoutTouchingIt) {
   engine::Vehicle v(world, sc.spec.vehicle, pose);
   for (int i = 0; i < 240; ++i) {
     v.brake();
-    v.preStep(world.dt());
+    v.preStep();
     world.step();
   }
   const std::vector<btRigidBody*> bodies = world.terrainCollision()->bodies();
