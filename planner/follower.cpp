@@ -79,6 +79,15 @@ double Follower::slopeAhead(const MapView& map, const Eigen::Vector2d& from,
   return std::fabs(h1 - h0) / probe;
 }
 
+double Follower::unseenAhead(const MapView& map, const std::vector<Eigen::Vector3d>& path,
+                             double s_from, double horizon) {
+  const double step = map.resolution();
+  for (double s = 0.0; s <= horizon; s += step)
+    if (std::isnan(map.heightAt(pointAt(path, s_from + s))))
+      return std::max(0.0, s - step);  // it may begin just past the last known sample
+  return std::numeric_limits<double>::infinity();
+}
+
 bool Follower::discKnown(const MapView& map, const Eigen::Vector2d& c, double radius) {
   const double res = map.resolution();
   if (std::isnan(map.heightAt(c))) return false;
@@ -189,6 +198,15 @@ Command Follower::command(const std::vector<Eigen::Vector3d>& path, const Pose2&
   if (tip_ && up_body && p_.energy_speed_ratio > 0.0)
     v = std::min(v, p_.energy_speed_ratio * energySpeed(*tip_, *up_body));
   v = std::min(v, std::sqrt(2.0 * p_.max_decel * remaining));  // stop at the end
+  if (map && p_.stop_before_unseen) {
+    const double front = tip_ ? tip_->front_lever : 0.0;
+    const double horizon = front + 0.5 * p_.max_speed * p_.max_speed / p_.max_decel + 0.5;
+    const double unseen = unseenAhead(*map, path, s_proj, std::min(horizon, remaining));
+    // the speed whose braking at max_decel, one command per dt, ends within the gap:
+    // v^2 / (2 a) + v dt / 2 <= gap
+    const double gap = std::max(0.0, unseen - front), half = 0.5 * p_.max_decel * dt;
+    v = std::min(v, std::sqrt(half * half + 2.0 * p_.max_decel * gap) - half);
+  }
   return limit(v, kappa, dt, true);
 }
 

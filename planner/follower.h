@@ -76,6 +76,11 @@ class Follower {
   /// True when every map sample within `radius` of `c` (one per cell, on rings one cell apart)
   /// is known.
   static bool discKnown(const MapView& map, const Eigen::Vector2d& c, double radius);
+  /// Arc length from s_from along the path to where unknown ground may begin (the last known
+  /// sample, one cell apart, before the first unknown one), within horizon (m); +inf where there
+  /// is none.
+  static double unseenAhead(const MapView& map, const std::vector<Eigen::Vector3d>& path,
+                            double s_from, double horizon);
 
  private:
   Command limit(double v_target, double kappa_or_omega, double dt, bool is_curvature = false,

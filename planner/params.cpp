@@ -234,6 +234,9 @@ const std::vector<ParamField<FollowerParams>>& followerFields() {
               kFieldNotInJson),
       num("energy_speed_ratio", &F::energy_speed_ratio, "", closed(0, 10), 0, 10,
           "speed cap as a fraction of the energy-stability speed; 0 = off", kFieldNotInJson),
+      boolean("stop_before_unseen", &F::stop_before_unseen,
+              "speed held to stop short of unknown ground on the path ahead (Hazards)",
+              kFieldNotInJson),
   };
   return table;
 }

@@ -248,6 +248,13 @@ struct FollowerParams {
   /// slope, that speed falls, and with it what a sudden stop can throw over an edge. [0, 10];
   /// 0 = off. At 1 the Scout keeps its 1 m/s cruise up to about 13 deg nose down.
   double energy_speed_ratio = 1.0;
+  /// With a map, speed is held so the robot can stop (at max_decel) with its front wheels short
+  /// of the first unknown cell on the path ahead. The planner checked the path's tree edges on
+  /// the map as it was when they grew; ground that was seen then and is not now (a ditch whose
+  /// floor a far scan bridged and the near one leaves in shadow) has never been checked on what
+  /// the sensors see now. The front wheels lie TipGeometry::front_lever ahead of the centre (0
+  /// without the tip geometry). false = off.
+  bool stop_before_unseen = true;
 
   void validate() const;
 };

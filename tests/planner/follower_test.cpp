@@ -114,6 +114,34 @@ TEST(Follower, APathFoldingBackToARootBehindTheRobotIsDrivenForwards) {
   EXPECT_LT(std::fabs(wrapAngle(pose.yaw)), 0.5);
 }
 
+// A band of unknown ground across the path (a ditch's floor in the LiDAR's shadow, which a far
+// scan had bridged when the path's edges were checked): the robot stops with its front wheels
+// short of it. Without the rule it drives on through the band to the path's end.
+TEST(Follower, StopsWithItsFrontWheelsShortOfUnseenGroundOnThePath) {
+  const test::FunctionMap band(
+      200, 100, 0.1, {-1.0, -5.0}, [](const Eigen::Vector2d&) { return 0.0; },
+      [](const Eigen::Vector2d& p) { return p.x() < 3.0 || p.x() > 3.5; });
+  TipGeometry tip;
+  tip.com_height = 0.25;
+  tip.front_lever = tip.rear_lever = 0.25;
+  tip.lateral_lever = 0.35;
+  for (const bool on : {true, false}) {
+    FollowerParams params;
+    params.stop_before_unseen = on;
+    Follower f(params);
+    f.setTipGeometry(tip);
+    Pose2 pose;
+    const std::vector<double> v = drive(f, straight(10.0), pose, 15.0, &band);
+    if (on) {
+      EXPECT_LT(pose.xy.x() + tip.front_lever, 3.0);
+      EXPECT_GT(pose.xy.x() + tip.front_lever, 2.8);  // stopped close to it, not far back
+      EXPECT_EQ(v.back(), 0.0);
+    } else {
+      EXPECT_GT(pose.xy.x(), 9.0);
+    }
+  }
+}
+
 // the limits run from the follower's own command: a vehicle that trails its command (uphill,
 // measured speed 0) still gets a growing command, up to cruise
 TEST(Follower, CommandGrowsWhileTheMeasuredSpeedLags) {

@@ -77,7 +77,7 @@ TEST(HapParams, FieldTableCoversEveryFieldOnce) {
   EXPECT_EQ(names.size(), 49u);
   EXPECT_NEAR(p.step, HapParams{}.step + 1.0, 1e-12);
   EXPECT_GT(doubles, 20);
-  EXPECT_EQ(followerFields().size(), 17u);
+  EXPECT_EQ(followerFields().size(), 18u);
   Mode m = Mode::hap;
   EXPECT_TRUE(parse("full_tree", m));
   EXPECT_EQ(m, Mode::full_tree);
