@@ -1,7 +1,7 @@
 #pragma once
 // VehicleSim: one vehicle on one terrain, stepped in lockstep — the physical half of a run.
 //
-// step() = vehicle motors <- command (under acceleration limits), one Bullet step, monitor update.
+// step() = vehicle motors <- command (speed limits only), one Bullet step, monitor update.
 // Owns the World; the Terrain is the caller's and must outlive the sim.
 
 #include <cstdint>

@@ -35,7 +35,8 @@ class Follower {
 
   /// Command for this control step. `path`: waypoints from the planner (xy used, z ignored);
   /// `speed_now`: the vehicle's forward speed (m/s), which sets the look-ahead distance; `dt`:
-  /// control period (s); `map`: when given, the slope ahead slows the robot. An empty or
+  /// control period (s); `map`: when given, the slope ahead slows the robot, and unknown ground
+  /// on the path ahead holds its speed to a stop short of it (stop_before_unseen). An empty or
   /// one-point path brings the robot to a stop. The acceleration and turn-rate limits work from
   /// the follower's own previous command, never from a measured speed: on a slope the vehicle
   /// trails its command, and limiting against the measurement keeps the command from growing.
