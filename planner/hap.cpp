@@ -779,6 +779,19 @@ void Hap::chooseSubgoal(const MapView& map, const Pose2& pose, const Eigen::Vect
         std::min(local_global_cost, cost_->global({(p - goal).norm(), c.nabla_max, 0.0}));
   }
   stats_.local_candidates = local_all;
+  // HapParams::keep_explored_subgoal: the local subgoal being driven to, no longer a candidate
+  // now that its circle is known, stays a choice for pickLocal (whose hysteresis keeps it). It
+  // is not a frontier: n_δ and Cost^G below count the live candidates only, so a dead end's
+  // last leaf still sends the decision global.
+  const std::size_t live_local = ids_.size();
+  if (params_.keep_explored_subgoal && old_kind == SubgoalKind::local && tree_.alive(old_node) &&
+      std::find(ids_.begin(), ids_.end(), old_node.id) == ids_.end()) {
+    const Eigen::Vector2d p = tree_.pos(old_node.id);
+    if (window_.contains(p) && !nearVisited(p)) {
+      ids_.push_back(old_node.id);
+      terms_.push_back(localTerms(old_node.id, goal));
+    }
+  }
 
   auto pickLocal = [&] {
     cost_->local(terms_, costs_);
@@ -799,7 +812,7 @@ void Hap::chooseSubgoal(const MapView& map, const Pose2& pose, const Eigen::Vect
   std::size_t global_all = 0;
   if (!use_graph_) {
     if (!ids_.empty()) pickLocal();
-  } else if (ids_.size() < static_cast<std::size_t>(params_.min_local_candidates)) {
+  } else if (live_local < static_cast<std::size_t>(params_.min_local_candidates)) {
     entryVertices(map, tree_.pos(tree_.root()));
     const bool joined = !entries_.empty();
     if (joined) graph_.shortestFromMany(entries_, dist_, prev_);

@@ -155,6 +155,8 @@ const std::vector<ParamField<HapParams>>& hapFields() {
                 "n_δ: enough local candidates; 1 = the code"),
         boolean("few_local_by_global_cost", &H::few_local_by_global_cost,
                 "fewer than n_δ: a local candidate Cost^G ranks first stays"),
+        boolean("keep_explored_subgoal", &H::keep_explored_subgoal,
+                "a local subgoal seen round stays a choice until reached"),
         num("visited_radius", &H::visited_radius, "m", closed(0, 100), 0, 100,
             "do not revisit reached subgoals (hole borders stay frontiers)"),
         choice<H, CostModelKind, &H::cost_model>("cost_model", "paper, code", "Eq. 8-9"),

@@ -122,6 +122,14 @@ struct HapParams {
   /// global candidate stays the subgoal: a last frontier leaf just short of the goal is not
   /// traded for a vertex far behind. false = the paper's rule (global whatever the costs).
   bool few_local_by_global_cost = true;
+  /// A local subgoal the robot is driving to stays among the choices when the tree redecides
+  /// (decide_on root_change) though it is no longer a candidate because the robot now sees
+  /// round it (∇ > δ): it is kept unless a candidate beats it by subgoal_switch_margin, and so is
+  /// not traded for a worse candidate far away in the tick before the tree's new leaves at the
+  /// edge of the known ground are candidates. It is no frontier: n_δ and Cost^G count the live
+  /// candidates only. false = only live candidates (the paper), the default until the dead-end
+  /// test world keeps its rate with it (92 of 100 seeds against 96, docs/planner.md).
+  bool keep_explored_subgoal = false;
   /// Candidates within this distance (m) of a reached subgoal are skipped, [0, 100] (the code's
   /// closeList, with its bug fixed: excluded from the argmin too). Stops revisiting hole borders.
   double visited_radius = 1.0;

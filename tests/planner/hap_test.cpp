@@ -74,7 +74,7 @@ TEST(HapParams, FieldTableCoversEveryFieldOnce) {
       ++doubles;
     }
   }
-  EXPECT_EQ(names.size(), 49u);
+  EXPECT_EQ(names.size(), 50u);
   EXPECT_NEAR(p.step, HapParams{}.step + 1.0, 1e-12);
   EXPECT_GT(doubles, 20);
   EXPECT_EQ(followerFields().size(), 18u);
@@ -352,6 +352,42 @@ TEST(Hap, FewLocalCandidatesKeepTheOneCostGRanksFirst) {
   const Subgoal global = finalSubgoal(false);
   EXPECT_EQ(global.kind, SubgoalKind::global);
   EXPECT_GT(global.xy.y(), 4.0);
+}
+
+// The local subgoal the robot drives to stops being a candidate once the robot sees round it
+// (its 1 m circle known); on that tick the tree's new leaves at the edge of the known ground are
+// not grown yet (here: a tick with no growth budget). With keep_explored_subgoal the subgoal stays
+// ahead; without it the subgoal becomes a leaf beside a hole that stays unknown, behind and to
+// the side (hazard suite, `terrace_along` seed 1: such a trade sent the robot 9 m back from its
+// frontier, and the run ended `no_frontier`).
+TEST(Hap, ASubgoalSeenRoundIsNotTradedForAWorseCandidate) {
+  double horizon = 7.0;  // known ground ends here (x), as a sensor's reach would
+  const Eigen::Vector2d hole(5.5, 12.5);
+  const test::FunctionMap map(
+      400, 200, 0.1, {0.0, 0.0}, [](const Eigen::Vector2d&) { return 0.0; },
+      [&](const Eigen::Vector2d& c) { return c.x() < horizon && (c - hole).norm() > 1.0; });
+  const Eigen::Vector2d goal(30.0, 10.0);
+  auto subgoalAfterTheReveal = [&](bool keep) {
+    HapParams p = smallWindow();
+    p.keep_explored_subgoal = keep;
+    Hap hap(p);
+    Rng rng(3);
+    horizon = 7.0;
+    tickN(hap, map, {{4.0, 10.0}, 0.0}, goal, 30, rng);
+    const Subgoal before = hap.tick(map, {{4.0, 10.0}, 0.0}, goal, Budget{}, rng).subgoal;
+    EXPECT_EQ(before.kind, SubgoalKind::local);
+    EXPECT_GT(before.xy.x(), 6.0);  // a leaf at the edge of the known ground
+    // the robot moves on (a root change: the subgoal is chosen again) and sees 2.5 m farther
+    horizon = 9.5;
+    const Budget none{0, 0, 0};
+    return std::make_pair(before, hap.tick(map, {{4.7, 10.0}, 0.0}, goal, none, rng).subgoal);
+  };
+  const auto [kept_before, kept] = subgoalAfterTheReveal(true);
+  EXPECT_EQ(kept.kind, SubgoalKind::local);
+  EXPECT_LT((kept.xy - kept_before.xy).norm(), 1e-9);
+  const auto [traded_before, traded] = subgoalAfterTheReveal(false);
+  EXPECT_EQ(traded.kind, SubgoalKind::local);
+  EXPECT_LT((traded.xy - hole).norm(), 2.0);
 }
 
 // Every candidate's frontier vertex is reachable on the graph from the root's vertex. A branch
