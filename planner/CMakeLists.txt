@@ -14,6 +14,7 @@ add_library(hapsim_planner STATIC
   operating_area.cpp
   oracle.cpp
   params.cpp
+  seen_mask.cpp
   registry.cpp
   spatial_hash.cpp
   tree.cpp

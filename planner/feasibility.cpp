@@ -139,7 +139,7 @@ EdgeCheck checkTurnClearance(const MapView& map, const Eigen::Vector2d& c, const
   return out;
 }
 
-double knownFraction(const MapView& map, const Eigen::Vector2d& c, double r) {
+double knownFraction(const MapView& map, const Eigen::Vector2d& c, double r, const SeenMask* seen) {
   const double res = map.resolution();
   const Eigen::Vector2d o = map.origin();
   const int x0 = static_cast<int>(std::floor((c.x() - r - o.x()) / res));
@@ -154,12 +154,13 @@ double knownFraction(const MapView& map, const Eigen::Vector2d& c, double r) {
       const double dx = o.x() + (ix + 0.5) * res - c.x();
       if (dx * dx + dy * dy > r2) continue;
       ++total;
-      known += map.known(ix, iy) ? 1 : 0;
+      known += map.known(ix, iy) || (seen && seen->seen(map, ix, iy)) ? 1 : 0;
     }
   }
   if (total == 0) {  // a circle smaller than a cell: judge by the cell under c
     const Eigen::Vector2i cell = map.cellOf(c);
-    return map.known(cell.x(), cell.y()) ? 1.0 : 0.0;
+    return map.known(cell.x(), cell.y()) || (seen && seen->seen(map, cell.x(), cell.y())) ? 1.0
+                                                                                          : 0.0;
   }
   return static_cast<double>(known) / total;
 }

@@ -6,6 +6,7 @@
 
 #include "core/map_view.h"
 #include "planner/params.h"
+#include "planner/seen_mask.h"
 
 namespace hapsim::planner {
 
@@ -53,7 +54,9 @@ EdgeCheck checkTurnClearance(const MapView& map, const Eigen::Vector2d& c, const
                              int spokes = 16);
 
 /// ∇ = S_o / S_a: known cells among the map-aligned cells whose centres lie within r (m) of c,
-/// cells outside the window counting as unknown. 0 = nothing known, 1 = all known.
-double knownFraction(const MapView& map, const Eigen::Vector2d& c, double r);
+/// cells outside the window counting as unknown. 0 = nothing known, 1 = all known. With `seen`,
+/// a cell the map does not know now counts as known if the mask saw it known before.
+double knownFraction(const MapView& map, const Eigen::Vector2d& c, double r,
+                     const SeenMask* seen = nullptr);
 
 }  // namespace hapsim::planner

@@ -63,6 +63,7 @@ void Hap::reset() {
   tree_.clear();
   hazards_.clear();
   graph_.clear();
+  seen_.clear();
   candidates_.clear();
   visited_.clear();
   q_rand_.clear();
@@ -112,6 +113,7 @@ Plan Hap::tickOn(const MapView& map, const Pose2& pose, const Eigen::Vector2d& g
   }
   window_ = windowAround(pose.xy, params_.window_size);
   pruned_this_tick_ = false;
+  if (params_.frontier_seen_memory) seen_.mark(map);
 
   const bool root_changed = followRobot(map, pose, plan);
   checkStall(pose, plan);
@@ -535,7 +537,7 @@ void Hap::updateCandidates(const MapView& map) {
     }
     const Eigen::Vector2d p = tree_.pos(v);
     if (!window_.contains(p)) continue;  // ∇ is only evaluated inside the window
-    const double nabla = knownFraction(map, p, params_.frontier_radius);
+    const double nabla = knownFraction(map, p, params_.frontier_radius, seenMask());
     if (nabla > params_.frontier_known_max) {
       disqualify(v);
       continue;
@@ -576,7 +578,7 @@ void Hap::updateGlobalFrontiers(const MapView& map) {
     if (!window_.contains(p)) continue;
     if (tree_.alive(gv.tree) && (tree_.node(gv.tree.id).flags & Tree::kCandidate)) continue;
     // back in the window without its tree node: keep it only while it still borders the unknown
-    const double nabla = knownFraction(map, p, params_.frontier_radius);
+    const double nabla = knownFraction(map, p, params_.frontier_radius, seenMask());
     if (nabla > params_.frontier_known_max || (isHard(params_) && hazards_.inside(p)))
       gv.flags = static_cast<std::uint8_t>(gv.flags & ~HistoryGraph::kFrontier);
     else
@@ -1101,7 +1103,8 @@ void Hap::fillStats(Plan& plan) {
       costs_.capacity() * sizeof(double) + dist_.capacity() * sizeof(float) +
       (prev_.capacity() + global_path_.capacity() + verts_.capacity()) * sizeof(VertexId) +
       entries_.capacity() * sizeof(std::pair<float, VertexId>) +
-      pts_.capacity() * sizeof(Eigen::Vector2d) + pts_z_.capacity() * sizeof(double);
+      pts_.capacity() * sizeof(Eigen::Vector2d) + pts_z_.capacity() * sizeof(double) +
+      seen_.bytes();
   stats_.bytes = stats_.tree_bytes + stats_.graph_bytes + stats_.hazard_bytes + stats_.other_bytes;
   plan.stats = stats_;
 }

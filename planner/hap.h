@@ -206,6 +206,8 @@ class Hap {
   bool globalPathTo(const MapView& map, VertexId target);
   // decisions and paths
   bool nearVisited(const Eigen::Vector2d& p) const;
+  // the mask ∇ reads beside the map, none when HapParams::frontier_seen_memory is off
+  const SeenMask* seenMask() const { return params_.frontier_seen_memory ? &seen_ : nullptr; }
   void decide(const MapView& map, const Pose2& pose, const Eigen::Vector2d& goal, bool root_changed,
               Plan& plan);
   // ends the run unreachable once progress_patience ticks passed without progress
@@ -234,6 +236,7 @@ class Hap {
   Tree tree_;
   HazardSet hazards_;
   HistoryGraph graph_;
+  SeenMask seen_;  // HapParams::frontier_seen_memory
   std::vector<Candidate> candidates_;
   std::vector<Eigen::Vector2f> visited_;
   std::vector<NodeRef> q_rand_, q_root_;

@@ -151,6 +151,8 @@ const std::vector<ParamField<HapParams>>& hapFields() {
             "the code's information radius"),
         num("frontier_known_max", &H::frontier_known_max, "", closed(0, 1), 0, 1,
             "δ: the code's 1 - informationThre"),
+        boolean("frontier_seen_memory", &H::frontier_seen_memory,
+                "∇ counts cells seen before, now out of the window, as known"),
         integer("min_local_candidates", &H::min_local_candidates, "count", closed(1, 100000),
                 "n_δ: enough local candidates; 1 = the code"),
         boolean("few_local_by_global_cost", &H::few_local_by_global_cost,

@@ -116,6 +116,11 @@ struct HapParams {
   double frontier_radius = 1.0;
   /// δ: a leaf is a candidate while ∇ ≤ δ, [0, 1]. The code's 1 - informationThre = 0.7.
   double frontier_known_max = 0.7;
+  /// ∇ counts a cell the window no longer holds as known if the map ever had it known (the
+  /// planner keeps one bit per cell it has seen, SeenMask): the window forgets the ground it
+  /// leaves, and without the memory a leaf at its edge over ground explored earlier is a
+  /// frontier again. false = ∇ on the window alone (the paper).
+  bool frontier_seen_memory = true;
   /// n_δ: use local subgoals only if there are at least this many, [1, 100000].
   int min_local_candidates = 2;
   /// With fewer than n_δ local candidates, a local one that Cost^G itself ranks above every
@@ -127,8 +132,8 @@ struct HapParams {
   /// round it (∇ > δ): it is kept unless a candidate beats it by subgoal_switch_margin, and so is
   /// not traded for a worse candidate far away in the tick before the tree's new leaves at the
   /// edge of the known ground are candidates. It is no frontier: n_δ and Cost^G count the live
-  /// candidates only. false = only live candidates (the paper), the default until the dead-end
-  /// test world keeps its rate with it (92 of 100 seeds against 96, docs/planner.md).
+  /// candidates only. false = only live candidates (the paper), the default: with
+  /// frontier_seen_memory the hazard suite reads worse with it (docs/planner.md).
   bool keep_explored_subgoal = false;
   /// Candidates within this distance (m) of a reached subgoal are skipped, [0, 100] (the code's
   /// closeList, with its bug fixed: excluded from the argmin too). Stops revisiting hole borders.

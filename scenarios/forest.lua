@@ -3,8 +3,9 @@
 return {
   name = "forest",
   -- Corner to corner (53 m) is the longest forest crossing and seed-sensitive: some seeds end
-  -- `stuck` against a rock's flank or a trunk (docs/planner.md). Seed 3 reaches the goal at
-  -- 109.8 s after 66.6 m (tests/golden/runs.tsv).
+  -- `stuck` against a rock's flank or a trunk, and seed 3 climbs a rock's flank at (6.6, 12.0),
+  -- stalls on it, turns there and tips over at 88.1 s (tests/golden/runs.tsv; docs/planner.md,
+  -- known limits). Seeds 1-12: 11 reach the goal.
   seed = 3,
   terrain = { file = "../assets/terrain/forest.glb" },
   start = { x = -18.8, y = -18.8, yaw = 0.785 },

@@ -6,6 +6,7 @@ hapsim_add_test(planner_tests
   graph_test.cpp
   hap_test.cpp
   operating_area_test.cpp
+  seen_mask_test.cpp
   params_doc_test.cpp
   planner_test.cpp
   tree_test.cpp

@@ -74,7 +74,7 @@ TEST(HapParams, FieldTableCoversEveryFieldOnce) {
       ++doubles;
     }
   }
-  EXPECT_EQ(names.size(), 50u);
+  EXPECT_EQ(names.size(), 51u);
   EXPECT_NEAR(p.step, HapParams{}.step + 1.0, 1e-12);
   EXPECT_GT(doubles, 20);
   EXPECT_EQ(followerFields().size(), 18u);
@@ -388,6 +388,46 @@ TEST(Hap, ASubgoalSeenRoundIsNotTradedForAWorseCandidate) {
   const auto [traded_before, traded] = subgoalAfterTheReveal(false);
   EXPECT_EQ(traded.kind, SubgoalKind::local);
   EXPECT_LT((traded.xy - hole).norm(), 2.0);
+}
+
+// The robot-centric window forgets the ground it leaves, so a leaf at its edge over ground the
+// robot explored earlier borders unknown cells again and reads as a frontier. With
+// frontier_seen_memory ∇ counts the cells seen before as known (the dead-end test world: a leaf in
+// the explored corridor, its cells forgotten, and one outside it were chosen in turn until the
+// progress budget ended the run).
+TEST(Hap, GroundSeenBeforeIsNoFrontierOnceTheWindowForgetsIt) {
+  // a 4 m wide corridor along x between tall walls; the map knows what lies within 4 m of the
+  // robot (the 8 m window), as the engine's robot-centric map does
+  Eigen::Vector2d robot(4.0, 10.0);
+  const test::FunctionMap map(
+      400, 200, 0.1, {0.0, 0.0},
+      [](const Eigen::Vector2d& c) { return std::fabs(c.y() - 10.0) < 2.0 ? 0.0 : 3.0; },
+      [&](const Eigen::Vector2d& c) { return (c - robot).cwiseAbs().maxCoeff() < 4.0; });
+  const Eigen::Vector2d goal(38.0, 10.0);
+  // the robot drives 12 m east, back to its start and 5 m east again: the ground round it was
+  // all seen before, and the window forgot the east half of it on the way back (the tree too)
+  auto candidatesAhead = [&](bool memory) {
+    HapParams p = smallWindow();
+    p.frontier_seen_memory = memory;
+    Hap hap(p);
+    Rng rng(4);
+    auto drive = [&](double from, double to) {
+      const double step = to > from ? 0.4 : -0.4;
+      for (int i = 0; i <= static_cast<int>(std::lround((to - from) / step)); ++i) {
+        robot = {from + i * step, 10.0};
+        tickN(hap, map, {robot, step > 0 ? 0.0 : kPi}, goal, 3, rng);
+      }
+    };
+    drive(4.0, 16.0);
+    drive(16.0, 4.0);
+    drive(4.0, 9.2);
+    int ahead = 0;  // candidates at the window's east edge, 4 m short of where the robot was
+    for (const Candidate& c : hap.candidates())
+      if (hap.tree().alive(c.node) && hap.tree().pos(c.node.id).x() > robot.x() + 2.0) ++ahead;
+    return ahead;
+  };
+  EXPECT_EQ(candidatesAhead(true), 0);
+  EXPECT_GT(candidatesAhead(false), 0);
 }
 
 // Every candidate's frontier vertex is reachable on the graph from the root's vertex. A branch

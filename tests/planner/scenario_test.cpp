@@ -104,11 +104,11 @@ TEST(Scenario, DeadEndCorridorNeedsAGlobalSubgoalAndAGraphPath) {
   // goal (docs/planner.md, known limits)
   HapParams p;
   p.footprint_half_width = 0.3;
-  // A few seeds of this world end outside the corridor, flipping between a leaf inside it (its
-  // cells forgotten as the window moved on) and one beyond it until the progress budget ends the
-  // run, and a few leave it by the tree alone (the open end is 2.5 m behind the start), so the
-  // test counts over 100 seeds: 96 reach the goal, 91 of them by a global subgoal and a graph
-  // path; before the follower aimed where the path leaves its look-ahead circle, 92 reached.
+  // Without frontier_seen_memory a few seeds of this world end outside the corridor, flipping
+  // between a leaf inside it (its cells forgotten as the window moved on) and one beyond it until
+  // the progress budget ends the run: 96 of 100 reach the goal. With it the explored corridor is
+  // no frontier again: 99 of 100, most by a global subgoal and a graph path (a few leave the
+  // corridor by the tree alone: the open end is 2.5 m behind the start).
   constexpr int kMany = 100;
   int reached = 0, on_the_graph = 0;
   for (int seed = 0; seed < kMany; ++seed) {
@@ -118,7 +118,7 @@ TEST(Scenario, DeadEndCorridorNeedsAGlobalSubgoalAndAGraphPath) {
     reached += r.reached;
     on_the_graph += r.reached && r.global_subgoals > 0 && r.global_ticks > 0;
   }
-  EXPECT_GT(reached, 92);
+  EXPECT_GE(reached, 97);
   EXPECT_GE(on_the_graph, reached * 9 / 10);
 }
 
