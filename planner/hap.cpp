@@ -113,7 +113,10 @@ Plan Hap::tickOn(const MapView& map, const Pose2& pose, const Eigen::Vector2d& g
   }
   window_ = windowAround(pose.xy, params_.window_size);
   pruned_this_tick_ = false;
-  if (params_.frontier_seen_memory) seen_.mark(map);
+  if (params_.frontier_seen_memory) {  // what ∇ may read this tick: the window and its margin
+    const Eigen::Vector2d margin = Eigen::Vector2d::Constant(params_.frontier_radius);
+    seen_.mark(map, window_.lo - margin, window_.hi + margin);
+  }
 
   const bool root_changed = followRobot(map, pose, plan);
   checkStall(pose, plan);

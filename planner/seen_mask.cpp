@@ -1,5 +1,6 @@
 #include "planner/seen_mask.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace hapsim::planner {
@@ -26,25 +27,33 @@ std::uint64_t SeenMask::key(std::int64_t tx, std::int64_t ty) {
 
 void SeenMask::clear() { tiles_.clear(); }
 
-void SeenMask::mark(const MapView& map) {
+void SeenMask::mark(const MapView& map, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) {
   const double res = map.resolution();
   if (res != res_) {
     tiles_.clear();
     res_ = res;
   }
   const Eigen::Vector2d o = map.origin();
+  // the cells whose centres lie in the box, clipped to the window
+  auto first = [&](double v, double origin) {
+    return std::max(0, static_cast<int>(std::ceil((v - origin) / res - 0.5)));
+  };
+  auto last = [&](double v, double origin, int n) {
+    return std::min(n - 1, static_cast<int>(std::floor((v - origin) / res - 0.5)));
+  };
+  const int ix0 = first(lo.x(), o.x()), ix1 = last(hi.x(), o.x(), map.cols());
+  const int iy0 = first(lo.y(), o.y()), iy1 = last(hi.y(), o.y(), map.rows());
   const std::int64_t bx = base(o.x(), res), by = base(o.y(), res);
-  const int cols = map.cols(), rows = map.rows();
-  for (int iy = 0; iy < rows; ++iy) {
+  for (int iy = iy0; iy <= iy1; ++iy) {
     const std::int64_t gy = by + iy;
     const std::int64_t ty = floorDiv(gy, kTile);
     const int row = static_cast<int>(gy - ty * kTile);
     // one tile lookup per run of cells that share a tile
-    for (int ix = 0; ix < cols;) {
+    for (int ix = ix0; ix <= ix1;) {
       const std::int64_t gx = bx + ix;
       const std::int64_t tx = floorDiv(gx, kTile);
       const int x0 = static_cast<int>(gx - tx * kTile);
-      const int run = std::min(kTile - x0, cols - ix);
+      const int run = std::min(kTile - x0, ix1 + 1 - ix);
       std::uint64_t bits = 0;
       for (int k = 0; k < run; ++k)
         if (map.known(ix + k, iy)) bits |= std::uint64_t{1} << (x0 + k);

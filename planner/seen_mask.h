@@ -22,7 +22,10 @@ class SeenMask {
   void clear();
   /// Marks every known cell of the map. A map of another resolution than the last one's starts
   /// the mask afresh (its lattice is another).
-  void mark(const MapView& map);
+  void mark(const MapView& map) { mark(map, map.minCorner(), map.maxCorner()); }
+  /// Marks the known cells of the map whose centres lie in the world box [lo, hi] (m): the part
+  /// of a large map the planner looks at, so that the work per tick is the window's.
+  void mark(const MapView& map, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi);
   /// True if the map's cell (ix, iy), which may lie outside the window, was ever marked.
   bool seen(const MapView& map, int ix, int iy) const;
   /// Tiles held (each kTile x kTile cells).

@@ -33,6 +33,22 @@ TEST(SeenMask, RemembersTheCellsAWindowKnewAfterItMovesOn) {
   EXPECT_FALSE(mask.seen(later, 37, 31 + 40));
 }
 
+// A box marks the known cells whose centres lie in it, and only those.
+TEST(SeenMask, ABoxMarksTheCellsWhoseCentresLieInIt) {
+  const GridMap map = test::flatGrid(100, 100, 0.1, {0.0, 0.0});
+  SeenMask mask;
+  mask.mark(map, {2.0, 3.0}, {2.5, 3.31});  // centres 2.05 .. 2.45 by 3.05 .. 3.25
+  int marked = 0;
+  for (int iy = 0; iy < 100; ++iy)
+    for (int ix = 0; ix < 100; ++ix) marked += mask.seen(map, ix, iy);
+  EXPECT_EQ(marked, 5 * 3);
+  EXPECT_TRUE(mask.seen(map, 20, 30));
+  EXPECT_TRUE(mask.seen(map, 24, 32));
+  EXPECT_FALSE(mask.seen(map, 25, 32));
+  EXPECT_FALSE(mask.seen(map, 24, 33));
+  EXPECT_FALSE(mask.seen(map, 19, 30));
+}
+
 TEST(SeenMask, AnotherResolutionStartsAfresh) {
   SeenMask mask;
   mask.mark(test::flatGrid(10, 10, 0.1, {0.0, 0.0}));
