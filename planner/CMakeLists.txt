@@ -14,8 +14,8 @@ add_library(hapsim_planner STATIC
   operating_area.cpp
   oracle.cpp
   params.cpp
-  seen_mask.cpp
   registry.cpp
+  seen_mask.cpp
   spatial_hash.cpp
   tree.cpp
 )

@@ -34,15 +34,18 @@ void SeenMask::mark(const MapView& map, const Eigen::Vector2d& lo, const Eigen::
     res_ = res;
   }
   const Eigen::Vector2d o = map.origin();
-  // the cells whose centres lie in the box, clipped to the window
-  auto first = [&](double v, double origin) {
-    return std::max(0, static_cast<int>(std::ceil((v - origin) / res - 0.5)));
+  if (!lo.allFinite() || !hi.allFinite()) return;
+  // the cells whose centres lie in the box, clipped to the window (in doubles first: a box far
+  // from the window must not overflow the cast)
+  auto first = [&](double v, double origin, int n) {
+    return static_cast<int>(
+        std::clamp(std::ceil((v - origin) / res - 0.5), 0.0, static_cast<double>(n)));
   };
   auto last = [&](double v, double origin, int n) {
-    return std::min(n - 1, static_cast<int>(std::floor((v - origin) / res - 0.5)));
+    return static_cast<int>(std::clamp(std::floor((v - origin) / res - 0.5), -1.0, n - 1.0));
   };
-  const int ix0 = first(lo.x(), o.x()), ix1 = last(hi.x(), o.x(), map.cols());
-  const int iy0 = first(lo.y(), o.y()), iy1 = last(hi.y(), o.y(), map.rows());
+  const int ix0 = first(lo.x(), o.x(), map.cols()), ix1 = last(hi.x(), o.x(), map.cols());
+  const int iy0 = first(lo.y(), o.y(), map.rows()), iy1 = last(hi.y(), o.y(), map.rows());
   const std::int64_t bx = base(o.x(), res), by = base(o.y(), res);
   for (int iy = iy0; iy <= iy1; ++iy) {
     const std::int64_t gy = by + iy;
