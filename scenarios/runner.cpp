@@ -253,6 +253,9 @@ class Loop {
   RunRecord record_;
   std::optional<Outcome> outcome_;  // none while the run goes on
   std::string outcome_reason_;
+  // the plan's reason when the outcome was decided: the pipelined planner may adopt one more plan
+  // before the result is written
+  planner::UnreachableReason unreachable_reason_ = planner::UnreachableReason::none;
   size_t goal_index_ = 0;
   Fnv1a traj_hash_;
   double path_length_ = 0;
@@ -476,6 +479,7 @@ RunRecord Loop::run() {
         outcome_ = Outcome::reached, outcome_reason_ = "within goal_tolerance of the last goal";
     } else if (plan_.status == planner::PlanStatus::unreachable) {
       outcome_ = Outcome::unreachable;
+      unreachable_reason_ = plan_.unreachable;
       outcome_reason_ = planner_->usesGroundTruth()
                             ? "the oracle found no feasible path to the goal on the true terrain"
                             : unreachableReason(plan_, spec_.planner.params, rates_.planner_period);
@@ -513,7 +517,7 @@ RunRecord Loop::run() {
       {"outcome", toString(outcome)},
       {"outcome_reason", outcome_reason_},
       {"unreachable_reason",
-       outcome == Outcome::unreachable ? planner::toString(plan_.unreachable) : "none"},
+       outcome == Outcome::unreachable ? planner::toString(unreachable_reason_) : "none"},
       {"closest_approach_m", closest_approach_},
       {"sim_time_s", sim().time()},
       {"wall_time_s", wall},
