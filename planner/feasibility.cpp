@@ -147,6 +147,9 @@ double knownFraction(const MapView& map, const Eigen::Vector2d& c, double r, con
   const int y0 = static_cast<int>(std::floor((c.y() - r - o.y()) / res));
   const int y1 = static_cast<int>(std::floor((c.y() + r - o.y()) / res));
   const double r2 = r * r;
+  auto isKnown = [&](int ix, int iy) {
+    return map.known(ix, iy) || (seen && seen->seen(map, ix, iy));
+  };
   int total = 0, known = 0;
   for (int iy = y0; iy <= y1; ++iy) {
     const double dy = o.y() + (iy + 0.5) * res - c.y();
@@ -154,13 +157,12 @@ double knownFraction(const MapView& map, const Eigen::Vector2d& c, double r, con
       const double dx = o.x() + (ix + 0.5) * res - c.x();
       if (dx * dx + dy * dy > r2) continue;
       ++total;
-      known += map.known(ix, iy) || (seen && seen->seen(map, ix, iy)) ? 1 : 0;
+      known += isKnown(ix, iy) ? 1 : 0;
     }
   }
   if (total == 0) {  // a circle smaller than a cell: judge by the cell under c
     const Eigen::Vector2i cell = map.cellOf(c);
-    return map.known(cell.x(), cell.y()) || (seen && seen->seen(map, cell.x(), cell.y())) ? 1.0
-                                                                                          : 0.0;
+    return isKnown(cell.x(), cell.y()) ? 1.0 : 0.0;
   }
   return static_cast<double>(known) / total;
 }
