@@ -18,6 +18,8 @@ constexpr double kStraight = 1e-6;
 // many times
 constexpr int kArcChords = 3;
 constexpr int kArcTries = 2;
+// bisection steps for the look-ahead point pulled back at a corner (1.1 m / 2^12: 0.3 mm)
+constexpr int kCornerBisections = 12;
 
 FollowerParams validated(const FollowerParams& p) {
   p.validate();
@@ -35,24 +37,29 @@ Eigen::Vector2d pointAt(const std::vector<Eigen::Vector3d>& path, double s) {
   return path.back().head<2>();
 }
 
-// The pure-pursuit target: walking the path on from arc length `s` (the robot's projection),
-// the point where it leaves the circle of `radius` round `c`, else the path's end. Where the
-// projection itself lies outside the circle (the robot is far off the path), the point `radius`
-// further along the path. A distance measured along the path alone lands beside the robot where
-// the path folds back on itself (a root just behind the robot, then the branch ahead): the
-// heading error then swings past the in-place-turn angle and the robot rocks on the spot.
-Eigen::Vector2d pursuitPoint(const std::vector<Eigen::Vector3d>& path, double s,
-                             const Eigen::Vector2d& c, double radius) {
-  if ((pointAt(path, s) - c).norm() >= radius) return pointAt(path, s + radius);
+// The pure-pursuit target, as an arc length along the path: walking the path on from arc length
+// `s` (the robot's projection), the point where it leaves the circle of `radius` round `c`, else
+// the path's end. Where the projection itself lies outside the circle (the robot is far off the
+// path), the point `radius` further along the path. A distance measured along the path alone
+// lands beside the robot where the path folds back on itself (a root just behind the robot, then
+// the branch ahead): the heading error then swings past the in-place-turn angle and the robot
+// rocks on the spot.
+double pursuitArc(const std::vector<Eigen::Vector3d>& path, double s, const Eigen::Vector2d& c,
+                  double radius) {
+  if ((pointAt(path, s) - c).norm() >= radius) return s + radius;
+  double walked = 0.0;  // arc length to the start of leg i
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
     Eigen::Vector2d a = path[i].head<2>();
     const Eigen::Vector2d b = path[i + 1].head<2>();
     const double len = (b - a).norm();
     if (s >= len) {
       s -= len;
+      walked += len;
       continue;
     }
     a += (b - a) * (s / len);
+    const double from = walked + s;  // arc length of a
+    walked += len;
     s = 0.0;
     if ((b - c).norm() < radius) continue;
     // a is inside the circle and b is not: the one crossing of a + t (b - a), t in [0, 1]
@@ -60,9 +67,32 @@ Eigen::Vector2d pursuitPoint(const std::vector<Eigen::Vector3d>& path, double s,
     const double dd = d.squaredNorm(), fd = f.dot(d);
     const double t =
         (-fd + std::sqrt(std::max(0.0, fd * fd - dd * (f.squaredNorm() - radius * radius)))) / dd;
-    return a + d * std::clamp(t, 0.0, 1.0);
+    return from + std::sqrt(dd) * std::clamp(t, 0.0, 1.0);
   }
-  return path.back().head<2>();
+  return walked;
+}
+
+Eigen::Vector2d pursuitPoint(const std::vector<Eigen::Vector3d>& path, double s,
+                             const Eigen::Vector2d& c, double radius) {
+  return pointAt(path, pursuitArc(path, s, c, radius));
+}
+
+// How far the chord from `from` to the path's point at arc length s1 passes from the path's
+// vertices between arc lengths s0 and s1: what the body cuts inside a corner there. A vertex
+// behind `from` (seen along the chord) is no corner the body drives round: the path from the
+// robot may fold back to a tree root just behind it before the branch ahead.
+double cornerCut(const std::vector<Eigen::Vector3d>& path, double s0, double s1,
+                 const Eigen::Vector2d& from) {
+  const Eigen::Vector2d to = pointAt(path, s1);
+  double cut = 0.0, s = 0.0;
+  for (std::size_t i = 1; i + 1 < path.size(); ++i) {
+    const Eigen::Vector2d p = path[i].head<2>();
+    s += (p - path[i - 1].head<2>()).norm();
+    if (s >= s1) break;
+    if (s > s0 && (p - from).dot(to - from) > 0.0)
+      cut = std::max(cut, pointSegmentDistance(p, from, to));
+  }
+  return cut;
 }
 }  // namespace
 
@@ -147,7 +177,22 @@ Command Follower::command(const std::vector<Eigen::Vector3d>& path, const Pose2&
     return limit(0.0, 0.0, dt);
 
   const double look = p_.lookahead_min + p_.lookahead_gain * std::fabs(speed_now);
-  Eigen::Vector2d target = pursuitPoint(path, s_proj, pose.xy, look);
+  double s_target = pursuitArc(path, s_proj, pose.xy, look);
+  // a corner: pull the look-ahead point back along the path until the chord to it keeps within
+  // max_corner_cut of the path (bisection; the cut shrinks as the point comes back)
+  // (a robot already farther off the path than that is held to its own offset: it comes back)
+  const double allowed = std::max(p_.max_corner_cut, best);
+  const bool corner =
+      p_.max_corner_cut > 0.0 && cornerCut(path, s_proj, s_target, pose.xy) > allowed;
+  if (corner) {
+    double lo = s_proj, hi = s_target;
+    for (int k = 0; k < kCornerBisections; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (cornerCut(path, s_proj, mid, pose.xy) <= allowed ? lo : hi) = mid;
+    }
+    s_target = lo;
+  }
+  Eigen::Vector2d target = pointAt(path, s_target);
   double ld = 0.0, alpha = 0.0;
   auto aim = [&](const Eigen::Vector2d& t, double& dist, double& heading_error) {
     const Eigen::Vector2d to = t - pose.xy;

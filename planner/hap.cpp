@@ -8,6 +8,9 @@
 namespace hapsim::planner {
 namespace {
 
+// bearings round the goal at which the robot had it in view (goalSeenRoundUnseen): 10° bins
+constexpr int kBearingBins = 36;
+
 // a rewire must shorten the branch by more than this (m), so float noise cannot flip parents
 constexpr float kCostEpsilon = 1e-4f;
 // samples closer than this to their nearest node cannot be steered (m)
@@ -75,6 +78,9 @@ void Hap::reset() {
   goal_ = Eigen::Vector2d::Constant(std::nan(""));
   root_vertex_ = kNoVertex;
   no_frontier_ticks_ = 0;
+  goal_bearings_ = 0;
+  goal_unseen_ = false;
+  subgoal_is_fallback_ = false;
   pts_.clear();  // checkStall reads the last path
   pts_z_.clear();
   stall_ticks_ = 0;
@@ -108,12 +114,16 @@ Plan Hap::tickOn(const MapView& map, const Pose2& pose, const Eigen::Vector2d& g
     global_path_.clear();
     visited_.clear();
     no_frontier_ticks_ = 0;
+    goal_bearings_ = 0;
+    goal_unseen_ = false;
+    subgoal_is_fallback_ = false;
     closest_ = progress_anchor_ = (pose.xy - goal).norm();
     no_progress_ticks_ = 0;
   }
   window_ = windowAround(pose.xy, params_.window_size);
   pruned_this_tick_ = false;
-  if (params_.frontier_seen_memory) {  // what ∇ may read this tick: the window and its margin
+  // what ∇ (and the unseen-goal verdict) may read this tick: the window and its margin
+  if (params_.frontier_seen_memory || params_.goal_island_radius > 0) {
     const Eigen::Vector2d margin = Eigen::Vector2d::Constant(params_.frontier_radius);
     seen_.mark(map, window_.lo - margin, window_.hi + margin);
   }
@@ -137,6 +147,12 @@ Plan Hap::tickOn(const MapView& map, const Pose2& pose, const Eigen::Vector2d& g
     ++no_progress_ticks_;
   }
   plan.closest_approach = closest_;
+  if (to_goal >= params_.goal_island_view_min && to_goal <= params_.goal_island_radius) {
+    const double a = std::atan2(pose.xy.y() - goal.y(), pose.xy.x() - goal.x());  // [-π, π]
+    const int k =
+        std::min(kBearingBins - 1, static_cast<int>((a + kPi) / (2 * kPi / kBearingBins)));
+    goal_bearings_ |= std::uint64_t{1} << k;
+  }
 
   grow(map, goal, budget, rng, plan);
   rewireRandom(map, budget.rewire_random);
@@ -757,6 +773,21 @@ bool Hap::subgoalValid(const MapView& map) {
   return false;
 }
 
+void Hap::fallbackLeaves(const MapView& map, const Eigen::Vector2d& goal) {
+  ids_.clear();
+  terms_.clear();
+  const NodeId root = tree_.root();
+  for (NodeId v = 0; v < tree_.idBound(); ++v) {
+    if (!tree_.alive(v) || v == root || !tree_.isLeaf(v)) continue;
+    const Eigen::Vector2d p = tree_.pos(v);
+    if (!window_.contains(p) || nearVisited(p) || (isHard(params_) && hazards_.inside(p))) continue;
+    if (knownFraction(map, p, params_.frontier_radius, seenMask()) > params_.fallback_known_max)
+      continue;
+    ids_.push_back(v);
+    terms_.push_back(localTerms(v, goal));
+  }
+}
+
 void Hap::chooseSubgoal(const MapView& map, const Pose2& pose, const Eigen::Vector2d& goal,
                         Plan& plan) {
   (void)pose;
@@ -849,6 +880,20 @@ void Hap::chooseSubgoal(const MapView& map, const Pose2& pose, const Eigen::Vect
   }
   stats_.global_candidates = global_all;
 
+  // the last resort (HapParams::fallback_known_max), once the planner waited half its patience
+  // for a candidate, and while the robot drives to one it chose
+  const bool was_fallback = subgoal_is_fallback_;
+  subgoal_is_fallback_ = false;
+  if (subgoal_.kind == SubgoalKind::none &&
+      params_.fallback_known_max > params_.frontier_known_max &&
+      (was_fallback || 2 * no_frontier_ticks_ >= params_.no_frontier_patience)) {
+    fallbackLeaves(map, goal);
+    if (!ids_.empty()) {
+      pickLocal();
+      subgoal_is_fallback_ = true;
+    }
+  }
+
   const bool same = subgoal_.kind == old_kind && subgoal_.kind == SubgoalKind::local &&
                     subgoal_node_.id == old_node.id && subgoal_node_.gen == old_node.gen;
   if (subgoal_.kind != SubgoalKind::none && !same) {
@@ -884,6 +929,15 @@ void Hap::decide(const MapView& map, const Pose2& pose, const Eigen::Vector2d& g
     return;
   }
   if (subgoal_.kind == SubgoalKind::goal) subgoal_ = {};  // the goal node went away
+  if (goalSeenRoundUnseen(map, goal)) {
+    if (!goal_unseen_)
+      plan.events.push_back({PlanEventType::unreachable, SubgoalKind::none, goal, closest_});
+    goal_unseen_ = true;
+    subgoal_ = {};
+    plan.status = PlanStatus::unreachable;
+    plan.unreachable = UnreachableReason::goal_unseen;
+    return;
+  }
 
   // arrived: at the subgoal, or at the end its path was cut back to (trimPathEnd): as close as
   // the body may go
@@ -920,6 +974,57 @@ void Hap::decide(const MapView& map, const Pose2& pose, const Eigen::Vector2d& g
     plan.status = PlanStatus::navigating;
   }
   checkProgressBudget(goal, plan);
+}
+
+bool Hap::goalSeenRoundUnseen(const MapView& map, const Eigen::Vector2d& goal) {
+  // HAP grows its tree only onto seen ground, so where the robot has had the goal in view from
+  // every side (no 90° arc round it without a pose) and its ground is still unseen, walled in by
+  // seen ground, no frontier leads there: a pit's floor in the shadow of its walls, the inside of a
+  // ring wall. Unseen ground that reaches past goal_island_radius may hide a way in (a ramp seen
+  // from nowhere yet), and a goal in view from one side only may be in a shadow that another side
+  // shows.
+  if (params_.goal_island_radius <= 0 || goal_bearings_ == 0) return false;
+  int gap = 0, longest = 0;  // the longest run of bins without a pose, round the circle
+  for (int k = 0; k < 2 * kBearingBins; ++k) {
+    gap = (goal_bearings_ >> (k % kBearingBins)) & 1u ? 0 : gap + 1;
+    longest = std::max(longest, gap);
+  }
+  if (longest >= kBearingBins / 4) return false;  // a 90° arc round the goal never stood on
+  const double res = map.resolution();
+  const Eigen::Vector2d o = map.origin();
+  const Eigen::Vector2i g = map.cellOf(goal);
+  auto seenCell = [&](int ix, int iy) { return map.known(ix, iy) || seen_.seen(map, ix, iy); };
+  if (seenCell(g.x(), g.y())) return false;
+  // an 8-connected flood over unseen cells from the goal's, in the square of half size n round
+  // it; the operating area's outside is a wall
+  const int n = static_cast<int>(std::ceil(params_.goal_island_radius / res));
+  const int side = 2 * n + 1;
+  const double r2 = params_.goal_island_radius * params_.goal_island_radius;
+  flood_seen_.assign(static_cast<std::size_t>(side) * side, 0);
+  flood_stack_.clear();
+  flood_stack_.push_back(n * side + n);
+  flood_seen_[static_cast<std::size_t>(n) * side + n] = 1;
+  while (!flood_stack_.empty()) {
+    const int c = flood_stack_.back();
+    flood_stack_.pop_back();
+    const int cx = c % side, cy = c / side;
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int x = cx + dx, y = cy + dy;
+        if ((dx == 0 && dy == 0) || x < 0 || y < 0 || x >= side || y >= side) continue;
+        const std::size_t i = static_cast<std::size_t>(y) * side + x;
+        if (flood_seen_[i]) continue;
+        flood_seen_[i] = 1;
+        const int ix = g.x() + x - n, iy = g.y() + y - n;
+        if (seenCell(ix, iy)) continue;
+        const Eigen::Vector2d p = o + (Eigen::Vector2d(ix, iy) + Eigen::Vector2d(0.5, 0.5)) * res;
+        if (has_area_ && !area_.box.contains(p)) continue;
+        if ((p - goal).squaredNorm() > r2) return false;  // the unseen ground reaches out
+        flood_stack_.push_back(y * side + x);
+      }
+    }
+  }
+  return true;
 }
 
 void Hap::checkProgressBudget(const Eigen::Vector2d& goal, Plan& plan) {
@@ -1099,7 +1204,8 @@ void Hap::fillStats(Plan& plan) {
   stats_.hazard_bytes = hazards_.bytes();
   stats_.other_bytes =
       candidates_.capacity() * sizeof(Candidate) + visited_.capacity() * sizeof(Eigen::Vector2f) +
-      trail_.capacity() * sizeof(Eigen::Vector2f) +
+      trail_.capacity() * sizeof(Eigen::Vector2f) + flood_seen_.capacity() +
+      flood_stack_.capacity() * sizeof(std::int32_t) +
       (q_rand_.capacity() + q_root_.capacity()) * sizeof(NodeRef) +
       (ids_.capacity() + branch_.capacity() + skipped_.capacity()) * sizeof(NodeId) +
       near_.capacity() * sizeof(std::pair<float, NodeId>) + terms_.capacity() * sizeof(LocalTerms) +
@@ -1144,6 +1250,8 @@ const char* toString(UnreachableReason r) {
       return "no_frontier";
     case UnreachableReason::no_progress:
       return "no_progress";
+    case UnreachableReason::goal_unseen:
+      return "goal_unseen";
   }
   return "none";
 }

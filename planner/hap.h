@@ -42,6 +42,7 @@ enum class UnreachableReason : std::uint8_t {
   goal_in_hazard,  ///< the goal lies in a hazard bubble
   no_frontier,     ///< no subgoal for no_frontier_patience ticks: nothing the tree reaches is left
   no_progress,     ///< the closest approach did not shrink for progress_patience ticks
+  goal_unseen,     ///< the goal lies in unseen ground walled in and seen round from every side
 };
 const char* toString(UnreachableReason r);
 
@@ -210,6 +211,9 @@ class Hap {
   const SeenMask* seenMask() const { return params_.frontier_seen_memory ? &seen_ : nullptr; }
   void decide(const MapView& map, const Pose2& pose, const Eigen::Vector2d& goal, bool root_changed,
               Plan& plan);
+  // true when the goal lies on ground never seen, walled in by seen ground within
+  // goal_island_radius, and no 90° arc round it is without a pose in view of it (goal_island_*)
+  bool goalSeenRoundUnseen(const MapView& map, const Eigen::Vector2d& goal);
   // ends the run unreachable once progress_patience ticks passed without progress
   void checkProgressBudget(const Eigen::Vector2d& goal, Plan& plan);
   // a robot that stood still for stall_patience ticks with a path to drive: a hazard ahead
@@ -227,6 +231,8 @@ class Hap {
   void shortcutAndSmooth(const MapView& map);
   void chooseSubgoal(const MapView& map, const Pose2& pose, const Eigen::Vector2d& goal,
                      Plan& plan);
+  // HapParams::fallback_known_max: the leaves that still border unseen ground into ids_/terms_
+  void fallbackLeaves(const MapView& map, const Eigen::Vector2d& goal);
   NodeId goalNode(const MapView& map, const Eigen::Vector2d& goal) const;
   void buildPath(const MapView& map, const Pose2& pose, Plan& plan);
   void fillStats(Plan& plan);
@@ -255,6 +261,7 @@ class Hap {
   Eigen::Vector2d goal_ = Eigen::Vector2d::Constant(std::nan(""));
   VertexId root_vertex_ = kNoVertex;
   int no_frontier_ticks_ = 0;
+  bool subgoal_is_fallback_ = false;       // the local subgoal came from fallbackLeaves
   Eigen::Vector2d trimmed_end_{0.0, 0.0};  // where trimPathEnd cut the last path back to ...
   Eigen::Vector2d trimmed_for_{std::nan(""), std::nan("")};  // ... for the subgoal here
   double closest_ = 0.0;                                     // closest approach to the goal (m)
@@ -264,6 +271,8 @@ class Hap {
   double stall_yaw_ = 0.0;                                  // ... heading that way (rad)
   int stall_ticks_ = 0;                                     // ... for this many ticks
   std::vector<Eigen::Vector2f> trail_;  // where the robot has been, progress_new_ground apart
+  std::uint64_t goal_bearings_ = 0;     // bit k: a pose in view of the goal at bearing bin k
+  bool goal_unseen_ = false;            // goalSeenRoundUnseen fired for this goal
   PlanStats stats_;
 
   // scratch reused between ticks (counted in bytes())
@@ -279,6 +288,8 @@ class Hap {
   std::vector<std::pair<float, VertexId>> entries_;
   std::vector<VertexId> verts_;
   std::vector<Eigen::Vector2d> pts_;
+  std::vector<std::uint8_t> flood_seen_;   // goalSeenRoundUnseen's flood: visited cells
+  std::vector<std::int32_t> flood_stack_;  // ... and its stack
   std::vector<double> pts_z_;
 };
 

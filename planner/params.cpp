@@ -161,6 +161,8 @@ const std::vector<ParamField<HapParams>>& hapFields() {
                 "a local subgoal seen round stays a choice until reached"),
         num("visited_radius", &H::visited_radius, "m", closed(0, 100), 0, 100,
             "do not revisit reached subgoals (hole borders stay frontiers)"),
+        num("fallback_known_max", &H::fallback_known_max, "", closed(0, 1), 0, 1,
+            "last resort: a leaf with ∇ up to this; ≤ δ = off"),
         choice<H, CostModelKind, &H::cost_model>("cost_model", "paper, code", "Eq. 8-9"),
         num("cost_w_length", &H::cost_w_length, "", closed(0, 1e6), 0, 1e6,
             "α of Cost^T: equal weights"),
@@ -186,6 +188,11 @@ const std::vector<ParamField<HapParams>>& hapFields() {
             "what counts as progress towards the goal", kFieldNotInJson),
         num("progress_new_ground", &H::progress_new_ground, "m", openLo(0, 100), 0, 100,
             "what counts as new ground", kFieldNotInJson),
+        num("goal_island_radius", &H::goal_island_radius, "m", closed(0, 50), 0, 50,
+            "an unseen goal walled in and seen round from this near is unreachable; 0 = never",
+            kFieldNotInJson),
+        num("goal_island_view_min", &H::goal_island_view_min, "m", closed(0, 50), 0, 50,
+            "nearer poses are in the LiDAR's blind zone", kFieldNotInJson),
         integer("stall_patience", &H::stall_patience, "ticks", closed(0, 1e9),
                 "standing still this long with a path marks a hazard ahead; 0 = never",
                 kFieldNotInJson),
@@ -241,6 +248,9 @@ const std::vector<ParamField<FollowerParams>>& followerFields() {
       boolean("stop_before_unseen", &F::stop_before_unseen,
               "speed held to stop short of unknown ground on the path ahead (Hazards)",
               kFieldNotInJson),
+      num("max_corner_cut", &F::max_corner_cut, "m", closed(0, 1), 0, 1,
+          "the chord to the look-ahead point stays this close to the path; 0 = off",
+          kFieldNotInJson),
   };
   return table;
 }

@@ -138,6 +138,13 @@ struct HapParams {
   /// Candidates within this distance (m) of a reached subgoal are skipped, [0, 100] (the code's
   /// closeList, with its bug fixed: excluded from the argmin too). Stops revisiting hole borders.
   double visited_radius = 1.0;
+  /// Last resort before unreachable: after no_frontier_patience / 2 ticks without a subgoal, a
+  /// leaf whose ∇ is at most this (but above δ) may be the local subgoal, [0, 1]; ≤ δ = off. At
+  /// a crest or along a shadow the tree cannot grow onto the unseen ground (an edge over
+  /// unknown cells fails), so its last leaves stand a little inside the known ground and their
+  /// ∇ stays just above δ: without this the robot said unreachable 2 m below a crest it had
+  /// only to drive onto. Reached leaves join the visited list, so the last resort ends.
+  double fallback_known_max = 0.9;
 
   // --- subgoal costs (Eq. 8-9) ---
   CostModelKind cost_model = CostModelKind::paper;
@@ -173,6 +180,16 @@ struct HapParams {
   double progress_min_distance = 1.0;
   /// What counts as new ground (m), (0, 100].
   double progress_new_ground = 3.0;
+  /// A goal on ground never seen, in an island of unseen ground walled by seen ground within
+  /// this distance of it (m), that the robot has had in view from every side (no 90° arc round
+  /// the goal without a pose between goal_island_view_min and this distance from it), is
+  /// unreachable (reason goal_unseen), [0, 50]; 0 = never. HAP grows only onto seen ground, so
+  /// no frontier can lead onto ground that stayed unseen from all round it: a pit's floor in
+  /// the shadow of its walls, the inside of a ring wall.
+  double goal_island_radius = 5.0;
+  /// Poses nearer the goal than this (m) do not count as having it in view, [0, 50]: the
+  /// LiDAR's blind zone round the robot.
+  double goal_island_view_min = 2.0;
   /// Ticks the robot may stay within stall_distance of one spot while it has a path to drive
   /// before the ground ahead of it counts as a hazard, [0, 1e9]; 0 = never. A slope the map
   /// allows (α) may still be one the vehicle cannot climb from a standstill, or a turn on it may
@@ -268,6 +285,13 @@ struct FollowerParams {
   /// the sensors see now. The front wheels lie TipGeometry::front_lever ahead of the centre (0
   /// without the tip geometry). false = off.
   bool stop_before_unseen = true;
+  /// How far (m) the body may cut inside the path's corners, [0, 1]; 0 = off (pure pursuit as
+  /// it is). Pure pursuit drives the chord to the look-ahead point, and at a corner that chord
+  /// leaves the strip the path's legs were checked on (HapParams::footprint_half_width = the
+  /// body's half width + 0.15 m for following error): beside a pit's corner a wheel went over
+  /// the rim. The look-ahead point is pulled back along the path until the chord stays within
+  /// this distance of it (or of the robot's own offset from the path, where that is larger).
+  double max_corner_cut = 0.15;
 
   void validate() const;
 };

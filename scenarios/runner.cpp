@@ -55,6 +55,12 @@ std::string unreachableReason(const planner::Plan& plan, const planner::HapParam
                     plan.closest_approach, p.progress_min_distance,
                     p.progress_patience * planner_period);
       break;
+    case planner::UnreachableReason::goal_unseen:
+      std::snprintf(buf, sizeof buf,
+                    "the goal's ground stayed unseen though the robot had it in view from every "
+                    "side, walled in within %.1f m (closest approach %.1f m)",
+                    p.goal_island_radius, plan.closest_approach);
+      break;
     default:
       std::snprintf(buf, sizeof buf,
                     "no subgoal for %.0f s: nothing the tree reaches is left to explore (closest "

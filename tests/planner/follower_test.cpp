@@ -230,10 +230,40 @@ TEST(Follower, TheArcsSweepPassesTheEdgeCheckAtACornerBesideAPit) {
   on.sweep_check = true;
   Follower checked(on);
   checked.setEdgeCheck(scout);
-  Follower unchecked(FollowerParams{});  // the default: off
+  FollowerParams off;  // the default (the sweep check off), and pure pursuit's own corner cut
+  off.max_corner_cut = 0.0;
+  Follower unchecked(off);
   unchecked.setEdgeCheck(scout);
   EXPECT_LT(closest(unchecked), 0.3);  // a wheel over the rim
   EXPECT_GT(closest(checked), 0.35);
+}
+
+// Pure pursuit drives the chord to its look-ahead point, and at a right-angle corner that chord
+// cuts 0.3-0.4 m inside the path, past the strip its legs were checked on (0.15 m beyond the
+// body's half width). With max_corner_cut the look-ahead point comes back along the path until the
+// chord keeps within 0.15 m of it (hazard suite: the rolling pit's corner, the ring wall's).
+TEST(Follower, TheBodyCutsACornerByNoMoreThanMaxCornerCut) {
+  const std::vector<Eigen::Vector3d> corner = {{-3.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 3.0, 0.0}};
+  auto deepestCut = [&](double max_cut) {
+    FollowerParams p;
+    p.max_corner_cut = max_cut;
+    Follower f(p);
+    Pose2 pose;
+    pose.xy = {-3.0, 0.0};
+    double v = 0.0, deepest = 0.0;
+    for (int i = 0; i < 600; ++i) {
+      const Command c = f.command(corner, pose, v, 0.02);
+      v = c.v;
+      pose.yaw += c.omega * 0.02;
+      pose.xy += v * 0.02 * Eigen::Vector2d(std::cos(pose.yaw), std::sin(pose.yaw));
+      if (pose.xy.x() < 0.0 && pose.xy.y() > 0.0)  // inside the corner: the distance to the path
+        deepest = std::max(deepest, std::min(-pose.xy.x(), pose.xy.y()));
+    }
+    EXPECT_GT(pose.xy.y(), 2.5);  // around the corner
+    return deepest;
+  };
+  EXPECT_GT(deepestCut(0.0), 0.25);
+  EXPECT_LT(deepestCut(0.15), 0.17);  // the unicycle's own lag past the chord: 2 cm
 }
 
 TEST(Follower, BacksUpOnlyAlongAFeasibleLine) {

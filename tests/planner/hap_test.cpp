@@ -74,10 +74,10 @@ TEST(HapParams, FieldTableCoversEveryFieldOnce) {
       ++doubles;
     }
   }
-  EXPECT_EQ(names.size(), 51u);
+  EXPECT_EQ(names.size(), 54u);
   EXPECT_NEAR(p.step, HapParams{}.step + 1.0, 1e-12);
   EXPECT_GT(doubles, 20);
-  EXPECT_EQ(followerFields().size(), 18u);
+  EXPECT_EQ(followerFields().size(), 19u);
   Mode m = Mode::hap;
   EXPECT_TRUE(parse("full_tree", m));
   EXPECT_EQ(m, Mode::full_tree);
@@ -534,6 +534,49 @@ TEST(Hap, NoProgressWithinTheBudgetEndsUnreachable) {
   EXPECT_EQ(all, 200);
 }
 
+// A goal on ground never seen, walled in by seen ground (a pit's floor in its walls' shadow),
+// that the robot has had in view from every side: HAP grows only onto seen ground, so nothing
+// can lead there, and the goal is unreachable (goal_unseen) once no 90° arc round it is left
+// without a pose in view of it. A side never stood on, poses in the blind zone, unseen ground that
+// reaches out past goal_island_radius, or the rule off: no verdict.
+TEST(Hap, AGoalUnseenFromEverySideWalledInIsUnreachable) {
+  const Eigen::Vector2d goal(15.0, 10.0);
+  auto island = [&](bool with_corridor) {
+    GridMap map = flat();
+    map.fill([&](const Eigen::Vector2d& c) {
+      const Eigen::Vector2d d = (c - goal).cwiseAbs();
+      const bool pit = d.x() < 1.5 && d.y() < 1.5;
+      const bool corridor = with_corridor && c.x() > goal.x() && d.y() < 0.3;  // out to x 40
+      return pit || corridor ? GridMap::kUnknown : 0.0;
+    });
+    return map;
+  };
+  // one tick at each of the first `sides` of eight bearings 45° apart round the goal, `dist` from
+  // it
+  auto circle = [&](const GridMap& map, double radius, int sides, double dist) {
+    HapParams p = smallWindow();
+    p.goal_island_radius = radius;
+    Hap hap(p);
+    Rng rng(4);
+    Plan plan;
+    for (int k = 0; k < sides && plan.status != PlanStatus::unreachable; ++k) {
+      const double a = -kPi + (k + 0.5) * kPi / 4;
+      const Eigen::Vector2d at = goal + dist * Eigen::Vector2d(std::cos(a), std::sin(a));
+      plan = hap.tick(map, {at, a + kPi}, goal, Budget{}, rng);
+    }
+    return plan;
+  };
+  const GridMap pit = island(false);
+  const Plan walled = circle(pit, 5.0, 8, 3.5);
+  EXPECT_EQ(walled.status, PlanStatus::unreachable);
+  EXPECT_EQ(walled.unreachable, UnreachableReason::goal_unseen);
+  EXPECT_EQ(walled.events.back().type, PlanEventType::unreachable);
+  EXPECT_NE(circle(pit, 5.0, 6, 3.5).status, PlanStatus::unreachable);  // a 135° arc not stood on
+  EXPECT_NE(circle(pit, 5.0, 8, 1.8).status, PlanStatus::unreachable);  // all in the blind zone
+  EXPECT_NE(circle(pit, 0.0, 8, 3.5).status, PlanStatus::unreachable);  // off
+  EXPECT_NE(circle(island(true), 5.0, 8, 3.5).status, PlanStatus::unreachable);  // reaches out
+}
+
 // A robot that does not move although it has a path to drive (a slope it cannot climb from a
 // standstill): after stall_patience ticks the ground ahead on its path becomes a hazard bubble,
 // just beyond a bubble's radius from the robot, and the path no longer runs through it. Off (0),
@@ -707,6 +750,53 @@ TEST(Hap, NothingToExploreEndsUnreachable) {
   for (int i = 0; i < 80 && last != PlanStatus::unreachable; ++i)
     last = hap.tick(map, {{10.0, 10.0}, 0.0}, {18.0, 18.0}, Budget{}, rng).status;
   EXPECT_EQ(last, PlanStatus::unreachable);
+}
+
+// HapParams::fallback_known_max. A corridor closed behind the robot, crossed 2 m ahead by an
+// unseen strip 0.4 m wide (a crest's shadow, a ring gap): the tree cannot grow across it (an
+// edge over unknown cells fails), and its leaves beside it read ∇ ≈ 0.75 > δ, so no leaf is a
+// candidate. Without the last resort the planner says unreachable; with it, after half its
+// patience, it sends the robot to a leaf at the strip, from where the strip is seen.
+TEST(Hap, ALeafBesideUnseenGroundIsTheLastResortBeforeUnreachable) {
+  Eigen::Vector2d robot(6.5, 10.0);
+  const test::FunctionMap map(
+      400, 200, 0.1, {0.0, 0.0},
+      [](const Eigen::Vector2d& c) {
+        return std::fabs(c.y() - 10.0) < 2.0 && c.x() > 4.0 ? 0.0 : 3.0;
+      },
+      [&](const Eigen::Vector2d& c) {
+        const bool strip = c.x() > 8.5 && c.x() < 8.9;
+        return (c - robot).cwiseAbs().maxCoeff() < 4.0 && (!strip || robot.x() > 7.5);
+      });
+  const Eigen::Vector2d goal(38.0, 10.0);
+  auto run = [&](double fallback, int ticks, Plan& first_subgoal, int& first_tick) {
+    robot = {6.5, 10.0};
+    HapParams p = smallWindow();
+    p.no_frontier_patience = 40;
+    p.fallback_known_max = fallback;
+    Hap hap(p);
+    Rng rng(5);
+    Plan plan;
+    first_tick = -1;
+    for (int i = 0; i < ticks && plan.status != PlanStatus::unreachable; ++i) {
+      plan = hap.tick(map, {robot, 0.0}, goal, Budget{}, rng);
+      if (first_tick < 0 && plan.subgoal.kind != SubgoalKind::none) {
+        first_subgoal = plan;
+        first_tick = i;
+      }
+    }
+    return plan;
+  };
+  Plan sub;
+  int at = 0;
+  EXPECT_EQ(run(0.0, 100, sub, at).status, PlanStatus::unreachable);
+  EXPECT_LT(at, 0);  // no subgoal ever
+  run(0.9, 60, sub, at);
+  ASSERT_GE(at, 20);  // not before half the patience
+  EXPECT_LT(at, 40);  // before unreachable
+  EXPECT_EQ(sub.subgoal.kind, SubgoalKind::local);
+  EXPECT_GT(sub.subgoal.xy.x(), 7.8);  // a leaf at the strip, not one behind the robot
+  EXPECT_LT(sub.subgoal.xy.x(), 8.5);
 }
 
 TEST(Hap, DeterministicForASeed) {
