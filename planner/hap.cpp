@@ -990,14 +990,12 @@ bool Hap::goalSeenRoundUnseen(const MapView& map, const Eigen::Vector2d& goal) {
     longest = std::max(longest, gap);
   }
   if (longest >= kBearingBins / 4) return false;  // a 90° arc round the goal never stood on
-  const double res = map.resolution();
-  const Eigen::Vector2d o = map.origin();
   const Eigen::Vector2i g = map.cellOf(goal);
   auto seenCell = [&](int ix, int iy) { return map.known(ix, iy) || seen_.seen(map, ix, iy); };
   if (seenCell(g.x(), g.y())) return false;
   // an 8-connected flood over unseen cells from the goal's, in the square of half size n round
   // it; the operating area's outside is a wall
-  const int n = static_cast<int>(std::ceil(params_.goal_island_radius / res));
+  const int n = static_cast<int>(std::ceil(params_.goal_island_radius / map.resolution()));
   const int side = 2 * n + 1;
   const double r2 = params_.goal_island_radius * params_.goal_island_radius;
   flood_seen_.assign(static_cast<std::size_t>(side) * side, 0);
@@ -1017,7 +1015,7 @@ bool Hap::goalSeenRoundUnseen(const MapView& map, const Eigen::Vector2d& goal) {
         flood_seen_[i] = 1;
         const int ix = g.x() + x - n, iy = g.y() + y - n;
         if (seenCell(ix, iy)) continue;
-        const Eigen::Vector2d p = o + (Eigen::Vector2d(ix, iy) + Eigen::Vector2d(0.5, 0.5)) * res;
+        const Eigen::Vector2d p = map.cellCenter(ix, iy);
         if (has_area_ && !area_.box.contains(p)) continue;
         if ((p - goal).squaredNorm() > r2) return false;  // the unseen ground reaches out
         flood_stack_.push_back(y * side + x);
