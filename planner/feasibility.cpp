@@ -139,7 +139,12 @@ EdgeCheck checkTurnClearance(const MapView& map, const Eigen::Vector2d& c, const
   return out;
 }
 
-double knownFraction(const MapView& map, const Eigen::Vector2d& c, double r, const SeenMask* seen) {
+namespace {
+
+// calls fn(ix, iy, d2) for each map-aligned cell whose centre lies within r (m) of c, d2 the
+// squared distance, row by row; stops early when fn returns true
+template <class Fn>
+void forEachCellWithin(const MapView& map, const Eigen::Vector2d& c, double r, Fn&& fn) {
   const double res = map.resolution();
   const Eigen::Vector2d o = map.origin();
   const int x0 = static_cast<int>(std::floor((c.x() - r - o.x()) / res));
@@ -147,24 +152,50 @@ double knownFraction(const MapView& map, const Eigen::Vector2d& c, double r, con
   const int y0 = static_cast<int>(std::floor((c.y() - r - o.y()) / res));
   const int y1 = static_cast<int>(std::floor((c.y() + r - o.y()) / res));
   const double r2 = r * r;
-  auto isKnown = [&](int ix, int iy) {
-    return map.known(ix, iy) || (seen && seen->seen(map, ix, iy));
-  };
-  int total = 0, known = 0;
   for (int iy = y0; iy <= y1; ++iy) {
     const double dy = o.y() + (iy + 0.5) * res - c.y();
     for (int ix = x0; ix <= x1; ++ix) {
       const double dx = o.x() + (ix + 0.5) * res - c.x();
-      if (dx * dx + dy * dy > r2) continue;
-      ++total;
-      known += isKnown(ix, iy) ? 1 : 0;
+      const double d2 = dx * dx + dy * dy;
+      if (d2 <= r2 && fn(ix, iy, d2)) return;
     }
   }
+}
+
+}  // namespace
+
+double knownFraction(const MapView& map, const Eigen::Vector2d& c, double r, const SeenMask* seen,
+                     bool readable) {
+  auto cellKnown = [&](int ix, int iy) {
+    return map.known(ix, iy) || (seen && seen->seen(map, ix, iy));
+  };
+  auto isKnown = [&](int ix, int iy) {
+    return cellKnown(ix, iy) && (!readable || (cellKnown(ix - 1, iy) && cellKnown(ix + 1, iy) &&
+                                               cellKnown(ix, iy - 1) && cellKnown(ix, iy + 1)));
+  };
+  int total = 0, known = 0;
+  forEachCellWithin(map, c, r, [&](int ix, int iy, double) {
+    ++total;
+    known += isKnown(ix, iy) ? 1 : 0;
+    return false;
+  });
   if (total == 0) {  // a circle smaller than a cell: judge by the cell under c
     const Eigen::Vector2i cell = map.cellOf(c);
     return isKnown(cell.x(), cell.y()) ? 1.0 : 0.0;
   }
   return static_cast<double>(known) / total;
+}
+
+bool dropWithin(const MapView& map, const Eigen::Vector2d& c, double r, double slope) {
+  const double h0 = map.heightAt(c);
+  if (std::isnan(h0)) return false;
+  const double res = map.resolution();
+  bool drop = false;
+  forEachCellWithin(map, c, r, [&](int ix, int iy, double d2) {
+    drop = map.known(ix, iy) && h0 - map.height(ix, iy) > slope * std::max(std::sqrt(d2), res);
+    return drop;
+  });
+  return drop;
 }
 
 }  // namespace hapsim::planner

@@ -55,8 +55,14 @@ EdgeCheck checkTurnClearance(const MapView& map, const Eigen::Vector2d& c, const
 
 /// ∇ = S_o / S_a: known cells among the map-aligned cells whose centres lie within r (m) of c,
 /// cells outside the window counting as unknown. 0 = nothing known, 1 = all known. With `seen`,
-/// a cell the map does not know now counts as known if the mask saw it known before.
+/// a cell the map does not know now counts as known if the mask saw it known before. With
+/// `readable`, a cell counts only if its four neighbours count too (HapParams::frontier_readable).
 double knownFraction(const MapView& map, const Eigen::Vector2d& c, double r,
-                     const SeenMask* seen = nullptr);
+                     const SeenMask* seen = nullptr, bool readable = false);
+
+/// True if a known cell whose centre lies within r (m) of c is lower than the map's height at c
+/// by more than `slope` times its distance: c stands at the rim of a descent steeper than α.
+/// False where the height at c is unknown.
+bool dropWithin(const MapView& map, const Eigen::Vector2d& c, double r, double slope);
 
 }  // namespace hapsim::planner

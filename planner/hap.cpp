@@ -556,8 +556,8 @@ void Hap::updateCandidates(const MapView& map) {
     }
     const Eigen::Vector2d p = tree_.pos(v);
     if (!window_.contains(p)) continue;  // ∇ is only evaluated inside the window
-    const double nabla = knownFraction(map, p, params_.frontier_radius, seenMask());
-    if (nabla > params_.frontier_known_max) {
+    const double nabla = nablaAt(map, p);
+    if (nabla > params_.frontier_known_max || besideDrop(map, p)) {
       disqualify(v);
       continue;
     }
@@ -597,7 +597,7 @@ void Hap::updateGlobalFrontiers(const MapView& map) {
     if (!window_.contains(p)) continue;
     if (tree_.alive(gv.tree) && (tree_.node(gv.tree.id).flags & Tree::kCandidate)) continue;
     // back in the window without its tree node: keep it only while it still borders the unknown
-    const double nabla = knownFraction(map, p, params_.frontier_radius, seenMask());
+    const double nabla = nablaAt(map, p);
     if (nabla > params_.frontier_known_max || (isHard(params_) && hazards_.inside(p)))
       gv.flags = static_cast<std::uint8_t>(gv.flags & ~HistoryGraph::kFrontier);
     else
@@ -781,8 +781,7 @@ void Hap::fallbackLeaves(const MapView& map, const Eigen::Vector2d& goal) {
     if (!tree_.alive(v) || v == root || !tree_.isLeaf(v)) continue;
     const Eigen::Vector2d p = tree_.pos(v);
     if (!window_.contains(p) || nearVisited(p) || (isHard(params_) && hazards_.inside(p))) continue;
-    if (knownFraction(map, p, params_.frontier_radius, seenMask()) > params_.fallback_known_max)
-      continue;
+    if (nablaAt(map, p) > params_.fallback_known_max || besideDrop(map, p)) continue;
     ids_.push_back(v);
     terms_.push_back(localTerms(v, goal));
   }

@@ -209,6 +209,15 @@ class Hap {
   bool nearVisited(const Eigen::Vector2d& p) const;
   // the mask ∇ reads beside the map, none when HapParams::frontier_seen_memory is off
   const SeenMask* seenMask() const { return params_.frontier_seen_memory ? &seen_ : nullptr; }
+  // ∇ at p (Eq. 6) as the params read it: the seen mask, readable ground only
+  double nablaAt(const MapView& map, const Eigen::Vector2d& p) const {
+    return knownFraction(map, p, params_.frontier_radius, seenMask(), params_.frontier_readable);
+  }
+  // HapParams::frontier_skip_drops
+  bool besideDrop(const MapView& map, const Eigen::Vector2d& p) const {
+    return params_.frontier_skip_drops &&
+           dropWithin(map, p, params_.frontier_radius, params_.slope_max);
+  }
   void decide(const MapView& map, const Pose2& pose, const Eigen::Vector2d& goal, bool root_changed,
               Plan& plan);
   // true when the goal lies on ground never seen, walled in by seen ground within

@@ -121,6 +121,19 @@ struct HapParams {
   /// leaves, and without the memory a leaf at its edge over ground explored earlier is a
   /// frontier again. false = ∇ on the window alone (the paper).
   bool frontier_seen_memory = true;
+  /// ∇ counts a cell as known only where the map can be read round it: the cell and its four
+  /// neighbours known (or seen). An edge reads heights bilinearly, NaN beside any unknown cell,
+  /// so ground seen in the LiDAR's rings at range or speckled beside shadows is known cell by
+  /// cell yet no edge crosses it: leaves at the edge of the ground the tree can use read it as
+  /// known and none is a candidate. false = every known cell counts (the paper), the default:
+  /// the hazard suite reaches more with it but the robot then explores pit rims and tips more
+  /// (docs/planner.md).
+  bool frontier_readable = false;
+  /// A leaf within frontier_radius of known ground lower than it by more than α times the
+  /// distance stands at a drop-off's rim: the unknown beside it is the drop's shadow or ground
+  /// beyond the drop, which no edge reaches from here, so it is no candidate (nor the last
+  /// resort's). false = ∇ alone decides (the paper).
+  bool frontier_skip_drops = false;
   /// n_δ: use local subgoals only if there are at least this many, [1, 100000].
   int min_local_candidates = 2;
   /// With fewer than n_δ local candidates, a local one that Cost^G itself ranks above every

@@ -74,7 +74,7 @@ TEST(HapParams, FieldTableCoversEveryFieldOnce) {
       ++doubles;
     }
   }
-  EXPECT_EQ(names.size(), 54u);
+  EXPECT_EQ(names.size(), 56u);
   EXPECT_NEAR(p.step, HapParams{}.step + 1.0, 1e-12);
   EXPECT_GT(doubles, 20);
   EXPECT_EQ(followerFields().size(), 19u);
@@ -308,7 +308,8 @@ TEST(Hap, CandidatesAreLeavesAtTheKnownBoundary) {
     ASSERT_TRUE(hap.tree().alive(c.node));
     EXPECT_TRUE(hap.tree().isLeaf(c.node.id));
     const Eigen::Vector2d q = hap.tree().pos(c.node.id);
-    EXPECT_LE(knownFraction(map, q, p.frontier_radius), p.frontier_known_max);
+    EXPECT_LE(knownFraction(map, q, p.frontier_radius, nullptr, p.frontier_readable),
+              p.frontier_known_max);
     EXPECT_GT((q - Eigen::Vector2d(10.0, 10.0)).norm(), 1.5);  // near the boundary
     EXPECT_LE(c.nabla_max, p.frontier_known_max);
     ASSERT_NE(c.vertex, kNoVertex);  // V_F joined the graph with its branch
@@ -756,7 +757,9 @@ TEST(Hap, NothingToExploreEndsUnreachable) {
 // unseen strip 0.4 m wide (a crest's shadow, a ring gap): the tree cannot grow across it (an
 // edge over unknown cells fails), and its leaves beside it read ∇ ≈ 0.75 > δ, so no leaf is a
 // candidate. Without the last resort the planner says unreachable; with it, after half its
-// patience, it sends the robot to a leaf at the strip, from where the strip is seen.
+// patience, it sends the robot to a leaf at the strip, from where the strip is seen. ∇ counts
+// every known cell here (frontier_readable off): with it the strip's borders are unreadable too,
+// the strip reads 0.6 m wide and its leaves are candidates at once (its own test below).
 TEST(Hap, ALeafBesideUnseenGroundIsTheLastResortBeforeUnreachable) {
   Eigen::Vector2d robot(6.5, 10.0);
   const test::FunctionMap map(
@@ -774,6 +777,7 @@ TEST(Hap, ALeafBesideUnseenGroundIsTheLastResortBeforeUnreachable) {
     HapParams p = smallWindow();
     p.no_frontier_patience = 40;
     p.fallback_known_max = fallback;
+    p.frontier_readable = false;
     Hap hap(p);
     Rng rng(5);
     Plan plan;
@@ -797,6 +801,97 @@ TEST(Hap, ALeafBesideUnseenGroundIsTheLastResortBeforeUnreachable) {
   EXPECT_EQ(sub.subgoal.kind, SubgoalKind::local);
   EXPECT_GT(sub.subgoal.xy.x(), 7.8);  // a leaf at the strip, not one behind the robot
   EXPECT_LT(sub.subgoal.xy.x(), 8.5);
+}
+
+// For the frontier tests below: a small window, a short no-frontier patience and no last resort,
+// so a subgoal is a frontier candidate.
+HapParams frontierOnlyParams() {
+  HapParams p = smallWindow();
+  p.no_frontier_patience = 40;
+  p.fallback_known_max = 0.0;
+  return p;
+}
+
+// The tick (of at most 60, the robot standing still) at which the planner first has a subgoal,
+// that tick's plan in `first`; -1 if it has none before it says unreachable or the ticks run out.
+int firstSubgoalTick(const HapParams& p, const MapView& map, const Eigen::Vector2d& robot,
+                     const Eigen::Vector2d& goal, Plan& first) {
+  Hap hap(p);
+  Rng rng(5);
+  Plan plan;
+  for (int i = 0; i < 60 && plan.status != PlanStatus::unreachable; ++i) {
+    plan = hap.tick(map, {robot, 0.0}, goal, Budget{}, rng);
+    if (plan.subgoal.kind != SubgoalKind::none) {
+      first = plan;
+      return i;
+    }
+  }
+  return -1;
+}
+
+// HapParams::frontier_readable. The same corridor, with the ground 2-4 m ahead of the robot seen
+// in every other column only (a LiDAR ring's streaks at range): known cell by cell, yet no edge
+// reads a height there (bilinear, NaN beside an unknown cell), so the tree stops at its near
+// side. Counting each streak cell as known, the leaves there read ∇ ≈ 0.75 > δ and none is a
+// candidate; counting readable ground only, they are the frontier.
+TEST(Hap, StreakedGroundTheTreeCannotReadIsAFrontier) {
+  const Eigen::Vector2d robot(6.5, 10.0);
+  const test::FunctionMap map(
+      400, 200, 0.1, {0.0, 0.0},
+      [](const Eigen::Vector2d& c) {
+        return std::fabs(c.y() - 10.0) < 2.0 && c.x() > 4.0 ? 0.0 : 3.0;
+      },
+      [&](const Eigen::Vector2d& c) {
+        const bool streaked = c.x() > 8.5;
+        const bool lit = static_cast<int>(std::floor(c.x() / 0.1)) % 2 == 0;
+        return (c - robot).cwiseAbs().maxCoeff() < 4.0 && (!streaked || lit);
+      });
+  const Eigen::Vector2d goal(38.0, 10.0);
+  auto run = [&](bool readable, Plan& first_subgoal) {
+    HapParams p = frontierOnlyParams();
+    p.frontier_readable = readable;
+    return firstSubgoalTick(p, map, robot, goal, first_subgoal);
+  };
+  Plan sub;
+  EXPECT_LT(run(false, sub), 0);  // no subgoal: unreachable
+  const int at = run(true, sub);
+  ASSERT_GE(at, 0);
+  EXPECT_LT(at, 20);  // a frontier, not the last resort
+  EXPECT_EQ(sub.subgoal.kind, SubgoalKind::local);
+  EXPECT_GT(sub.subgoal.xy.x(), 7.8);  // a leaf at the streaks, not one behind the robot
+  EXPECT_LT(sub.subgoal.xy.x(), 8.6);
+}
+
+// HapParams::frontier_skip_drops. The same corridor, ending 2 m ahead of the robot at the rim
+// of a 3 m pit: its near side lies in the rim's shadow (unknown for 0.4 m), its floor beyond is
+// seen in a ring's streaks, unreadable (frontier_readable). The leaves at the rim read as a
+// frontier, but nothing reaches the pit from there, and a robot sent to the rim turns beside
+// the drop. With the rule they are no candidates.
+TEST(Hap, ALeafAtADropOffsRimIsNoFrontier) {
+  const Eigen::Vector2d robot(6.5, 10.0);
+  const test::FunctionMap map(
+      400, 200, 0.1, {0.0, 0.0},
+      [](const Eigen::Vector2d& c) {
+        if (std::fabs(c.y() - 10.0) >= 2.0 || c.x() <= 4.0) return 3.0;
+        return c.x() > 8.5 ? -3.0 : 0.0;
+      },
+      [&](const Eigen::Vector2d& c) {
+        const bool shadow = c.x() > 8.5 && c.x() < 8.9;
+        const bool lit = static_cast<int>(std::floor(c.x() / 0.1)) % 2 == 0;
+        return (c - robot).cwiseAbs().maxCoeff() < 4.0 && !shadow && (c.x() < 8.9 || lit);
+      });
+  const Eigen::Vector2d goal(38.0, 10.0);
+  auto run = [&](bool skip, Plan& first_subgoal) {
+    HapParams p = frontierOnlyParams();
+    p.frontier_readable = true;
+    p.frontier_skip_drops = skip;
+    return firstSubgoalTick(p, map, robot, goal, first_subgoal);
+  };
+  Plan sub;
+  ASSERT_GE(run(false, sub), 0);
+  EXPECT_EQ(sub.subgoal.kind, SubgoalKind::local);
+  EXPECT_GT(sub.subgoal.xy.x(), 7.8);                          // a leaf at the rim
+  EXPECT_LT(run(true, sub), 0) << sub.subgoal.xy.transpose();  // none: no other frontier
 }
 
 TEST(Hap, DeterministicForASeed) {
