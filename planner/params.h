@@ -126,8 +126,8 @@ struct HapParams {
   /// so ground seen in the LiDAR's rings at range or speckled beside shadows is known cell by
   /// cell yet no edge crosses it: leaves at the edge of the ground the tree can use read it as
   /// known and none is a candidate. false = every known cell counts (the paper), the default:
-  /// the hazard suite reaches more with it but the robot then explores pit rims and tips more
-  /// (docs/planner.md).
+  /// the hazard suite reaches more with it, but the rims of pits and holes whose floor lies in
+  /// shadow become frontiers, and the robot, sent there, tips more (docs/planner.md).
   bool frontier_readable = false;
   /// A leaf within frontier_radius of known ground lower than it by more than α times the
   /// distance stands at a drop-off's rim: the unknown beside it is the drop's shadow or ground
