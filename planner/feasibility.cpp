@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace hapsim::planner {
 namespace {
@@ -103,6 +104,75 @@ EdgeCheck checkEdge(const MapView& map, const Eigen::Vector2d& a, const Eigen::V
       out.max_slope = std::max(out.max_slope, cross);
       if (cross > p.slope_max) {
         out.result = EdgeResult::too_steep;
+        return out;
+      }
+    }
+  }
+  if (p.body_length > 0.0 && !checkBody(map, a, b, p).ok()) out.result = EdgeResult::body_contact;
+  return out;
+}
+
+namespace {
+
+// The height (m) of the lowest point of a wheel of radius r resting at arc length s on a line
+// sampled every ds from its start (h[0 .. count-1]): the circle sits on the highest of the
+// samples within r of s. NaN where one of them is unknown or the wheel runs off the samples.
+double wheelBottom(const double* h, int count, double ds, double s, double r) {
+  const int lo = static_cast<int>(std::ceil((s - r) / ds - 1e-9));
+  const int hi = static_cast<int>(std::floor((s + r) / ds + 1e-9));
+  if (lo < 0 || hi >= count) return std::numeric_limits<double>::quiet_NaN();
+  double centre = -std::numeric_limits<double>::infinity();
+  for (int i = lo; i <= hi; ++i) {
+    if (std::isnan(h[i])) return h[i];
+    const double u = i * ds - s;
+    centre = std::max(centre, h[i] + std::sqrt(std::max(0.0, r * r - u * u)));
+  }
+  return centre - r;
+}
+
+}  // namespace
+
+EdgeCheck checkBody(const MapView& map, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                    const HapParams& p) {
+  EdgeCheck out;
+  const double length = (b - a).norm();
+  if (p.body_length <= 0.0 || length < kMinEdgeLength) return out;
+  const double half_base = 0.5 * p.body_wheelbase, r = p.body_wheel_radius;
+  // the lines reach past the edge's ends by what the body and its wheels cover at the ends
+  const double ext = std::max(0.5 * p.body_length, half_base + r);
+  const int m = static_cast<int>(std::ceil((length + 2.0 * ext) / (0.5 * map.resolution())));
+  const double ds = (length + 2.0 * ext) / m;
+  const int count = m + 1;
+  const Eigen::Vector2d d = (b - a) / length;
+  const Eigen::Vector2d start = a - ext * d, end = b + ext * d;
+  const Eigen::Vector2d side = 0.5 * p.body_track * Eigen::Vector2d(-d.y(), d.x());
+  double stack_h[3 * (kStackSamples + 1)];
+  std::vector<double> heap_h;
+  double* centre = stack_h;
+  if (count > kStackSamples + 1) {
+    heap_h.resize(3 * static_cast<std::size_t>(count));
+    centre = heap_h.data();
+  }
+  double* left = centre + count;
+  double* right = left + count;
+  map.sampleSegment(start, end, m, centre);
+  map.sampleSegment(start + side, end + side, m, left);
+  map.sampleSegment(start - side, end - side, m, right);
+  const int reach = static_cast<int>(std::floor(0.5 * p.body_length / ds + 1e-9));
+  for (int k = 0; ext + k * ds <= ext + length + 1e-9; ++k) {
+    const double s = ext + k * ds;  // the station along the lines
+    const double rear = 0.5 * (wheelBottom(left, count, ds, s - half_base, r) +
+                               wheelBottom(right, count, ds, s - half_base, r));
+    const double front = 0.5 * (wheelBottom(left, count, ds, s + half_base, r) +
+                                wheelBottom(right, count, ds, s + half_base, r));
+    if (std::isnan(rear) || std::isnan(front)) continue;
+    const double pitch = (front - rear) / p.body_wheelbase;  // rise per metre along the body
+    const int i0 = static_cast<int>(std::lround(s / ds));
+    for (int i = std::max(0, i0 - reach); i <= std::min(count - 1, i0 + reach); ++i) {
+      if (std::isnan(centre[i])) continue;
+      const double underside = 0.5 * (rear + front) + pitch * (i * ds - s) + p.body_clearance;
+      if (centre[i] > underside) {
+        out.result = EdgeResult::body_contact;
         return out;
       }
     }

@@ -10,9 +10,9 @@
 
 namespace hapsim::planner {
 
-/// Outcome of an edge check. Only too_steep and too_bumpy count as a failed connection for the
-/// saturated vector: unknown or outside cells say nothing about the terrain.
-enum class EdgeResult : std::uint8_t { ok, too_steep, too_bumpy, unknown, outside };
+/// Outcome of an edge check. too_steep, too_bumpy and body_contact count as a failed connection
+/// for the saturated vector: unknown or outside cells say nothing about the terrain.
+enum class EdgeResult : std::uint8_t { ok, too_steep, too_bumpy, body_contact, unknown, outside };
 
 /// Result of checkEdge.
 struct EdgeCheck {
@@ -24,7 +24,8 @@ struct EdgeCheck {
   bool ok() const { return result == EdgeResult::ok; }
   /// True for the terrain failures that set a sector bit.
   bool terrainFailure() const {
-    return result == EdgeResult::too_steep || result == EdgeResult::too_bumpy;
+    return result == EdgeResult::too_steep || result == EdgeResult::too_bumpy ||
+           result == EdgeResult::body_contact;
   }
 };
 
@@ -40,8 +41,20 @@ int metaSegmentsFor(double length, const HapParams& p);
 /// footprint_half_width > 0 the two parallel lines at ±half width must pass too, and so must
 /// the cross slope |h_side - h_centre| / half width at every station (a wall parallel to the
 /// edge only shows across); the first failure decides, mean_slope is the centre line's.
+/// Then, with body_length > 0, checkBody.
 EdgeCheck checkEdge(const MapView& map, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                     const HapParams& p, int min_segments = 0);
+
+/// The body over the ground along a→b (HapParams::body_length): at stations half a map cell
+/// apart from a to b, the vehicle heads along the edge with its four wheels, circles of
+/// body_wheel_radius, resting on the heights of its two tracks (±body_track / 2) at
+/// ±body_wheelbase / 2 from the station. The chassis' underside, body_clearance above the plane
+/// of the wheels' lowest points, must stay above every height of the centre line within
+/// ±body_length / 2 of the station; body_contact where it does not. A station with an unknown
+/// sample under a wheel is not judged, nor an unknown sample under the body. Always ok when
+/// body_length is 0.
+EdgeCheck checkBody(const MapView& map, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                    const HapParams& p);
 
 /// The turn-on-the-spot check around a node at `c`: `spokes` lines from c out to
 /// turn_clearance_radius, each judged as an edge's centre line (every ℓ ≤ slope_max), one

@@ -118,6 +118,19 @@ double Follower::unseenAhead(const MapView& map, const std::vector<Eigen::Vector
   return std::numeric_limits<double>::infinity();
 }
 
+double Follower::bodyContactAhead(const MapView& map, const std::vector<Eigen::Vector3d>& path,
+                                  double s_from, double horizon, const HapParams& p) {
+  if (p.body_length <= 0.0) return std::numeric_limits<double>::infinity();
+  const double step = map.resolution();
+  for (double s = 0.0; s <= horizon; s += step) {
+    const Eigen::Vector2d a = pointAt(path, s_from + s), b = pointAt(path, s_from + s + step);
+    if ((b - a).norm() < 1e-9) break;  // the path's end
+    if (!checkBody(map, a, b, p).ok())
+      return s == 0.0 ? std::numeric_limits<double>::infinity() : std::max(0.0, s - step);
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
 bool Follower::discKnown(const MapView& map, const Eigen::Vector2d& c, double radius) {
   const double res = map.resolution();
   if (std::isnan(map.heightAt(c))) return false;
@@ -243,13 +256,20 @@ Command Follower::command(const std::vector<Eigen::Vector3d>& path, const Pose2&
   if (tip_ && up_body && p_.energy_speed_ratio > 0.0)
     v = std::min(v, p_.energy_speed_ratio * energySpeed(*tip_, *up_body));
   v = std::min(v, std::sqrt(2.0 * p_.max_decel * remaining));  // stop at the end
-  if (map && p_.stop_before_unseen) {
+  const bool body = edge_params_ && edge_params_->body_length > 0.0 && p_.stop_before_body_contact;
+  if (map && (p_.stop_before_unseen || body)) {
     const double front = tip_ ? tip_->front_lever : 0.0;
-    const double horizon = front + 0.5 * p_.max_speed * p_.max_speed / p_.max_decel + 0.5;
-    const double unseen = unseenAhead(*map, path, s_proj, std::min(horizon, remaining));
+    const double horizon =
+        std::min(remaining, front + 0.5 * p_.max_speed * p_.max_speed / p_.max_decel + 0.5);
+    // how far the robot's centre may go on: its front wheels short of unknown ground, its body
+    // short of the first place where it would touch the ground
+    double gap = std::numeric_limits<double>::infinity();
+    if (p_.stop_before_unseen)
+      gap = std::max(0.0, unseenAhead(*map, path, s_proj, horizon) - front);
+    if (body) gap = std::min(gap, bodyContactAhead(*map, path, s_proj, horizon, *edge_params_));
     // the speed whose braking at max_decel, one command per dt, ends within the gap:
     // v^2 / (2 a) + v dt / 2 <= gap
-    const double gap = std::max(0.0, unseen - front), half = 0.5 * p_.max_decel * dt;
+    const double half = 0.5 * p_.max_decel * dt;
     v = std::min(v, std::sqrt(half * half + 2.0 * p_.max_decel * gap) - half);
   }
   return limit(v, kappa, dt, true);

@@ -82,6 +82,11 @@ class Follower {
   /// is none.
   static double unseenAhead(const MapView& map, const std::vector<Eigen::Vector3d>& path,
                             double s_from, double horizon);
+  /// Arc length from s_from along the path to the last station, one cell apart, before the
+  /// first where the body check fails (planner::checkBody with p), within horizon (m); +inf
+  /// where there is none, or where it fails at s_from already.
+  static double bodyContactAhead(const MapView& map, const std::vector<Eigen::Vector3d>& path,
+                                 double s_from, double horizon, const HapParams& p);
 
  private:
   Command limit(double v_target, double kappa_or_omega, double dt, bool is_curvature = false,

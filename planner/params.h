@@ -91,6 +91,22 @@ struct HapParams {
   /// robustness sweep's forest pairs fell from 30/30 to 1/30 (no candidate left): off until a
   /// disc check that costs the forest nothing exists (docs/planner.md "Hazards").
   double turn_clearance_radius = 0.0;
+  /// The body over the ground (0 = off): at stations along an edge, the vehicle stands with its
+  /// wheels (circles of body_wheel_radius on the two tracks, body_wheelbase apart) resting on the
+  /// map, and the chassis' underside, body_clearance above the wheels' contact plane, must clear
+  /// every height under the centre line over body_length. α judges the ground's slope as if the
+  /// robot were a point: a ditch 0.25 m deep and 0.7 m wide has 30-35° sides that pass α (35°),
+  /// yet the body is longer than the ditch, and with its front wheels on the floor its bumper
+  /// runs into the far side (the Mars yard's dry channel: nose down at 29-42°, tipped). A rock
+  /// between the wheels (high centring) fails the same test. Unknown samples are not judged.
+  /// Off by default (0): on, the Mars yard tipped more, not less (docs/planner.md "Hazards").
+  /// The other four default to the Scout 2.0 (0.498 m wheelbase, 0.582 m track, 0.165 m wheels,
+  /// 0.135 m clearance); the Scout's body_length is 0.93. Set them for another vehicle.
+  double body_length = 0.0;
+  double body_wheelbase = 0.498;
+  double body_track = 0.582;
+  double body_wheel_radius = 0.165;
+  double body_clearance = 0.135;
   /// Edges that touch an unknown (NaN) cell are infeasible. The paper is silent; off = the code.
   bool unknown_is_infeasible = true;
 
@@ -298,6 +314,12 @@ struct FollowerParams {
   /// the sensors see now. The front wheels lie TipGeometry::front_lever ahead of the centre (0
   /// without the tip geometry). false = off.
   bool stop_before_unseen = true;
+  /// With a map and the planner's edge check (HapParams::body_length > 0), speed is held so the
+  /// robot can stop before the first place on the path ahead where its body would touch the
+  /// ground on the map the sensors hold now (planner::checkBody): the same old tree edges, now
+  /// seen to cross a ditch narrower than the body. Where the body check fails already where the
+  /// robot stands, nothing is held (it must be able to drive out). false = off.
+  bool stop_before_body_contact = true;
   /// How far (m) the body may cut inside the path's corners, [0, 1]; 0 = off (pure pursuit as
   /// it is). Pure pursuit drives the chord to the look-ahead point, and at a corner that chord
   /// leaves the strip the path's legs were checked on (HapParams::footprint_half_width = the

@@ -41,6 +41,8 @@ const char* resultName(planner::EdgeResult r) {
       return "too_steep";
     case planner::EdgeResult::too_bumpy:
       return "too_bumpy";
+    case planner::EdgeResult::body_contact:
+      return "body_contact";
     case planner::EdgeResult::unknown:
       return "unknown";
     case planner::EdgeResult::outside:

@@ -132,6 +132,67 @@ TEST(Feasibility, TurnClearanceDiscAtARim) {
   EXPECT_TRUE(checkTurnClearance(map, {2.6, 2.5}, p).ok());
 }
 
+// a trough across x = 3 (a dry channel): `depth` deep and `width` wide at the top, its sides
+// straight lines at the angle that takes depth over half the width
+FunctionMap trough(double depth, double width) {
+  return FunctionMap(80, 60, 0.1, {0.0, 0.0}, [depth, width](const Eigen::Vector2d& p) {
+    const double u = std::fabs(p.x() - 3.0);
+    return u >= 0.5 * width ? 0.0 : -depth * (1.0 - u / (0.5 * width));
+  });
+}
+
+HapParams scoutBody() {
+  HapParams p;
+  p.slope_max = slopeFromDeg(35.0);                           // the hazard suite's α
+  p.slope_sum_max = std::numeric_limits<double>::infinity();  // α alone
+  p.body_length = 0.93;  // the other body fields default to the Scout's
+  return p;
+}
+
+// a channel like the Mars yard's, 0.25 m deep and 0.8 m wide: its 32° sides pass α (35°), yet the
+// 0.93 m body, front wheels on the floor, runs its bumper into the far side
+TEST(Feasibility, TheBodyTouchesTheFarSideOfADitchShorterThanItself) {
+  const FunctionMap narrow = trough(0.25, 0.8);
+  HapParams p = scoutBody();
+  p.body_length = 0.0;
+  EXPECT_TRUE(checkEdge(narrow, {2.5, 3.0}, {3.0, 3.0}, p).ok());
+  EXPECT_TRUE(checkEdge(narrow, {3.0, 3.0}, {3.5, 3.0}, p).ok());
+  p = scoutBody();
+  const EdgeCheck in = checkEdge(narrow, {2.5, 3.0}, {3.0, 3.0}, p);
+  EXPECT_EQ(in.result, EdgeResult::body_contact);
+  EXPECT_TRUE(in.terrainFailure());
+  EXPECT_EQ(checkBody(narrow, {2.5, 3.0}, {3.0, 3.0}, p).result, EdgeResult::body_contact);
+  // along the channel's floor the body lies in it, wheels and all: no contact
+  EXPECT_TRUE(checkBody(narrow, {3.0, 1.0}, {3.0, 1.5}, p).ok());
+  // the same depth over 3 m (9.5° sides): the body follows the ground
+  const FunctionMap wide = trough(0.25, 3.0);
+  for (double x = 1.0; x < 5.0; x += 0.5)
+    EXPECT_TRUE(checkEdge(wide, {x, 3.0}, {x + 0.5, 3.0}, p).ok());
+  // a 30° plane and level ground are no contact, across and along
+  const FunctionMap slope = ramp(30.0);
+  EXPECT_TRUE(checkBody(slope, {3.0, 3.0}, {3.5, 3.0}, p).ok());
+  EXPECT_TRUE(checkBody(slope, {3.0, 3.0}, {3.0, 3.5}, p).ok());
+}
+
+// a hump between the wheels lifts the belly off: 0.2 m high under the centre line, its flanks
+// gentle enough for α, and the wheels on either side of it on level ground
+TEST(Feasibility, AHumpUnderTheBellyIsBodyContact) {
+  const FunctionMap hump(80, 60, 0.1, {0.0, 0.0}, [](const Eigen::Vector2d& p) {
+    const double u = std::fabs(p.y() - 3.0);  // a ridge along x, 0.5 m wide at its foot
+    return u >= 0.25 ? 0.0 : 0.16 * (1.0 - u / 0.25);
+  });
+  HapParams p = scoutBody();
+  p.footprint_half_width = 0.0;  // the strip's side lines see the flanks: judge the body alone
+  EXPECT_TRUE(checkBody(hump, {1.0, 2.0}, {1.5, 2.0}, p).ok());  // beside it
+  EXPECT_EQ(checkBody(hump, {1.0, 3.0}, {1.5, 3.0}, p).result, EdgeResult::body_contact);
+  // unknown ground under the body is not judged
+  const FunctionMap unseen(
+      80, 60, 0.1, {0.0, 0.0},
+      [](const Eigen::Vector2d& q) { return std::fabs(q.y() - 3.0) < 0.25 ? 0.16 : 0.0; },
+      [](const Eigen::Vector2d& q) { return std::fabs(q.y() - 3.0) > 0.1; });
+  EXPECT_TRUE(checkBody(unseen, {1.0, 3.0}, {1.5, 3.0}, p).ok());
+}
+
 TEST(KnownFraction, AllKnownNoneKnownAndHalf) {
   const GridMap known = test::flatGrid(100, 100, 0.1, {0.0, 0.0});
   EXPECT_DOUBLE_EQ(knownFraction(known, {5.0, 5.0}, 1.0), 1.0);

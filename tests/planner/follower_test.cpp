@@ -142,6 +142,42 @@ TEST(Follower, StopsWithItsFrontWheelsShortOfUnseenGroundOnThePath) {
   }
 }
 
+// a path across a channel shorter than the body: the body would touch its far side, and the
+// follower holds its speed to stop before the first station where it would (the planner grew the
+// path's edges when the channel was not seen as it is now)
+TEST(Follower, StopsBeforeWhereItsBodyWouldTouchTheGround) {
+  const test::FunctionMap channel(200, 100, 0.1, {-1.0, -5.0}, [](const Eigen::Vector2d& p) {
+    const double u = std::fabs(p.x() - 4.0);
+    return u >= 0.4 ? 0.0 : -0.25 * (1.0 - u / 0.4);
+  });
+  HapParams edge;
+  edge.slope_max = slopeFromDeg(35.0);
+  edge.slope_sum_max = std::numeric_limits<double>::infinity();
+  edge.body_length = 0.93;
+  const std::vector<Eigen::Vector3d> path = straight(10.0);
+  const double stop = Follower::bodyContactAhead(channel, path, 0.0, 8.0, edge);
+  EXPECT_GT(stop, 3.0);  // the front wheels reach the floor at x ≈ 3.75
+  EXPECT_LT(stop, 3.8);
+  // standing where the body already touches, nothing is held: it must be able to drive out
+  // (the first station that fails lies one cell past `stop`)
+  EXPECT_TRUE(std::isinf(Follower::bodyContactAhead(channel, path, stop + 0.1, 1.0, edge)));
+  for (const bool on : {true, false}) {
+    FollowerParams params;
+    params.stop_before_body_contact = on;
+    Follower f(params);
+    f.setEdgeCheck(edge);
+    Pose2 pose;
+    const std::vector<double> v = drive(f, path, pose, 15.0, &channel);
+    if (on) {
+      EXPECT_LT(pose.xy.x(), stop + 0.05);
+      EXPECT_GT(pose.xy.x(), stop - 0.3);
+      EXPECT_EQ(v.back(), 0.0);
+    } else {
+      EXPECT_GT(pose.xy.x(), 9.0);
+    }
+  }
+}
+
 // the limits run from the follower's own command: a vehicle that trails its command (uphill,
 // measured speed 0) still gets a growing command, up to cruise
 TEST(Follower, CommandGrowsWhileTheMeasuredSpeedLags) {

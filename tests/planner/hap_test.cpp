@@ -74,10 +74,10 @@ TEST(HapParams, FieldTableCoversEveryFieldOnce) {
       ++doubles;
     }
   }
-  EXPECT_EQ(names.size(), 56u);
+  EXPECT_EQ(names.size(), 61u);
   EXPECT_NEAR(p.step, HapParams{}.step + 1.0, 1e-12);
   EXPECT_GT(doubles, 20);
-  EXPECT_EQ(followerFields().size(), 19u);
+  EXPECT_EQ(followerFields().size(), 20u);
   Mode m = Mode::hap;
   EXPECT_TRUE(parse("full_tree", m));
   EXPECT_EQ(m, Mode::full_tree);

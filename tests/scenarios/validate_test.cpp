@@ -130,6 +130,20 @@ sc::EdgeTrial trial(int edge, const std::string& accept, std::vector<hapsim::Out
   return t;
 }
 
+// the shipped validation scripts load, and share the edges and grid of lib/validation.lua
+TEST(ValidateSchema, ShippedScriptsLoad) {
+  const std::string dir = hapsim::test::sourceDir() + "/scenarios/";
+  const sc::ValidateSpec def = sc::loadValidateSpec(dir + "validate_default.lua");
+  const sc::ValidateSpec hazards = sc::loadValidateSpec(dir + "validate_hazards.lua");
+  EXPECT_EQ(hazards.name, "validate_hazards");
+  std::vector<std::string> names;
+  for (const sc::ValidateTerrain& t : hazards.terrains) names.push_back(t.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"pits_rolling", "terrace_ramp", "ridge45_pass",
+                                             "boulders_dense", "marsyard2022", "vertibench5"}));
+  EXPECT_EQ(hazards.count, def.count);
+  EXPECT_EQ(sc::loadValidateSpec(dir + "validate_suspended.lua").count, def.count);
+}
+
 TEST(ValidateCodec, ATrialRoundTripsAndAnotherVersionsNameIsRefused) {
   using hapsim::Outcome;
   const sc::EdgeTrial t = trial(3, "10", {Outcome::traversed, Outcome::fell_off});
