@@ -124,6 +124,7 @@ ValidateSpec readSpec(LuaState& lua, const fs::path& dir) {
     r.number("from", s.sense_from, 0, reach, "m");
     r.number("to", s.sense_to, 0, reach, "m");
     r.number("step", s.sense_step, 0.01, reach, "m");
+    r.boolean("blind_fill_start_only", s.sense_blind_fill_start_only);
     if (s.sense_to > s.sense_from) r.fail("to", "a distance no larger than sense.from");
   });
   withTable(t, "grid", [&](TableReader& r) {

@@ -70,6 +70,10 @@ struct ValidateSpec {
 
   // --- sensing: the approach, a scan every `step` m from `from` m to `to` m behind the start ---
   double sense_from = 4.0, sense_to = 1.0, sense_step = 0.25;
+  // the blind zone is filled only where no earlier approach pose had the cell in view, as in
+  // the closed loop (map.blind_fill_start_only); false: round every approach pose (the view is
+  // frozen at the last pose, and a driving robot would see the ground about the start come in)
+  bool sense_blind_fill_start_only = false;
 
   // --- the (α, β) grid ---
   std::vector<double> slope_max;      // α values (ratios), ascending

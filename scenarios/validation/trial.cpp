@@ -51,6 +51,18 @@ const char* resultName(planner::EdgeResult r) {
   return "?";
 }
 
+// the planner's judgement of a path that ends at the edge's end, as every trial's drive does: the
+// edge, and the strip node_clearance_ahead beyond its end where the body stands when it stops
+// (Hap::trimPathEnd); without the second, a bumper against a rock just past the end counts
+// against α
+bool acceptPath(const MapView& map, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                const planner::HapParams& p) {
+  if (!planner::checkEdge(map, a, b, p).ok()) return false;
+  if (p.node_clearance_ahead <= 0.0) return true;
+  const Eigen::Vector2d d = (b - a).normalized();
+  return planner::checkEdge(map, b, b + d * p.node_clearance_ahead, p).ok();
+}
+
 // one trial's seed (the LiDAR's noise): the same edge scans the same in any process and order
 uint64_t trialSeed(uint64_t seed, int edge, int vehicle) {
   Fnv1a h;
@@ -185,11 +197,12 @@ EdgeTrial runEdgeTrial(const ValidateSpec& spec, const ValidationTerrain& terrai
   Rng rng(trialSeed(spec.seed, e.id, vehicle));
   const std::vector<double> poses = spec.senseDistances();
   const Fence fence = terrainFence(terrain.terrain);
-  // the trial drives on the view its approach built, never updated on the way: the blind zone is
-  // filled round every approach pose (blind_fill_start_only off), or the frozen view would lack
-  // the ground about the edge's start that a driving robot sees come into view
+  // the trial drives on the view its approach built, never updated on the way: by default the
+  // blind zone is filled round every approach pose (blind_fill_start_only off), or the frozen
+  // view would lack the ground about the edge's start that a driving robot sees come into view;
+  // sense.blind_fill_start_only takes the closed loop's rule, which leaves shadows unknown
   engine::ElevationMapDef map_def = spec.map;
-  map_def.blind_fill_start_only = false;
+  map_def.blind_fill_start_only = spec.sense_blind_fill_start_only;
   Sensing sensing(spec.lidar, map_def, veh, fence.area, e.a - poses[0] * d);
   GridMap sensed(1, 1, 1.0, {0, 0});
   for (double s : poses) {
@@ -210,8 +223,8 @@ EdgeTrial runEdgeTrial(const ValidateSpec& spec, const ValidationTerrain& terrai
   for (double alpha : spec.slope_max)
     for (double beta : spec.slope_sum_max) {
       const planner::HapParams p = withThresholds(spec.planner.params, alpha, beta);
-      t.accept_sensed += planner::checkEdge(view, e.a, e.b, p).ok() ? '1' : '0';
-      t.accept_true += planner::checkEdge(*terrain.truth, e.a, e.b, p).ok() ? '1' : '0';
+      t.accept_sensed += acceptPath(view, e.a, e.b, p) ? '1' : '0';
+      t.accept_true += acceptPath(*terrain.truth, e.a, e.b, p) ? '1' : '0';
     }
 
   for (double speed : spec.speeds) t.drives.push_back(drive(spec, patch, veh, e, speed, view));

@@ -141,6 +141,8 @@ TEST(ValidateSchema, ShippedScriptsLoad) {
   EXPECT_EQ(names, (std::vector<std::string>{"pits_rolling", "terrace_ramp", "ridge45_pass",
                                              "boulders_dense", "marsyard2022", "vertibench5"}));
   EXPECT_EQ(hazards.count, def.count);
+  EXPECT_TRUE(hazards.sense_blind_fill_start_only);  // the closed loop's rule
+  EXPECT_FALSE(def.sense_blind_fill_start_only);
   EXPECT_EQ(sc::loadValidateSpec(dir + "validate_suspended.lua").count, def.count);
 }
 
