@@ -51,18 +51,6 @@ const char* resultName(planner::EdgeResult r) {
   return "?";
 }
 
-// the planner's judgement of a path that ends at the edge's end, as every trial's drive does: the
-// edge, and the strip node_clearance_ahead beyond its end where the body stands when it stops
-// (Hap::trimPathEnd); without the second, a bumper against a rock just past the end counts
-// against α
-bool acceptPath(const MapView& map, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                const planner::HapParams& p) {
-  if (!planner::checkEdge(map, a, b, p).ok()) return false;
-  if (p.node_clearance_ahead <= 0.0) return true;
-  const Eigen::Vector2d d = (b - a).normalized();
-  return planner::checkEdge(map, b, b + d * p.node_clearance_ahead, p).ok();
-}
-
 // one trial's seed (the LiDAR's noise): the same edge scans the same in any process and order
 uint64_t trialSeed(uint64_t seed, int edge, int vehicle) {
   Fnv1a h;
@@ -176,6 +164,14 @@ Outcome EdgeTrial::outcome() const {
   return Outcome::traversed;
 }
 
+bool acceptAsPathEnd(const MapView& map, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                     const planner::HapParams& p) {
+  if (!planner::checkEdge(map, a, b, p).ok()) return false;
+  if (p.node_clearance_ahead <= 0.0) return true;
+  const Eigen::Vector2d d = (b - a).normalized();
+  return planner::checkEdge(map, b, b + d * p.node_clearance_ahead, p).ok();
+}
+
 EdgeTrial runEdgeTrial(const ValidateSpec& spec, const ValidationTerrain& terrain,
                        const PlannedEdge& e, int vehicle) {
   const engine::VehicleDef& veh = spec.vehicles.at(static_cast<size_t>(vehicle));
@@ -223,8 +219,8 @@ EdgeTrial runEdgeTrial(const ValidateSpec& spec, const ValidationTerrain& terrai
   for (double alpha : spec.slope_max)
     for (double beta : spec.slope_sum_max) {
       const planner::HapParams p = withThresholds(spec.planner.params, alpha, beta);
-      t.accept_sensed += acceptPath(view, e.a, e.b, p) ? '1' : '0';
-      t.accept_true += acceptPath(*terrain.truth, e.a, e.b, p) ? '1' : '0';
+      t.accept_sensed += acceptAsPathEnd(view, e.a, e.b, p) ? '1' : '0';
+      t.accept_true += acceptAsPathEnd(*terrain.truth, e.a, e.b, p) ? '1' : '0';
     }
 
   for (double speed : spec.speeds) t.drives.push_back(drive(spec, patch, veh, e, speed, view));

@@ -4,10 +4,13 @@
 // speed on a patch of the terrain. Deterministic per edge, so any subset of the trials in any
 // process gives the same answers.
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
 
+#include "core/map_view.h"
 #include "core/outcome.h"
+#include "planner/params.h"
 #include "scenarios/validation/edge_plan.h"
 #include "scenarios/validation/spec.h"
 #include "scenarios/validation/terrain.h"
@@ -43,6 +46,13 @@ struct EdgeTrial {
   /// stuck, physics_error.
   Outcome outcome() const;
 };
+
+/// The planner's judgement of a path a→b that ends at b, as every trial's drive does: the edge
+/// passes planner::checkEdge, and so does the strip node_clearance_ahead beyond b along the edge
+/// where the front half of the stopped body stands (the planner's path-end rule; without it a
+/// bumper against a rock just past the end counts against α).
+bool acceptAsPathEnd(const MapView& map, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                     const planner::HapParams& p);
 
 /// Runs one edge for one vehicle on its (built) terrain. Deterministic: the same spec and edge
 /// give the same trial in any process, whatever ran before.

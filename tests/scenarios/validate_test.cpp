@@ -12,10 +12,13 @@
 #include <string>
 #include <vector>
 
+#include "core/grid_map.h"
 #include "core/input_error.h"
+#include "planner/feasibility.h"
 #include "scenarios/validation/codec.h"
 #include "scenarios/validation/spec.h"
 #include "scenarios/validation/stats.h"
+#include "scenarios/validation/trial.h"
 #include "tests/apps/cli_runner.h"
 #include "tests/scenarios/tiny_inputs.h"
 
@@ -144,6 +147,21 @@ TEST(ValidateSchema, ShippedScriptsLoad) {
   EXPECT_TRUE(hazards.sense_blind_fill_start_only);  // the closed loop's rule
   EXPECT_FALSE(def.sense_blind_fill_start_only);
   EXPECT_EQ(sc::loadValidateSpec(dir + "validate_suspended.lua").count, def.count);
+}
+
+// a drive stops at the edge's end with the front half of its body beyond it: an edge ending at a
+// boulder's foot passes the edge check, and is accepted only as the planner would end a path there
+TEST(ValidateTrial, AnEdgeIsAcceptedAsAPathThatEndsThere) {
+  hapsim::GridMap map(60, 40, 0.1, {0.0, 0.0});
+  map.fill([](const Eigen::Vector2d& c) { return c.x() >= 3.3 && c.x() < 3.8 ? 0.5 : 0.0; });
+  hapsim::planner::HapParams p;
+  const Eigen::Vector2d a(2.5, 2.0), b(3.0, 2.0);
+  EXPECT_TRUE(hapsim::planner::checkEdge(map, a, b, p).ok());
+  EXPECT_FALSE(sc::acceptAsPathEnd(map, a, b, p));  // the rock lies 0.3 m past the end
+  EXPECT_TRUE(sc::acceptAsPathEnd(map, {1.5, 2.0}, {2.0, 2.0}, p));
+  EXPECT_FALSE(sc::acceptAsPathEnd(map, {3.0, 2.0}, {3.5, 2.0}, p));  // the edge itself fails
+  p.node_clearance_ahead = 0.0;  // the path-end rule off: the edge alone
+  EXPECT_TRUE(sc::acceptAsPathEnd(map, a, b, p));
 }
 
 TEST(ValidateCodec, ATrialRoundTripsAndAnotherVersionsNameIsRefused) {
