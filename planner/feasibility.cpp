@@ -11,6 +11,25 @@ namespace {
 constexpr double kMinEdgeLength = 1e-9;
 // stack buffer for heights; longer edges fall back to the heap
 constexpr int kStackSamples = 256;
+
+// heights of three lines of `count` samples each: on the stack up to kStackSamples + 1 per line
+class ThreeLines {
+ public:
+  explicit ThreeLines(std::size_t count) {
+    if (count > kStackSamples + 1) {
+      heap_.resize(3 * count);
+      h_ = heap_.data();
+    }
+  }
+  ThreeLines(const ThreeLines&) = delete;
+  ThreeLines& operator=(const ThreeLines&) = delete;
+  double* data() { return h_; }
+
+ private:
+  double stack_[3 * (kStackSamples + 1)];
+  std::vector<double> heap_;
+  double* h_ = stack_;
+};
 }  // namespace
 
 int metaSegmentsFor(double length, const HapParams& p) {
@@ -68,13 +87,8 @@ EdgeCheck checkEdge(const MapView& map, const Eigen::Vector2d& a, const Eigen::V
   // heights of the centre line, then (with a footprint) the left and right lines
   const bool strip = p.footprint_half_width > 0.0;
   const std::size_t stride = static_cast<std::size_t>(n) + 1;
-  double stack_h[3 * (kStackSamples + 1)];
-  std::vector<double> heap_h;
-  double* h = stack_h;
-  if (n > kStackSamples) {
-    heap_h.resize(3 * stride);
-    h = heap_h.data();
-  }
+  ThreeLines lines(stride);
+  double* h = lines.data();
   map.sampleSegment(a, b, n, h);
   out = judgeLine(h, n, n_ref, length, p);
   if (!out.ok() || !strip) return out;
@@ -112,6 +126,12 @@ EdgeCheck checkEdge(const MapView& map, const Eigen::Vector2d& a, const Eigen::V
   return out;
 }
 
+bool clearAheadOfEnd(const MapView& map, const Eigen::Vector2d& end, const Eigen::Vector2d& heading,
+                     const HapParams& p) {
+  return p.node_clearance_ahead <= 0.0 ||
+         checkEdge(map, end, end + heading * p.node_clearance_ahead, p).ok();
+}
+
 namespace {
 
 // The height (m) of the lowest point of a wheel of radius r resting at arc length s on a line
@@ -146,20 +166,15 @@ EdgeCheck checkBody(const MapView& map, const Eigen::Vector2d& a, const Eigen::V
   const Eigen::Vector2d d = (b - a) / length;
   const Eigen::Vector2d start = a - ext * d, end = b + ext * d;
   const Eigen::Vector2d side = 0.5 * p.body_track * Eigen::Vector2d(-d.y(), d.x());
-  double stack_h[3 * (kStackSamples + 1)];
-  std::vector<double> heap_h;
-  double* centre = stack_h;
-  if (count > kStackSamples + 1) {
-    heap_h.resize(3 * static_cast<std::size_t>(count));
-    centre = heap_h.data();
-  }
+  ThreeLines lines(static_cast<std::size_t>(count));
+  double* centre = lines.data();
   double* left = centre + count;
   double* right = left + count;
   map.sampleSegment(start, end, m, centre);
   map.sampleSegment(start + side, end + side, m, left);
   map.sampleSegment(start - side, end - side, m, right);
   const int reach = static_cast<int>(std::floor(0.5 * p.body_length / ds + 1e-9));
-  for (int k = 0; ext + k * ds <= ext + length + 1e-9; ++k) {
+  for (int k = 0; k * ds <= length + 1e-9; ++k) {
     const double s = ext + k * ds;  // the station along the lines
     const double rear = 0.5 * (wheelBottom(left, count, ds, s - half_base, r) +
                                wheelBottom(right, count, ds, s - half_base, r));

@@ -45,6 +45,12 @@ int metaSegmentsFor(double length, const HapParams& p);
 EdgeCheck checkEdge(const MapView& map, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                     const HapParams& p, int min_segments = 0);
 
+/// The planner's rule for where a path may end (HapParams::node_clearance_ahead): the robot stops
+/// there with the front half of its body ahead, so the strip node_clearance_ahead beyond `end`
+/// along `heading` (unit) must pass checkEdge too. Always true when node_clearance_ahead is 0.
+bool clearAheadOfEnd(const MapView& map, const Eigen::Vector2d& end, const Eigen::Vector2d& heading,
+                     const HapParams& p);
+
 /// The body over the ground along a→b (HapParams::body_length): at stations half a map cell
 /// apart from a to b, the vehicle heads along the edge with its four wheels, circles of
 /// body_wheel_radius, resting on the heights of its two tracks (±body_track / 2) at

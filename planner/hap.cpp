@@ -1095,7 +1095,6 @@ void Hap::trimPathEnd(const MapView& map) {
   // the robot stops at the path's end with half its body ahead of it, in the heading of the last
   // leg: move the end back along that leg until the strip ahead of it is known and feasible (a
   // frontier leaf or the goal may lie right at a rim); a leg with no such point is dropped
-  const double ahead = params_.node_clearance_ahead;
   const std::size_t untrimmed = pts_.size();
   trimmed_for_ = Eigen::Vector2d::Constant(std::nan(""));
   // a path that ends within half the goal's tolerance is never driven to its end: the robot
@@ -1117,7 +1116,7 @@ void Hap::trimPathEnd(const MapView& map) {
     const Eigen::Vector2d d = (b - a) / len;
     for (double back = 0.0; back < len; back += map.resolution()) {
       const Eigen::Vector2d e = b - d * back;
-      if (checkEdge(map, e, e + d * ahead, params_).ok()) {
+      if (clearAheadOfEnd(map, e, d, params_)) {
         if (back > 0.0 || pts_.size() < untrimmed) {
           trimmed_end_ = e;
           trimmed_for_ = subgoal_.xy;

@@ -166,10 +166,8 @@ Outcome EdgeTrial::outcome() const {
 
 bool acceptAsPathEnd(const MapView& map, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                      const planner::HapParams& p) {
-  if (!planner::checkEdge(map, a, b, p).ok()) return false;
-  if (p.node_clearance_ahead <= 0.0) return true;
-  const Eigen::Vector2d d = (b - a).normalized();
-  return planner::checkEdge(map, b, b + d * p.node_clearance_ahead, p).ok();
+  return planner::checkEdge(map, a, b, p).ok() &&
+         planner::clearAheadOfEnd(map, b, (b - a).normalized(), p);
 }
 
 EdgeTrial runEdgeTrial(const ValidateSpec& spec, const ValidationTerrain& terrain,

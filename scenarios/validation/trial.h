@@ -48,9 +48,8 @@ struct EdgeTrial {
 };
 
 /// The planner's judgement of a path a→b that ends at b, as every trial's drive does: the edge
-/// passes planner::checkEdge, and so does the strip node_clearance_ahead beyond b along the edge
-/// where the front half of the stopped body stands (the planner's path-end rule; without it a
-/// bumper against a rock just past the end counts against α).
+/// passes planner::checkEdge, and b passes the planner's path-end rule (planner::clearAheadOfEnd;
+/// without it a bumper against a rock just past the end counts against α).
 bool acceptAsPathEnd(const MapView& map, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                      const planner::HapParams& p);
 
